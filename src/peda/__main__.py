@@ -1,0 +1,5 @@
+import sys
+
+from peda.cli import main
+
+sys.exit(main())

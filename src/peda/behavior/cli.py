@@ -1,0 +1,59 @@
+"""``peda train-behavior`` and ``peda behavior-report``."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def add_cli(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("train-behavior", help="train (or resume) a PPO behaviour ensemble",
+                       description="Train, or resume, the PGMORL-style PPO ensemble of one "
+                                   "environment and write it to OUT/ENV.")
+    p.add_argument("--env", required=True, help="environment id, e.g. MO-Hopper-v2")
+    p.add_argument("--steps-per-weight", type=int, default=None)
+    p.add_argument("--snapshot-every", type=int, default=None)
+    p.add_argument("--round-steps", type=int, default=None,
+                   help="train all weights in rounds of this many steps each")
+    p.add_argument("--n-envs", type=int, default=None)
+    p.add_argument("--n-steps", type=int, default=None)
+    p.add_argument("--batch-size", type=int, default=None)
+    p.add_argument("--gamma", type=float, default=None)
+    p.add_argument("--max-policies", type=int, default=None)
+    p.add_argument("--eval-episodes", type=int, default=None)
+    p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--work-dir", default="data/behavior_train",
+                   help="checkpoints and the archive (resumable)")
+    p.add_argument("--out", default="data/behavior", help="ensembles are written to OUT/ENV")
+    p.add_argument("--build-only", action="store_true",
+                   help="only rebuild the ensemble from the existing archive")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_train)
+
+    r = sub.add_parser("behavior-report", help="write data/behavior/REPORT.md and front plots")
+    r.add_argument("--root", default="data/behavior")
+    r.add_argument("--envs", nargs="*", default=None)
+    r.set_defaults(func=_report)
+
+
+def _train(args) -> int:
+    from peda.behavior.train import BehaviorConfig, BehaviorTrainer
+
+    cfg = BehaviorConfig.for_env(
+        args.env, steps_per_weight=args.steps_per_weight, snapshot_every=args.snapshot_every,
+        round_steps=args.round_steps,
+        n_envs=args.n_envs, n_steps=args.n_steps, batch_size=args.batch_size, gamma=args.gamma,
+        max_policies=args.max_policies, eval_episodes=args.eval_episodes, seed=args.seed)
+    trainer = BehaviorTrainer(cfg, args.work_dir, args.out)
+    if args.build_only:
+        trainer.build_ensemble()
+    else:
+        trainer.train(progress=not args.no_progress)
+    return 0
+
+
+def _report(args) -> int:
+    from peda.behavior.report import write_report
+
+    path = write_report(args.root, args.envs)
+    print(path)
+    return 0

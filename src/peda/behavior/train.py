@@ -1,0 +1,361 @@
+"""Training a PGMORL-style PPO ensemble for one environment (spec/d4morl.md, first section).
+
+For each weight of a grid on the simplex (2 objectives: w1 = 0, 0.2, ..., 1; 3 objectives:
+the step-0.25 lattice, 15 weights) one PPO policy (stable-baselines3, 64-64 tanh MLP,
+observation and reward normalisation) is trained on the scalar reward ``w . r``. Weights
+are trained from the middle of the simplex outwards and each one after the first starts
+from its nearest trained neighbour (PGMORL's warm start). Every ``snapshot_every`` env
+steps the current policy is copied into an *archive* and evaluated (5 episodes, reset
+noise, deterministic action); the non-dominated archive members form the ensemble.
+
+Choice: one scalar value head (SB3's) on the normalised scalarised reward, not PGMORL's
+vector value head: with a fixed weight per run the scalar critic is the same estimator, and
+it keeps the trainer a stock SB3 PPO.
+
+Everything is resumable: the work directory holds, per weight, the latest checkpoint
+(policy + optimizer state via ``torch.save``/``weights_only`` load, normalisation statistics)
+and the archive; rerunning the same command continues where it stopped.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from peda.behavior.ensemble import Ensemble, pareto_thin
+from peda.envs import BatchedEnv, get_task
+from peda.metrics import pareto_mask
+from peda.preferences import simplex_grid
+from peda.provenance import provenance, write_json_atomic
+
+#: Per-environment PPO settings that differ from the defaults, and why.
+ENV_OVERRIDES: dict[str, dict] = {
+    # Swimmer's forward objective needs a long horizon (calibration: gamma 0.9999 reached
+    # (102, 61) at w=(1,0) in 300k steps, 0.995 does not learn to swim).
+    "MO-Swimmer-v2": {"gamma": 0.9999},
+}
+
+
+@dataclass
+class BehaviorConfig:
+    """PPO and archive settings. Defaults follow PGMORL where the spec gives them."""
+
+    env_id: str
+    steps_per_weight: int = 1_000_000
+    snapshot_every: int = 50_000
+    round_steps: int = 250_000
+    n_envs: int = 8
+    n_steps: int = 512
+    batch_size: int = 256
+    n_epochs: int = 10
+    learning_rate: float = 3e-4
+    gamma: float = 0.995
+    gae_lambda: float = 0.95
+    clip_range: float = 0.2
+    ent_coef: float = 0.0
+    max_grad_norm: float = 0.5
+    hidden: tuple[int, ...] = (64, 64)
+    eval_episodes: int = 5
+    max_policies: int = 150
+    seed: int = 0
+    weights: list[list[float]] | None = None  # default: the PGMORL grid for the env
+    torch_threads: int = 1
+
+    @classmethod
+    def for_env(cls, env_id: str, **overrides) -> "BehaviorConfig":
+        get_task(env_id)
+        kw = dict(ENV_OVERRIDES.get(env_id, {}))
+        kw.update({k: v for k, v in overrides.items() if v is not None})
+        return cls(env_id=env_id, **kw)
+
+    def weight_grid(self) -> np.ndarray:
+        if self.weights is not None:
+            return np.asarray(self.weights, dtype=np.float64)
+        n_obj = get_task(self.env_id).n_obj
+        return simplex_grid(n_obj, 5 if n_obj == 2 else 4)
+
+
+def training_order(weights: np.ndarray) -> list[tuple[int, int | None]]:
+    """``(weight index, warm-start parent index or None)`` from the centre outwards.
+
+    The first weight is the one closest to the simplex centre; each next weight is the
+    untrained one closest to any trained weight, warm-started from that trained neighbour.
+    """
+    centre = np.full(weights.shape[1], 1.0 / weights.shape[1])
+    first = int(np.argmin(((weights - centre) ** 2).sum(1)))
+    order, done = [(first, None)], [first]
+    todo = [i for i in range(len(weights)) if i != first]
+    while todo:
+        d = ((weights[todo][:, None] - weights[done][None]) ** 2).sum(-1)
+        k, j = np.unravel_index(np.argmin(d), d.shape)
+        order.append((todo[k], done[j]))
+        done.append(todo.pop(k))
+    return order
+
+
+# --- policy parameters <-> numpy ---------------------------------------------------------
+def policy_arrays(model, vec_normalize) -> dict[str, np.ndarray]:
+    """The deterministic actor of an SB3 PPO model as numpy arrays (float32 weights)."""
+    linears = [m for m in model.policy.mlp_extractor.policy_net if hasattr(m, "weight")]
+    linears.append(model.policy.action_net)
+    out = {}
+    for k, lin in enumerate(linears):
+        out[f"layer{k}.weight"] = lin.weight.detach().cpu().numpy().astype(np.float32).copy()
+        out[f"layer{k}.bias"] = lin.bias.detach().cpu().numpy().astype(np.float32).copy()
+    out["obs_mean"] = vec_normalize.obs_rms.mean.astype(np.float64).copy()
+    out["obs_var"] = vec_normalize.obs_rms.var.astype(np.float64).copy()
+    return out
+
+
+def ensemble_from_arrays(env_id: str, items: list[dict], G=None, G_std=None, records=None,
+                         meta=None) -> Ensemble:
+    from peda.envs.models import build_model
+
+    n_layers = sum(1 for k in items[0] if k.endswith(".weight"))
+    layers = [(np.stack([it[f"layer{k}.weight"] for it in items]),
+               np.stack([it[f"layer{k}.bias"] for it in items])) for k in range(n_layers)]
+    n_obj = get_task(env_id).n_obj
+    G = np.zeros((len(items), n_obj)) if G is None else np.asarray(G)
+    G_std = np.zeros_like(G) if G_std is None else np.asarray(G_std)
+    m = build_model(env_id)
+    return Ensemble(env_id, layers, np.stack([it["obs_mean"] for it in items]),
+                    np.stack([it["obs_var"] for it in items]), G, G_std, records or [], meta or {},
+                    action_low=m.actuator_ctrlrange[:, 0].copy(),
+                    action_high=m.actuator_ctrlrange[:, 1].copy())
+
+
+def evaluate_policies(ens: Ensemble, episodes: int = 5, seed: int = 10_000,
+                      progress: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Mean and std of the undiscounted return vector of every policy of ``ens``.
+
+    All policies x episodes run in lockstep in one :class:`BatchedEnv`; episode ``e`` of
+    every policy uses reset seed ``seed + e`` (common random numbers across policies).
+    """
+    P = ens.n_policies
+    env = BatchedEnv(ens.env_id, P * episodes)
+    ids = np.repeat(np.arange(P), episodes)
+    obs = env.reset(np.tile(seed + np.arange(episodes), P))
+    returns = np.zeros((P * episodes, ens.n_obj))
+    steps = range(env.max_episode_steps)
+    if progress:
+        from tqdm import tqdm
+
+        steps = tqdm(steps, desc=f"evaluate {P} policies", leave=False)
+    for _ in steps:
+        if env.done.all():
+            break
+        obs, r, *_ = env.step(ens.act(obs, ids))
+        returns += r
+    R = returns.reshape(P, episodes, ens.n_obj)
+    return R.mean(axis=1), R.std(axis=1)
+
+
+# --- the trainer -------------------------------------------------------------------------
+class BehaviorTrainer:
+    """Resumable training of one environment's ensemble (see module docstring)."""
+
+    def __init__(self, cfg: BehaviorConfig, work_dir: str | Path, out_dir: str | Path,
+                 log=print):
+        self.cfg = cfg
+        self.work = Path(work_dir) / cfg.env_id
+        self.out = Path(out_dir) / cfg.env_id
+        self.weights = cfg.weight_grid()
+        self.log = log
+        self.work.mkdir(parents=True, exist_ok=True)
+        self.state_path = self.work / "state.json"
+        self.state = self._load_state()
+
+    def _load_state(self) -> dict:
+        if self.state_path.exists():
+            state = json.loads(self.state_path.read_text())
+            # A larger budget extends a run; anything else would mix incompatible policies.
+            extendable = {"steps_per_weight", "round_steps", "max_policies", "torch_threads"}
+            old = {k: v for k, v in state.get("config", {}).items() if k not in extendable}
+            new = {k: v for k, v in self._config_json().items() if k not in extendable}
+            if old != new:
+                raise ValueError(f"{self.state_path} was written with another config; use a new "
+                                 f"--work-dir or delete it to start over")
+            return state
+        return {"config": self._config_json(), "weights": {}, "archive": [], "wall_s": 0.0}
+
+    def _config_json(self) -> dict:
+        d = dataclasses.asdict(self.cfg)
+        d["hidden"] = list(d["hidden"])
+        d["weights"] = self.weights.tolist()
+        return d
+
+    def _save_state(self):
+        write_json_atomic(self.state_path, self.state)
+
+    def _make_model(self, widx: int):
+        import torch
+        from stable_baselines3 import PPO
+        from stable_baselines3.common.vec_env import VecNormalize
+
+        from peda.behavior.vecenv import ScalarizedBatchedVecEnv
+
+        cfg = self.cfg
+        torch.set_num_threads(cfg.torch_threads)
+        venv = ScalarizedBatchedVecEnv(cfg.env_id, cfg.n_envs, self.weights[widx],
+                                       seed=cfg.seed * 1000 + widx)
+        venv = VecNormalize(venv, norm_obs=True, norm_reward=True, clip_obs=10.0, gamma=cfg.gamma)
+        model = PPO(
+            "MlpPolicy", venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps,
+            batch_size=cfg.batch_size, n_epochs=cfg.n_epochs, gamma=cfg.gamma,
+            gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range, ent_coef=cfg.ent_coef,
+            max_grad_norm=cfg.max_grad_norm, seed=cfg.seed * 1000 + widx, device="cpu", verbose=0,
+            policy_kwargs=dict(net_arch=dict(pi=list(cfg.hidden), vf=list(cfg.hidden)),
+                               activation_fn=torch.nn.Tanh),
+        )
+        return model, venv
+
+    def _ckpt_path(self, widx: int) -> Path:
+        return self.work / f"w{widx:02d}" / "checkpoint.pt"
+
+    def _save_ckpt(self, widx: int, model, venv, steps: int):
+        import io
+
+        import torch
+
+        buf = io.BytesIO()
+        torch.save({
+            "policy": model.policy.state_dict(),
+            "optimizer": model.policy.optimizer.state_dict(),
+            "obs_mean": torch.from_numpy(venv.obs_rms.mean.copy()),
+            "obs_var": torch.from_numpy(venv.obs_rms.var.copy()),
+            "obs_count": float(venv.obs_rms.count),
+            "ret_mean": torch.from_numpy(np.atleast_1d(venv.ret_rms.mean).copy()),
+            "ret_var": torch.from_numpy(np.atleast_1d(venv.ret_rms.var).copy()),
+            "ret_count": float(venv.ret_rms.count),
+            "steps": int(steps),
+        }, buf)
+        from peda.provenance import write_bytes_atomic
+
+        write_bytes_atomic(self._ckpt_path(widx), buf.getvalue())
+
+    def _load_ckpt(self, path: Path, model, venv, with_optimizer: bool) -> int:
+        import torch
+
+        ck = torch.load(path, map_location="cpu", weights_only=True)
+        model.policy.load_state_dict(ck["policy"])
+        if with_optimizer:
+            model.policy.optimizer.load_state_dict(ck["optimizer"])
+        venv.obs_rms.mean = ck["obs_mean"].numpy().copy()
+        venv.obs_rms.var = ck["obs_var"].numpy().copy()
+        venv.obs_rms.count = ck["obs_count"]
+        venv.ret_rms.mean = ck["ret_mean"].numpy().reshape(venv.ret_rms.mean.shape).copy()
+        venv.ret_rms.var = ck["ret_var"].numpy().reshape(venv.ret_rms.var.shape).copy()
+        venv.ret_rms.count = ck["ret_count"]
+        return int(ck["steps"])
+
+    def _snapshot(self, widx: int, steps: int, model, venv):
+        arrays = policy_arrays(model, venv)
+        ens = ensemble_from_arrays(self.cfg.env_id, [arrays])
+        G, G_std = evaluate_policies(ens, self.cfg.eval_episodes)
+        name = f"w{widx:02d}/snap_{steps:09d}.npz"
+        path = self.work / name
+        tmp = path.with_suffix(".tmp")
+        with open(tmp, "wb") as f:
+            np.savez_compressed(f, **arrays)
+        tmp.replace(path)
+        self.state["archive"].append({"file": name, "weight_index": widx,
+                                      "weight": self.weights[widx].tolist(), "steps": steps,
+                                      "G": G[0].tolist(), "G_std": G_std[0].tolist()})
+        return G[0]
+
+    def train(self, progress: bool = True) -> None:
+        """Train every weight to ``steps_per_weight`` in rounds of ``round_steps``.
+
+        Rounds keep the whole front growing together: after round 1 every weight has a
+        policy (so an interrupted run still yields an ensemble spanning the front) and later
+        rounds refine all of them.
+        """
+        cfg = self.cfg
+        order = training_order(self.weights)
+        round_steps = cfg.round_steps or cfg.steps_per_weight
+        target = 0
+        while target < cfg.steps_per_weight:
+            target = min(target + round_steps, cfg.steps_per_weight)
+            for widx, parent in order:
+                self._train_weight(widx, parent, target, progress)
+        self.build_ensemble()
+
+    def _train_weight(self, widx: int, parent: int | None, target: int, progress: bool) -> None:
+        cfg = self.cfg
+        wstate = self.state["weights"].setdefault(str(widx), {"steps": 0, "parent": parent})
+        if wstate["steps"] >= target:
+            return
+        model, venv = self._make_model(widx)
+        ck = self._ckpt_path(widx)
+        if ck.exists():
+            steps = self._load_ckpt(ck, model, venv, with_optimizer=True)
+        else:
+            steps = 0
+            if parent is not None:
+                self._load_ckpt(self._ckpt_path(parent), model, venv, with_optimizer=False)
+            ck.parent.mkdir(parents=True, exist_ok=True)
+        model.num_timesteps = steps
+        w = np.round(self.weights[widx], 3).tolist()
+        self.log(f"[{cfg.env_id}] weight {widx} {w}: {steps} -> {target} steps "
+                 f"(warm start: {parent})")
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=target, initial=steps, unit="step", desc=f"{cfg.env_id} w={w}",
+                       mininterval=5.0)
+        while steps < target:
+            t0 = time.time()
+            chunk = min(cfg.snapshot_every, target - steps)
+            model.learn(chunk, reset_num_timesteps=False, progress_bar=False)
+            steps = int(model.num_timesteps)
+            G = self._snapshot(widx, steps, model, venv)
+            self._save_ckpt(widx, model, venv, steps)
+            wstate["steps"] = steps
+            self.state["wall_s"] += time.time() - t0
+            self._save_state()
+            if bar is not None:
+                bar.update(steps - bar.n)
+                bar.set_postfix(G=np.round(G, 1).tolist())
+            else:
+                self.log(f"[{cfg.env_id}] weight {widx} {w}: {steps} steps, G={np.round(G, 1).tolist()}")
+        if bar is not None:
+            bar.close()
+
+    def build_ensemble(self) -> Ensemble:
+        """Keep the non-dominated archive members (thinned to ``max_policies``) and ship them."""
+        archive = self.state["archive"]
+        if not archive:
+            raise RuntimeError(f"no archived policies in {self.work}")
+        G = np.array([a["G"] for a in archive])
+        keep = np.flatnonzero(pareto_mask(G))
+        keep = keep[pareto_thin(G[keep], self.cfg.max_policies)]
+        items, records = [], []
+        for j, i in enumerate(keep.tolist()):
+            a = archive[i]
+            with np.load(self.work / a["file"], allow_pickle=False) as z:
+                items.append({k: z[k] for k in z.files})
+            records.append({"id": j, "weight": a["weight"], "G": a["G"], "G_std": a["G_std"],
+                            "train_steps": a["steps"], "weight_index": a["weight_index"],
+                            "archive_file": a["file"],
+                            "obs_norm": "running mean/var of the training run; arrays in policies.npz"})
+        total_steps = int(sum(w["steps"] for w in self.state["weights"].values()))
+        meta = {
+            "n_archived": len(archive),
+            "n_nondominated": int(pareto_mask(G).sum()),
+            "total_env_steps": total_steps,
+            "training_wall_s": round(self.state["wall_s"], 1),
+            "config": self._config_json(),
+            "provenance": provenance(),
+        }
+        ens = ensemble_from_arrays(self.cfg.env_id, items, G[keep],
+                                   np.array([archive[i]["G_std"] for i in keep]), records, meta)
+        ens.save(self.out)
+        self.log(f"[{self.cfg.env_id}] ensemble: {ens.n_policies} policies "
+                 f"({len(archive)} archived, {total_steps} env steps) -> {self.out}")
+        return ens
