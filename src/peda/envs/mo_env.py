@@ -7,7 +7,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
-from peda.envs.models import BASE_ASSETS, gymnasium_asset_path, model_xml
+from peda.envs.models import BASE_ASSETS, build_model, gymnasium_asset_path
 from peda.envs.tasks import RESET_NOISE, get_task, reset_noise
 
 
@@ -40,7 +40,7 @@ class MOMujocoEnv(MujocoEnv):
         self._action_high = self.action_space.high.astype(np.float64)
 
     def _initialize_simulation(self):
-        model = mujoco.MjModel.from_xml_string(model_xml(self.env_id))
+        model = build_model(self.env_id)
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, self.width)
         model.vis.global_.offheight = max(model.vis.global_.offheight, self.height)
         return model, mujoco.MjData(model)

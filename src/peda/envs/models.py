@@ -89,19 +89,35 @@ _EDITS = {
 }
 
 
-@functools.lru_cache(maxsize=None)
 def model_xml(env_id: str) -> str:
-    """The MJCF text of ``env_id``'s PGMORL-faithful model."""
+    """The MJCF text of ``env_id``'s PGMORL-faithful model (see :func:`build_model`)."""
     if env_id not in BASE_ASSETS:
         from peda.envs.tasks import unknown_env_error
 
         raise unknown_env_error(env_id)
+    return _edited_xml(env_id)[0]
+
+
+@functools.lru_cache(maxsize=None)
+def _edited_xml(env_id: str) -> tuple[str, float | None]:
     tree = ET.parse(gymnasium_asset_path(BASE_ASSETS[env_id]))
     root = tree.getroot()
     _EDITS[env_id](root)
-    return ET.tostring(root, encoding="unicode")
+    # MuJoCo 4 deprecates compiler/settotalmass (HalfCheetah: 14); applying it after
+    # compilation with mj_setTotalmass gives bit-identical masses and inertias (checked in
+    # tests) without the deprecation warning and its MUJOCO_LOG.TXT.
+    total_mass = None
+    compiler = root.find("compiler")
+    if compiler is not None and "settotalmass" in compiler.attrib:
+        total_mass = float(compiler.attrib.pop("settotalmass"))
+    return ET.tostring(root, encoding="unicode"), total_mass
 
 
 def build_model(env_id: str) -> mujoco.MjModel:
     """Compile a fresh ``MjModel`` for ``env_id`` (each caller gets its own copy)."""
-    return mujoco.MjModel.from_xml_string(model_xml(env_id))
+    xml, total_mass = _edited_xml(env_id)
+    model = mujoco.MjModel.from_xml_string(xml)
+    if total_mass is not None:
+        mujoco.mj_setTotalmass(model, total_mass)
+        mujoco.mj_setConst(model, mujoco.MjData(model))
+    return model

@@ -1,0 +1,155 @@
+"""Behaviour ensembles: the shipped files, the closest-policy rule, acting, training."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from peda.behavior.ensemble import Ensemble, EnsembleError, load_ensemble, pareto_thin
+from peda.envs import ENV_IDS, BatchedEnv
+
+ROOT = Path(__file__).resolve().parents[1] / "data" / "behavior"
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_shipped_ensemble_loads_and_is_documented(env_id):
+    ens = load_ensemble(env_id, root=ROOT)
+    assert ens.n_policies >= 2
+    meta = ens.meta
+    assert meta["env_id"] == env_id
+    assert len(meta["policies"]) == ens.n_policies
+    for rec, g, s in zip(meta["policies"], ens.G, ens.G_std):
+        assert set(rec) >= {"weight", "G", "G_std", "train_steps"}
+        np.testing.assert_allclose(rec["G"], g)
+        np.testing.assert_allclose(rec["G_std"], s)
+        assert abs(sum(rec["weight"]) - 1) < 1e-9
+    for key in ("total_env_steps", "training_wall_s", "config", "provenance"):
+        assert key in meta, key
+    # the shipped members are mutually non-dominated
+    from peda.metrics import pareto_mask
+
+    assert pareto_mask(ens.G).all()
+    assert (ROOT / env_id / "policies.npz").stat().st_size < 6_000_000
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_shipped_policies_reproduce_their_recorded_returns(env_id):
+    """Roll out a few shipped policies for one evaluation episode each.
+
+    The ensemble's G is the mean of 5 episodes with reset seeds 10000..10004; episode 0 must
+    lie within the recorded spread (for 5 samples, |x - mean| <= 2 std). A stale or
+    mismatched artifact (weights, normalisation, model or reward changed) fails.
+    """
+    ens = load_ensemble(env_id, root=ROOT)
+    ids = np.unique(np.linspace(0, ens.n_policies - 1, 3).round().astype(int))
+    env = BatchedEnv(env_id, len(ids))
+    obs = env.reset(np.full(len(ids), 10_000))
+    ret = np.zeros((len(ids), ens.n_obj))
+    while not env.done.all():
+        obs, r, *_ = env.step(ens.act(obs, ids))
+        ret += r
+    tol = 2 * ens.G_std[ids] + 1e-6 * np.abs(ens.G[ids]) + 1e-6
+    assert (np.abs(ret - ens.G[ids]) <= tol).all(), (ret, ens.G[ids], ens.G_std[ids])
+
+
+def _hand_ensemble(G):
+    G = np.asarray(G, float)
+    P = len(G)
+    layers = [(np.zeros((P, 1, 2), np.float32), np.zeros((P, 1), np.float32))]
+    return Ensemble("MO-Swimmer-v2", layers, np.zeros((P, 2)), np.ones((P, 2)), G, np.zeros_like(G))
+
+
+def test_select_closest_policy_rule():
+    # w_hat = G / sum(G): (0.9, 0.1), (0.5, 0.5), (0.2, 0.8)
+    ens = _hand_ensemble([[90, 10], [50, 50], [40, 160]])
+    np.testing.assert_allclose(ens.w_hat, [[0.9, 0.1], [0.5, 0.5], [0.2, 0.8]])
+    prefs = [[1, 0], [0.71, 0.29], [0.69, 0.31], [0.5, 0.5], [0.34, 0.66], [0, 1]]
+    assert ens.select(prefs).tolist() == [0, 0, 1, 1, 2, 2]
+    lo, hi = ens.region
+    np.testing.assert_allclose(lo, [0.2, 0.1])
+    np.testing.assert_allclose(hi, [0.9, 0.8])
+    # the rule uses the share of the return, not its size
+    big = _hand_ensemble([[900, 100], [10, 10]])
+    assert big.select([[0.55, 0.45]]).tolist() == [1]
+    with pytest.raises(ValueError, match="objectives"):
+        ens.select([[0.2, 0.3, 0.5]])
+
+
+def test_pareto_thin_keeps_extremes_and_spreads():
+    t = np.linspace(0, 1, 200)
+    G = np.stack([t, 1 - t**2], axis=1)
+    keep = pareto_thin(G, 11)
+    assert len(keep) == 11 and 0 in keep and 199 in keep
+    gaps = np.diff(np.sort(t[keep]))
+    assert gaps.max() < 3 * gaps.min() + 0.05
+    assert len(pareto_thin(G[:5], 11)) == 5
+
+
+def test_missing_and_corrupt_ensemble_files(tmp_path, tiny_behavior_root):
+    root = tiny_behavior_root("MO-Swimmer-v2", 3)
+    d = root / "MO-Swimmer-v2"
+    load_ensemble("MO-Swimmer-v2", root=root)
+    with pytest.raises(EnsembleError, match=r"missing: .*MO-Hopper-v2.*ensemble.json"):
+        load_ensemble("MO-Hopper-v2", root=root)
+    npz = d / "policies.npz"
+    data = npz.read_bytes()
+    npz.write_bytes(data[: len(data) // 2])
+    with pytest.raises(EnsembleError, match=r"corrupt ensemble file .*policies.npz"):
+        load_ensemble("MO-Swimmer-v2", root=root)
+    npz.write_bytes(data)
+    (d / "ensemble.json").write_text("{not json")
+    with pytest.raises(EnsembleError, match=r"corrupt ensemble file .*ensemble.json"):
+        load_ensemble("MO-Swimmer-v2", root=root)
+
+
+def test_ensemble_for_another_env_is_refused(tiny_behavior_root, tmp_path):
+    root = tiny_behavior_root("MO-Swimmer-v2", 2)
+    (root / "MO-Swimmer-v2").rename(root / "MO-Hopper-v2")
+    with pytest.raises(EnsembleError, match="is for 'MO-Swimmer-v2', not 'MO-Hopper-v2'"):
+        load_ensemble("MO-Hopper-v2", root=root)
+
+
+def test_tiny_training_run_end_to_end(tmp_path):
+    """Seconds of PPO: archive, checkpoints, resume, ensemble, and exact numpy acting."""
+    pytest.importorskip("stable_baselines3")
+    from peda.behavior.train import (BehaviorConfig, BehaviorTrainer, ensemble_from_arrays,
+                                     policy_arrays)
+
+    cfg = BehaviorConfig.for_env("MO-Swimmer-v2", steps_per_weight=512, round_steps=256,
+                                 snapshot_every=256, n_envs=2, n_steps=64, batch_size=64,
+                                 n_epochs=1, eval_episodes=2, weights=[[1.0, 0.0], [0.0, 1.0]])
+    log = []
+    trainer = BehaviorTrainer(cfg, tmp_path / "work", tmp_path / "out", log=log.append)
+    trainer.train(progress=False)
+    state = json.loads((tmp_path / "work" / "MO-Swimmer-v2" / "state.json").read_text())
+    assert [w["steps"] for w in state["weights"].values()] == [512, 512]
+    assert len(state["archive"]) == 4
+    assert state["weights"]["1"]["parent"] == 0  # warm start from the trained neighbour
+    ens = load_ensemble("MO-Swimmer-v2", root=tmp_path / "out")
+    assert 1 <= ens.n_policies <= 4
+    assert ens.meta["total_env_steps"] == 1024
+
+    # Resume with a larger budget continues from the checkpoints, not from scratch.
+    cfg2 = dataclasses.replace(cfg, steps_per_weight=768)
+    trainer2 = BehaviorTrainer(cfg2, tmp_path / "work", tmp_path / "out", log=log.append)
+    trainer2.train(progress=False)
+    assert [w["steps"] for w in trainer2.state["weights"].values()] == [768, 768]
+    assert len(trainer2.state["archive"]) == 6
+    assert any("512 -> 768" in line for line in log)
+
+    # A changed PPO setting cannot silently reuse the work directory.
+    cfg3 = dataclasses.replace(cfg, gamma=0.9)
+    with pytest.raises(ValueError, match="another config"):
+        BehaviorTrainer(cfg3, tmp_path / "work", tmp_path / "out")
+
+    # numpy acting == SB3's deterministic action of the same checkpoint
+    model, venv = trainer2._make_model(0)
+    trainer2._load_ckpt(trainer2._ckpt_path(0), model, venv, with_optimizer=False)
+    single = ensemble_from_arrays("MO-Swimmer-v2", [policy_arrays(model, venv)])
+    obs = np.random.default_rng(0).normal(size=(16, 8)) * 3
+    sb3, _ = model.predict(venv.normalize_obs(obs), deterministic=True)
+    np.testing.assert_allclose(single.act(obs, np.zeros(16, int)), sb3, atol=1e-5)
