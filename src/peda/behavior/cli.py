@@ -57,3 +57,26 @@ def _report(args) -> int:
     path = write_report(args.root, args.envs)
     print(path)
     return 0
+
+
+def main(argv=None) -> int:
+    """``python -m peda.behavior.cli ...``: the behaviour commands on their own.
+
+    Long training jobs use this entry point so they do not import (or depend on) any other
+    stage's module.
+    """
+    import sys
+
+    parser = argparse.ArgumentParser(prog="python -m peda.behavior.cli")
+    sub = parser.add_subparsers(dest="command", required=True)
+    add_cli(sub)
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except (ValueError, FileNotFoundError, KeyError) as e:
+        print(f"{args.command}: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

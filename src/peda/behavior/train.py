@@ -36,8 +36,11 @@ from peda.provenance import provenance, write_json_atomic
 #: Per-environment PPO settings that differ from the defaults, and why.
 ENV_OVERRIDES: dict[str, dict] = {
     # Swimmer's forward objective needs a long horizon (calibration: gamma 0.9999 reached
-    # (102, 61) at w=(1,0) in 300k steps, 0.995 does not learn to swim).
-    "MO-Swimmer-v2": {"gamma": 0.9999},
+    # (102, 61) at w=(1,0) in 300k steps, 0.995 does not learn to swim). Started from the
+    # middle, every weight collapsed to "do nothing" (energy 150, speed ~0): standing still is
+    # an easy optimum of the energy term. So training starts at the speed end, w = (1, 0), and
+    # the other weights inherit a swimming gait through the warm start.
+    "MO-Swimmer-v2": {"gamma": 0.9999, "start_weight": [1.0, 0.0]},
 }
 
 
@@ -64,6 +67,7 @@ class BehaviorConfig:
     max_policies: int = 150
     seed: int = 0
     weights: list[list[float]] | None = None  # default: the PGMORL grid for the env
+    start_weight: list[float] | None = None  # trained first, from scratch; default: centre
     torch_threads: int = 1
 
     @classmethod
@@ -80,13 +84,15 @@ class BehaviorConfig:
         return simplex_grid(n_obj, 5 if n_obj == 2 else 4)
 
 
-def training_order(weights: np.ndarray) -> list[tuple[int, int | None]]:
-    """``(weight index, warm-start parent index or None)`` from the centre outwards.
+def training_order(weights: np.ndarray, start=None) -> list[tuple[int, int | None]]:
+    """``(weight index, warm-start parent index or None)``, growing out from ``start``.
 
-    The first weight is the one closest to the simplex centre; each next weight is the
-    untrained one closest to any trained weight, warm-started from that trained neighbour.
+    The first weight is the one closest to ``start`` (default: the simplex centre); each
+    next weight is the untrained one closest to any trained weight, warm-started from that
+    trained neighbour.
     """
-    centre = np.full(weights.shape[1], 1.0 / weights.shape[1])
+    centre = np.full(weights.shape[1], 1.0 / weights.shape[1]) if start is None \
+        else np.asarray(start, dtype=np.float64)
     first = int(np.argmin(((weights - centre) ** 2).sum(1)))
     order, done = [(first, None)], [first]
     todo = [i for i in range(len(weights)) if i != first]
@@ -175,8 +181,14 @@ class BehaviorTrainer:
             state = json.loads(self.state_path.read_text())
             # A larger budget extends a run; anything else would mix incompatible policies.
             extendable = {"steps_per_weight", "round_steps", "max_policies", "torch_threads"}
-            old = {k: v for k, v in state.get("config", {}).items() if k not in extendable}
-            new = {k: v for k, v in self._config_json().items() if k not in extendable}
+            current = self._config_json()
+            # Keys added to the config after a run started take their default values.
+            defaults = {f.name: (list(f.default) if isinstance(f.default, tuple) else f.default)
+                        for f in dataclasses.fields(BehaviorConfig)
+                        if f.default is not dataclasses.MISSING}
+            old = {**{k: v for k, v in defaults.items() if k in current}, **state.get("config", {})}
+            old = {k: v for k, v in old.items() if k not in extendable}
+            new = {k: v for k, v in current.items() if k not in extendable}
             if old != new:
                 raise ValueError(f"{self.state_path} was written with another config; use a new "
                                  f"--work-dir or delete it to start over")
@@ -276,7 +288,7 @@ class BehaviorTrainer:
         rounds refine all of them.
         """
         cfg = self.cfg
-        order = training_order(self.weights)
+        order = training_order(self.weights, cfg.start_weight)
         round_steps = cfg.round_steps or cfg.steps_per_weight
         target = 0
         while target < cfg.steps_per_weight:
