@@ -1,0 +1,215 @@
+"""Pareto metrics: hand-computed fronts, independent hypervolume computations, edge cases."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from peda.metrics import (all_metrics, cardinality, default_weights, expected_utility,
+                          hypervolume, non_dominated, pareto_mask, sparsity)
+from peda.preferences import simplex_grid
+
+
+def brute_mask(P):
+    """O(n^2) definition of non-domination, written independently of the library."""
+    P = np.asarray(P, dtype=float)
+    keep = []
+    for i in range(len(P)):
+        dominated = any(all(P[j] >= P[i]) and any(P[j] > P[i]) for j in range(len(P)))
+        keep.append(not dominated)
+    return np.array(keep, dtype=bool)
+
+
+def grid_hypervolume(P, ref):
+    """Exact hypervolume by coordinate compression: sum the grid cells that some point covers.
+
+    The cell boundaries are the reference and every point coordinate; a cell lies inside
+    the dominated region iff some point is >= its upper corner in every objective.
+    """
+    P = np.asarray(P, dtype=float)
+    ref = np.asarray(ref, dtype=float)
+    P = P[(P > ref).all(axis=1)]
+    if len(P) == 0:
+        return 0.0
+    m = P.shape[1]
+    axes = [np.unique(np.r_[ref[j], P[:, j]]) for j in range(m)]
+    total = 0.0
+    for idx in itertools.product(*[range(1, len(a)) for a in axes]):
+        upper = np.array([axes[j][idx[j]] for j in range(m)])
+        if (P >= upper).all(axis=1).any():
+            total += np.prod([axes[j][idx[j]] - axes[j][idx[j] - 1] for j in range(m)])
+    return total
+
+
+# --- hand-computed fronts -----------------------------------------------------------------
+
+def test_hand_front_2d():
+    P = [[1, 3], [2, 2], [3, 1]]
+    assert hypervolume(P) == pytest.approx(6.0)  # staircase 1*3 + 1*2 + 1*1
+    # sorted columns 1,2,3 and 1,2,3: gaps 1,1 per objective -> 4 / (3 - 1)
+    assert sparsity(P) == pytest.approx(2.0)
+    assert cardinality(P) == 3
+
+
+def test_hand_front_3d():
+    P = [[2, 1, 1], [1, 2, 1], [1, 1, 2]]
+    # inclusion-exclusion: 3 boxes of volume 2, pairwise and triple overlaps of volume 1
+    assert hypervolume(P) == pytest.approx(3 * 2 - 3 * 1 + 1)
+    # every column sorts to 1,1,2: gaps 0,1 -> 3 objectives * 1 / (3 - 1)
+    assert sparsity(P) == pytest.approx(1.5)
+    assert cardinality(P) == 3
+
+
+def test_custom_reference_point():
+    assert hypervolume([[3, 4]], ref=[1, 1]) == pytest.approx(2 * 3)
+    # touching the reference in one objective encloses nothing
+    assert hypervolume([[1, 4]], ref=[1, 1]) == 0.0
+    with pytest.raises(ValueError, match="reference point"):
+        hypervolume([[3, 4]], ref=[1, 1, 1])
+
+
+def test_dominated_points_change_nothing():
+    front = np.array([[1.0, 3.0], [2.0, 2.0], [3.0, 1.0]])
+    with_dominated = np.vstack([front, [[0.5, 0.5], [2.0, 1.5], [1.0, 2.9]]])
+    assert hypervolume(with_dominated) == pytest.approx(hypervolume(front))
+    assert sparsity(with_dominated) == pytest.approx(sparsity(front))
+    assert cardinality(with_dominated) == 3
+    assert pareto_mask(with_dominated).tolist() == [True] * 3 + [False] * 3
+
+
+def test_duplicates():
+    P = [[1, 3], [1, 3], [3, 1]]
+    assert pareto_mask(P).tolist() == [True, True, True]  # copies do not dominate each other
+    assert hypervolume(P) == pytest.approx(hypervolume([[1, 3], [3, 1]]))
+    assert cardinality(P) == 2
+    # distinct set: gaps 2 and 2 -> 8 / 1; counting the copy: 8 / 2
+    assert sparsity(P) == pytest.approx(8.0)
+    assert sparsity(P, unique=False) == pytest.approx(4.0)
+    assert non_dominated(P, unique=True).tolist() == [[1, 3], [3, 1]]
+
+
+def test_empty_and_single():
+    for empty in ([], np.zeros((0, 2))):
+        assert hypervolume(empty) == 0.0
+        assert sparsity(empty) == 0.0
+        assert cardinality(empty) == 0
+        assert pareto_mask(empty).shape == (0,)
+    with pytest.raises(ValueError, match="empty"):
+        expected_utility(np.zeros((0, 2)), [[0.5, 0.5]])
+    with pytest.raises(ValueError, match="empty"):
+        all_metrics(np.zeros((0, 2)))
+    assert hypervolume([[2.0, 5.0]]) == pytest.approx(10.0)
+    assert hypervolume([[2.0, 5.0, 0.5]]) == pytest.approx(5.0)
+    assert sparsity([[2.0, 5.0]]) == 0.0
+    assert cardinality([[2.0, 5.0]]) == 1
+
+
+def test_points_below_reference():
+    assert hypervolume([[-1.0, 5.0], [2.0, 1.0]]) == pytest.approx(2.0)
+    assert hypervolume([[-1.0, -2.0], [-3.0, 4.0]]) == 0.0
+    # both points are non-dominated: gaps 3 and 4
+    assert sparsity([[-1.0, 5.0], [2.0, 1.0]]) == pytest.approx(9 + 16)
+    assert sparsity([[-1.0, 5.0], [2.0, 1.0]], drop_negative=True) == 0.0
+    # a point negative in one objective drops out before the front is taken
+    P = [[-1.0, 5.0], [1.0, 3.0], [3.0, 1.0]]
+    assert sparsity(P, drop_negative=True) == pytest.approx((4 + 4) / 1)
+
+
+@pytest.mark.parametrize("n_obj", [2, 3])
+def test_hypervolume_matches_exact_grid(n_obj):
+    rng = np.random.default_rng(100 + n_obj)
+    for trial in range(12):
+        n = int(rng.integers(1, 25))
+        P = rng.normal(1.0, 1.0, size=(n, n_obj))  # includes points below the reference
+        if trial % 3 == 0:
+            P = np.round(P, 1)  # ties and duplicates
+        ref = np.zeros(n_obj) if trial % 2 == 0 else rng.normal(0, 0.3, size=n_obj)
+        expect = grid_hypervolume(P, ref)
+        assert hypervolume(P, ref=ref) == pytest.approx(expect, rel=1e-9, abs=1e-12)
+
+
+def test_hypervolume_matches_monte_carlo_3d():
+    rng = np.random.default_rng(7)
+    P = rng.uniform(0.1, 1.0, size=(40, 3))
+    z = rng.uniform(0.0, 1.0, size=(200_000, 3))
+    covered = np.zeros(len(z), dtype=bool)
+    for p in P:
+        covered |= (z <= p).all(axis=1)
+    mc = covered.mean()
+    se = np.sqrt(mc * (1 - mc) / len(z))
+    assert abs(hypervolume(P) - mc) < 5 * se
+
+
+# --- non-dominated filtering --------------------------------------------------------------
+
+@pytest.mark.parametrize("n_obj", [1, 2, 3, 4])
+def test_pareto_mask_matches_brute_force(n_obj):
+    rng = np.random.default_rng(n_obj)
+    for _ in range(20):
+        n = int(rng.integers(1, 80))
+        P = rng.integers(0, 4, size=(n, n_obj)).astype(float)  # many ties and copies
+        assert pareto_mask(P).tolist() == brute_mask(P).tolist()
+    P = rng.normal(size=(300, n_obj))
+    assert pareto_mask(P).tolist() == brute_mask(P).tolist()
+
+
+def test_pareto_mask_large_front_is_fast():
+    import time
+
+    rng = np.random.default_rng(0)
+    Q = rng.exponential(size=(10_000, 2))
+    Q /= np.linalg.norm(Q, axis=1, keepdims=True)  # every point on the front
+    t = time.perf_counter()
+    assert pareto_mask(Q).all()
+    assert time.perf_counter() - t < 1.0
+
+
+def test_non_dominated_keeps_order():
+    P = [[3, 1], [0, 0], [1, 3], [3, 1]]
+    assert non_dominated(P).tolist() == [[3, 1], [1, 3], [3, 1]]
+    assert non_dominated(P, unique=True).tolist() == [[3, 1], [1, 3]]
+
+
+def test_bad_points_named():
+    with pytest.raises(ValueError, match="row 1"):
+        hypervolume([[1.0, 2.0], [np.nan, 1.0]])
+    with pytest.raises(ValueError, match="2-D"):
+        pareto_mask(np.zeros((2, 2, 2)))
+
+
+# --- expected utility, cardinality, all_metrics -------------------------------------------
+
+def test_expected_utility_by_hand():
+    P = [[1.0, 0.0], [0.0, 1.0], [0.2, 0.2]]
+    W = [[1.0, 0.0], [0.5, 0.5], [0.0, 1.0]]
+    assert expected_utility(P, W) == pytest.approx((1 + 0.5 + 1) / 3)
+
+
+def test_expected_utility_brute_force():
+    rng = np.random.default_rng(3)
+    P = rng.normal(size=(50, 3))
+    W = simplex_grid(3, 6)
+    expect = np.mean([max(float(w @ v) for v in P) for w in W])
+    assert expected_utility(P, W) == pytest.approx(expect)
+
+
+def test_expected_utility_rejects_bad_weights():
+    with pytest.raises(ValueError, match="row 1"):
+        expected_utility([[1.0, 1.0]], [[0.5, 0.5], [0.7, 0.7]])
+    with pytest.raises(ValueError, match="objectives"):
+        expected_utility([[1.0, 1.0]], [[0.2, 0.3, 0.5]])
+
+
+def test_all_metrics():
+    P = np.array([[1.0, 3.0], [2.0, 2.0], [3.0, 1.0], [0.5, 0.5]])
+    out = all_metrics(P)
+    assert set(out) == {"hypervolume", "sparsity", "expected_utility", "cardinality"}
+    assert out["hypervolume"] == pytest.approx(6.0)
+    assert out["sparsity"] == pytest.approx(2.0)
+    assert out["cardinality"] == 3
+    assert out["expected_utility"] == pytest.approx(expected_utility(P, simplex_grid(2, 500)))
+    assert len(default_weights(2)) == 501 and len(default_weights(3)) == 325
+    W = [[0.0, 1.0]]
+    assert all_metrics(P, weights=W)["expected_utility"] == pytest.approx(3.0)
