@@ -266,3 +266,162 @@ def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
     if validate:
         validate_arrays(arrays, str(path))
     return Dataset(env_id=env_id, meta=meta, **arrays)
+
+
+# --- content hash and streaming writer (collection stage, issue 4) -------------------------
+ALL_FIELDS = (*STEP_FIELDS, *TRAJ_FIELDS)
+
+
+def _canonical_bytes(name: str, arr: np.ndarray) -> bytes:
+    # Little-endian, C order, the format's dtype: the hash must not depend on how the
+    # array happened to be laid out in memory or on disk.
+    dtype = np.dtype({**STEP_FIELDS, **TRAJ_FIELDS}[name]).newbyteorder("<")
+    a = np.ascontiguousarray(arr, dtype=dtype)
+    return a.tobytes()
+
+
+class ContentHasher:
+    """Incremental sha256 of a dataset's arrays, independent of how they were chunked.
+
+    Each field gets its own running sha256 over its canonical bytes; the content hash is
+    the sha256 of ``{field: [dtype, shape, digest]}`` in the format's field order. Appending
+    the rows of a field in several pieces gives the same digest as one piece, so a streamed
+    collection and the loaded file hash alike (``meta["content_hash"]``).
+    """
+
+    def __init__(self):
+        import hashlib
+
+        self._h = {name: hashlib.sha256() for name in ALL_FIELDS}
+        self._shape: dict[str, list[int]] = {}
+
+    def update(self, name: str, arr: np.ndarray) -> None:
+        arr = np.asarray(arr)
+        self._h[name].update(_canonical_bytes(name, arr))
+        shape = self._shape.setdefault(name, [0, *arr.shape[1:]])
+        if list(arr.shape[1:]) != shape[1:]:
+            raise DatasetError(f"field {name!r}: rows of shape {arr.shape[1:]} appended to rows of "
+                               f"shape {tuple(shape[1:])}")
+        shape[0] += int(arr.shape[0])
+
+    def hexdigest(self) -> str:
+        import hashlib
+
+        summary = {name: [np.dtype({**STEP_FIELDS, **TRAJ_FIELDS}[name]).str,
+                          self._shape.get(name, [0]), self._h[name].hexdigest()]
+                   for name in ALL_FIELDS}
+        return hashlib.sha256(json.dumps(summary, sort_keys=False).encode()).hexdigest()
+
+
+def content_hash(ds: "Dataset | dict[str, np.ndarray]") -> str:
+    """sha256 of a dataset's arrays (not its metadata); see :class:`ContentHasher`."""
+    arrays = ds.arrays() if isinstance(ds, Dataset) else ds
+    h = ContentHasher()
+    for name in ALL_FIELDS:
+        h.update(name, arrays[name])
+    return h.hexdigest()
+
+
+class DatasetWriter:
+    """Stream whole trajectories into a dataset file without holding them in memory.
+
+    Rows go into resizable, chunked HDF5 datasets of a temporary file next to ``path``
+    (``.{name}.{pid}.tmp``); :meth:`close` writes the metadata (with ``content_hash``) and
+    renames the file into place, :meth:`abort` (or an exception inside ``with``) deletes it,
+    so a final path never holds a partial dataset. Every appended batch is validated with
+    the loader's rules, so the finished file passes :func:`load`.
+
+    ``append`` takes a batch of complete trajectories: the step fields concatenated in
+    trajectory order and the per-trajectory fields except ``starts`` (the writer assigns the
+    offsets).
+    """
+
+    def __init__(self, path: str | os.PathLike, env_id: str, obs_dim: int, act_dim: int,
+                 n_obj: int, compression: str | None = "gzip", chunk_rows: int = 8192):
+        import h5py
+
+        self.path = Path(path)
+        if self.path.is_dir():
+            raise ValueError(f"output path {self.path} is a directory")
+        self.env_id = env_id
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self.tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
+            self._f = h5py.File(self.tmp, "w")
+        except OSError as e:
+            raise ValueError(f"cannot write output {self.path}: {e.strerror or e}") from None
+        self._hasher = ContentHasher()
+        self.n_steps = 0
+        self.n_traj = 0
+        trailing = {"observations": (obs_dim,), "actions": (act_dim,), "raw_rewards": (n_obj,),
+                    "terminals": (), "timeouts": (), "preferences": (n_obj,),
+                    "returns": (n_obj,), "lengths": (), "starts": (), "policy_ids": (),
+                    "reset_seeds": (), "final_observations": (obs_dim,)}
+        self._trailing = trailing
+        kw = {"compression": compression, "compression_opts": 4, "shuffle": True} \
+            if compression == "gzip" else ({"compression": compression} if compression else {})
+        for name in ALL_FIELDS:
+            rows = chunk_rows if name in STEP_FIELDS else max(256, chunk_rows // 32)
+            self._f.create_dataset(name, shape=(0, *trailing[name]),
+                                   maxshape=(None, *trailing[name]),
+                                   dtype=np.dtype({**STEP_FIELDS, **TRAJ_FIELDS}[name]),
+                                   chunks=(rows, *trailing[name]), **kw)
+
+    def append(self, batch: dict[str, np.ndarray]) -> None:
+        """Append complete trajectories (see the class docstring)."""
+        arrays = {name: np.asarray(batch[name], dtype={**STEP_FIELDS, **TRAJ_FIELDS}[name])
+                  for name in ALL_FIELDS if name != "starts"}
+        lengths = arrays["lengths"]
+        if lengths.shape[0] == 0:
+            return
+        local = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+        arrays["starts"] = local
+        validate_arrays(arrays, f"{self.path} (trajectories {self.n_traj}..."
+                                f"{self.n_traj + len(lengths) - 1})")
+        arrays["starts"] = local + self.n_steps
+        for name in ALL_FIELDS:
+            a = arrays[name]
+            d = self._f[name]
+            n0 = d.shape[0]
+            d.resize(n0 + a.shape[0], axis=0)
+            d[n0:] = a
+            self._hasher.update(name, a)
+        self.n_steps += int(lengths.sum())
+        self.n_traj += int(lengths.shape[0])
+
+    @property
+    def content_hash(self) -> str:
+        return self._hasher.hexdigest()
+
+    def close(self, meta: dict | None = None) -> Path:
+        """Write the metadata (``content_hash`` added) and rename into place."""
+        meta = dict(meta or {})
+        meta["content_hash"] = self.content_hash
+        try:
+            self._f.attrs["format"] = "peda-d4morl"
+            self._f.attrs["format_version"] = FORMAT_VERSION
+            self._f.attrs["env_id"] = self.env_id
+            self._f.attrs["meta"] = json.dumps(meta, sort_keys=True, default=_json_default)
+            self._f.close()
+            os.replace(self.tmp, self.path)
+        except BaseException:
+            self.abort()
+            raise
+        return self.path
+
+    def abort(self) -> None:
+        """Discard the temporary file (nothing appears at the final path)."""
+        try:
+            if self._f.id.valid:
+                self._f.close()
+        finally:
+            if self.tmp.exists():
+                self.tmp.unlink()
+
+    def __enter__(self) -> "DatasetWriter":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc_type is not None or self.tmp.exists():
+            # An exception, or a ``with`` body that never called close().
+            self.abort()

@@ -1,0 +1,428 @@
+"""D4MORL collection: the paper's Algorithm 1 on the shipped behaviour ensembles.
+
+Spec ``d4morl.md`` ("Preference distributions", "Choosing the policy", "Action rule",
+"Collection"); paper section 4 and appendices B-C. For each of ``n_traj`` trajectories:
+sample a preference from the distribution over the ensemble's achievable region, pick the
+closest policy (``argmin_b ||w - w_hat_b||``), reset the environment with reset noise, and
+roll out until termination or the 500-step cut, acting with the expert or amateur rule.
+
+Hundreds of episodes run in lockstep on a :class:`peda.envs.BatchedEnv` with one batched
+policy call per env step; a slot whose episode ended is refilled with the next trajectory
+at once. Finished trajectories are written in index order through
+:class:`peda.datasets.DatasetWriter` in chunks, so memory stays bounded by the batch, not
+by the dataset.
+
+Determinism: trajectory ``i`` draws its preference, reset seed and action noise from its
+own streams ``SeedSequence(seed, spawn_key=(i, k))`` (``k`` = 0, 1, 2), and the policy
+forward pass gives every row the same bits whatever else is in the batch
+(:func:`rowwise_act`), so the content (``meta["content_hash"]``) does not depend on the
+batch size.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from peda.datasets import DIST_LABELS, DISTRIBUTIONS, QUALITIES, DatasetWriter, dataset_name
+
+GENERATOR = "peda.collect"
+#: Bump when a change alters the content produced for the same inputs.
+GENERATOR_VERSION = 1
+
+#: Spec "Action rule": probability of keeping the expert action (non-Swimmer) or of a
+#: uniform random action (Swimmer), and the range of the one scalar scale factor.
+P_FIRST_BRANCH = 0.35
+SCALE_LOW, SCALE_HIGH = 0.35, 1.65
+#: The environment whose amateur rule replaces the kept-expert branch by random actions.
+SWIMMER = "MO-Swimmer-v2"
+
+#: Per-trajectory random streams: spawn_key = (trajectory index, purpose).
+STREAM_PREFERENCE, STREAM_RESET, STREAM_ACTION = 0, 1, 2
+
+#: Branch codes returned by :meth:`ActionRule.branches`.
+BRANCH_EXPERT, BRANCH_SCALED, BRANCH_RANDOM = 0, 1, 2
+
+
+class ActionRule:
+    """The expert / amateur action rule (spec ``d4morl.md`` "Action rule"; paper App. C).
+
+    ``rule = ActionRule(env_id, quality)``; ``rule(expert_actions, noise) -> actions``:
+
+    * ``expert_actions``: ``(B, act_dim)`` the selected policies' deterministic actions,
+      unclipped (``Ensemble.act(..., clip=False)``): the rule clips last, so a scaled-down
+      out-of-range action is scaled before it is clipped.
+    * ``noise``: ``(B, rule.n_uniforms)`` independent ``U[0, 1)`` numbers, or a
+      ``numpy.random.Generator`` to draw them from, or ``None`` (expert only).
+      Column 0 picks the branch (``< 0.35``: first branch), column 1 gives the scale
+      ``u = 0.35 + 1.3 * U``, columns ``2:`` (Swimmer only) the random action
+      ``low + (high - low) * U``.
+    * returns ``(B, act_dim)`` float64 actions, clipped to the action range: what is applied
+      and stored.
+
+    Expert: the action itself. Amateur (not Swimmer): with probability 0.35 the expert
+    action, else the expert action times ONE scalar ``u ~ U(0.35, 1.65)``. Amateur Swimmer:
+    with probability 0.35 a uniform random action, else the scaled expert action.
+    """
+
+    def __init__(self, env_id: str, quality: str, low=None, high=None,
+                 p_first: float = P_FIRST_BRANCH, scale_low: float = SCALE_LOW,
+                 scale_high: float = SCALE_HIGH):
+        if quality not in QUALITIES:
+            raise ValueError(f"unknown quality {quality!r}; expected one of {', '.join(QUALITIES)}")
+        if low is None or high is None:
+            from peda.envs import get_task
+            from peda.envs.models import build_model
+
+            get_task(env_id)
+            model = build_model(env_id)
+            low = model.actuator_ctrlrange[:, 0] if low is None else low
+            high = model.actuator_ctrlrange[:, 1] if high is None else high
+        self.env_id = env_id
+        self.quality = quality
+        self.low = np.asarray(low, dtype=np.float64).copy()
+        self.high = np.asarray(high, dtype=np.float64).copy()
+        self.act_dim = int(self.low.shape[0])
+        self.p_first = float(p_first)
+        self.scale_low, self.scale_high = float(scale_low), float(scale_high)
+        self.random_branch = quality == "amateur" and env_id == SWIMMER
+
+    @property
+    def n_uniforms(self) -> int:
+        """How many ``U[0, 1)`` numbers one action needs (per row)."""
+        if self.quality == "expert":
+            return 0
+        return 2 + (self.act_dim if self.random_branch else 0)
+
+    def _noise(self, noise, n: int) -> np.ndarray:
+        k = self.n_uniforms
+        if isinstance(noise, np.random.Generator):
+            return noise.random((n, k))
+        if noise is None:
+            if k:
+                raise ValueError(f"the {self.quality} action rule needs noise (U[0,1) numbers "
+                                 f"of shape (B, {k}) or a numpy Generator)")
+            return np.zeros((n, 0))
+        u = np.asarray(noise, dtype=np.float64)
+        if u.shape != (n, k):
+            raise ValueError(f"action-rule noise must have shape {(n, k)}, got {u.shape}")
+        return u
+
+    def branches(self, noise) -> np.ndarray:
+        """Branch per row: 0 expert action, 1 scaled expert action, 2 random action."""
+        u = np.asarray(noise, dtype=np.float64)
+        if self.quality == "expert":
+            return np.full(u.shape[0], BRANCH_EXPERT, dtype=np.int64)
+        first = u[:, 0] < self.p_first
+        return np.where(first, BRANCH_RANDOM if self.random_branch else BRANCH_EXPERT,
+                        BRANCH_SCALED).astype(np.int64)
+
+    def __call__(self, expert_actions, noise=None) -> np.ndarray:
+        a = np.asarray(expert_actions, dtype=np.float64)
+        if a.ndim != 2 or a.shape[1] != self.act_dim:
+            raise ValueError(f"expert actions must have shape (B, {self.act_dim}), got {a.shape}")
+        u = self._noise(noise, a.shape[0])
+        if self.quality == "amateur":
+            scale = self.scale_low + (self.scale_high - self.scale_low) * u[:, 1:2]
+            scaled = a * scale
+            first = (u[:, 0] < self.p_first)[:, None]
+            if self.random_branch:
+                rand = self.low + (self.high - self.low) * u[:, 2:]
+                a = np.where(first, rand, scaled)
+            else:
+                a = np.where(first, a, scaled)
+        return np.clip(a, self.low, self.high)
+
+
+def rowwise_act(ens, obs, policy_ids) -> np.ndarray:
+    """Unclipped deterministic actions of ``ens``, each row computed independently.
+
+    The same network as :meth:`Ensemble.act` (its normalisation, float32 64-64 tanh MLP)
+    but with ``einsum`` instead of BLAS: BLAS kernels sum in an order that depends on how
+    many rows share the call, so a row's last bits (and, through MuJoCo's chaos, its whole
+    trajectory) would depend on the batch size. Here a row's result depends on that row
+    only, which is what makes collection independent of the batch size.
+    """
+    obs = np.atleast_2d(np.asarray(obs, dtype=np.float64))
+    ids = np.asarray(policy_ids, dtype=np.int64).reshape(-1)
+    x_all = ens.normalize(obs, ids).astype(np.float32)
+    out = np.empty((obs.shape[0], ens.act_dim), dtype=np.float32)
+    order = np.argsort(ids, kind="stable")
+    sorted_ids = ids[order]
+    bounds = np.flatnonzero(np.diff(sorted_ids)) + 1
+    last = len(ens.layers) - 1
+    for rows in np.split(order, bounds):
+        if rows.size == 0:
+            continue
+        pid = int(ids[rows[0]])
+        h = x_all[rows]
+        for k, (w, b) in enumerate(ens.layers):
+            h = np.einsum("ij,kj->ik", h, w[pid]) + b[pid]
+            if k < last:
+                h = np.tanh(h)
+        out[rows] = h
+    return out.astype(np.float64)
+
+
+def trajectory_streams(seed: int, index: int) -> tuple[np.random.Generator, int, np.random.Generator]:
+    """``(preference rng, reset seed, action-noise rng)`` of trajectory ``index``.
+
+    Derived from ``SeedSequence(seed, spawn_key=(index, k))`` only, so any trajectory can
+    be regenerated alone and the batch it ran in does not matter.
+    """
+    def ss(k):
+        return np.random.SeedSequence(seed, spawn_key=(int(index), k))
+
+    reset_seed = int(ss(STREAM_RESET).generate_state(1, np.uint64)[0] >> np.uint64(1))
+    return (np.random.default_rng(ss(STREAM_PREFERENCE)), reset_seed,
+            np.random.default_rng(ss(STREAM_ACTION)))
+
+
+@dataclass
+class CollectConfig:
+    """Arguments of one collection run (all recorded in ``meta["config"]``)."""
+
+    env_id: str
+    quality: str
+    dist: str
+    n_traj: int
+    seed: int = 0
+    batch_size: int = 256
+    alpha_max: float = 1e7
+    behavior_dir: str = "data/behavior"
+    max_episode_steps: int = 500
+    chunk_steps: int = 200_000
+
+    def validate(self) -> "CollectConfig":
+        from peda.envs import get_task
+
+        get_task(self.env_id)
+        if self.quality not in QUALITIES:
+            raise ValueError(f"unknown quality {self.quality!r}; expected one of "
+                             f"{', '.join(QUALITIES)}")
+        if self.dist not in DISTRIBUTIONS:
+            raise ValueError(f"unknown preference distribution {self.dist!r}; expected one of "
+                             f"{', '.join(DISTRIBUTIONS)}")
+        for name in ("n_traj", "batch_size", "max_episode_steps", "chunk_steps"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v <= 0:
+                raise ValueError(f"{name} must be a positive integer, got {v!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or self.seed < 0:
+            raise ValueError(f"seed must be a non-negative integer, got {self.seed!r}")
+        if not (np.isfinite(self.alpha_max) and self.alpha_max > 0):
+            raise ValueError(f"alpha_max must be a positive finite number, got {self.alpha_max!r}")
+        return self
+
+
+class _Slots:
+    """Per-slot step buffers of the episodes in flight (bounded by batch x 500 steps)."""
+
+    def __init__(self, n: int, T: int, obs_dim: int, act_dim: int, n_obj: int, n_u: int):
+        self.obs = np.zeros((n, T, obs_dim), np.float32)
+        self.act = np.zeros((n, T, act_dim), np.float32)
+        self.rew = np.zeros((n, T, n_obj), np.float64)
+        self.noise = np.zeros((n, T, n_u), np.float64)
+        self.traj = np.full(n, -1, np.int64)  # trajectory index in each slot, -1 idle
+        self.pid = np.zeros(n, np.int64)
+        self.t = np.zeros(n, np.int64)
+
+
+def collect(cfg: CollectConfig, out: str | Path, progress: bool = True,
+            command: list[str] | None = None, ensemble=None) -> Path:
+    """Run Algorithm 1 for ``cfg`` and write the dataset to ``out`` (atomically).
+
+    ``ensemble`` overrides loading ``cfg.behavior_dir/cfg.env_id`` (tests, benchmarks).
+    Returns the final path. On any error or interrupt nothing is left at ``out``.
+    """
+    from peda.behavior.ensemble import load_ensemble
+    from peda.envs import BatchedEnv
+    from peda.preferences import sample_preferences
+
+    cfg.validate()
+    out = Path(out)
+    ens = ensemble if ensemble is not None else load_ensemble(cfg.env_id, root=cfg.behavior_dir)
+    if ens.env_id != cfg.env_id:
+        raise ValueError(f"behaviour ensemble is for {ens.env_id}, not {cfg.env_id}")
+    lo, hi = ens.region
+    n_slots = min(cfg.batch_size, cfg.n_traj)
+    env = BatchedEnv(cfg.env_id, n_slots, max_episode_steps=cfg.max_episode_steps)
+    rule = ActionRule(cfg.env_id, cfg.quality, env.action_low, env.action_high)
+    T = cfg.max_episode_steps
+    slots = _Slots(n_slots, T, env.obs_dim, env.act_dim, env.reward_dim, rule.n_uniforms)
+    # Per-trajectory fields of every trajectory are small (n_traj rows) and kept whole.
+    prefs = np.zeros((cfg.n_traj, env.reward_dim))
+    reset_seeds = np.zeros(cfg.n_traj, np.int64)
+    policy_ids = np.zeros(cfg.n_traj, np.int64)
+
+    def start(slot_idx: np.ndarray, traj_idx: np.ndarray) -> None:
+        for s, i in zip(slot_idx.tolist(), traj_idx.tolist()):
+            pref_rng, reset_seed, act_rng = trajectory_streams(cfg.seed, i)
+            w = sample_preferences(cfg.dist, 1, lo, hi, pref_rng, alpha_max=cfg.alpha_max)[0]
+            prefs[i], reset_seeds[i] = w, reset_seed
+            if rule.n_uniforms:
+                slots.noise[s] = act_rng.random((T, rule.n_uniforms))
+        pids = ens.select(prefs[traj_idx])
+        policy_ids[traj_idx] = pids
+        slots.traj[slot_idx], slots.pid[slot_idx], slots.t[slot_idx] = traj_idx, pids, 0
+        env.reset_some(slot_idx, reset_seeds[traj_idx])
+
+    done_traj: dict[int, dict] = {}  # finished, waiting for lower indices to be written
+    pending: list[dict] = []
+    pending_steps = 0
+    next_write = 0
+    stats = {"terminated": 0, "timeouts": 0}
+
+    from tqdm import tqdm
+
+    writer = DatasetWriter(out, cfg.env_id, env.obs_dim, env.act_dim, env.reward_dim)
+    t0 = time.perf_counter()
+    total_steps = 0
+    with writer, tqdm(total=cfg.n_traj, desc=f"collect {cfg.env_id} {cfg.quality} {cfg.dist}",
+                      unit="traj", disable=not progress) as bar:
+        next_traj = n_slots
+        start(np.arange(n_slots), np.arange(n_slots))
+        while True:
+            active = np.flatnonzero(slots.traj >= 0)
+            if active.size == 0:
+                break
+            # The policy sees the observation as stored (float32), so every stored action
+            # is exactly reproducible from the stored observation and policy id.
+            obs = env.obs[active].astype(np.float32)
+            ts = slots.t[active]
+            expert = rowwise_act(ens, obs, slots.pid[active])
+            acts = rule(expert, slots.noise[active, ts] if rule.n_uniforms else None)
+            full = np.zeros((n_slots, env.act_dim))
+            full[active] = acts
+            slots.obs[active, ts] = obs
+            slots.act[active, ts] = acts
+            _, rewards, terminated, truncated, _ = env.step(full)
+            slots.rew[active, ts] = rewards[active]
+            slots.t[active] += 1
+            total_steps += active.size
+            ended = active[terminated[active] | truncated[active]]
+            for s in ended.tolist():
+                L = int(slots.t[s])
+                i = int(slots.traj[s])
+                term = np.zeros(L, bool)
+                tout = np.zeros(L, bool)
+                term[-1] = bool(terminated[s])
+                tout[-1] = bool(truncated[s]) and not term[-1]
+                stats["terminated" if term[-1] else "timeouts"] += 1
+                rew = slots.rew[s, :L].copy()
+                done_traj[i] = {
+                    "observations": slots.obs[s, :L].copy(), "actions": slots.act[s, :L].copy(),
+                    "raw_rewards": rew, "terminals": term, "timeouts": tout,
+                    "returns": rew.sum(axis=0), "lengths": L,
+                    "final_observations": env.obs[s].astype(np.float32),
+                }
+                slots.traj[s] = -1
+            if ended.size:
+                n_new = min(ended.size, cfg.n_traj - next_traj)
+                if n_new:
+                    start(ended[:n_new], np.arange(next_traj, next_traj + n_new))
+                    next_traj += n_new
+                while next_write in done_traj:
+                    tr = done_traj.pop(next_write)
+                    tr["index"] = next_write
+                    pending.append(tr)
+                    pending_steps += tr["lengths"]
+                    next_write += 1
+                if pending_steps >= cfg.chunk_steps:
+                    _flush(writer, pending, prefs, policy_ids, reset_seeds)
+                    pending, pending_steps = [], 0
+                bar.update(int(ended.size))
+                bar.set_postfix(steps_per_s=f"{total_steps / (time.perf_counter() - t0):.0f}",
+                                refresh=False)
+        _flush(writer, pending, prefs, policy_ids, reset_seeds)
+        elapsed = time.perf_counter() - t0
+        meta = _meta(cfg, ens, writer, stats, elapsed, command)
+        path = writer.close(meta)
+    return path
+
+
+def _flush(writer: DatasetWriter, trajs: list[dict], prefs, policy_ids, reset_seeds) -> None:
+    if not trajs:
+        return
+    idx = np.array([t["index"] for t in trajs], np.int64)
+    batch = {name: np.concatenate([t[name] for t in trajs])
+             for name in ("observations", "actions", "raw_rewards", "terminals", "timeouts")}
+    batch.update({
+        "returns": np.stack([t["returns"] for t in trajs]),
+        "lengths": np.array([t["lengths"] for t in trajs], np.int64),
+        "final_observations": np.stack([t["final_observations"] for t in trajs]),
+        "preferences": prefs[idx], "policy_ids": policy_ids[idx], "reset_seeds": reset_seeds[idx],
+    })
+    writer.append(batch)
+
+
+def _meta(cfg: CollectConfig, ens, writer: DatasetWriter, stats: dict, elapsed: float,
+          command) -> dict:
+    from peda.provenance import provenance
+
+    config = dataclasses.asdict(cfg)
+    lo, hi = ens.region
+    return {
+        "name": dataset_name(cfg.env_id, cfg.n_traj, cfg.quality, cfg.dist),
+        "env_id": cfg.env_id, "quality": cfg.quality, "dist": cfg.dist,
+        "dist_label": DIST_LABELS[cfg.dist], "variant": None,
+        "n_traj": writer.n_traj, "n_steps": writer.n_steps,
+        "n_terminated": stats["terminated"], "n_timeouts": stats["timeouts"],
+        "mean_length": writer.n_steps / max(writer.n_traj, 1),
+        "generator": GENERATOR, "generator_version": GENERATOR_VERSION,
+        "config": config, "seed": cfg.seed,
+        "seeding": "per trajectory i: numpy SeedSequence(seed, spawn_key=(i, k)); k=0 "
+                   "preference, k=1 reset seed (63-bit), k=2 action-rule noise",
+        "action_rule": {"p_first": P_FIRST_BRANCH, "scale": [SCALE_LOW, SCALE_HIGH],
+                        "random_first_branch": cfg.quality == "amateur" and cfg.env_id == SWIMMER},
+        "behavior": {"policies_sha256": ens.meta.get("policies_sha256"),
+                     "n_policies": ens.n_policies, "region_lo": lo.tolist(),
+                     "region_hi": hi.tolist()},
+        "collection_seconds": round(elapsed, 3),
+        "provenance": provenance(command, config=config),
+    }
+
+
+# --- CLI -----------------------------------------------------------------------------------
+def add_cli(sub) -> None:
+    p = sub.add_parser("collect", help="collect one D4MORL dataset (Algorithm 1)",
+                       description="Roll out the behaviour ensemble under a preference "
+                                   "distribution and write a D4MORL dataset (HDF5).")
+    p.add_argument("--env", required=True, help="environment id, e.g. MO-Hopper-v2")
+    p.add_argument("--quality", required=True, help="expert | amateur")
+    p.add_argument("--dist", required=True, help="uniform (High-H) | wide (Med-H) | narrow (Low-H)")
+    p.add_argument("--n-traj", type=int, required=True)
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--out", required=True, help="output file, e.g. data/d4morl/ENV/NAME.h5")
+    p.add_argument("--behavior-dir", default="data/behavior",
+                   help="root of the shipped ensembles (reads DIR/ENV)")
+    p.add_argument("--batch-size", type=int, default=256, help="episodes stepped in lockstep")
+    p.add_argument("--alpha-max", type=float, default=1e7,
+                   help="upper Dirichlet concentration of Med-H/Low-H (paper appendix: 1e6)")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_collect_cmd)
+
+
+def _collect_cmd(args) -> int:
+    import signal
+    import sys
+
+    from peda.behavior.ensemble import EnsembleError
+    from peda.cli import CLIError
+
+    def _term(signum, frame):  # Snakemake/DVC stop a job with SIGTERM: clean up the temp file
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    signal.signal(signal.SIGTERM, _term)
+    cfg = CollectConfig(args.env, args.quality, args.dist, args.n_traj, args.seed,
+                        batch_size=args.batch_size, alpha_max=args.alpha_max,
+                        behavior_dir=args.behavior_dir)
+    try:
+        path = collect(cfg, args.out, progress=not args.no_progress, command=sys.argv)
+    except EnsembleError as e:
+        raise CLIError(str(e)) from None
+    print(path)
+    return 0

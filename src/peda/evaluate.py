@@ -1,0 +1,577 @@
+"""Evaluation over the preference simplex, for any policy artifact and for the behaviour row.
+
+Protocol (paper section 6, spec ``peda.md`` "Evaluation protocol"):
+
+* the preference lattice :func:`peda.preferences.simplex_grid` with step ``1/500`` for two
+  objectives (501 points) and ``1/24`` for three (325 points), configurable;
+* ``episodes`` roll-outs per lattice point (paper: 5) with random resets; the per-point
+  return vector is the element-wise **median** over the episodes (the paper's text; its
+  appendix says mean, available as ``aggregate="mean"``);
+* common random numbers: episode ``e`` of *every* lattice point, of *every* method and of
+  the behaviour row starts from reset seed :func:`reset_seeds` ``(seed)[e]``, so methods
+  differ only by their actions;
+* all points x episodes run in lockstep in one :class:`peda.envs.BatchedEnv`, with one
+  batched policy call per env step;
+* initial return targets come from the RTG regressor (``peda.rtg``); metrics are computed
+  on raw return vectors: hypervolume (reference 0), sparsity, expected utility,
+  cardinality (:func:`peda.metrics.all_metrics`, expected utility over the lattice
+  itself) and the return-following error ``mean_p |w_p . G_p - w_p . g_p|`` between the
+  achieved (aggregated) return ``G_p`` and the conditioned target ``g_p``.
+
+The behaviour (B) row (spec ``peda.md``: "hypervolume of the behaviour policy evaluated the
+same way") wraps the ensemble as a policy, :class:`BehaviorPolicy`: the closest policy per
+lattice point (Appendix B) and the dataset's expert or amateur action rule (Appendix C,
+spec ``d4morl.md`` "Action rule").
+
+Results: ``PATH.json`` (schema in ``docs/architecture.md``; a flat numeric ``metrics``
+dict for ``dvc metrics show``) and ``PATH.npz`` with ``prefs``, ``targets``, ``returns``,
+``aggregated``, ``lengths``. The npz is written byte-reproducibly (fixed zip timestamps),
+so the same inputs and seed give the same file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import os
+import sys
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from peda.provenance import provenance, write_bytes_atomic, write_json_atomic
+
+#: How the episodes of one lattice point are combined (paper text: median).
+AGGREGATES = ("median", "mean")
+#: Lattice divisions per number of objectives (paper section 6: 501 and 325 points).
+DEFAULT_DIVISIONS = {2: 500, 3: 24}
+DEFAULT_EPISODES = 5
+RESULT_FORMAT_VERSION = 1
+#: Arrays of the ``.npz`` next to every result JSON.
+RESULT_ARRAYS = ("prefs", "targets", "returns", "aggregated", "lengths")
+QUALITIES = ("expert", "amateur")
+# Keys of the per-episode seed derivation: a domain tag keeps evaluation resets apart from
+# other uses of the same user seed (e.g. the amateur noise stream below).
+_RESET_TAG = 0x5EED
+_NOISE_TAG = 0xA3A7
+
+
+class EvaluationError(ValueError):
+    """Bad evaluation input (wrong environment, empty lattice, inconsistent shapes)."""
+
+
+# --- protocol pieces -----------------------------------------------------------------------
+def default_divisions(n_obj: int) -> int:
+    """The paper's lattice step for ``n_obj`` objectives (500 for 2, 24 for 3)."""
+    try:
+        return DEFAULT_DIVISIONS[n_obj]
+    except KeyError:
+        raise EvaluationError(f"no default lattice for {n_obj} objectives; "
+                              f"pass --divisions") from None
+
+
+def lattice(n_obj: int, divisions: int | None = None) -> np.ndarray:
+    """The evaluation preferences: the simplex lattice with step ``1/divisions``."""
+    from peda.preferences import simplex_grid
+
+    d = default_divisions(n_obj) if divisions is None else int(divisions)
+    if d < 1:
+        raise EvaluationError(f"empty preference lattice: divisions must be >= 1, got {d}")
+    return simplex_grid(n_obj, d)
+
+
+def reset_seeds(seed: int, episodes: int) -> np.ndarray:
+    """Reset seed of episode ``e`` (0-based) for evaluation seed ``seed``.
+
+    Derived from ``(seed, e)`` through ``numpy.random.SeedSequence`` so that nearby user
+    seeds do not share episodes; the same for every lattice point and every method
+    (common random numbers).
+    """
+    if episodes < 1:
+        raise EvaluationError(f"episodes must be >= 1, got {episodes}")
+    return np.array([int(np.random.SeedSequence([_RESET_TAG, int(seed), e]).generate_state(1)[0])
+                     for e in range(episodes)], dtype=np.int64)
+
+
+def aggregate_returns(returns: np.ndarray, how: str = "median") -> np.ndarray:
+    """Per-point return vector from ``returns (P, E, n_obj)``: element-wise median or mean."""
+    if how == "median":
+        return np.median(returns, axis=1)
+    if how == "mean":
+        return returns.mean(axis=1)
+    raise EvaluationError(f"unknown aggregate {how!r}; expected one of {AGGREGATES}")
+
+
+def return_following_error(prefs: np.ndarray, achieved: np.ndarray, targets: np.ndarray) -> float:
+    """``mean_p |w_p . G_p - w_p . g_p|``: how far the achieved weighted return lands from
+    the weighted return the policy was conditioned on (raw return units)."""
+    w = np.asarray(prefs, dtype=np.float64)
+    return float(np.abs((w * achieved).sum(axis=1) - (w * targets).sum(axis=1)).mean())
+
+
+def summary_metrics(prefs: np.ndarray, aggregated: np.ndarray, targets: np.ndarray,
+                    lengths: np.ndarray | None = None) -> dict:
+    """The flat metrics dict of a result (all numbers; see the module docstring)."""
+    from peda.metrics import all_metrics
+
+    m = all_metrics(aggregated, weights=prefs)
+    m["return_following_error"] = return_following_error(prefs, aggregated, targets)
+    if lengths is not None:
+        m["mean_episode_length"] = float(np.mean(lengths))
+    return {k: (int(v) if k == "cardinality" else float(v)) for k, v in m.items()}
+
+
+# --- the evaluator -------------------------------------------------------------------------
+@dataclass
+class EvalResult:
+    """Per-point results of one lattice evaluation (shapes in the module docstring)."""
+
+    env_id: str
+    prefs: np.ndarray  # (P, n_obj)
+    targets: np.ndarray  # (P, n_obj)
+    returns: np.ndarray  # (P, E, n_obj)
+    lengths: np.ndarray  # (P, E)
+    aggregate: str = "median"
+    seed: int = 0
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def aggregated(self) -> np.ndarray:
+        return aggregate_returns(self.returns, self.aggregate)
+
+    @property
+    def n_points(self) -> int:
+        return int(self.prefs.shape[0])
+
+    @property
+    def episodes(self) -> int:
+        return int(self.returns.shape[1])
+
+    def metrics(self) -> dict:
+        return summary_metrics(self.prefs, self.aggregated, self.targets, self.lengths)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {"prefs": self.prefs, "targets": self.targets, "returns": self.returns,
+                "aggregated": self.aggregated, "lengths": self.lengths}
+
+
+def _check_inputs(policy, env_id: str, prefs, targets, n_obj: int):
+    pol_env = getattr(policy, "env_id", None)
+    if pol_env is not None and pol_env != env_id:
+        raise EvaluationError(f"the policy was trained on {pol_env}, not on the requested {env_id}")
+    pol_obj = getattr(policy, "n_obj", None)
+    if pol_obj is not None and int(pol_obj) != n_obj:
+        raise EvaluationError(f"the policy has {pol_obj} objectives, {env_id} has {n_obj}")
+    P = np.asarray(prefs, dtype=np.float64)
+    if P.ndim != 2 or P.shape[0] == 0:
+        raise EvaluationError(f"empty preference lattice (shape {P.shape})")
+    if P.shape[1] != n_obj:
+        raise EvaluationError(f"preferences have {P.shape[1]} objectives, {env_id} has {n_obj}")
+    if targets is None:
+        T = np.zeros_like(P)
+    else:
+        T = np.asarray(targets, dtype=np.float64)
+        if T.shape != P.shape:
+            raise EvaluationError(f"targets must have the shape of the preferences {P.shape}, "
+                                  f"got {T.shape}")
+        if not np.isfinite(T).all():
+            raise EvaluationError("targets are not finite")
+    return P, T
+
+
+def evaluate_policy(policy, env_id: str, prefs, targets=None, episodes: int = DEFAULT_EPISODES,
+                    seed: int = 0, aggregate: str = "median", progress: bool = True,
+                    max_episode_steps: int | None = None, env=None,
+                    desc: str | None = None) -> EvalResult:
+    """Roll ``policy`` out on every preference row ``episodes`` times, all in lockstep.
+
+    ``policy`` is anything with the method contract (``docs/architecture.md``):
+    ``reset(prefs (B, n_obj), targets (B, n_obj))`` and ``act(obs (B, obs_dim),
+    last_rewards (B, n_obj)) -> (B, act_dim)``, ``B = len(prefs) * episodes``; row
+    ``p * episodes + e`` is episode ``e`` of point ``p``, started from reset seed
+    ``reset_seeds(seed, episodes)[e]``. ``env`` may replace the default
+    ``BatchedEnv(env_id, B)`` by any object with its interface (tests use scripted envs).
+    """
+    from peda.envs import get_task
+
+    if aggregate not in AGGREGATES:
+        raise EvaluationError(f"unknown aggregate {aggregate!r}; expected one of {AGGREGATES}")
+    n_obj = get_task(env_id).n_obj
+    P, T = _check_inputs(policy, env_id, prefs, targets, n_obj)
+    n_pts = P.shape[0]
+    seeds = reset_seeds(seed, episodes)
+    B = n_pts * episodes
+    if env is None:
+        from peda.envs import MAX_EPISODE_STEPS, BatchedEnv
+
+        env = BatchedEnv(env_id, B, max_episode_steps=max_episode_steps or MAX_EPISODE_STEPS)
+    elif getattr(env, "num_envs", B) != B:
+        raise EvaluationError(f"env has {env.num_envs} slots, the evaluation needs {B}")
+    obs = env.reset(np.tile(seeds, n_pts))
+    policy.reset(np.repeat(P, episodes, axis=0), np.repeat(T, episodes, axis=0))
+    last = np.zeros((B, n_obj))
+    returns = np.zeros((B, n_obj))
+    lengths = np.zeros(B, dtype=np.int64)
+    steps = range(int(env.max_episode_steps))
+    if progress:
+        from tqdm import tqdm
+
+        steps = tqdm(steps, desc=desc or f"evaluate {n_pts} points x {episodes} on {env_id}",
+                     unit="step", leave=False, file=sys.stderr)
+    for t in steps:
+        if env.done.all():
+            break
+        actions = np.asarray(policy.act(obs, last), dtype=np.float64)
+        if actions.shape != (B, env.act_dim):
+            raise EvaluationError(f"policy.act returned shape {actions.shape}, expected "
+                                  f"{(B, env.act_dim)}")
+        live = ~env.done
+        if not np.isfinite(actions[live]).all():
+            raise EvaluationError(f"policy returned non-finite actions at step {t}")
+        obs, rewards, _, _, active = env.step(actions)
+        returns += rewards
+        lengths += active
+        last = rewards
+    return EvalResult(env_id, P, T, returns.reshape(n_pts, episodes, n_obj),
+                      lengths.reshape(n_pts, episodes), aggregate, int(seed))
+
+
+# --- the behaviour row ---------------------------------------------------------------------
+class BehaviorPolicy:
+    """The behaviour ensemble behind the method contract, for the B row.
+
+    ``reset`` picks the closest policy of every row's preference (Appendix B,
+    ``Ensemble.select``); ``act`` applies the dataset's action rule
+    (:class:`peda.collect.ActionRule`: expert = the deterministic action; amateur = with
+    probability 0.35 the expert action (Swimmer: a uniform random one), else the expert
+    action times one scalar ``u ~ U(0.35, 1.65)``; clipped last) to the policy's unclipped
+    action, computed row by row (:func:`peda.collect.rowwise_act`) so a point's result does
+    not depend on the lattice size. Targets are ignored; :meth:`conditioned_returns` gives
+    the selected policies' recorded ``G``, which the evaluator stores as the B row's targets.
+    """
+
+    method = "behavior"
+
+    def __init__(self, ensemble, quality: str = "expert", seed: int = 0):
+        from peda.collect import ActionRule
+
+        if quality not in QUALITIES:
+            raise EvaluationError(f"unknown quality {quality!r}; expected one of {QUALITIES}")
+        self.ensemble = ensemble
+        self.quality = quality
+        self.seed = int(seed)
+        self.env_id = ensemble.env_id
+        self.n_obj = ensemble.n_obj
+        self.rule = ActionRule(ensemble.env_id, quality, ensemble.action_low, ensemble.action_high)
+        self._ids = None
+        self._rng = None
+
+    def conditioned_returns(self, prefs) -> np.ndarray:
+        return self.ensemble.G[self.ensemble.select(prefs)]
+
+    def reset(self, prefs, targets=None) -> None:
+        self._ids = self.ensemble.select(prefs)
+        # A fresh stream per reset: the same evaluation gives the same amateur noise.
+        self._rng = np.random.default_rng(np.random.SeedSequence([_NOISE_TAG, self.seed]))
+
+    def act(self, obs, last_rewards=None) -> np.ndarray:
+        from peda.collect import rowwise_act
+
+        if self._ids is None:
+            raise RuntimeError("BehaviorPolicy.act called before reset")
+        expert = rowwise_act(self.ensemble, obs, self._ids)
+        return self.rule(expert, self._rng if self.rule.n_uniforms else None)
+
+
+def evaluate_behavior(ensemble, quality: str, prefs, episodes: int = DEFAULT_EPISODES,
+                      seed: int = 0, aggregate: str = "median", progress: bool = True,
+                      **kwargs) -> EvalResult:
+    """The B row: :func:`evaluate_policy` on :class:`BehaviorPolicy` (targets: recorded G)."""
+    pol = BehaviorPolicy(ensemble, quality, seed)
+    return evaluate_policy(pol, ensemble.env_id, prefs, pol.conditioned_returns(prefs),
+                           episodes, seed, aggregate, progress,
+                           desc=f"behaviour ({quality}) on {ensemble.env_id}", **kwargs)
+
+
+def dataset_return_stats(path: str | os.PathLike, env_id: str | None = None,
+                         quality: str | None = None) -> dict:
+    """Return statistics of a dataset's own trajectories: hypervolume, per-objective and
+    weighted (``w_traj . G_traj``) min and max.
+
+    Reads only the per-trajectory ``returns`` and ``preferences`` (the step arrays of a
+    50,000-trajectory file are large); checks the file's environment and quality.
+    """
+    import h5py
+
+    from peda.datasets import DatasetError
+    from peda.metrics import hypervolume, sparsity
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"dataset file not found: {path}")
+    try:
+        with h5py.File(path, "r") as f:
+            if f.attrs.get("format") != "peda-d4morl":
+                raise DatasetError(f"{path}: not a peda D4MORL dataset (missing format attribute)")
+            file_env = str(f.attrs["env_id"])
+            meta = json.loads(f.attrs.get("meta", "{}"))
+            G = f["returns"][()]
+            W = f["preferences"][()]
+    except (OSError, KeyError) as e:
+        raise DatasetError(f"corrupt dataset file {path}: {e}") from None
+    if env_id is not None and file_env != env_id:
+        raise EvaluationError(f"dataset {path} is for {file_env}, not {env_id}")
+    if quality is not None and meta.get("quality") not in (None, quality):
+        raise EvaluationError(f"dataset {path} is {meta.get('quality')} data, not {quality}")
+    if G.ndim != 2 or G.shape[0] == 0 or W.shape != G.shape:
+        raise DatasetError(f"{path}: returns/preferences have shapes {G.shape}/{W.shape}")
+    wg = (W * G).sum(axis=1)
+    return {
+        "path": str(path), "name": path.stem, "n_traj": int(G.shape[0]),
+        "hypervolume": hypervolume(G), "sparsity": sparsity(G),
+        "return_min": G.min(axis=0).tolist(), "return_max": G.max(axis=0).tolist(),
+        "weighted_return_min": float(wg.min()), "weighted_return_max": float(wg.max()),
+    }
+
+
+# --- result files --------------------------------------------------------------------------
+def _npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
+    """An ``.npz`` (loadable by ``np.load``) with fixed zip timestamps, for reproducibility."""
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name, arr in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_DEFLATED
+            item = io.BytesIO()
+            np.lib.format.write_array(item, np.ascontiguousarray(arr), allow_pickle=False)
+            zf.writestr(info, item.getvalue())
+    return buf.getvalue()
+
+
+def npz_path(json_path: str | os.PathLike) -> Path:
+    return Path(json_path).with_suffix(".npz")
+
+
+def write_result(path: str | os.PathLike, result: EvalResult, *, method: str, dataset: str | None,
+                 seed: int | None, extra: dict | None = None, extra_metrics: dict | None = None,
+                 prov: dict | None = None) -> Path:
+    """Write ``PATH.json`` and ``PATH.npz`` (npz first: a JSON always has its arrays)."""
+    path = Path(path)
+    if path.suffix != ".json":
+        raise EvaluationError(f"--out must end in .json, got {path}")
+    metrics = result.metrics()
+    metrics.update(extra_metrics or {})
+    write_bytes_atomic(npz_path(path), _npz_bytes(result.arrays()))
+    record = {
+        "format_version": RESULT_FORMAT_VERSION,
+        "env_id": result.env_id, "method": method, "dataset": dataset, "seed": seed,
+        "eval_seed": result.seed, "n_points": result.n_points, "episodes": result.episodes,
+        "aggregate": result.aggregate, "metrics": metrics,
+    }
+    record.update(extra or {})
+    record["provenance"] = prov or {}
+    write_json_atomic(path, record)
+    return path
+
+
+def load_result(path: str | os.PathLike, arrays: bool = True) -> tuple[dict, dict | None]:
+    """Read a result JSON (and its npz); clear errors for a missing or inconsistent one."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"evaluation result missing: {path}")
+    try:
+        record = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise EvaluationError(f"corrupt evaluation result {path}: {e}") from None
+    for key in ("env_id", "method", "metrics"):
+        if key not in record:
+            raise EvaluationError(f"evaluation result {path} has no {key!r}")
+    if not arrays:
+        return record, None
+    z = npz_path(path)
+    if not z.is_file():
+        raise FileNotFoundError(f"evaluation arrays missing: {z} (next to {path.name})")
+    try:
+        with np.load(z, allow_pickle=False) as f:
+            data = {k: f[k] for k in f.files}
+    except Exception as e:  # zipfile / ValueError on a damaged archive
+        raise EvaluationError(f"corrupt evaluation arrays {z}: {e}") from None
+    missing = [k for k in RESULT_ARRAYS if k not in data]
+    if missing:
+        raise EvaluationError(f"evaluation arrays {z} lack {missing}")
+    n = data["prefs"].shape[0]
+    if data["aggregated"].shape != data["prefs"].shape or data["returns"].shape[0] != n:
+        raise EvaluationError(f"evaluation arrays {z} have inconsistent shapes")
+    return record, data
+
+
+# --- the command line ----------------------------------------------------------------------
+def _recorded_rtg(meta: dict, policy_dir: Path):
+    """The RTG regressor recorded in ``policy.json``: an embedded regressor JSON (returned
+    as a dict) or a path (absolute, cwd- or artifact-relative); None when there is none."""
+    ref = meta.get("rtg_path") or meta.get("rtg")
+    if isinstance(ref, dict):
+        if "coef" in ref and "intercept" in ref:
+            return ref
+        ref = ref.get("path")
+    if not isinstance(ref, str) or not ref:
+        return None
+    p = Path(ref)
+    if p.is_absolute() or p.exists():
+        return p
+    return policy_dir / p
+
+
+def policy_targets(policy, policy_dir: Path, meta: dict, prefs: np.ndarray,
+                   rtg: str | None = None) -> tuple[np.ndarray, str | None]:
+    """Initial targets for ``prefs``: ``--rtg`` file, else the regressor recorded with the
+    policy (a path in ``policy.json`` or a ``policy.rtg`` object). Returns (targets, path)."""
+    from peda.rtg import RTGRegressor
+
+    path = Path(rtg) if rtg else _recorded_rtg(meta, policy_dir)
+    if isinstance(path, dict):
+        reg = RTGRegressor.from_json(path, source=f"{policy_dir / 'policy.json'} 'rtg'")
+        path = None
+    elif path is None:
+        reg = getattr(policy, "rtg", None)
+        if reg is None or not hasattr(reg, "predict"):
+            raise EvaluationError(f"{policy_dir / 'policy.json'} records no RTG regressor; "
+                                  f"pass --rtg")
+    elif not path.is_file():
+        raise FileNotFoundError(f"RTG regressor file not found: {path}")
+    else:
+        reg = RTGRegressor.load(path)
+    reg_env = getattr(reg, "env_id", None)
+    if reg_env and reg_env != policy.env_id:
+        raise EvaluationError(f"RTG regressor {path or 'in policy.json'} is for {reg_env}, the "
+                              f"policy for {policy.env_id}")
+    targets = np.asarray(reg.predict(prefs), dtype=np.float64)
+    if targets.shape != prefs.shape:
+        raise EvaluationError(f"RTG regressor {path or 'in policy.json'} predicts shape "
+                              f"{targets.shape} for preferences {prefs.shape} (wrong number of "
+                              f"objectives?)")
+    return targets, (str(path) if path is not None else None)
+
+
+def _policy_identity(meta: dict, policy_dir: Path) -> tuple[str | None, int | None]:
+    """Dataset name and training seed of a policy artifact: from ``policy.json``, else from
+    the ``results/models/{method}/{dataset}/seed{S}`` layout."""
+    data = meta.get("data") if isinstance(meta.get("data"), dict) else {}
+    dataset = (meta.get("dataset") or meta.get("dataset_name") or data.get("name")
+               or data.get("dataset"))
+    if isinstance(dataset, dict):
+        dataset = dataset.get("name")
+    seed = meta.get("seed")
+    if isinstance(dataset, str) and dataset.endswith(".h5"):
+        dataset = Path(dataset).stem
+    if dataset is None and policy_dir.parent.name:
+        dataset = policy_dir.parent.name
+    if seed is None and policy_dir.name.startswith("seed") and policy_dir.name[4:].isdigit():
+        seed = int(policy_dir.name[4:])
+    return (str(dataset) if dataset else None), (int(seed) if seed is not None else None)
+
+
+def _cmd_evaluate(args) -> int:
+    import torch
+
+    from peda.methods import load_policy
+
+    # One thread unless asked: evaluation jobs run side by side on few cores.
+    torch.set_num_threads(max(1, int(os.environ.get("PEDA_THREADS")
+                                     or os.environ.get("OMP_NUM_THREADS") or 1)))
+    policy_dir = Path(args.policy)
+    meta_path = policy_dir / "policy.json"
+    if not meta_path.is_file():
+        raise FileNotFoundError(f"policy artifact missing: {meta_path}")
+    meta = json.loads(meta_path.read_text())
+    policy = load_policy(policy_dir, device=args.device)
+    prefs = lattice(int(policy.n_obj), args.divisions)
+    targets, rtg_path = policy_targets(policy, policy_dir, meta, prefs, args.rtg)
+    result = evaluate_policy(policy, policy.env_id, prefs, targets, args.episodes, args.seed,
+                             args.aggregate, progress=not args.no_progress)
+    dataset, train_seed = _policy_identity(meta, policy_dir)
+    inputs = {name: policy_dir / name for name in ("policy.json", "model.safetensors")
+              if (policy_dir / name).is_file()}
+    if rtg_path:
+        inputs["rtg"] = rtg_path
+    config = {"divisions": args.divisions, "episodes": args.episodes,
+              "aggregate": args.aggregate, "eval_seed": args.seed, "device": args.device}
+    out = write_result(args.out, result, method=str(policy.method), dataset=dataset,
+                       seed=train_seed, extra={"policy": str(policy_dir), "rtg": rtg_path},
+                       prov=provenance(inputs=inputs, config=config))
+    print(out)
+    return 0
+
+
+def _cmd_evaluate_behavior(args) -> int:
+    from peda.behavior.ensemble import EnsembleError, load_ensemble
+
+    try:
+        ens = load_ensemble(args.env, root=args.behavior_dir)
+    except EnsembleError as e:
+        raise FileNotFoundError(str(e)) from None
+    stats = None
+    if args.dataset:
+        stats = dataset_return_stats(args.dataset, env_id=args.env, quality=args.quality)
+    prefs = lattice(ens.n_obj, args.divisions)
+    result = evaluate_behavior(ens, args.quality, prefs, args.episodes, args.seed, args.aggregate,
+                               progress=not args.no_progress)
+    lo, hi = ens.region
+    extra = {"quality": args.quality, "n_policies": ens.n_policies,
+             "region": {"lo": lo.tolist(), "hi": hi.tolist()}}
+    extra_metrics = {}
+    if stats is not None:
+        extra["dataset_returns"] = stats
+        extra_metrics = {"dataset_hypervolume": stats["hypervolume"],
+                         "dataset_sparsity": stats["sparsity"]}
+    ens_dir = Path(args.behavior_dir) / args.env
+    inputs = {"ensemble.json": ens_dir / "ensemble.json", "policies.npz": ens_dir / "policies.npz"}
+    if args.dataset:
+        inputs["dataset"] = args.dataset
+    config = {"quality": args.quality, "divisions": args.divisions, "episodes": args.episodes,
+              "aggregate": args.aggregate, "eval_seed": args.seed}
+    dataset = Path(args.dataset).stem if args.dataset else Path(args.out).stem
+    out = write_result(args.out, result, method="behavior", dataset=dataset, seed=None,
+                       extra=extra, extra_metrics=extra_metrics,
+                       prov=provenance(inputs=inputs, config=config))
+    print(out)
+    return 0
+
+
+def _add_protocol_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--out", required=True, help="result JSON (the .npz goes next to it)")
+    p.add_argument("--divisions", type=int, default=None,
+                   help="lattice step 1/N (default 500 for 2 objectives, 24 for 3)")
+    p.add_argument("--episodes", type=int, default=DEFAULT_EPISODES, help="episodes per point")
+    p.add_argument("--aggregate", choices=AGGREGATES, default="median",
+                   help="how the episodes of a point are combined (paper: median)")
+    p.add_argument("--seed", type=int, default=0,
+                   help="evaluation seed: episode e of every point resets from (seed, e)")
+    p.add_argument("--no-progress", action="store_true")
+
+
+def add_cli(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("evaluate", help="evaluate a policy artifact on the preference lattice",
+                       description="Roll a trained policy out on the preference lattice and "
+                                   "write per-point returns and summary metrics.")
+    p.add_argument("--policy", required=True, help="policy artifact directory (policy.json)")
+    p.add_argument("--rtg", default=None,
+                   help="RTG regressor JSON (default: the one recorded in policy.json)")
+    p.add_argument("--device", default="cpu", choices=["cpu", "cuda", "auto"],
+                   help="torch device of the policy (results are bit-reproducible on cpu)")
+    _add_protocol_args(p)
+    p.set_defaults(func=_cmd_evaluate)
+
+    b = sub.add_parser("evaluate-behavior", help="evaluate the behaviour ensemble (the B row)",
+                       description="Evaluate the behaviour ensemble on the preference lattice "
+                                   "with the dataset's action rule (the tables' B column).")
+    b.add_argument("--env", required=True, help="environment id, e.g. MO-Hopper-v2")
+    b.add_argument("--quality", required=True, choices=QUALITIES)
+    b.add_argument("--behavior-dir", default="data/behavior", help="ensembles root (ROOT/ENV)")
+    b.add_argument("--dataset", default=None,
+                   help="dataset .h5: also report its own trajectory returns' hypervolume")
+    _add_protocol_args(b)
+    b.set_defaults(func=_cmd_evaluate_behavior)

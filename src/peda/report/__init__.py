@@ -1,0 +1,1 @@
+"""Reports: tables, plots and dataset statistics from the evaluation results."""

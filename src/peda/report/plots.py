@@ -1,0 +1,260 @@
+"""The paper's Pareto and return-following figures, from ``results/eval`` (PNG and PDF).
+
+* ``pareto_{env}_{quality}_{dist}`` (paper Figures 2 and 6, Appendix F): one panel per
+  method; each lattice point's achieved return vector (the per-point aggregate of
+  ``peda evaluate``, averaged over the selected seeds as in the paper) coloured blue when
+  non-dominated and red when dominated within the method's own set, drawn over the
+  behaviour policy's front (grey). Like the paper (Appendix F: "a small tolerance (3%-8%)
+  for points to be colored in blue") a point counts as dominated only when another point
+  beats it by at least ``tolerance`` times the set's per-objective range in every
+  objective; the tolerance is printed in the figure title. Hypervolume and sparsity use
+  strict dominance.
+* ``return_following_{env}_{quality}_{dist}`` (paper Figure 3): per method, the
+  conditioned weighted return ``w . g`` (the RTG regressor's target) against the achieved
+  ``w . G``, the identity line, and the dataset's min and max weighted trajectory return
+  ``w_traj . G_traj`` (stored in the behaviour result by ``peda evaluate-behavior
+  --dataset``) as vertical lines.
+
+The drawing functions return a ``matplotlib.figure.Figure`` (no pyplot state) whose artists
+carry labels, so tests read the plotted data back.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from peda.report.tables import (BEHAVIOR, Selection, dataset_label, display_name, env_label)
+
+#: Dominance tolerance of the colouring, a fraction of each objective's range (paper: 3-8%).
+DEFAULT_TOLERANCE = 0.05
+NON_DOMINATED, DOMINATED, B_FRONT = "tab:blue", "tab:red", "0.55"
+
+
+# --- data ----------------------------------------------------------------------------------
+def dominated_with_tolerance(points, tolerance: float = DEFAULT_TOLERANCE) -> np.ndarray:
+    """Mask of the rows beaten by another row by at least ``tolerance * range`` in every
+    objective (``range`` per objective over ``points``); ``tolerance = 0`` is strict Pareto
+    dominance (:func:`peda.metrics.pareto_mask`)."""
+    from peda.metrics import pareto_mask
+
+    P = np.asarray(points, dtype=np.float64)
+    if tolerance < 0:
+        raise ValueError(f"tolerance must be >= 0, got {tolerance}")
+    if len(P) == 0:
+        return np.zeros(0, dtype=bool)
+    if tolerance == 0:
+        return ~pareto_mask(P)
+    margin = tolerance * np.ptp(P, axis=0)
+    out = np.zeros(len(P), dtype=bool)
+    for i in range(len(P)):
+        out[i] = (P >= P[i] + margin).all(axis=1).any() if margin.any() else False
+    return out
+
+
+@dataclass
+class SeriesData:
+    """One method's lattice results averaged over the seeds found."""
+
+    name: str
+    prefs: np.ndarray | None
+    targets: np.ndarray | None
+    achieved: np.ndarray | None
+    n_seeds: int
+    expected: int
+
+    @property
+    def missing(self) -> bool:
+        return self.n_seeds == 0
+
+
+def load_series(sel: Selection, method: str, env_id: str, quality: str, dist: str) -> SeriesData:
+    """Mean over the selected seeds of a method's per-point results (B: its one file)."""
+    from peda.evaluate import load_result
+
+    ds = sel.dataset(env_id, quality, dist)
+    paths = ([sel.result_path(BEHAVIOR, ds)] if method == BEHAVIOR else
+             [sel.result_path(method, ds, s) for s in sel.seeds])
+    runs = []
+    for p in paths:
+        if p.is_file():
+            rec, arr = load_result(p)
+            if rec.get("env_id") != env_id:
+                raise ValueError(f"{p} holds a result for {rec.get('env_id')}, expected {env_id}")
+            if runs and not np.allclose(arr["prefs"], runs[0]["prefs"]):
+                raise ValueError(f"{p} was evaluated on another preference lattice than {paths[0]}")
+            runs.append(arr)
+    name = "B" if method == BEHAVIOR else display_name(method)
+    if not runs:
+        return SeriesData(name, None, None, None, 0, len(paths))
+    return SeriesData(name, runs[0]["prefs"], np.mean([r["targets"] for r in runs], axis=0),
+                      np.mean([r["aggregated"] for r in runs], axis=0), len(runs), len(paths))
+
+
+def dataset_range(sel: Selection, env_id: str, quality: str,
+                  dist: str) -> tuple[float, float] | None:
+    """The dataset's min / max weighted trajectory return, from the behaviour result."""
+    from peda.evaluate import load_result
+
+    p = sel.result_path(BEHAVIOR, sel.dataset(env_id, quality, dist))
+    if not p.is_file():
+        return None
+    rec, _ = load_result(p, arrays=False)
+    d = rec.get("dataset_returns")
+    if not d:
+        return None
+    return float(d["weighted_return_min"]), float(d["weighted_return_max"])
+
+
+# --- figures -------------------------------------------------------------------------------
+def _grid(n: int, three_d: bool = False):
+    from matplotlib.figure import Figure
+
+    ncols = min(4, max(1, n))
+    nrows = math.ceil(n / ncols)
+    height = 3.2 * nrows + 0.8
+    fig = Figure(figsize=(3.6 * ncols, height))
+    # Fixed margins: constrained layout costs more than the drawing itself here.
+    fig.subplots_adjust(left=0.08 if ncols > 1 else 0.2, right=0.97, bottom=0.5 / height,
+                        top=1 - 0.85 / height, wspace=0.38, hspace=0.45)
+    kw = {"projection": "3d"} if three_d else {}
+    axes = [fig.add_subplot(nrows, ncols, i + 1, **kw) for i in range(n)]
+    return fig, axes
+
+
+def _seeds_note(s: SeriesData) -> str:
+    return "" if s.n_seeds == s.expected else f" ({s.n_seeds}/{s.expected} seeds)"
+
+
+def _missing_panel(ax, s: SeriesData) -> None:
+    ax.set_title(f"{s.name}: missing")
+    ax.text(0.5, 0.5, "missing", transform=ax.transAxes, ha="center", va="center", color="0.4")
+
+
+def pareto_figure(title: str, series: list[SeriesData], behavior: np.ndarray | None,
+                  tolerance: float = DEFAULT_TOLERANCE, objective_names=None):
+    """Per method, achieved returns coloured by (tolerant) dominance, over B's front."""
+    from peda.metrics import non_dominated
+
+    n_obj = next((s.achieved.shape[1] for s in series if not s.missing),
+                 behavior.shape[1] if behavior is not None else 2)
+    three = n_obj == 3
+    fig, axes = _grid(len(series), three)
+    names = objective_names or [f"objective {k + 1}" for k in range(n_obj)]
+    front = None
+    if behavior is not None:
+        front = non_dominated(behavior, unique=True)
+        front = front[np.argsort(front[:, 0])]
+    for ax, s in zip(axes, series):
+        if front is not None:
+            if three:
+                ax.scatter(*front.T, s=4, c=B_FRONT, label="B front")
+            else:
+                ax.plot(front[:, 0], front[:, 1], "-", color=B_FRONT, lw=1.5, label="B front")
+        if s.missing:
+            _missing_panel(ax, s)
+            continue
+        dom = dominated_with_tolerance(s.achieved, tolerance)
+        for mask, colour, label in ((~dom, NON_DOMINATED, "non-dominated"),
+                                    (dom, DOMINATED, "dominated")):
+            pts = s.achieved[mask]
+            if three:
+                ax.scatter(*pts.T, s=6, c=colour, label=label)
+            else:
+                ax.scatter(pts[:, 0], pts[:, 1], s=6, c=colour, label=label)
+        ax.set_title(f"{s.name}: {int((~dom).sum())}/{len(dom)} non-dominated{_seeds_note(s)}",
+                     fontsize=9)
+        ax.set_xlabel(names[0])
+        ax.set_ylabel(names[1])
+        if three:
+            ax.set_zlabel(names[2])
+    if axes:
+        axes[0].legend(fontsize=7, loc="best")
+    fig.suptitle(f"{title}\nred: dominated by at least {tolerance:.0%} of the range in every "
+                 "objective (HV/SP use strict dominance)", fontsize=10)
+    return fig
+
+
+def return_following_figure(title: str, series: list[SeriesData],
+                            data_range: tuple[float, float] | None):
+    """Per method: target ``w . g`` vs achieved ``w . G``, identity, dataset min/max."""
+    fig, axes = _grid(len(series))
+    for ax, s in zip(axes, series):
+        if s.missing:
+            _missing_panel(ax, s)
+            continue
+        x = (s.prefs * s.targets).sum(axis=1)
+        y = (s.prefs * s.achieved).sum(axis=1)
+        ax.scatter(x, y, s=6, c=s.prefs[:, 0], cmap="viridis", vmin=0, vmax=1,
+                   label="lattice points")
+        lo = min(x.min(), y.min())
+        hi = max(x.max(), y.max())
+        if data_range is not None:
+            lo, hi = min(lo, data_range[0]), max(hi, data_range[1])
+            for v, label in zip(data_range, ("dataset min", "dataset max")):
+                ax.axvline(v, ls=":", color="0.3", lw=1, label=label)
+        ax.plot([lo, hi], [lo, hi], "--", color="0.6", lw=1, label="achieved = target")
+        err = float(np.abs(y - x).mean())
+        ax.set_title(f"{s.name}: mean |error| {err:.3g}{_seeds_note(s)}", fontsize=9)
+        ax.set_xlabel("target weighted return w·g")
+        ax.set_ylabel("achieved weighted return w·G")
+    if axes:
+        axes[0].legend(fontsize=7, loc="best")
+    note = ("dotted: the dataset's min / max weighted trajectory return" if data_range is not None
+            else "dataset range unknown (run evaluate-behavior with --dataset)")
+    fig.suptitle(f"{title}\ncolour: first preference component; {note}", fontsize=10)
+    return fig
+
+
+# --- writing -------------------------------------------------------------------------------
+def save_figure(fig, stem: str | os.PathLike) -> list[Path]:
+    """``stem.png`` and ``stem.pdf``, each written atomically and without timestamps."""
+    from peda.provenance import write_bytes_atomic
+
+    out = []
+    for fmt, meta in (("png", {"Software": None}), ("pdf", {"CreationDate": None, "Creator": None,
+                                                         "Producer": None})):
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, dpi=130, metadata=meta)
+        out.append(write_bytes_atomic(Path(f"{stem}.{fmt}"), buf.getvalue()))
+    return out
+
+
+def write_plots(sel: Selection, out_dir: str | os.PathLike,
+                tolerance: float = DEFAULT_TOLERANCE, progress: bool = True) -> list[Path]:
+    """Both figures for every environment, quality and distribution of the selection."""
+    from peda.envs import get_task
+    from peda.provenance import provenance, write_json_atomic
+
+    found = [p for p in sel.expected_files() if p.is_file()]
+    if not found:
+        raise FileNotFoundError(f"no evaluation results under {sel.eval_dir} for the selection "
+                                f"(e.g. {sel.expected_files()[0]})")
+    jobs = [(e, q, d) for e in sel.envs for q in sel.qualities for d in sel.dists]
+    if progress:
+        from tqdm import tqdm
+
+        jobs = tqdm(jobs, desc="plots", unit="dataset", leave=False)
+    out = Path(out_dir)
+    written = []
+    for env, q, d in jobs:
+        title = f"{env_label(env)}, {dataset_label(q, d)}"
+        series = [load_series(sel, m, env, q, d) for m in sel.methods]
+        b = load_series(sel, BEHAVIOR, env, q, d)
+        names = list(get_task(env).objective_names)
+        tag = f"{env}_{q}_{d}"
+        fig = pareto_figure(title, [b] + series, b.achieved, tolerance, names)
+        written += save_figure(fig, out / f"pareto_{tag}")
+        fig = return_following_figure(title, series, dataset_range(sel, env, q, d))
+        written += save_figure(fig, out / f"return_following_{tag}")
+    config = {"eval_dir": str(sel.eval_dir), "envs": sel.envs, "methods": sel.methods,
+              "qualities": sel.qualities, "dists": sel.dists, "n_traj": sel.n_traj,
+              "seeds": sel.seeds, "tolerance": tolerance}
+    written.append(write_json_atomic(out / "provenance.json", provenance(
+        inputs={str(p): p for p in found}, config=config)))
+    return written

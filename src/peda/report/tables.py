@@ -1,0 +1,535 @@
+"""The paper's result tables, regenerated from ``results/eval`` (paper section 6, Tables 1-4
+and Appendix F; spec ``anchors.md`` for the layout and the per-row scales).
+
+Tables (``{q}`` quality, ``{d}`` preference distribution), each as ``.tex`` (booktabs),
+``.md`` and ``.csv``:
+
+* ``hv_{q}_{d}`` -- hypervolume; environments as rows (paper order), the behaviour policy
+  ``B`` first, then the methods in the paper's order, then any other method;
+* ``sp_{q}_{d}`` -- sparsity (lower is better), same layout;
+* ``hv_share_{q}_{d}`` -- each method's hypervolume as a percentage of B's (the figure that
+  carries over between behaviour policies, ``anchors.md``);
+* ``hv_dists`` -- the Med-H / Low-H ablation (paper Table "wide_narrow"), when the
+  selection includes ``wide`` or ``narrow``: one row per environment, quality and
+  distribution.
+
+A cell is the mean +- standard error (``std(ddof=1) / sqrt(n)``) over the training seeds,
+divided by the row's scale (``x 10^6`` ...); B is one evaluation (no +-). The best method
+of a row (highest hypervolume or share, lowest sparsity, compared at the printed
+precision; B excluded) is bold. A missing result never drops a column: its cell reads
+``missing`` with a footnote naming the expected file, and a cell computed from fewer seeds
+than selected carries a footnote saying which are missing. The ``.csv`` holds the raw,
+unscaled numbers (mean, se, n per column).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+#: The paper's column order (path names), then display names.
+PAPER_METHODS = ("modt_p", "morvs_p", "bc_p", "cql_p", "modt", "morvs", "bc", "cql")
+DISPLAY_NAMES = {"modt_p": "MODT(P)", "morvs_p": "MORvS(P)", "bc_p": "BC(P)", "cql_p": "CQL(P)",
+                 "modt": "MODT", "morvs": "MORvS", "bc": "BC", "cql": "CQL", "behavior": "B"}
+#: The paper's row order and names.
+ENV_ORDER = ("MO-Ant-v2", "MO-HalfCheetah-v2", "MO-Hopper-v2", "MO-Hopper-v3", "MO-Swimmer-v2",
+             "MO-Walker2d-v2")
+ENV_LABELS = {"MO-Ant-v2": "Ant", "MO-HalfCheetah-v2": "HalfCheetah", "MO-Hopper-v2": "Hopper",
+              "MO-Hopper-v3": "Hopper-3obj", "MO-Swimmer-v2": "Swimmer",
+              "MO-Walker2d-v2": "Walker2d"}
+DIST_ORDER = ("uniform", "wide", "narrow")
+DIST_LABELS = {"uniform": "High-H", "wide": "Med-H", "narrow": "Low-H"}
+QUALITY_LABELS = {"expert": "Expert", "amateur": "Amateur"}
+BEHAVIOR = "behavior"
+B_COLUMN = "B"
+
+
+# --- names and scales ----------------------------------------------------------------------
+def display_name(method: str) -> str:
+    """The table name of a method: the paper's for its eight, else the registered
+    ``display`` / ``display_name`` of ``peda.methods.get_method(method)``, else the name."""
+    if method in DISPLAY_NAMES:
+        return DISPLAY_NAMES[method]
+    try:
+        from peda.methods import get_method
+
+        spec = get_method(method)
+    except Exception:  # unknown or unimportable method: its own name is the best label
+        return method
+    return str(getattr(spec, "display_name", None) or getattr(spec, "display", None) or method)
+
+
+def method_order(methods) -> list[str]:
+    """The paper's methods in the paper's order, then the others in the order given."""
+    methods = list(dict.fromkeys(methods))
+    known = [m for m in PAPER_METHODS if m in methods]
+    return known + [m for m in methods if m not in PAPER_METHODS]
+
+
+def env_order(envs) -> list[str]:
+    envs = list(dict.fromkeys(envs))
+    return [e for e in ENV_ORDER if e in envs] + [e for e in envs if e not in ENV_ORDER]
+
+
+def env_label(env_id: str) -> str:
+    return ENV_LABELS.get(env_id, env_id)
+
+
+def dataset_label(quality: str, dist: str) -> str:
+    """The paper's dataset name, e.g. ``High-H-Expert``."""
+    return f"{DIST_LABELS.get(dist, dist)}-{QUALITY_LABELS.get(quality, quality)}"
+
+
+def row_scale(metric: str, env_id: str) -> float:
+    """The paper's per-row scale (``anchors.md``): HV 1e6/1e7/1e10/1e4, sparsity 1e4/1e5/1."""
+    from peda.anchors import HV_SCALE, SPARSITY_SCALE
+
+    table = {"hypervolume": HV_SCALE, "sparsity": SPARSITY_SCALE}.get(metric, {})
+    return float(table.get(env_id, 1.0))
+
+
+# --- collecting results --------------------------------------------------------------------
+@dataclass
+class Selection:
+    """Which results a table set covers; paths follow ``docs/architecture.md``."""
+
+    eval_dir: Path
+    envs: list[str]
+    methods: list[str]
+    qualities: list[str] = field(default_factory=lambda: ["expert", "amateur"])
+    dists: list[str] = field(default_factory=lambda: ["uniform"])
+    n_traj: int = 50000
+    seeds: list[int] = field(default_factory=lambda: [0, 1, 2])
+
+    def __post_init__(self):
+        self.eval_dir = Path(self.eval_dir)
+        for name in ("envs", "methods", "qualities", "dists", "seeds"):
+            if not getattr(self, name):
+                raise ValueError(f"the selection has no {name}")
+        if BEHAVIOR in self.methods:
+            raise ValueError("'behavior' is the B column, not a method; leave it out of --methods")
+        from peda.envs import get_task
+
+        for e in self.envs:
+            get_task(e)  # an unknown environment id is a clear error here
+        bad = [q for q in self.qualities if q not in QUALITY_LABELS]
+        if bad:
+            raise ValueError(f"unknown quality {bad[0]!r}; expected expert or amateur")
+        bad = [d for d in self.dists if d not in DIST_LABELS]
+        if bad:
+            raise ValueError(f"unknown preference distribution {bad[0]!r}; expected one of "
+                             f"{', '.join(DIST_ORDER)}")
+        self.envs = env_order(self.envs)
+        self.methods = method_order(self.methods)
+        self.dists = [d for d in DIST_ORDER if d in self.dists]
+        self.qualities = [q for q in ("expert", "amateur") if q in self.qualities]
+        self.seeds = list(dict.fromkeys(int(s) for s in self.seeds))
+
+    def dataset(self, env_id: str, quality: str, dist: str) -> str:
+        return f"{env_id}_{self.n_traj}_{quality}_{dist}"
+
+    def result_path(self, method: str, dataset: str, seed: int | None = None) -> Path:
+        if method == BEHAVIOR:
+            return self.eval_dir / BEHAVIOR / f"{dataset}.json"
+        return self.eval_dir / method / dataset / f"seed{seed}.json"
+
+    def expected_files(self) -> list[Path]:
+        out = []
+        for env in self.envs:
+            for q in self.qualities:
+                for d in self.dists:
+                    ds = self.dataset(env, q, d)
+                    out.append(self.result_path(BEHAVIOR, ds))
+                    out += [self.result_path(m, ds, s) for m in self.methods for s in self.seeds]
+        return out
+
+
+@dataclass
+class Cell:
+    """One table cell: the per-seed values found and what is missing."""
+
+    values: list[float]
+    expected: int
+    missing: list[str] = field(default_factory=list)  # what is missing, human-readable
+
+    @property
+    def n(self) -> int:
+        return len(self.values)
+
+    @property
+    def mean(self) -> float:
+        return float(np.mean(self.values)) if self.values else math.nan
+
+    @property
+    def se(self) -> float:
+        """Standard error of the mean over seeds; NaN with fewer than two."""
+        if self.n < 2:
+            return math.nan
+        return float(np.std(self.values, ddof=1) / math.sqrt(self.n))
+
+    @property
+    def status(self) -> str:
+        if not self.values:
+            return "missing"
+        return "partial" if self.n < self.expected else "ok"
+
+
+def _read_metric(path: Path, metric: str, env_id: str) -> float | None:
+    from peda.evaluate import load_result
+
+    if not path.is_file():
+        return None
+    rec, _ = load_result(path, arrays=False)
+    if rec.get("env_id") != env_id:
+        raise ValueError(f"{path} holds a result for {rec.get('env_id')}, expected {env_id}")
+    if metric not in rec["metrics"]:
+        raise ValueError(f"{path} has no metric {metric!r}")
+    return float(rec["metrics"][metric])
+
+
+def _seed_list(seeds) -> str:
+    return ", ".join(str(s) for s in seeds)
+
+
+def method_cell(sel: Selection, method: str, env_id: str, quality: str, dist: str,
+                metric: str) -> Cell:
+    ds = sel.dataset(env_id, quality, dist)
+    values, absent = [], []
+    for s in sel.seeds:
+        v = _read_metric(sel.result_path(method, ds, s), metric, env_id)
+        (absent if v is None else values).append(s if v is None else v)
+    missing = []
+    if absent:
+        pattern = sel.result_path(method, ds, "{S}")
+        where = f"{env_label(env_id)} {dataset_label(quality, dist)}"
+        plural = "s" if len(absent) > 1 else ""
+        missing.append(f"{display_name(method)}, {where}: no result for seed{plural} "
+                       f"{_seed_list(absent)} ({pattern})")
+    return Cell(values, len(sel.seeds), missing)
+
+
+def behavior_cell(sel: Selection, env_id: str, quality: str, dist: str, metric: str) -> Cell:
+    path = sel.result_path(BEHAVIOR, sel.dataset(env_id, quality, dist))
+    v = _read_metric(path, metric, env_id)
+    if v is None:
+        return Cell([], 1, [f"B, {env_label(env_id)} {dataset_label(quality, dist)}: no "
+                            f"behaviour result ({path})"])
+    return Cell([v], 1)
+
+
+def share_cell(method: Cell, b: Cell) -> Cell:
+    """Per-seed ``100 * HV / HV_B``: missing when either side is."""
+    if b.status == "missing" or b.mean == 0:
+        why = b.missing or ["B hypervolume is 0: no share"]
+        return Cell([], method.expected, method.missing + why)
+    return Cell([100.0 * v / b.mean for v in method.values], method.expected, list(method.missing))
+
+
+# --- the table model -----------------------------------------------------------------------
+@dataclass
+class Row:
+    label: str
+    scale: float
+    scale_tex: str
+    scale_md: str
+    cells: dict[str, Cell]  # column name -> cell
+
+
+@dataclass
+class Table:
+    name: str
+    title: str
+    caption: str
+    row_header: str
+    columns: list[str]
+    rows: list[Row]
+    better: str  # "max" or "min"
+    has_b: bool = True
+    #: Fixed decimals (the share table's percentages); None: three significant figures.
+    decimals: int | None = None
+
+
+def _scale_labels(scale: float) -> tuple[str, str]:
+    if scale == 1:
+        return r"$\times 1$", "×1"
+    e = math.log10(scale)
+    if abs(e - round(e)) < 1e-9:
+        return rf"$\times 10^{{{int(round(e))}}}$", f"×10^{int(round(e))}"
+    return rf"$\times {scale:g}$", f"×{scale:g}"
+
+
+def _columns(sel: Selection, with_b: bool = True) -> list[str]:
+    cols = [display_name(m) for m in sel.methods]
+    dup = {c for c in cols if cols.count(c) > 1}
+    if dup:
+        raise ValueError(f"two methods share the display name {sorted(dup)[0]!r}")
+    return ([B_COLUMN] if with_b else []) + cols
+
+
+def metric_table(sel: Selection, metric: str, quality: str, dist: str) -> Table:
+    """Hypervolume or sparsity of every environment and method for one dataset kind."""
+    key = {"hypervolume": "hv", "sparsity": "sp"}[metric]
+    cols = _columns(sel)
+    rows = []
+    for env in sel.envs:
+        scale = row_scale(metric, env)
+        cells = {B_COLUMN: behavior_cell(sel, env, quality, dist, metric)}
+        for m in sel.methods:
+            cells[display_name(m)] = method_cell(sel, m, env, quality, dist, metric)
+        rows.append(Row(env_label(env), scale, *_scale_labels(scale), cells))
+    label = dataset_label(quality, dist)
+    what = "Hypervolume" if metric == "hypervolume" else "Sparsity (lower is better)"
+    caption = (f"{what} on the {label} datasets: mean $\\pm$ standard error over seeds "
+               f"{_seed_list(sel.seeds)}, each row divided by its scale; best method in bold. "
+               f"(B: behaviour policy, one evaluation.)")
+    return Table(f"{key}_{quality}_{dist}", f"{what}, {label}", caption, "Environment", cols, rows,
+                 "max" if metric == "hypervolume" else "min")
+
+
+def share_table(sel: Selection, quality: str, dist: str) -> Table:
+    """Each method's hypervolume as a percentage of the behaviour policy's (per seed)."""
+    cols = _columns(sel, with_b=False)
+    rows = []
+    for env in sel.envs:
+        b = behavior_cell(sel, env, quality, dist, "hypervolume")
+        cells = {display_name(m): share_cell(
+            method_cell(sel, m, env, quality, dist, "hypervolume"), b) for m in sel.methods}
+        rows.append(Row(env_label(env), 1.0, r"\%", "%", cells))
+    label = dataset_label(quality, dist)
+    caption = (f"Hypervolume as a share of the behaviour policy's (B) on the {label} datasets, "
+               f"in percent: mean $\\pm$ standard error over seeds {_seed_list(sel.seeds)}; "
+               f"best method in bold.")
+    return Table(f"hv_share_{quality}_{dist}", f"Hypervolume, % of B, {label}", caption,
+                 "Environment", cols, rows, "max", has_b=False, decimals=1)
+
+
+def dists_table(sel: Selection) -> Table:
+    """The Med-H / Low-H ablation: hypervolume per environment, quality and distribution."""
+    cols = _columns(sel)
+    rows = []
+    for env in sel.envs:
+        scale = row_scale("hypervolume", env)
+        for q in sel.qualities:
+            for d in sel.dists:
+                cells = {B_COLUMN: behavior_cell(sel, env, q, d, "hypervolume")}
+                for m in sel.methods:
+                    cells[display_name(m)] = method_cell(sel, m, env, q, d, "hypervolume")
+                rows.append(Row(f"{env_label(env)} {dataset_label(q, d)}", scale,
+                                *_scale_labels(scale), cells))
+    dists = ", ".join(DIST_LABELS[d] for d in sel.dists)
+    caption = (f"Hypervolume by preference distribution ({dists}): mean $\\pm$ "
+               f"standard error over seeds {_seed_list(sel.seeds)}, each row divided by its "
+               "scale; best method in bold. (B: behaviour policy.)")
+    return Table("hv_dists", "Hypervolume by preference distribution", caption, "Dataset", cols,
+                 rows, "max")
+
+
+def build_tables(sel: Selection) -> list[Table]:
+    """Every table of the selection (see the module docstring)."""
+    tables = []
+    for d in sel.dists:
+        for q in sel.qualities:
+            tables += [metric_table(sel, "hypervolume", q, d), metric_table(sel, "sparsity", q, d),
+                       share_table(sel, q, d)]
+    if set(sel.dists) & {"wide", "narrow"}:
+        tables.append(dists_table(sel))
+    return tables
+
+
+# --- formatting ----------------------------------------------------------------------------
+def _decimals(x: float) -> int:
+    """Three significant figures as in the paper (6.21, 46.2, 164)."""
+    a = abs(x)
+    return 2 if a < 10 else 1 if a < 100 else 0
+
+
+def _table_decimals(table: Table, v: float) -> int:
+    return _decimals(v) if table.decimals is None else table.decimals
+
+
+def _best_columns(table: Table, row: Row) -> set[str]:
+    """Columns of the best method at the printed precision (ties all bold; B excluded)."""
+    shown = {}
+    for col, cell in row.cells.items():
+        if col == B_COLUMN or cell.status == "missing":
+            continue
+        v = cell.mean / row.scale
+        shown[col] = round(v, _table_decimals(table, v))
+    if not shown:
+        return set()
+    best = max(shown.values()) if table.better == "max" else min(shown.values())
+    return {c for c, v in shown.items() if v == best}
+
+
+def _marker(k: int) -> str:
+    letters = "abcdefghijklmnopqrstuvwxyz"
+    out = ""
+    k += 1
+    while k:
+        k, r = divmod(k - 1, 26)
+        out = letters[r] + out
+    return out
+
+
+@dataclass
+class _Rendered:
+    text: str  # the number(s), unstyled
+    bold: bool
+    note: str | None  # footnote marker
+
+
+def _render_rows(table: Table):
+    """Per row, per column: the printed number, bold flag and footnote marker; the notes."""
+    notes: list[str] = []
+    out = []
+    for row in table.rows:
+        best = _best_columns(table, row)
+        cells = {}
+        for col in table.columns:
+            cell = row.cells[col]
+            marker = None
+            if cell.missing:
+                notes.append("; ".join(cell.missing))
+                marker = _marker(len(notes) - 1)
+            if cell.status == "missing":
+                cells[col] = _Rendered("missing", False, marker)
+                continue
+            v = cell.mean / row.scale
+            k = _table_decimals(table, v)
+            text = f"{v:.{k}f}"
+            if cell.n >= 2:
+                text += f" ± {cell.se / row.scale:.{k}f}"
+            cells[col] = _Rendered(text, col in best, marker)
+        out.append(cells)
+    return out, notes
+
+
+_TEX_ESCAPES = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#",
+                "_": r"\_", "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}",
+                "^": r"\textasciicircum{}"}
+
+
+def tex_escape(s: str) -> str:
+    return "".join(_TEX_ESCAPES.get(c, c) for c in s)
+
+
+def to_latex(table: Table) -> str:
+    """A ``table`` float with a booktabs ``tabular`` (needs ``\\usepackage{booktabs}``)."""
+    rendered, notes = _render_rows(table)
+    spec = "l" + ("r" if table.has_b else "") + "r" * (len(table.columns) - table.has_b)
+    lines = ["% Generated by `peda tables`; do not edit.", r"\begin{table}[ht]", r"\centering",
+             r"\scriptsize", rf"\caption{{{tex_escape_caption(table.caption)}}}",
+             rf"\label{{tab:{table.name}}}", rf"\begin{{tabular}}{{{spec}}}", r"\toprule",
+             " & ".join([tex_escape(table.row_header)] + [tex_escape(c) for c in table.columns])
+             + r" \\", r"\midrule"]
+    for row, cells in zip(table.rows, rendered):
+        parts = [f"{tex_escape(row.label)} ({row.scale_tex})"]
+        for col in table.columns:
+            c = cells[col]
+            t = c.text.replace(" ± ", r"$\pm$")
+            if c.bold:
+                t = rf"\textbf{{{t}}}"
+            if c.note:
+                t += rf"$^{{{c.note}}}$"
+            parts.append(t)
+        lines.append(" & ".join(parts) + r" \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    if notes:
+        lines.append(r"\par\smallskip\raggedright")
+        lines += [rf"{{\footnotesize $^{{{_marker(i)}}}$ {tex_escape(n)}\par}}"
+                  for i, n in enumerate(notes)]
+    lines += [r"\end{table}", ""]
+    return "\n".join(lines)
+
+
+def tex_escape_caption(caption: str) -> str:
+    """Captions carry a little math (``$\\pm$``); escape everything else."""
+    parts = caption.split("$")
+    return "$".join(p if i % 2 else tex_escape(p) for i, p in enumerate(parts))
+
+
+def to_markdown(table: Table) -> str:
+    rendered, notes = _render_rows(table)
+    caption = table.caption.replace("$\\pm$", "±")
+    lines = [f"### {table.title}", "", caption, "",
+             "| " + " | ".join([table.row_header] + table.columns) + " |",
+             "|" + "---|" + "---:|" * len(table.columns)]
+    for row, cells in zip(table.rows, rendered):
+        parts = [f"{row.label} ({row.scale_md})"]
+        for col in table.columns:
+            c = cells[col]
+            t = f"**{c.text}**" if c.bold else c.text
+            if c.note:
+                t += f" ({c.note})"
+            parts.append(t)
+        lines.append("| " + " | ".join(parts) + " |")
+    if notes:
+        lines.append("")
+        lines += [f"({_marker(i)}) {n}  " for i, n in enumerate(notes)]
+    lines.append("")
+    return "\n".join(lines)
+
+
+def _num(x: float) -> str:
+    return "" if x is None or (isinstance(x, float) and math.isnan(x)) else repr(float(x))
+
+
+def to_csv(table: Table) -> str:
+    """Raw (unscaled) numbers: per column its mean, standard error and number of seeds."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    head = [table.row_header.lower(), "scale"]
+    for col in table.columns:
+        head += [f"{col} mean", f"{col} se", f"{col} n"]
+    w.writerow(head)
+    for row in table.rows:
+        line = [row.label, _num(row.scale)]
+        for col in table.columns:
+            c = row.cells[col]
+            line += [_num(c.mean), _num(c.se), str(c.n)]
+        w.writerow(line)
+    return buf.getvalue()
+
+
+def standalone_latex(tables: list[Table]) -> str:
+    """A plain ``article`` that ``\\input``s every table (compile it to check them)."""
+    body = "\n".join(rf"\input{{{t.name}.tex}}" for t in tables)
+    return ("% Generated by `peda tables`; do not edit.\n"
+            "\\documentclass{article}\n\\usepackage[T1]{fontenc}\n\\usepackage[utf8]{inputenc}\n"
+            "\\usepackage{booktabs}\n\\usepackage[margin=2cm,landscape]{geometry}\n"
+            f"\\begin{{document}}\n{body}\n\\end{{document}}\n")
+
+
+# --- writing -------------------------------------------------------------------------------
+def write_tables(sel: Selection, out_dir: str | os.PathLike) -> list[Path]:
+    """Write every table as .tex/.md/.csv, ``tables.tex``, ``tables.md`` and a provenance
+    record (the result files read, with their sha256); returns the paths written."""
+    from peda.provenance import provenance, write_json_atomic, write_text_atomic
+
+    found = [p for p in sel.expected_files() if p.is_file()]
+    if not found:
+        raise FileNotFoundError(f"no evaluation results under {sel.eval_dir} for the selection "
+                                f"(e.g. {sel.expected_files()[0]})")
+    tables = build_tables(sel)
+    out = Path(out_dir)
+    written = []
+    for t in tables:
+        for ext, fn in (("tex", to_latex), ("md", to_markdown), ("csv", to_csv)):
+            written.append(write_text_atomic(out / f"{t.name}.{ext}", fn(t)))
+    written.append(write_text_atomic(out / "tables.tex", standalone_latex(tables)))
+    written.append(write_text_atomic(out / "tables.md", "# Results\n\n" + "\n".join(
+        to_markdown(t) for t in tables)))
+    config = {"eval_dir": str(sel.eval_dir), "envs": sel.envs, "methods": sel.methods,
+              "qualities": sel.qualities, "dists": sel.dists, "n_traj": sel.n_traj,
+              "seeds": sel.seeds}
+    missing = [str(p) for p in sel.expected_files() if not p.is_file()]
+    written.append(write_json_atomic(out / "provenance.json", provenance(
+        inputs={str(p): p for p in found}, config=config, missing=missing,
+        tables=[t.name for t in tables])))
+    return written

@@ -1,0 +1,220 @@
+"""Import/export of the original D4MORL pickles; the restricted unpickler."""
+
+from __future__ import annotations
+
+import io
+import os
+import pickle
+
+import numpy as np
+import pytest
+
+from peda.cli import main
+from peda.d4morl_io import (D4MORLFormatError, UnsafePickleError, export_d4morl, import_d4morl,
+                            parse_name, read_pickle, to_original)
+from peda.datasets import Dataset, content_hash, load, save
+
+HOPPER = "MO-Hopper-v2"  # obs 11, actions 3, objectives 2
+
+
+def original_layout(lengths, seed=0, obs_dim=11, act_dim=3, n_obj=2):
+    """A list of trajectory dicts exactly as the authors' pickles hold them."""
+    rng = np.random.default_rng(seed)
+    trajs = []
+    for T in lengths:
+        states = rng.normal(size=(T + 1, obs_dim))
+        w = rng.dirichlet(np.ones(n_obj))
+        term = np.zeros(T, bool)
+        term[-1] = True
+        trajs.append({"observations": states[:-1], "next_observations": states[1:],
+                      "actions": rng.uniform(-1, 1, size=(T, act_dim)),
+                      "raw_rewards": rng.normal(size=(T, n_obj)),
+                      "preference": np.repeat(w[None], T, axis=0), "terminals": term})
+    return trajs
+
+
+def write_pickle(path, obj, protocol=4):
+    with open(path, "wb") as f:
+        pickle.dump(obj, f, protocol=protocol)
+    return path
+
+
+@pytest.mark.parametrize("protocol", [2, 3, 4, 5])
+def test_import_original_layout(tmp_path, protocol):
+    trajs = original_layout([500, 37, 1, 250])
+    src = write_pickle(tmp_path / "MO-Hopper-v2_50000_amateur_wide.pkl", trajs, protocol)
+    ds = load(import_d4morl(src, tmp_path / "x.h5"))
+    assert ds.env_id == HOPPER and ds.meta["quality"] == "amateur" and ds.meta["dist"] == "wide"
+    assert ds.lengths.tolist() == [500, 37, 1, 250]
+    assert ds.meta["content_hash"] == content_hash(ds)
+    assert ds.meta["next_observations_consistent"] == 4
+    for i, t in enumerate(trajs):
+        sl = ds.slice(i)
+        assert np.array_equal(ds.observations[sl], t["observations"].astype(np.float32))
+        assert np.array_equal(ds.actions[sl], t["actions"].astype(np.float32))
+        assert np.array_equal(ds.raw_rewards[sl], t["raw_rewards"])
+        assert np.array_equal(ds.preferences[i], t["preference"][0])
+        assert np.allclose(ds.returns[i], t["raw_rewards"].sum(axis=0))
+        assert np.array_equal(ds.final_observations[i], t["next_observations"][-1].astype(np.float32))
+    # the 500-step trajectory was cut (timeout); the shorter ones terminated
+    last = ds.starts + ds.lengths - 1
+    assert ds.timeouts[last].tolist() == [True, False, False, False]
+    assert ds.terminals[last].tolist() == [False, True, True, True]
+    assert ds.terminals.sum() == 3 and ds.timeouts.sum() == 1
+    assert (ds.policy_ids == -1).all() and (ds.reset_seeds == -1).all()
+
+
+def _our_dataset(lengths, seed=0):
+    """A dataset in our format whose terminals/timeouts follow the 500-step rule."""
+    rng = np.random.default_rng(seed)
+    N = sum(lengths)
+    L = np.array(lengths, np.int64)
+    starts = np.concatenate([[0], np.cumsum(L)[:-1]]).astype(np.int64)
+    rew = rng.normal(size=(N, 2))
+    term = np.zeros(N, bool)
+    tout = np.zeros(N, bool)
+    for s, n in zip(starts, L):
+        (tout if n == 500 else term)[s + n - 1] = True
+    ds = Dataset(HOPPER, rng.normal(size=(N, 11)).astype(np.float32),
+                 rng.uniform(-2, 2, size=(N, 3)).astype(np.float32), rew, term, tout,
+                 rng.dirichlet([1, 1], size=len(L)), np.add.reduceat(rew, starts, axis=0), L,
+                 starts, np.arange(len(L)), np.arange(len(L)) + 100,
+                 rng.normal(size=(len(L), 11)).astype(np.float32),
+                 {"quality": "expert", "dist": "uniform"})
+    return ds.validate()
+
+
+def test_round_trip_export_then_import(tmp_path):
+    ds = _our_dataset([12, 500, 3, 77])
+    save(ds, tmp_path / "ours.h5")
+    pkl = export_d4morl(tmp_path / "ours.h5", tmp_path / "MO-Hopper-v2_4_expert_uniform.pkl")
+    back = load(import_d4morl(pkl, tmp_path / "back.h5"))
+    for name in ("observations", "actions", "raw_rewards", "terminals", "timeouts", "preferences",
+                 "lengths", "starts", "final_observations"):
+        assert np.array_equal(getattr(back, name), getattr(ds, name)), name
+    # returns are not in the original layout: recomputed, equal up to summation order
+    assert np.allclose(back.returns, ds.returns, rtol=1e-12, atol=1e-12)
+    # the exported file is the original layout, readable by plain pickle, in float64
+    with open(pkl, "rb") as f:
+        raw = pickle.load(f)  # our own file, written just above
+    assert isinstance(raw, list) and len(raw) == 4
+    t = raw[1]
+    assert set(t) == {"observations", "next_observations", "actions", "raw_rewards",
+                      "preference", "terminals"}
+    for k in ("observations", "next_observations", "actions", "raw_rewards", "preference"):
+        assert t[k].dtype == np.float64 and t[k].shape[0] == 500
+    assert np.array_equal(t["next_observations"][:-1], t["observations"][1:])
+    assert t["terminals"][-1] and not t["terminals"][:-1].any()
+    assert (t["preference"] == t["preference"][0]).all()
+
+
+def test_export_of_imported_file_reproduces_the_original(tmp_path):
+    trajs = original_layout([20, 500], seed=3)
+    trajs = [{**t, **{k: t[k].astype(np.float32).astype(np.float64)
+                      for k in ("observations", "next_observations", "actions")}} for t in trajs]
+    src = write_pickle(tmp_path / "MO-Hopper-v2_2_expert_narrow.pkl", trajs)
+    h5 = import_d4morl(src, tmp_path / "a.h5")
+    again = to_original(load(h5))
+    for a, b in zip(trajs, again):
+        for k in a:
+            assert np.array_equal(a[k], b[k]), k
+
+
+class _Evil:
+    def __init__(self, marker):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (os.system, (f"touch {self.marker}",))
+
+
+def test_malicious_pickle_is_refused_without_running(tmp_path, capsys):
+    marker = tmp_path / "PWNED"
+    trajs = original_layout([3])
+    trajs[0]["extra"] = _Evil(marker)
+    src = write_pickle(tmp_path / "MO-Hopper-v2_1_expert_uniform.pkl", trajs)
+    with pytest.raises(UnsafePickleError, match=r"refusing to unpickle global '(posix|os|nt)\.system'"):
+        read_pickle(src)
+    assert not marker.exists()
+    out = tmp_path / "out.h5"
+    assert main(["import-d4morl", str(src), "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert "system" in err and "refusing" in err and len(err.strip().splitlines()) == 1
+    assert not marker.exists() and not out.exists()
+
+
+@pytest.mark.parametrize("payload", [
+    pickle.dumps(io.BytesIO(b"x")),                       # an arbitrary class
+    b"cbuiltins\neval\n(V1+1\ntR.",                       # builtins.eval call
+    b"c__builtin__\ngetattr\n.",                          # py2 builtins
+    pickle.dumps(np.random.default_rng(0)),               # numpy, but not an array
+])
+def test_other_globals_are_refused(tmp_path, payload):
+    p = tmp_path / "MO-Hopper-v2_1_expert_uniform.pkl"
+    p.write_bytes(payload)
+    with pytest.raises(UnsafePickleError, match="refusing to unpickle global"):
+        read_pickle(p)
+
+
+def test_object_arrays_and_bad_layouts_are_format_errors(tmp_path):
+    name = "MO-Hopper-v2_1_expert_uniform.pkl"
+    cases = {
+        "dict": ({"observations": np.zeros((2, 11))}, "expected a list"),
+        "empty": ([], "no trajectories"),
+        "missing": ([{k: v for k, v in original_layout([4])[0].items() if k != "actions"}],
+                    "trajectory 0: missing key"),
+        "obsdim": ([{**original_layout([4])[0], "observations": np.zeros((4, 7))}],
+                   r"trajectory 0: 'observations' has shape \(4, 7\), expected \(4, 11\)"),
+        "objarr": ([{**original_layout([4])[0], "actions": np.empty((4, 3), dtype=object)}],
+                   "trajectory 0: 'actions' has dtype object"),
+        "pref": ([{**original_layout([4])[0], "preference": np.array([[1, 0], [0, 1.0]] * 2)}],
+                 "not the same on every row"),
+        "early": ([{**original_layout([4])[0], "terminals": np.array([True, False, False, True])}],
+                  "True before the last row"),
+    }
+    for key, (obj, msg) in cases.items():
+        d = tmp_path / key
+        d.mkdir()
+        src = write_pickle(d / name, obj)
+        with pytest.raises(D4MORLFormatError, match=msg):
+            import_d4morl(src, d / "out.h5")
+        assert not (d / "out.h5").exists(), key
+        assert sorted(p.name for p in d.iterdir()) == [name], key  # no temp file left
+
+
+def test_truncated_pickle_is_a_clear_error(tmp_path):
+    data = pickle.dumps(original_layout([30]), protocol=4)
+    p = tmp_path / "MO-Hopper-v2_1_expert_uniform.pkl"
+    p.write_bytes(data[: len(data) // 2])
+    with pytest.raises(D4MORLFormatError, match="corrupt pickle"):
+        read_pickle(p)
+
+
+def test_file_name_parsing_and_env_override(tmp_path, capsys):
+    assert parse_name("MO-Hopper-v3_50000_amateur_narrow.pkl") == {
+        "env_id": "MO-Hopper-v3", "n_traj": 50000, "quality": "amateur", "dist": "narrow"}
+    with pytest.raises(ValueError, match="pass --env"):
+        parse_name("hopper_data.pkl")
+    src = write_pickle(tmp_path / "data.pkl", original_layout([5]))
+    assert main(["import-d4morl", str(src), "--out", str(tmp_path / "a.h5")]) == 2
+    assert "cannot parse" in capsys.readouterr().err
+    assert main(["import-d4morl", str(src), "--out", str(tmp_path / "a.h5"), "--env", HOPPER,
+                 "--no-progress"]) == 0
+    assert load(tmp_path / "a.h5").n_traj == 1
+    # a file whose shapes do not fit the named env
+    assert main(["import-d4morl", str(src), "--out", str(tmp_path / "b.h5"), "--env",
+                 "MO-Ant-v2", "--no-progress"]) == 2
+    assert "expected (5, 27)" in capsys.readouterr().err
+
+
+def test_export_cli_and_errors(tmp_path, capsys):
+    ds = _our_dataset([4, 6])
+    save(ds, tmp_path / "d.h5")
+    assert main(["export-d4morl", str(tmp_path / "d.h5"), "--out", str(tmp_path / "d.pkl")]) == 0
+    assert len(read_pickle(tmp_path / "d.pkl")) == 2  # our export passes the restricted reader
+    assert main(["export-d4morl", str(tmp_path / "nope.h5"), "--out", str(tmp_path / "e.pkl")]) == 2
+    assert "not found" in capsys.readouterr().err
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    assert main(["export-d4morl", str(tmp_path / "d.h5"), "--out", str(blocker / "e.pkl")]) == 2
+    assert "cannot write output" in capsys.readouterr().err

@@ -1,0 +1,138 @@
+"""Pareto and return-following figures (peda.report.plots): the plotted data, not only files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from peda import cli
+from peda.report import plots as pl
+from peda.report import tables as tb
+from tests.test_tables import ENVS, METHODS, N_TRAJ, SEEDS, _front, hv_value, write_synthetic_results
+
+
+@pytest.fixture
+def results(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    return write_synthetic_results(Path("eval"))
+
+
+def _sel(results, qualities=("expert",)):
+    return tb.Selection(results, ENVS, METHODS, list(qualities), ["uniform"], N_TRAJ, SEEDS)
+
+
+def _axis(fig, prefix):
+    return next(ax for ax in fig.axes if ax.get_title().startswith(prefix))
+
+
+def _scatter(ax, label):
+    return next(c for c in ax.collections if c.get_label() == label)
+
+
+def test_tolerant_dominance():
+    P = np.array([[0, 10], [5, 5], [10, 0], [4, 4], [4.9, 4.9]], dtype=float)
+    # Range 10 per objective, 5 %: beaten by >= 0.5 in both objectives counts as dominated.
+    np.testing.assert_array_equal(pl.dominated_with_tolerance(P, 0.05),
+                                  [False, False, False, True, False])
+    np.testing.assert_array_equal(pl.dominated_with_tolerance(P, 0.0),
+                                  [False, False, False, True, True])
+    with pytest.raises(ValueError, match="tolerance must be >= 0"):
+        pl.dominated_with_tolerance(P, -0.1)
+
+
+def test_pareto_figure_colours_points_over_the_behavior_front():
+    pts = np.array([[0, 10], [5, 5], [10, 0], [4, 4], [4.9, 4.9]], dtype=float)
+    prefs = np.stack([np.linspace(0, 1, 5), 1 - np.linspace(0, 1, 5)], 1)
+    s = pl.SeriesData("MODT(P)", prefs, pts, pts, 3, 3)
+    gone = pl.SeriesData("CQL(P)", None, None, None, 0, 3)
+    B = np.array([[11, 1], [1, 11], [7, 7], [6, 6]], dtype=float)  # (6, 6) is dominated
+    fig = pl.pareto_figure("Hopper, High-H-Expert", [s, gone], B, tolerance=0.05)
+    ax = _axis(fig, "MODT(P)")
+    np.testing.assert_allclose(_scatter(ax, "dominated").get_offsets(), [[4, 4]])
+    np.testing.assert_allclose(_scatter(ax, "non-dominated").get_offsets(), pts[[0, 1, 2, 4]])
+    line = next(ln for ln in ax.lines if ln.get_label() == "B front")
+    np.testing.assert_allclose(np.c_[line.get_xdata(), line.get_ydata()], [[1, 11], [7, 7], [11, 1]])
+    assert "4/5 non-dominated" in ax.get_title()
+    assert "missing" in _axis(fig, "CQL(P)").get_title()  # shown, not dropped
+    assert "5%" in fig.get_suptitle()  # the tolerance is stated
+
+
+def test_pareto_figure_three_objectives():
+    rng = np.random.default_rng(0)
+    pts = rng.uniform(0, 1, (20, 3))
+    s = pl.SeriesData("MORvS(P)", np.full((20, 3), 1 / 3), pts, pts, 1, 1)
+    fig = pl.pareto_figure("Hopper-3obj", [s], pts, tolerance=0.0)
+    ax = _axis(fig, "MORvS(P)")
+    assert ax.name == "3d"
+    dom = _scatter(ax, "dominated")
+    from peda.metrics import pareto_mask
+
+    got = np.stack([np.asarray(a) for a in dom._offsets3d], 1)
+    np.testing.assert_allclose(got, pts[~pareto_mask(pts)])
+
+
+def test_return_following_figure_data():
+    prefs = np.array([[1.0, 0.0], [0.5, 0.5], [0.0, 1.0]])
+    targets = np.array([[100.0, 0.0], [50.0, 60.0], [0.0, 80.0]])
+    achieved = np.array([[90.0, 5.0], [40.0, 40.0], [0.0, 100.0]])
+    s = pl.SeriesData("MORvS(P)", prefs, targets, achieved, 3, 3)
+    fig = pl.return_following_figure("Walker2d", [s], (20.0, 95.0))
+    ax = _axis(fig, "MORvS(P)")
+    off = _scatter(ax, "lattice points").get_offsets()
+    np.testing.assert_allclose(off, [[100, 90], [55, 40], [80, 100]])
+    lines = {ln.get_label(): ln for ln in ax.lines}
+    assert lines["dataset min"].get_xdata()[0] == 20.0
+    assert lines["dataset max"].get_xdata()[0] == 95.0
+    assert "mean |error| 15" in ax.get_title()  # (10 + 15 + 20) / 3
+    fig = pl.return_following_figure("Walker2d", [s], None)
+    assert "dataset range unknown" in fig.get_suptitle()
+
+
+def test_series_are_averaged_over_seeds(results):
+    s = pl.load_series(_sel(results), "modt_p", "MO-Hopper-v2", "expert", "uniform")
+    want = np.mean([_front("MO-Hopper-v2", hv_value("MO-Hopper-v2", "expert", "uniform",
+                                                     "modt_p", k)) for k in SEEDS], axis=0)
+    np.testing.assert_allclose(s.achieved, want)
+    assert s.n_seeds == 3 and s.name == "MODT(P)"
+    partial = pl.load_series(_sel(results), "bc_p", "MO-Swimmer-v2", "expert", "uniform")
+    assert (partial.n_seeds, partial.expected) == (2, 3)
+    assert pl.dataset_range(_sel(results), "MO-Hopper-v2", "expert", "uniform") == (10.0, 90.0)
+
+
+def test_write_plots_files_and_reproducibility(results, tmp_path):
+    # One environment and two methods keep this cheap (matplotlib layout dominates).
+    sel = tb.Selection(results, ["MO-Swimmer-v2"], ["bc_p", "modt_p"], ["expert"], ["uniform"],
+                       N_TRAJ, SEEDS)
+    a = pl.write_plots(sel, tmp_path / "p1", progress=False)
+    b = pl.write_plots(sel, tmp_path / "p2", progress=False)
+    names = sorted(p.name for p in a)
+    assert names == ["pareto_MO-Swimmer-v2_expert_uniform.pdf",
+                     "pareto_MO-Swimmer-v2_expert_uniform.png", "provenance.json",
+                     "return_following_MO-Swimmer-v2_expert_uniform.pdf",
+                     "return_following_MO-Swimmer-v2_expert_uniform.png"]
+    for p, q in zip(sorted(a), sorted(b)):
+        if p.suffix == ".json":
+            continue
+        data = p.read_bytes()
+        assert len(data) > 5000
+        assert data[:4] in (b"\x89PNG", b"%PDF")
+        assert data == q.read_bytes(), f"{p.name} is not reproducible"
+
+
+def test_cli_plots(results, tmp_path, capsys):
+    saved = cli.STAGE_MODULES
+    cli.STAGE_MODULES = ["peda.report.cli"]
+    try:
+        out = tmp_path / "plots"
+        rc = cli.main(["plots", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
+                       "MO-Hopper-v2", "--methods", "modt_p", "--qualities", "amateur",
+                       "--n-traj", str(N_TRAJ), "--tolerance", "0.03", "--no-progress"])
+        assert rc == 0
+        assert (out / "pareto_MO-Hopper-v2_amateur_uniform.pdf").is_file()
+        rc = cli.main(["plots", "--eval-dir", str(results), "--envs", "MO-Nope-v0",
+                       "--methods", "modt_p"])
+        assert rc == 2 and "unknown environment 'MO-Nope-v0'" in capsys.readouterr().err
+    finally:
+        cli.STAGE_MODULES = saved

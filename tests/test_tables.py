@@ -1,0 +1,269 @@
+"""The result tables (peda.report.tables): golden files on a small synthetic results set."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import types
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from peda import cli
+from peda.report import tables as tb
+
+GOLDEN = Path(__file__).parent / "golden"
+#: Set PEDA_UPDATE_GOLDEN=1 to rewrite the golden files (then review the diff).
+UPDATE = os.environ.get("PEDA_UPDATE_GOLDEN") == "1"
+
+ENVS = ["MO-Swimmer-v2", "MO-Hopper-v2"]  # given out of paper order on purpose
+METHODS = ["my_method", "bc_p", "modt_p", "morvs_p"]  # ditto; my_method is a user's method
+SEEDS = [0, 1, 2]
+N_TRAJ = 100
+#: Unscaled hypervolumes (seed 0), per env, quality, method; seeds 1 and 2 are +-1 %.
+HV = {
+    ("MO-Hopper-v2", "expert"): {"behavior": 2.09e7, "modt_p": 2.00e7, "morvs_p": 2.02e7,
+                                 "bc_p": 1.23e7, "my_method": 0.5e7},
+    ("MO-Hopper-v2", "amateur"): {"behavior": 1.97e7, "modt_p": 1.81e7, "morvs_p": 1.76e7,
+                                  "bc_p": 1.35e7, "my_method": 1.0e7},
+    ("MO-Swimmer-v2", "expert"): {"behavior": 3.25e4, "modt_p": 3.15e4, "morvs_p": 3.24e4,
+                                  "bc_p": 3.24e4, "my_method": 1.0e4},
+    ("MO-Swimmer-v2", "amateur"): {"behavior": 2.11e4, "modt_p": 1.67e4, "morvs_p": 2.79e4,
+                                   "bc_p": 2.82e4, "my_method": 2.0e4},
+}
+#: Sparsity = this factor times the env's sparsity scale, times (1 + 10 % per seed).
+SP = {"behavior": 1.0, "modt_p": 8.26, "morvs_p": 6.50, "bc_p": 46.2, "my_method": 0.58}
+SEED_DELTA = {0: 0.0, 1: 0.01, 2: -0.01}
+#: Results left out of the synthetic set: (method, env, quality, dist, seed or None for all).
+ABSENT = {("bc_p", "MO-Swimmer-v2", "expert", "uniform", 2),
+          ("my_method", "MO-Hopper-v2", "amateur", "uniform", None),
+          ("behavior", "MO-Swimmer-v2", "amateur", "narrow", None)}
+
+
+def _absent(method, env, quality, dist, seed):
+    return (method, env, quality, dist, seed) in ABSENT or (method, env, quality, dist, None) in ABSENT
+
+
+def hv_value(env, quality, dist, method, seed):
+    drop = 0.8 if dist == "narrow" else 1.0  # Low-H data hurts (paper, Appendix F)
+    return HV[(env, quality)][method] * drop * (1 + SEED_DELTA.get(seed, 0.0))
+
+
+def _front(env, hv, n=5):
+    """Points of a quarter circle-ish front scaled so that the set has a given size."""
+    t = np.linspace(0.05, 0.95, n) * np.pi / 2
+    return math.sqrt(hv) * np.stack([np.cos(t), np.sin(t)], 1)
+
+
+def write_synthetic_results(eval_dir: Path, dists=("uniform",), with_arrays: bool = True) -> Path:
+    """A results tree laid out like results/eval, with known metrics (and small npz files)."""
+    from peda.evaluate import _npz_bytes
+    from peda.report.tables import row_scale
+
+    for env in ENVS:
+        for quality in ("expert", "amateur"):
+            for dist in dists:
+                ds = f"{env}_{N_TRAJ}_{quality}_{dist}"
+                for method in ["behavior", *METHODS]:
+                    seeds = [None] if method == "behavior" else SEEDS
+                    for seed in seeds:
+                        if _absent(method, env, quality, dist, seed):
+                            continue
+                        hv = hv_value(env, quality, dist, method, seed)
+                        sp = SP[method] * row_scale("sparsity", env) * (1 + 10 * SEED_DELTA.get(seed, 0))
+                        path = (eval_dir / "behavior" / f"{ds}.json" if method == "behavior"
+                                else eval_dir / method / ds / f"seed{seed}.json")
+                        path.parent.mkdir(parents=True, exist_ok=True)
+                        rec = {"env_id": env, "method": method, "dataset": ds, "seed": seed,
+                               "n_points": 5, "episodes": 1, "aggregate": "median",
+                               "metrics": {"hypervolume": hv, "sparsity": sp,
+                                           "expected_utility": 1.0, "cardinality": 5,
+                                           "return_following_error": 0.0}}
+                        if method == "behavior":
+                            rec["dataset_returns"] = {"weighted_return_min": 10.0,
+                                                      "weighted_return_max": 90.0}
+                        path.write_text(json.dumps(rec))
+                        if with_arrays:
+                            prefs = np.stack([np.linspace(0, 1, 5), 1 - np.linspace(0, 1, 5)], 1)
+                            agg = _front(env, hv)
+                            path.with_suffix(".npz").write_bytes(_npz_bytes({
+                                "prefs": prefs, "targets": agg * 1.1, "returns": agg[:, None, :],
+                                "aggregated": agg, "lengths": np.full((5, 1), 500)}))
+    return eval_dir
+
+
+def _selection(eval_dir, dists=("uniform",), methods=METHODS):
+    return tb.Selection(eval_dir, ENVS, list(methods), ["expert", "amateur"], list(dists),
+                        N_TRAJ, SEEDS)
+
+
+@pytest.fixture
+def results(tmp_path, monkeypatch):
+    # Relative, as a user passes it: footnotes print the paths as given.
+    monkeypatch.chdir(tmp_path)
+    return write_synthetic_results(Path("eval"), dists=("uniform", "narrow"))
+
+
+def _compare_golden(out_dir: Path, names):
+    GOLDEN.mkdir(exist_ok=True)
+    for name in names:
+        got = (out_dir / name).read_text()
+        gold = GOLDEN / name
+        if UPDATE:
+            gold.write_text(got)
+        assert gold.is_file(), f"golden file {gold} missing (run with PEDA_UPDATE_GOLDEN=1)"
+        assert got == gold.read_text(), f"{name} differs from {gold}"
+
+
+GOLDEN_TABLES = ["hv_expert_uniform", "sp_amateur_uniform", "hv_share_expert_uniform", "hv_dists"]
+
+
+def test_tables_match_golden_files(results, tmp_path):
+    out = tmp_path / "tables"
+    tb.write_tables(_selection(results, ("uniform", "narrow")), out)
+    _compare_golden(out, [f"{t}.{ext}" for t in GOLDEN_TABLES for ext in ("tex", "md", "csv")])
+
+
+def _csv_rows(path):
+    with open(path, newline="") as f:
+        return {r[next(iter(r))]: r for r in csv.DictReader(f)}
+
+
+def test_layout_order_scales_and_standard_errors(results, tmp_path):
+    out = tmp_path / "tables"
+    tb.write_tables(_selection(results), out)
+    md = (out / "hv_expert_uniform.md").read_text().splitlines()
+    header = next(line for line in md if line.startswith("| Environment"))
+    # B first, the paper's methods in the paper's order, then the user's method.
+    assert [c.strip() for c in header.strip("|").split("|")] == [
+        "Environment", "B", "MODT(P)", "MORvS(P)", "BC(P)", "my_method"]
+    rows = [line for line in md if line.startswith("| Hopper") or line.startswith("| Swimmer")]
+    assert rows[0].startswith("| Hopper (×10^7)") and rows[1].startswith("| Swimmer (×10^4)")
+    # The CSV holds the raw numbers: mean and standard error over the three seeds.
+    r = _csv_rows(out / "hv_expert_uniform.csv")["Hopper"]
+    vals = [hv_value("MO-Hopper-v2", "expert", "uniform", "morvs_p", s) for s in SEEDS]
+    assert float(r["MORvS(P) mean"]) == pytest.approx(np.mean(vals))
+    assert float(r["MORvS(P) se"]) == pytest.approx(np.std(vals, ddof=1) / math.sqrt(3))
+    assert r["MORvS(P) n"] == "3" and r["B n"] == "1" and r["B se"] == ""
+    # Scaled cell: 2.02e7 / 1e7 = 2.02, se 2.02 * 0.01 / sqrt(3) = 0.0117 -> 0.01; best: bold.
+    assert "**2.02 ± 0.01**" in rows[0]
+    sp = (out / "sp_expert_uniform.md").read_text()
+    # Sparsity: lower is better -> my_method (0.58, +-10 % per seed) is bold; Swimmer is x1.
+    assert "| Swimmer (×1) |" in sp and "**0.58 ± 0.03**" in sp
+
+
+def test_missing_results_are_shown_not_dropped(results, tmp_path):
+    out = tmp_path / "tables"
+    tb.write_tables(_selection(results), out)
+    md = (out / "hv_amateur_uniform.md").read_text()
+    hopper = next(line for line in md.splitlines() if line.startswith("| Hopper"))
+    assert hopper.rstrip().endswith("missing (a) |")
+    assert "(a) my_method, Hopper High-H-Amateur: no result for seeds 0, 1, 2" in md
+    assert "my_method/MO-Hopper-v2_100_amateur_uniform/seed{S}.json" in md
+    # A cell from fewer seeds than selected says so, and uses the seeds it has.
+    ex = (out / "hv_expert_uniform.md").read_text()
+    swim = next(line for line in ex.splitlines() if line.startswith("| Swimmer"))
+    assert "**3.26 ± 0.02** (a)" in swim  # bc_p seeds 0, 1 only: (3.24 + 3.2724) / 2
+    assert "no result for seed 2" in ex
+    tex = (out / "hv_amateur_uniform.tex").read_text()
+    assert r"missing$^{a}$" in tex and r"my\_method" in tex
+    # Share of B is missing where B is.
+    sh = (out / "hv_share_amateur_uniform.csv").read_text()
+    assert "Hopper" in sh
+
+
+def test_share_of_b_per_seed(results, tmp_path):
+    out = tmp_path / "tables"
+    tb.write_tables(_selection(results), out)
+    r = _csv_rows(out / "hv_share_expert_uniform.csv")["Hopper"]
+    b = hv_value("MO-Hopper-v2", "expert", "uniform", "behavior", None)
+    shares = [100 * hv_value("MO-Hopper-v2", "expert", "uniform", "modt_p", s) / b for s in SEEDS]
+    assert float(r["MODT(P) mean"]) == pytest.approx(np.mean(shares))
+    assert float(r["MODT(P) se"]) == pytest.approx(np.std(shares, ddof=1) / math.sqrt(3))
+    assert "B mean" not in r  # no B column in the share table
+
+
+def test_dists_table_only_with_wide_or_narrow(results, tmp_path):
+    names = [t.name for t in tb.build_tables(_selection(results))]
+    assert "hv_dists" not in names and "hv_expert_uniform" in names
+    t = tb.dists_table(_selection(results, ("uniform", "narrow")))
+    assert [r.label for r in t.rows][:4] == ["Hopper High-H-Expert", "Hopper Low-H-Expert",
+                                            "Hopper High-H-Amateur", "Hopper Low-H-Amateur"]
+    low = t.rows[1].cells["MORvS(P)"].mean
+    assert low == pytest.approx(0.8 * np.mean([hv_value("MO-Hopper-v2", "expert", "uniform",
+                                                          "morvs_p", s) for s in SEEDS]))
+
+
+def test_display_name_of_a_registered_new_method(monkeypatch):
+    mod = types.ModuleType("peda.methods")
+
+    def get_method(name):
+        if name == "newm_p":
+            return types.SimpleNamespace(display="NewM(P)")
+        raise ValueError(f"unknown method {name!r}")
+
+    mod.get_method = get_method
+    monkeypatch.setitem(sys.modules, "peda.methods", mod)
+    assert tb.display_name("newm_p") == "NewM(P)"
+    assert tb.display_name("other") == "other"
+    assert tb.display_name("morvs_p") == "MORvS(P)"
+    assert tb.method_order(["newm_p", "cql", "modt_p"]) == ["modt_p", "cql", "newm_p"]
+
+
+def test_bad_selection_and_inconsistent_results(tmp_path, results):
+    with pytest.raises(FileNotFoundError, match="no evaluation results under"):
+        tb.write_tables(_selection(tmp_path / "nothing"), tmp_path / "t")
+    with pytest.raises(ValueError, match="'behavior' is the B column"):
+        _selection(results, methods=["behavior", "modt_p"])
+    with pytest.raises(ValueError, match="unknown preference distribution 'flat'"):
+        _selection(results, ("flat",))
+    # A result file of another environment placed under this dataset's name.
+    p = results / "modt_p" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform" / "seed0.json"
+    rec = json.loads(p.read_text())
+    rec["env_id"] = "MO-Swimmer-v2"
+    p.write_text(json.dumps(rec))
+    with pytest.raises(ValueError, match="holds a result for MO-Swimmer-v2, expected MO-Hopper-v2"):
+        tb.write_tables(_selection(results), tmp_path / "t")
+
+
+def test_latex_compiles_when_tex_is_installed(results, tmp_path):
+    engine = shutil.which("pdflatex") or shutil.which("lualatex")
+    if engine is None:
+        pytest.skip("no TeX engine installed")
+    out = tmp_path / "tables"
+    tb.write_tables(_selection(results, ("uniform", "narrow")), out)
+    r = subprocess.run([engine, "-interaction=nonstopmode", "-halt-on-error", "tables.tex"],
+                       cwd=out, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout[-2000:]
+
+
+def test_cli_tables(results, tmp_path, capsys):
+    saved = cli.STAGE_MODULES
+    cli.STAGE_MODULES = ["peda.report.cli"]
+    try:
+        out = tmp_path / "t"
+        rc = cli.main(["tables", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
+                       *ENVS, "--methods", *METHODS, "--qualities", "expert", "--dists",
+                       "uniform", "--n-traj", str(N_TRAJ), "--seeds", "0", "1", "2"])
+        assert rc == 0
+        assert {p.name for p in out.iterdir()} >= {"hv_expert_uniform.tex", "tables.tex",
+                                                  "tables.md", "provenance.json"}
+        assert not (out / "hv_amateur_uniform.md").exists()  # quality not selected
+        prov = json.loads((out / "provenance.json").read_text())
+        assert len(prov["inputs"]) == 2 * (1 + 4 * 3) - 1  # one bc_p seed is absent
+        rc = cli.main(["tables", "--eval-dir", str(tmp_path / "none"), "--envs", *ENVS,
+                       "--methods", "modt_p", "--out-dir", str(out)])
+        err = capsys.readouterr().err
+        assert rc == 2 and "no evaluation results under" in err
+    finally:
+        cli.STAGE_MODULES = saved
+
+
+def test_stage_modules_registered():
+    assert "peda.evaluate" in cli.STAGE_MODULES and "peda.report.cli" in cli.STAGE_MODULES
