@@ -38,22 +38,25 @@ def test_shipped_ensemble_loads_and_is_documented(env_id):
 
 @pytest.mark.parametrize("env_id", ENV_IDS)
 def test_shipped_policies_reproduce_their_recorded_returns(env_id):
-    """Roll out a few shipped policies for one evaluation episode each.
+    """Replay evaluation episode 0 of a few shipped policies, in a different batch.
 
-    The ensemble's G is the mean of 5 episodes with reset seeds 10000..10004; episode 0 must
-    lie within the recorded spread (for 5 samples, |x - mean| <= 2 std). A stale or
+    ``G_episodes[:, e]`` was measured with reset seed ``eval_seed + e``; acting is row-
+    independent and MuJoCo deterministic, so the replay must match to rounding. A stale or
     mismatched artifact (weights, normalisation, model or reward changed) fails.
     """
     ens = load_ensemble(env_id, root=ROOT)
+    assert ens.G_episodes is not None
+    np.testing.assert_allclose(ens.G_episodes.mean(axis=1), ens.G, rtol=1e-12, atol=1e-9)
     ids = np.unique(np.linspace(0, ens.n_policies - 1, 3).round().astype(int))
     env = BatchedEnv(env_id, len(ids))
-    obs = env.reset(np.full(len(ids), 10_000))
+    obs = env.reset(np.full(len(ids), ens.meta["eval_seed"]))
     ret = np.zeros((len(ids), ens.n_obj))
     while not env.done.all():
         obs, r, *_ = env.step(ens.act(obs, ids))
         ret += r
-    tol = 2 * ens.G_std[ids] + 1e-6 * np.abs(ens.G[ids]) + 1e-6
-    assert (np.abs(ret - ens.G[ids]) <= tol).all(), (ret, ens.G[ids], ens.G_std[ids])
+    np.testing.assert_allclose(ret, ens.G_episodes[ids, 0], rtol=1e-9, atol=1e-6)
+    # and within the recorded spread of the 5-episode mean (|x - mean| <= 2 std for 5 samples)
+    assert (np.abs(ret - ens.G[ids]) <= 2 * ens.G_std[ids] + 1e-6).all()
 
 
 def _hand_ensemble(G):

@@ -141,31 +141,11 @@ class ActionRule:
 def rowwise_act(ens, obs, policy_ids) -> np.ndarray:
     """Unclipped deterministic actions of ``ens``, each row computed independently.
 
-    The same network as :meth:`Ensemble.act` (its normalisation, float32 64-64 tanh MLP)
-    but with ``einsum`` instead of BLAS: BLAS kernels sum in an order that depends on how
-    many rows share the call, so a row's last bits (and, through MuJoCo's chaos, its whole
-    trajectory) would depend on the batch size. Here a row's result depends on that row
-    only, which is what makes collection independent of the batch size.
+    :meth:`Ensemble.act` computes every row on its own (no BLAS), so a row's result does not
+    depend on how many rows share the call; that is what makes collection independent of
+    the batch size. The rule clips last, so the policy output is taken unclipped.
     """
-    obs = np.atleast_2d(np.asarray(obs, dtype=np.float64))
-    ids = np.asarray(policy_ids, dtype=np.int64).reshape(-1)
-    x_all = ens.normalize(obs, ids).astype(np.float32)
-    out = np.empty((obs.shape[0], ens.act_dim), dtype=np.float32)
-    order = np.argsort(ids, kind="stable")
-    sorted_ids = ids[order]
-    bounds = np.flatnonzero(np.diff(sorted_ids)) + 1
-    last = len(ens.layers) - 1
-    for rows in np.split(order, bounds):
-        if rows.size == 0:
-            continue
-        pid = int(ids[rows[0]])
-        h = x_all[rows]
-        for k, (w, b) in enumerate(ens.layers):
-            h = np.einsum("ij,kj->ik", h, w[pid]) + b[pid]
-            if k < last:
-                h = np.tanh(h)
-        out[rows] = h
-    return out.astype(np.float64)
+    return ens.act(obs, policy_ids, clip=False)
 
 
 def trajectory_streams(seed: int, index: int) -> tuple[np.random.Generator, int, np.random.Generator]:

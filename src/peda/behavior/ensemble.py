@@ -53,6 +53,9 @@ class Ensemble:
     meta: dict = field(default_factory=dict)
     action_low: np.ndarray | None = None
     action_high: np.ndarray | None = None
+    #: (P, episodes, n_obj) returns of every evaluation episode (episode e: reset seed
+    #: ``meta["eval_seed"] + e``), so any episode can be replayed exactly.
+    G_episodes: np.ndarray | None = None
 
     def __post_init__(self):
         self.G = np.asarray(self.G, dtype=np.float64)
@@ -99,8 +102,11 @@ class Ensemble:
     def act(self, obs, policy_ids, clip: bool = True) -> np.ndarray:
         """Deterministic actions of policies ``policy_ids`` (one per row) on ``obs``.
 
-        Rows are grouped by policy so each group costs one small matmul per layer; this is
-        the same computation as the trained torch policy's mean action, in float32.
+        The trained torch policy's mean action, in float32. Each row is computed on its own
+        (``einsum``, not BLAS): BLAS kernels sum in an order that depends on how many rows
+        share a call, and MuJoCo amplifies a last-bit difference into a different
+        trajectory, so with BLAS a rollout would depend on the batch it ran in. Rows are
+        grouped by policy so a group costs one small contraction per layer.
         """
         obs = np.atleast_2d(np.asarray(obs, dtype=np.float64))
         ids = np.asarray(policy_ids, dtype=np.int64).reshape(-1)
@@ -111,12 +117,16 @@ class Ensemble:
                              f"ensemble expects {self.obs_dim}")
         x_all = self.normalize(obs, ids).astype(np.float32)
         out = np.empty((obs.shape[0], self.act_dim), dtype=np.float32)
-        for pid in np.unique(ids).tolist():
-            rows = np.flatnonzero(ids == pid)
+        order = np.argsort(ids, kind="stable")
+        bounds = np.flatnonzero(np.diff(ids[order])) + 1
+        last = len(self.layers) - 1
+        for rows in np.split(order, bounds):
+            if rows.size == 0:
+                continue
+            pid = int(ids[rows[0]])
             h = x_all[rows]
-            last = len(self.layers) - 1
             for k, (w, b) in enumerate(self.layers):
-                h = h @ w[pid].T + b[pid]
+                h = np.einsum("ij,kj->ik", h, w[pid]) + b[pid]
                 if k < last:
                     h = np.tanh(h)
             out[rows] = h
@@ -132,6 +142,8 @@ class Ensemble:
         directory.mkdir(parents=True, exist_ok=True)
         arrays = {"obs_mean": self.obs_mean, "obs_var": self.obs_var,
                   "G": self.G, "G_std": self.G_std}
+        if self.G_episodes is not None:
+            arrays["G_episodes"] = self.G_episodes
         for k, (w, b) in enumerate(self.layers):
             arrays[f"layer{k}.weight"] = w.astype(np.float32)
             arrays[f"layer{k}.bias"] = b.astype(np.float32)
@@ -192,7 +204,8 @@ def load_ensemble(env_id: str, root: str | os.PathLike | None = None,
     ens = Ensemble(env_id, layers, arrays["obs_mean"], arrays["obs_var"], arrays["G"],
                    arrays["G_std"], records=meta.get("policies", []), meta=meta,
                    action_low=model.actuator_ctrlrange[:, 0].copy(),
-                   action_high=model.actuator_ctrlrange[:, 1].copy())
+                   action_high=model.actuator_ctrlrange[:, 1].copy(),
+                   G_episodes=arrays.get("G_episodes"))
     if ens.obs_dim != task.obs_dim or ens.n_obj != task.n_obj or ens.act_dim != model.nu:
         raise EnsembleError(f"{npz_path} does not fit {env_id}: obs {ens.obs_dim}, objectives "
                             f"{ens.n_obj}, actions {ens.act_dim}")

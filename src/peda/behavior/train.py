@@ -135,12 +135,16 @@ def ensemble_from_arrays(env_id: str, items: list[dict], G=None, G_std=None, rec
                     action_high=m.actuator_ctrlrange[:, 1].copy())
 
 
-def evaluate_policies(ens: Ensemble, episodes: int = 5, seed: int = 10_000,
-                      progress: bool = False) -> tuple[np.ndarray, np.ndarray]:
-    """Mean and std of the undiscounted return vector of every policy of ``ens``.
+EVAL_SEED = 10_000
+
+
+def evaluate_episodes(ens: Ensemble, episodes: int = 5, seed: int = EVAL_SEED,
+                      progress: bool = False) -> np.ndarray:
+    """Undiscounted return vectors ``(P, episodes, n_obj)`` of every policy of ``ens``.
 
     All policies x episodes run in lockstep in one :class:`BatchedEnv`; episode ``e`` of
-    every policy uses reset seed ``seed + e`` (common random numbers across policies).
+    every policy uses reset seed ``seed + e`` (common random numbers across policies). The
+    ensemble acts row by row, so the result does not depend on the batch.
     """
     P = ens.n_policies
     env = BatchedEnv(ens.env_id, P * episodes)
@@ -157,7 +161,13 @@ def evaluate_policies(ens: Ensemble, episodes: int = 5, seed: int = 10_000,
             break
         obs, r, *_ = env.step(ens.act(obs, ids))
         returns += r
-    R = returns.reshape(P, episodes, ens.n_obj)
+    return returns.reshape(P, episodes, ens.n_obj)
+
+
+def evaluate_policies(ens: Ensemble, episodes: int = 5, seed: int = EVAL_SEED,
+                      progress: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Mean and std over episodes of :func:`evaluate_episodes`."""
+    R = evaluate_episodes(ens, episodes, seed, progress)
     return R.mean(axis=1), R.std(axis=1)
 
 
@@ -340,33 +350,49 @@ class BehaviorTrainer:
             bar.close()
 
     def build_ensemble(self) -> Ensemble:
-        """Keep the non-dominated archive members (thinned to ``max_policies``) and ship them."""
+        """Keep the non-dominated archive members (thinned to ``max_policies``) and ship them.
+
+        The candidates are re-evaluated together (same seeds, row-independent acting) and
+        filtered again, so the shipped G and per-episode returns are exactly what a replay
+        of the shipped files gives.
+        """
         archive = self.state["archive"]
         if not archive:
             raise RuntimeError(f"no archived policies in {self.work}")
-        G = np.array([a["G"] for a in archive])
-        keep = np.flatnonzero(pareto_mask(G))
-        keep = keep[pareto_thin(G[keep], self.cfg.max_policies)]
-        items, records = [], []
-        for j, i in enumerate(keep.tolist()):
-            a = archive[i]
-            with np.load(self.work / a["file"], allow_pickle=False) as z:
+        G_arch = np.array([a["G"] for a in archive])
+        cand = np.flatnonzero(pareto_mask(G_arch))
+        cand = cand[pareto_thin(G_arch[cand], self.cfg.max_policies)]
+        items = []
+        for i in cand.tolist():
+            with np.load(self.work / archive[i]["file"], allow_pickle=False) as z:
                 items.append({k: z[k] for k in z.files})
-            records.append({"id": j, "weight": a["weight"], "G": a["G"], "G_std": a["G_std"],
-                            "train_steps": a["steps"], "weight_index": a["weight_index"],
-                            "archive_file": a["file"],
-                            "obs_norm": "running mean/var of the training run; arrays in policies.npz"})
+        R = evaluate_episodes(ensemble_from_arrays(self.cfg.env_id, items), self.cfg.eval_episodes)
+        G, G_std = R.mean(axis=1), R.std(axis=1)
+        nd = np.flatnonzero(pareto_mask(G))
+        records = []
+        for j, k in enumerate(nd.tolist()):
+            a = archive[int(cand[k])]
+            records.append({"id": j, "weight": a["weight"], "G": G[k].tolist(),
+                            "G_std": G_std[k].tolist(), "train_steps": a["steps"],
+                            "weight_index": a["weight_index"], "archive_file": a["file"],
+                            "obs_norm": "running mean/var of the training run (policies.npz)"})
         total_steps = int(sum(w["steps"] for w in self.state["weights"].values()))
         meta = {
             "n_archived": len(archive),
-            "n_nondominated": int(pareto_mask(G).sum()),
+            "n_nondominated_archive": int(pareto_mask(G_arch).sum()),
+            "eval_seed": EVAL_SEED, "eval_episodes": self.cfg.eval_episodes,
             "total_env_steps": total_steps,
+            "steps_per_weight": {str(k): v["steps"] for k, v in sorted(self.state["weights"].items())},
             "training_wall_s": round(self.state["wall_s"], 1),
+            "complete": all(v["steps"] >= self.cfg.steps_per_weight
+                            for v in self.state["weights"].values())
+                        and len(self.state["weights"]) == len(self.weights),
             "config": self._config_json(),
             "provenance": provenance(),
         }
-        ens = ensemble_from_arrays(self.cfg.env_id, items, G[keep],
-                                   np.array([archive[i]["G_std"] for i in keep]), records, meta)
+        ens = ensemble_from_arrays(self.cfg.env_id, [items[k] for k in nd], G[nd], G_std[nd],
+                                   records, meta)
+        ens.G_episodes = R[nd]
         ens.save(self.out)
         self.log(f"[{self.cfg.env_id}] ensemble: {ens.n_policies} policies "
                  f"({len(archive)} archived, {total_steps} env steps) -> {self.out}")
