@@ -15,6 +15,14 @@ import sys
 #: Modules that define ``add_cli(subparsers)``; each registers one or more subcommands.
 STAGE_MODULES = [
     "peda.behavior.cli",
+    "peda.train",
+    "peda.collect",
+    "peda.variants",
+    "peda.d4morl_io",
+    "peda.report.dataset_stats",
+    "peda.evaluate",
+    "peda.report.cli",
+    "peda.workflow",
 ]
 
 

@@ -1,0 +1,160 @@
+"""Training speed of every PEDA method: steps/s and samples/s per method and profile.
+
+    python benchmarks/train_speed.py                       # default (CPU) profile, 1 thread
+    python benchmarks/train_speed.py --profile paper       # the paper's sizes (batch 64)
+    python benchmarks/train_speed.py --methods morvs_p --set bf16=true --threads 1
+    python benchmarks/train_speed.py --dataset data/d4morl/ENV/NAME.h5
+
+Times ``learner.update(learner.sample(gen))`` (sampling included, as the trainer runs it)
+after a few warm-up steps, on a synthetic dataset of the environment's shapes (or a real
+dataset with ``--dataset``); also reports the share of each step spent sampling and the
+time of one batched ``policy.act`` over ``--act-rows`` episodes (the evaluator's call).
+Prints a markdown table (for docs/benchmarks.md) and, with ``--json``, writes the numbers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import time
+
+import numpy as np
+
+
+def synthetic_dataset(env_id: str, n_traj: int = 200, length: int = 200, seed: int = 0):
+    """Random trajectories with ``env_id``'s shapes (speed depends on shapes only)."""
+    from peda.datasets import Dataset
+    from peda.envs import get_task
+    from peda.methods.data import env_action_bounds
+
+    task = get_task(env_id)
+    low, high = env_action_bounds(env_id)
+    rng = np.random.default_rng(seed)
+    N = n_traj * length
+    lengths = np.full(n_traj, length, np.int64)
+    starts = np.arange(n_traj, dtype=np.int64) * length
+    prefs = rng.dirichlet(np.ones(task.n_obj), n_traj)
+    rew = rng.normal(size=(N, task.n_obj))
+    term = np.zeros(N, bool)
+    term[starts + length - 1] = True
+    return Dataset(env_id, rng.normal(size=(N, task.obs_dim)).astype(np.float32),
+                   rng.uniform(low, high, (N, low.shape[0])).astype(np.float32), rew, term,
+                   np.zeros(N, bool), prefs, np.add.reduceat(rew, starts, axis=0), lengths, starts,
+                   np.zeros(n_traj, np.int64), np.arange(n_traj, dtype=np.int64),
+                   np.zeros((n_traj, task.obs_dim), np.float32), {"name": "synthetic"})
+
+
+def measure(method: str, ds, profile: str, overrides: list, steps: int, warmup: int,
+            device: str, seed: int = 0, act_rows: int = 0) -> dict:
+    import tempfile
+
+    import torch
+
+    from peda.train import Trainer
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tr = Trainer(method, ds, None, seed, tmp, overrides, profile, device, None, False, False)
+    cfg = tr.cfg
+    torch.manual_seed(seed)
+    gen = torch.Generator().manual_seed(seed)
+    learner = tr.spec.learner_cls(cfg, tr.data, tr.device)
+    learner.train(True)
+    sync = torch.cuda.synchronize if tr.device.type == "cuda" else (lambda: None)
+    for _ in range(warmup):
+        learner.update(learner.sample(gen))
+    sync()
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        learner.update(learner.sample(gen))
+    sync()
+    dt = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        learner.sample(gen)
+    sync()
+    ds_t = time.perf_counter() - t0
+    act_ms = measure_act(tr, learner, act_rows) if act_rows else None
+    return {"method": method, "profile": profile, "hidden": cfg.hidden, "batch": cfg.batch_size,
+            "bf16": cfg.bf16, "steps_per_s": steps / dt, "samples_per_s": steps * cfg.batch_size / dt,
+            "sample_share": ds_t / dt, "run_steps": cfg.steps,
+            "est_run_s": cfg.steps / (steps / dt), "optimizer": learner.optimizer_kind,
+            "act_rows": act_rows, "act_ms": act_ms}
+
+
+def measure_act(tr, learner, rows: int, calls: int = 5) -> float:
+    """Milliseconds per batched ``policy.act`` of ``rows`` episodes (full context)."""
+    import torch
+
+    spec, ds = tr.spec, tr.ds
+    meta = {"env_id": ds.env_id, "method": spec.name,
+            "dims": {"obs_dim": ds.obs_dim, "act_dim": ds.act_dim, "n_obj": ds.n_obj},
+            "config": tr.cfg.to_dict(), "normalisation": tr.norm.to_json()}
+    pol = spec.policy_cls(meta, learner.export(), tr.device)
+    rng = np.random.default_rng(0)
+    prefs = rng.dirichlet(np.ones(ds.n_obj), rows)
+    pol.reset(prefs, np.full((rows, ds.n_obj), 1000.0))
+    obs = rng.normal(size=(rows, ds.obs_dim)).astype(np.float32)
+    last = np.zeros((rows, ds.n_obj))
+    # Steady state: a full context (the buffers have their full size from reset; the
+    # step count decides how much of them is used).
+    pol.t = getattr(tr.cfg, "context", 0)
+    pol.act(obs, last)
+    t0 = time.perf_counter()
+    for _ in range(calls):
+        pol.act(obs, last)
+    if tr.device.type == "cuda":
+        torch.cuda.synchronize()
+    return 1000 * (time.perf_counter() - t0) / calls
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--env", default="MO-Hopper-v2")
+    ap.add_argument("--dataset", default=None, help="a real dataset .h5 instead of synthetic")
+    ap.add_argument("--methods", nargs="*", default=None)
+    ap.add_argument("--profile", choices=("default", "paper"), default="default")
+    ap.add_argument("--set", dest="overrides", action="append", default=[])
+    ap.add_argument("--steps", type=int, default=None, help="timed steps (default: per method)")
+    ap.add_argument("--warmup", type=int, default=3)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--device", default="cpu")
+    ap.add_argument("--act-rows", type=int, default=2505,
+                    help="also time policy.act on this many rows (0: skip; 2505 = 501 x 5)")
+    ap.add_argument("--json", default=None, help="write the rows to this JSON file")
+    args = ap.parse_args(argv)
+
+    import torch
+
+    from peda import datasets
+    from peda.methods import METHODS
+
+    torch.set_num_threads(args.threads)
+    ds = datasets.load(args.dataset) if args.dataset else synthetic_dataset(args.env)
+    methods = args.methods or ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
+    rows = []
+    print(f"# {ds.env_id}, profile {args.profile}, {args.threads} thread(s), {args.device}, "
+          f"torch {torch.__version__}, {platform.processor() or platform.machine()}")
+    print("| method | hidden | batch | bf16 | steps/s | samples/s | sampling | run steps | est. run s "
+          f"| act ms ({args.act_rows} rows) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for m in methods:
+        if m not in METHODS:
+            raise SystemExit(f"unknown method {m!r}; known: {', '.join(sorted(METHODS))}")
+        slow = m.startswith("modt") or args.profile == "paper" and m.startswith("cql")
+        n = args.steps or (10 if slow and args.profile == "paper" else 30 if slow else 200)
+        r = measure(m, ds, args.profile, args.overrides, n, args.warmup, args.device,
+                    act_rows=args.act_rows)
+        rows.append(r)
+        print(f"| {m} | {r['hidden']} | {r['batch']} | {r['bf16']} | {r['steps_per_s']:.1f} | "
+              f"{r['samples_per_s']:.0f} | {100 * r['sample_share']:.0f}% | {r['run_steps']} | "
+              f"{r['est_run_s']:.1f} | "
+              f"{'-' if r['act_ms'] is None else format(r['act_ms'], '.1f')} |", flush=True)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"env": ds.env_id, "threads": args.threads, "rows": rows}, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,67 @@
+# Default workflow config: the whole benchmark at CPU size, for this 2-core machine.
+#   snakemake --profile profiles/default          (or: dvc repro, after `peda dvc-yaml`)
+# Budget target: a fresh run finishes in <= 90 minutes on 2 cores. The budget numbers are
+# marked BUDGET; config/paper.yaml has the paper's scale. Keys: workflow/schemas/config.schema.yaml.
+
+envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
+
+behavior:
+  dir: data/behavior            # the shipped ensembles (git); retrained ones: data/behavior_retrained
+  retrain:                      # only for the explicit target `snakemake train_behavior`
+    out: data/behavior_retrained
+    work_dir: data/behavior_train
+    steps_per_weight: null      # null = the per-environment defaults of peda train-behavior
+    round_steps: null
+    snapshot_every: null
+
+datasets:
+  n_traj: 200                   # BUDGET (paper 50000)
+  qualities: [expert, amateur]
+  dists: [uniform]              # High-H only (paper: uniform, wide, narrow)
+  variants: [shattered, narrow] # MODULI variants: data and dataset table only
+  seed: 0
+  batch_size: 64
+
+rtg:
+  fit_on: expert                # the paper: the expert data's regressor serves both qualities
+  best_fraction: null
+
+methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql]
+
+# `peda train --set key=value`; the methods' `default` profile is already CPU-sized
+# (docs/methods.md "Budgets"), these pin the steps so the budget is visible here.
+method_params:
+  default: {}
+  modt_p: {steps: 200}          # BUDGET (paper 20K-400K per env); ~14 steps/s at the CPU size
+  modt: {steps: 200}            # BUDGET
+  morvs_p: {steps: 1000}        # BUDGET (paper 200K)
+  morvs: {steps: 1000}          # BUDGET
+  bc_p: {steps: 1000}           # BUDGET (paper 200K)
+  bc: {steps: 1000}             # BUDGET
+  cql_p: {steps: 500}           # BUDGET (the first 250 fit the data actions, docs/methods.md)
+  cql: {steps: 500}             # BUDGET
+method_env_params: {}
+
+seeds: [0, 1, 2]
+
+train:
+  profile: default
+  device: cpu
+  resume: false
+  gpu: false
+
+eval:
+  divisions_2obj: 20            # BUDGET: 21 points (paper 500: 501 points)
+  divisions_3obj: 5             # BUDGET: 21 points (paper 24: 325 points)
+  episodes: 2                   # BUDGET (paper 5)
+  aggregate: median
+  seed: 0
+
+threads:
+  collect: 1
+  train: 1
+  evaluate: 1
+  evaluate_behavior: 1
+
+resources:
+  default: {mem_mb: 2000, runtime: 30}

@@ -1,0 +1,71 @@
+# The paper's scale (for a GPU machine or a cluster: profiles/slurm):
+# 6 envs x {expert, amateur} x {High-H, Med-H, Low-H} = 36 datasets of 50,000 trajectories,
+# the eight methods with Appendix E's training steps (`--profile paper`), 3 seeds, the
+# full evaluation lattice (501 points for 2 objectives, 325 for 3) with 5 episodes each.
+
+envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
+
+behavior:
+  dir: data/behavior
+  retrain:
+    out: data/behavior_retrained
+    work_dir: data/behavior_train
+    steps_per_weight: null
+    round_steps: null
+    snapshot_every: null
+
+datasets:
+  n_traj: 50000
+  qualities: [expert, amateur]
+  dists: [uniform, wide, narrow]
+  variants: []
+  seed: 0
+  batch_size: 256
+
+rtg:
+  fit_on: expert
+  best_fraction: null
+
+methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql]
+
+# The `paper` profile is Appendix E: width 512, 3 layers, batch 64, the paper's steps per
+# environment (MODT 20K-400K, MORvS/BC 200K) and warm-ups.
+method_params:
+  default: {}
+method_env_params: {}
+
+seeds: [0, 1, 2]
+
+train:
+  profile: paper
+  device: auto
+  resume: true                  # long jobs resume after a preemption or time limit
+  gpu: true                     # the transformers (gpu=True in their rule files) ask for one
+
+eval:
+  divisions_2obj: 500
+  divisions_3obj: 24
+  episodes: 5
+  aggregate: median
+  seed: 0
+
+threads:
+  collect: 4
+  variant: 1
+  dataset_stats: 1
+  fit_rtg: 1
+  train: 4
+  evaluate: 4
+  evaluate_behavior: 4
+  tables: 1
+  plots: 1
+
+resources:
+  default: {mem_mb: 4000, runtime: 120}
+  collect: {mem_mb: 16000, runtime: 720}
+  variant: {mem_mb: 16000, runtime: 60}
+  dataset_stats: {mem_mb: 32000, runtime: 240}
+  fit_rtg: {mem_mb: 16000, runtime: 60}
+  train: {mem_mb: 32000, runtime: 2880}
+  evaluate: {mem_mb: 8000, runtime: 720}
+  evaluate_behavior: {mem_mb: 8000, runtime: 720}

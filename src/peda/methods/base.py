@@ -1,0 +1,324 @@
+"""What every PEDA method shares: the config dataclass, typed ``--set`` overrides, the
+optimiser, and the :class:`Learner` / :class:`Policy` base classes.
+
+Shared hyperparameters are the paper's Appendix E table (spec/peda.md "Shared
+hyperparameters"): batch 64, hidden 512, 3 layers, dropout 0.1, ReLU, AdamW lr 1e-4,
+weight decay 1e-3, MSE on actions (tanh output scaled to the action range). A family's
+config subclass adds its own fields; the ``paper`` profile is the class defaults plus the
+paper's step table, the ``default`` profile is sized for this project's 2-core CPU budget
+(docs/methods.md, "Budgets", gives the measurements behind it).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from dataclasses import dataclass, fields
+from typing import ClassVar
+
+import numpy as np
+import torch
+from torch import nn
+
+PROFILES = ("default", "paper")
+
+#: Config fields that only steer the trainer's bookkeeping; changing them does not
+#: change the weights, so a checkpoint made with other values may still be resumed.
+BOOKKEEPING_FIELDS = frozenset({"log_every", "checkpoint_every"})
+
+
+@dataclass
+class BaseConfig:
+    """Fields every method has (Appendix E). ``steps`` is per profile and environment."""
+
+    steps: int = 200_000
+    batch_size: int = 64
+    hidden: int = 512
+    n_layer: int = 3
+    dropout: float = 0.1
+    lr: float = 1e-4
+    weight_decay: float = 1e-3
+    #: Linear warm-up ``min((step+1)/warmup, 1)``; 0 = constant learning rate.
+    warmup_steps: int = 0
+    #: Global gradient-norm clip; 0 = off.
+    grad_clip: float = 0.0
+    #: Whether the preference w is an input (the "(P)" variants). Fixed by the method name.
+    use_pref: bool = True
+    #: bf16 autocast for the forward pass (weights and optimiser stay float32).
+    bf16: bool = False
+    log_every: int = 50
+    #: Checkpoint every this many steps; 0 = five times per run.
+    checkpoint_every: int = 0
+
+    #: Paper training steps per environment (Appendix E "Training Steps").
+    PAPER_STEPS: ClassVar[dict] = {}
+    #: Overrides of the ``default`` (CPU) profile.
+    CPU: ClassVar[dict] = {}
+
+    @classmethod
+    def for_profile(cls, profile: str, env_id: str) -> "BaseConfig":
+        if profile not in PROFILES:
+            raise ValueError(f"unknown profile {profile!r}; expected one of {PROFILES}")
+        cfg = cls()
+        if profile == "paper":
+            if env_id in cls.PAPER_STEPS:
+                cfg.steps = int(cls.PAPER_STEPS[env_id])
+        else:
+            cfg = dataclasses.replace(cfg, **cls.CPU)
+        return cfg
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "BaseConfig":
+        names = {f.name for f in fields(cls)}
+        return cls(**{k: v for k, v in d.items() if k in names})
+
+    def weights_dict(self) -> dict:
+        """The fields that determine the weights (what a resumed run must match)."""
+        return {k: v for k, v in self.to_dict().items() if k not in BOOKKEEPING_FIELDS}
+
+    def check(self) -> None:
+        """Reject values no run can use, naming the field."""
+        for name in ("steps", "batch_size", "hidden", "n_layer"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"config {name} must be >= 1, got {getattr(self, name)}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ValueError(f"config dropout must be in [0, 1), got {self.dropout}")
+        if self.lr <= 0:
+            raise ValueError(f"config lr must be > 0, got {self.lr}")
+        for name in ("warmup_steps", "grad_clip", "weight_decay", "checkpoint_every"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"config {name} must be >= 0, got {getattr(self, name)}")
+        if self.log_every < 1:
+            raise ValueError(f"config log_every must be >= 1, got {self.log_every}")
+
+
+# --- typed overrides -------------------------------------------------------------------
+_TRUE = {"1", "true", "yes", "on"}
+_FALSE = {"0", "false", "no", "off"}
+
+
+def _parse_value(key: str, text, typ):
+    if not isinstance(text, str):
+        return text
+    origin = typing.get_origin(typ)
+    if origin is typing.Union or str(origin) == "<class 'types.UnionType'>":
+        args = [a for a in typing.get_args(typ) if a is not type(None)]
+        if text.lower() in ("none", "null"):
+            return None
+        typ = args[0]
+    try:
+        if typ is bool:
+            # Strict: the authors' parser read "False" as True (spec/peda.md, last section).
+            low = text.lower()
+            if low in _TRUE:
+                return True
+            if low in _FALSE:
+                return False
+            raise ValueError
+        if typ is int:
+            return int(float(text)) if "e" in text.lower() and float(text).is_integer() else int(text)
+        if typ is float:
+            return float(text)
+        if typ is str:
+            return text
+    except ValueError:
+        raise ValueError(f"config key {key!r}: cannot read {text!r} as {typ.__name__}") from None
+    raise ValueError(f"config key {key!r} of type {typ} cannot be set from the command line")
+
+
+def apply_overrides(cfg: BaseConfig, overrides, method: str = "", fixed: dict | None = None):
+    """``cfg`` with ``overrides`` (``{"key": "value"}`` or ``["key=value", ...]``) applied,
+    each value typed by the dataclass field. Unknown or fixed keys are one-line errors."""
+    if overrides is None:
+        return cfg
+    if not isinstance(overrides, dict):
+        pairs = {}
+        for item in overrides:
+            if "=" not in item:
+                raise ValueError(f"--set expects key=value, got {item!r}")
+            k, v = item.split("=", 1)
+            pairs[k.strip()] = v.strip()
+        overrides = pairs
+    hints = typing.get_type_hints(type(cfg))
+    valid = [f.name for f in fields(cfg)]
+    changes = {}
+    for key, value in overrides.items():
+        if key not in valid:
+            raise ValueError(f"unknown config key {key!r} for method {method or type(cfg).__name__}; "
+                             f"valid keys: {', '.join(sorted(valid))}")
+        if fixed and key in fixed:
+            parsed = _parse_value(key, value, hints[key])
+            if parsed != fixed[key]:
+                raise ValueError(f"config key {key!r} is fixed to {fixed[key]!r} by method {method!r}")
+        changes[key] = _parse_value(key, value, hints[key])
+    return dataclasses.replace(cfg, **changes)
+
+
+# --- optimiser -------------------------------------------------------------------------
+from peda.methods.optim import make_adamw  # noqa: E402  (re-exported for method modules)
+
+
+def warmup_factor(step: int, warmup: int) -> float:
+    """Appendix E's schedule ``min((step + 1) / warmup, 1)``; 1 without warm-up."""
+    return 1.0 if warmup <= 0 else min((step + 1) / warmup, 1.0)
+
+
+# --- learner ---------------------------------------------------------------------------
+class Learner:
+    """Owns a method's networks and optimisers during training.
+
+    Subclasses implement :meth:`build` (returns an ``nn.ModuleDict`` with at least
+    ``"actor"``, the network the policy artifact stores), :meth:`sample` (a batch of
+    tensors from :class:`peda.methods.data.TrainData`, drawn with the given generator,
+    vectorised) and either :meth:`loss` (supervised methods) or :meth:`update`.
+    """
+
+    def __init__(self, cfg: BaseConfig, data, device: torch.device):
+        self.cfg, self.data, self.device = cfg, data, torch.device(device)
+        self.nets = self.build().to(self.device)
+        self.opts = {}
+        #: Updates done so far (drives the warm-up; part of the checkpoint).
+        self.step = 0
+        self.optimizer_kind = self.build_optimizers()
+
+    # subclasses -------------------------------------------------------------------
+    def build(self) -> nn.ModuleDict:
+        raise NotImplementedError
+
+    def sample(self, gen: torch.Generator) -> dict:
+        raise NotImplementedError
+
+    def loss(self, batch: dict) -> torch.Tensor:
+        raise NotImplementedError
+
+    # defaults ---------------------------------------------------------------------
+    def build_optimizers(self) -> str:
+        opt, kind = make_adamw(self.nets.parameters(), self.cfg.lr, self.cfg.weight_decay,
+                               self.device)
+        self.opts["main"] = opt
+        return kind
+
+    def autocast(self):
+        return torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.cfg.bf16)
+
+    def update(self, batch: dict) -> dict:
+        """One supervised step; returns detached scalars to log."""
+        opt = self.opts["main"]
+        opt.lr = lr = self.cfg.lr * warmup_factor(self.step, self.cfg.warmup_steps)
+        with self.autocast():
+            loss = self.loss(batch)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        if self.cfg.grad_clip > 0:
+            torch.nn.utils.clip_grad_norm_(self.nets.parameters(), self.cfg.grad_clip,
+                                           foreach=True)
+        opt.step()
+        self.step += 1
+        return {"loss": loss.detach(), "lr": lr}
+
+    def train(self, mode: bool = True) -> None:
+        self.nets.train(mode)
+
+    def state_dict(self) -> dict:
+        return {"nets": self.nets.state_dict(), "step": self.step,
+                "opts": {k: o.state_dict() for k, o in self.opts.items()}}
+
+    def load_state_dict(self, sd: dict) -> None:
+        self.nets.load_state_dict(sd["nets"])
+        for k, o in self.opts.items():
+            o.load_state_dict(sd["opts"][k])
+        self.step = int(sd["step"])
+
+    def export(self) -> dict:
+        """The inference weights (``model.safetensors``): the actor's state dict."""
+        return {k: v.detach().to("cpu").contiguous().clone()
+                for k, v in self.nets["actor"].state_dict().items()}
+
+
+# --- policy ----------------------------------------------------------------------------
+class Policy:
+    """The batched inference interface of every artifact (docs/architecture.md).
+
+    ``reset(prefs (B, n_obj), targets (B, n_obj))`` starts B episodes with raw-unit initial
+    targets; ``act(obs (B, obs_dim), last_rewards (B, n_obj)) -> actions (B, act_dim)``.
+    The target ``g`` is kept normalised (per-objective min-max of the training rewards)
+    and decreased by the normalised reward received at every step (paper section 5,
+    spec/peda.md "Returns-to-go"). Subclasses implement :meth:`build_net`,
+    :meth:`_reset_context` and :meth:`_act` (tensors in, normalised actions out).
+    """
+
+    config_cls: type = BaseConfig
+
+    def __init__(self, meta: dict, tensors: dict, device: str | torch.device = "cpu"):
+        from peda.methods.data import Normaliser
+
+        self.meta = meta
+        self.env_id: str = meta["env_id"]
+        self.method: str = meta["method"]
+        dims = meta["dims"]
+        self.obs_dim, self.act_dim, self.n_obj = int(dims["obs_dim"]), int(dims["act_dim"]), \
+            int(dims["n_obj"])
+        self.cfg = self.config_cls.from_dict(meta["config"])
+        self.device = torch.device(device)
+        self.norm = Normaliser.from_json(meta["normalisation"], self.device)
+        self.net = self.build_net().to(self.device)
+        try:
+            self.net.load_state_dict({k: v.to(self.device) for k, v in tensors.items()})
+        except RuntimeError as e:
+            raise ValueError(f"policy weights do not fit {self.method}'s network: "
+                             f"{str(e).splitlines()[0]}") from None
+        self.net.eval()
+        #: bf16 autocast at inference (default: as trained); settable after loading.
+        self.bf16 = bool(self.cfg.bf16)
+        self.rtg = None
+        if meta.get("rtg"):
+            from peda.rtg import RTGRegressor
+
+            self.rtg = RTGRegressor.from_json(meta["rtg"], f"{self.method} policy.json 'rtg'")
+        self.w = None
+        self.g = None
+        self.t = 0
+
+    def build_net(self) -> nn.Module:
+        raise NotImplementedError
+
+    def autocast(self):
+        return torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.bf16)
+
+    def _reset_context(self, B: int) -> None:
+        pass
+
+    def _act(self, obs: torch.Tensor) -> torch.Tensor:
+        raise NotImplementedError
+
+    def _check(self, name: str, a, dim: int, B: int | None = None) -> torch.Tensor:
+        a = np.asarray(a, dtype=np.float32)
+        if a.ndim != 2 or a.shape[1] != dim or (B is not None and a.shape[0] != B):
+            want = f"({B if B is not None else 'B'}, {dim})"
+            raise ValueError(f"{self.method}: {name} must have shape {want}, got {a.shape}")
+        return torch.from_numpy(a).to(self.device)
+
+    def reset(self, prefs, targets) -> None:
+        w = self._check("prefs", prefs, self.n_obj)
+        g = self._check("targets", targets, self.n_obj, w.shape[0])
+        self.w = w
+        self.g = self.norm.target(g)
+        self.t = 0
+        self._reset_context(w.shape[0])
+
+    @torch.inference_mode()
+    def act(self, obs, last_rewards) -> np.ndarray:
+        if self.w is None:
+            raise RuntimeError(f"{self.method}: call reset() before act()")
+        B = self.w.shape[0]
+        o = self.norm.obs(self._check("obs", obs, self.obs_dim, B))
+        r = self._check("last_rewards", last_rewards, self.n_obj, B)
+        if self.t > 0:
+            self.g = self.g - self.norm.reward(r)
+        with self.autocast():
+            a = self._act(o).float()
+        self.t += 1
+        return self.norm.action_out(a).to("cpu", torch.float32).numpy()

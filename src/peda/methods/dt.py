@@ -1,0 +1,182 @@
+"""MODT(P) and MODT: the Decision Transformer with vector returns (paper section 5;
+Appendix E and spec/peda.md "Shared hyperparameters").
+
+Tokens per step, in order ``(g*, s*, a*)``, each embedded by one linear layer plus a learned
+timestep embedding (500 entries; no positional embedding), LayerNorm after embedding,
+GPT-2 blocks (1 head, ``n_inner`` 2048 at width 512), the action predicted from the state
+token by a linear layer and tanh. ``g = w * g_t`` is the preference-weighted full-episode
+vector RTG. MODT(P) concatenates ``w`` to every token's input before embedding (the
+paper's "Case 4", Appendix E): ``s* = s + w``, ``a* = a + w``, ``g* = g + w``; MODT sees
+no ``w`` except through ``g``.
+
+Training windows are K = 20 consecutive steps starting at a uniformly drawn step, cut at
+the episode end and padded on the right; with a causal mask and no positional embedding,
+right padding never reaches a real token, so only the loss is masked. At test time the
+context is the last ``eval_context`` steps (a parameter: the authors' code used 5 while
+training on 20; spec/peda.md, last section).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import torch
+from torch import nn
+
+from peda.methods.base import BaseConfig, Learner, Policy
+from peda.methods.data import HORIZON
+from peda.methods.nets import Block
+from peda.methods.registry import register
+
+
+@dataclass
+class DTConfig(BaseConfig):
+    warmup_steps: int = 10_000
+    grad_clip: float = 0.25
+    #: Training context K (steps; 3K tokens).
+    context: int = 20
+    #: Steps of context at test time (<= context).
+    eval_context: int = 20
+    n_head: int = 1
+    n_inner: int = 2048
+    #: Entries of the learned timestep embedding.
+    max_timestep: int = HORIZON
+
+    PAPER_STEPS: ClassVar[dict] = {
+        "MO-Ant-v2": 20_000, "MO-HalfCheetah-v2": 80_000, "MO-Hopper-v2": 400_000,
+        "MO-Hopper-v3": 400_000, "MO-Swimmer-v2": 260_000, "MO-Walker2d-v2": 360_000}
+    # CPU profile (docs/methods.md "Budgets"): a step costs ~B*K*hidden^2, so width 64
+    # (n_inner 4x width as at 512), K = 10, a few hundred steps with a proportionally short
+    # warm-up, a larger lr, no dropout (short runs underfit; dropout is ~20 % of a step).
+    CPU: ClassVar[dict] = {"steps": 200, "hidden": 64, "n_inner": 256, "context": 10,
+                           "eval_context": 10, "dropout": 0.0, "lr": 1e-3, "warmup_steps": 20}
+
+    def check(self) -> None:
+        super().check()
+        if self.context < 1:
+            raise ValueError(f"config context must be >= 1, got {self.context}")
+        if not 1 <= self.eval_context <= self.context:
+            raise ValueError(f"config eval_context must be in [1, context={self.context}], "
+                             f"got {self.eval_context}")
+        if self.hidden % self.n_head:
+            raise ValueError(f"config hidden {self.hidden} is not divisible by n_head "
+                             f"{self.n_head}")
+        if self.max_timestep < 1:
+            raise ValueError(f"config max_timestep must be >= 1, got {self.max_timestep}")
+
+
+class DecisionTransformer(nn.Module):
+    def __init__(self, cfg: DTConfig, obs_dim: int, act_dim: int, n_obj: int):
+        super().__init__()
+        p = n_obj if cfg.use_pref else 0
+        h = cfg.hidden
+        self.embed_t = nn.Embedding(cfg.max_timestep, h)
+        self.embed_g = nn.Linear(n_obj + p, h)
+        self.embed_s = nn.Linear(obs_dim + p, h)
+        self.embed_a = nn.Linear(act_dim + p, h)
+        self.embed_ln = nn.LayerNorm(h)
+        self.drop = nn.Dropout(cfg.dropout)
+        self.blocks = nn.ModuleList(Block(h, cfg.n_head, cfg.n_inner, cfg.dropout)
+                                    for _ in range(cfg.n_layer))
+        self.ln_f = nn.LayerNorm(h)
+        self.head = nn.Sequential(nn.Linear(h, act_dim), nn.Tanh())
+
+    def embed(self, g, s, a, t) -> torch.Tensor:
+        B, L = t.shape
+        te = self.embed_t(t)
+        x = torch.stack([self.embed_g(g) + te, self.embed_s(s) + te, self.embed_a(a) + te], dim=2)
+        return self.drop(self.embed_ln(x.reshape(B, 3 * L, -1)))
+
+    def forward(self, g, s, a, t) -> torch.Tensor:
+        """``g, s, a`` (B, L, *) token inputs, ``t`` (B, L) timesteps -> actions (B, L, act)."""
+        B, L = t.shape
+        x = self.embed(g, s, a, t)
+        for blk in self.blocks:
+            x = blk(x)
+        x = self.ln_f(x).reshape(B, L, 3, -1)[:, :, 1]
+        return self.head(x)
+
+    def forward_last(self, g, s, a, t) -> torch.Tensor:
+        """The action predicted at the last step only, (B, act): what acting needs. Equal
+        to ``forward(...)[:, -1]``; it drops the last action token (the causal mask hides
+        it from the state token) and runs the last block for the last state token only,
+        about a third less work with 3 layers."""
+        x = self.embed(g, s, a, t)[:, :-1]
+        for blk in self.blocks[:-1]:
+            x = blk(x)
+        x = self.blocks[-1](x, last_only=True)
+        return self.head(self.ln_f(x[:, 0]))
+
+
+def tokens(s, a, g, w, use_pref: bool):
+    """Token inputs: ``g = w * rtg``; with ``use_pref`` w is appended to all three."""
+    g = g * w
+    if use_pref:
+        s, a, g = (torch.cat([x, w], dim=-1) for x in (s, a, g))
+    return g, s, a
+
+
+class DTLearner(Learner):
+    def build(self) -> nn.ModuleDict:
+        d = self.data
+        self.offsets = torch.arange(self.cfg.context, device=self.device)
+        return nn.ModuleDict({"actor": DecisionTransformer(self.cfg, d.obs_dim, d.act_dim,
+                                                           d.n_obj)})
+
+    def sample(self, gen: torch.Generator) -> dict:
+        d = self.data
+        first = d.random_steps(self.cfg.batch_size, gen)
+        idx = first[:, None] + self.offsets
+        end = d.end[first][:, None]
+        mask = idx < end
+        idx = torch.minimum(idx, end - 1)
+        w = d.pref[first][:, None].expand(-1, idx.shape[1], -1)
+        g, s, a = tokens(d.obs[idx], d.act[idx], d.rtg[idx], w, self.cfg.use_pref)
+        t = d.t[idx].clamp(max=self.cfg.max_timestep - 1)
+        return {"g": g, "s": s, "a_in": a, "t": t, "a": d.act[idx], "mask": mask}
+
+    def loss(self, batch: dict) -> torch.Tensor:
+        pred = self.nets["actor"](batch["g"], batch["s"], batch["a_in"], batch["t"]).float()
+        m = batch["mask"].to(pred.dtype)[..., None]
+        return ((pred - batch["a"]) ** 2 * m).sum() / (m.sum() * pred.shape[-1])
+
+
+class DTPolicy(Policy):
+    config_cls = DTConfig
+
+    def build_net(self) -> nn.Module:
+        self.eval_context = self.cfg.eval_context
+        return DecisionTransformer(self.cfg, self.obs_dim, self.act_dim, self.n_obj)
+
+    def _reset_context(self, B: int) -> None:
+        p = self.n_obj if self.cfg.use_pref else 0
+        K, dev = self.eval_context, self.device
+        self.S = torch.zeros(B, K, self.obs_dim + p, device=dev)
+        self.A = torch.zeros(B, K, self.act_dim + p, device=dev)
+        self.G = torch.zeros(B, K, self.n_obj + p, device=dev)
+        self.T = torch.zeros(B, K, dtype=torch.int64, device=dev)
+
+    def _act(self, obs: torch.Tensor) -> torch.Tensor:
+        B = obs.shape[0]
+        # The current step's action token is a placeholder: the state token that predicts
+        # it cannot attend to it (causal mask).
+        g, s, a = tokens(obs, torch.zeros(B, self.act_dim, device=self.device), self.g, self.w,
+                         self.cfg.use_pref)
+        roll = lambda buf, x: torch.cat([buf[:, 1:], x[:, None]], dim=1)  # noqa: E731
+        self.S, self.A, self.G = roll(self.S, s), roll(self.A, a), roll(self.G, g)
+        t = torch.full((B,), min(self.t, self.cfg.max_timestep - 1), dtype=torch.int64,
+                       device=self.device)
+        self.T = roll(self.T, t)
+        n = min(self.t + 1, self.eval_context)
+        pred = self.net.forward_last(self.G[:, -n:], self.S[:, -n:], self.A[:, -n:],
+                                     self.T[:, -n:]).float()
+        a_tok = torch.cat([pred, self.w], dim=-1) if self.cfg.use_pref else pred
+        self.A[:, -1] = a_tok
+        return pred
+
+
+register("modt_p", "MODT(P)", DTConfig, DTLearner, DTPolicy,
+         "decision transformer, w concatenated to every token", use_pref=True)
+register("modt", "MODT", DTConfig, DTLearner, DTPolicy,
+         "decision transformer, w only through the weighted RTG", use_pref=False)

@@ -1,0 +1,65 @@
+"""Network building blocks: the ReLU MLP of the BC / RvS / CQL families and the GPT-2 style
+causal transformer block of MODT (paper Appendix E; spec/peda.md "Shared hyperparameters")."""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+
+def mlp(in_dim: int, out_dim: int, hidden: int, n_layer: int, dropout: float = 0.0,
+        tanh_out: bool = False) -> nn.Sequential:
+    """``n_layer`` hidden layers of ``hidden`` ReLU units (dropout after each), a linear
+    output, optionally ``tanh`` (deterministic policies: actions in [-1, 1])."""
+    layers, d = [], in_dim
+    for _ in range(n_layer):
+        layers += [nn.Linear(d, hidden), nn.ReLU()]
+        if dropout > 0:
+            layers.append(nn.Dropout(dropout))
+        d = hidden
+    layers.append(nn.Linear(d, out_dim))
+    if tanh_out:
+        layers.append(nn.Tanh())
+    return nn.Sequential(*layers)
+
+
+class CausalSelfAttention(nn.Module):
+    def __init__(self, hidden: int, n_head: int, dropout: float):
+        super().__init__()
+        if hidden % n_head:
+            raise ValueError(f"hidden {hidden} is not divisible by n_head {n_head}")
+        self.n_head, self.dropout = n_head, dropout
+        self.qkv = nn.Linear(hidden, 3 * hidden)
+        self.proj = nn.Linear(hidden, hidden)
+        self.resid_drop = nn.Dropout(dropout)
+
+    def forward(self, x: torch.Tensor, last_only: bool = False) -> torch.Tensor:
+        """Causal self-attention; ``last_only`` returns the last position's output only
+        (B, 1, H), whose query may see every key (inference needs nothing else)."""
+        B, L, H = x.shape
+        q, k, v = self.qkv(x).view(B, L, 3, self.n_head, H // self.n_head).permute(2, 0, 3, 1, 4)
+        if last_only:
+            q, L = q[:, :, -1:], 1
+        y = F.scaled_dot_product_attention(q, k, v, is_causal=not last_only,
+                                           dropout_p=self.dropout if self.training else 0.0)
+        return self.resid_drop(self.proj(y.transpose(1, 2).reshape(B, L, H)))
+
+
+class Block(nn.Module):
+    """GPT-2 block: pre-LayerNorm attention and MLP (GELU, ``n_inner`` units), residuals."""
+
+    def __init__(self, hidden: int, n_head: int, n_inner: int, dropout: float):
+        super().__init__()
+        self.ln1 = nn.LayerNorm(hidden)
+        self.attn = CausalSelfAttention(hidden, n_head, dropout)
+        self.ln2 = nn.LayerNorm(hidden)
+        self.mlp = nn.Sequential(nn.Linear(hidden, n_inner), nn.GELU(), nn.Linear(n_inner, hidden),
+                                 nn.Dropout(dropout))
+
+    def forward(self, x: torch.Tensor, last_only: bool = False) -> torch.Tensor:
+        if last_only:
+            x = x[:, -1:] + self.attn(self.ln1(x), last_only=True)
+        else:
+            x = x + self.attn(self.ln1(x))
+        return x + self.mlp(self.ln2(x))

@@ -1,0 +1,304 @@
+"""The shared trainer of every PEDA method, and the ``peda train`` / ``peda fit-rtg`` commands.
+
+Paper section 5 ("Training": random mini-batches, MSE on actions) and Appendix E (steps,
+warm-up); the methods themselves live in :mod:`peda.methods`. The trainer adds:
+
+* seeding and CPU determinism: ``torch.manual_seed(seed)`` for initialisation and dropout,
+  a separate CPU ``torch.Generator`` for batch indices; same inputs + seed + thread count
+  -> bit-identical ``model.safetensors`` on CPU;
+* device ``auto`` (CUDA when present), a configurable number of torch threads;
+* a tqdm progress bar and a loss log ``train_log.csv`` (``step,loss,lr,...,time_s``;
+  ``dvc plots`` reads it with ``x: step``);
+* checkpoints in ``OUT/checkpoint/state.pt`` every ``checkpoint_every`` steps holding the
+  networks, optimisers, schedulers, both RNG states and the log so far (loaded with
+  ``torch.load(weights_only=True)``); a run started again on the same inputs resumes from
+  it and ends with the same weights as an uninterrupted run.
+
+Outputs (docs/methods.md "Policy artifact"): ``OUT/model.safetensors``, ``OUT/policy.json``,
+``OUT/train_log.csv``, ``OUT/checkpoint/``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+# torch is imported inside the functions: `peda --help` and the other stages build this
+# module's parser and should not pay for importing torch.
+
+CHECKPOINT = "checkpoint/state.pt"
+LOG = "train_log.csv"
+
+
+def resolve_device(device: str = "auto"):
+    import torch
+
+    if device == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if device not in ("cpu", "cuda") and not device.startswith("cuda:"):
+        raise ValueError(f"unknown device {device!r}; expected auto, cpu or cuda")
+    if device.startswith("cuda") and not torch.cuda.is_available():
+        raise ValueError("device cuda requested but CUDA is not available")
+    return torch.device(device)
+
+
+class Trainer:
+    """Train ``method`` on ``dataset`` (a path or a :class:`peda.datasets.Dataset`).
+
+    ``rtg``: an :class:`peda.rtg.RTGRegressor`, a path to one, or ``None`` (the artifact
+    then carries no regressor; the evaluator must supply targets). ``overrides``:
+    ``["key=value", ...]`` or a dict, typed by the method's config dataclass.
+    """
+
+    def __init__(self, method: str, dataset, rtg=None, seed: int = 0, out_dir=None,
+                 overrides=None, profile: str = "default", device: str = "auto",
+                 threads: int | None = None, progress: bool = True, resume: bool = True):
+        import torch
+
+        from peda import datasets
+        from peda.methods import get_method
+        from peda.methods.data import Normaliser, TrainData, check_dataset_env, env_action_bounds
+        from peda.rtg import RTGRegressor, dataset_hash
+
+        if out_dir is None:
+            raise ValueError("an output directory is required")
+        self.spec = get_method(method)
+        self.out = Path(out_dir)
+        self.seed = int(seed)
+        self.progress, self.resume = progress, resume
+        if threads is not None:
+            if threads < 1:
+                raise ValueError(f"threads must be >= 1, got {threads}")
+            torch.set_num_threads(int(threads))
+        self.device = resolve_device(device)
+
+        if isinstance(dataset, (str, os.PathLike)):
+            self.dataset_path = Path(dataset)
+            ds = datasets.load(self.dataset_path)
+            self.data_hash = dataset_hash(ds, self.dataset_path)
+        else:
+            ds = dataset
+            ds.validate("dataset")
+            self.dataset_path = None
+            self.data_hash = ds.meta.get("content_hash") or _arrays_hash(ds)
+        if ds.n_traj < 1:
+            raise ValueError("dataset has no trajectories")
+        check_dataset_env(ds)
+        self.ds = ds
+        self.rtg_path = None
+        if isinstance(rtg, (str, os.PathLike)):
+            self.rtg_path = Path(rtg)
+            rtg = RTGRegressor.load(self.rtg_path)
+        if rtg is not None:
+            if rtg.env_id and rtg.env_id != ds.env_id:
+                raise ValueError(f"RTG regressor is for {rtg.env_id}, dataset is {ds.env_id}")
+            if rtg.n_obj != ds.n_obj:
+                raise ValueError(f"RTG regressor has {rtg.n_obj} objectives, dataset {ds.n_obj}")
+        self.rtg = rtg
+        self.cfg = self.spec.make_config(ds.env_id, profile, overrides)
+        self.profile = profile
+        low, high = env_action_bounds(ds.env_id)
+        self.norm = Normaliser.from_dataset(ds, low, high)
+        self.data = TrainData(ds, self.norm, self.device)
+
+    # --- the run -----------------------------------------------------------------------
+    def run(self, stop_at: int | None = None) -> Path:
+        """Train to ``cfg.steps`` (or stop after ``stop_at`` steps, checkpointed, as if
+        killed there) and write the artifact; returns the output directory."""
+        import torch
+        from tqdm.auto import tqdm
+
+        cfg = self.cfg
+        torch.manual_seed(self.seed)
+        gen = torch.Generator().manual_seed(self.seed + 1_000_003)
+        learner = self.spec.learner_cls(cfg, self.data, self.device)
+        log: list[dict] = []
+        step = 0
+        acc: dict = {}
+        n_acc = 0
+        if self.resume:
+            step, log, acc, n_acc = self._load_checkpoint(learner, gen)
+        every = cfg.checkpoint_every or max(1, cfg.steps // 5)
+        end = cfg.steps if stop_at is None else min(cfg.steps, int(stop_at))
+        learner.train(True)
+        t0 = time.perf_counter()
+        elapsed0 = log[-1]["time_s"] if log else 0.0
+
+        bar = tqdm(total=cfg.steps, initial=step, disable=not self.progress,
+                   desc=f"{self.spec.name} {self.ds.env_id}", unit="step", leave=False,
+                   dynamic_ncols=True)
+        try:
+            while step < end:
+                out = learner.update(learner.sample(gen))
+                step += 1
+                for k, v in out.items():
+                    # Summed as tensors: no device sync per step on CUDA.
+                    v = v.detach().float() if isinstance(v, torch.Tensor) else torch.tensor(float(v))
+                    acc[k] = acc[k] + v.to(acc[k].device) if k in acc else v
+                n_acc += 1
+                if step % cfg.log_every == 0 or step == cfg.steps:
+                    row = {"step": step, **{k: float(v) / n_acc for k, v in acc.items()},
+                           "time_s": round(elapsed0 + time.perf_counter() - t0, 3)}
+                    log.append(row)
+                    acc, n_acc = {}, 0
+                    bar.set_postfix(loss=f"{row['loss']:.4g}")
+                bar.update(1)
+                if step % every == 0 or step == end:
+                    self._save_checkpoint(learner, gen, step, log, acc, n_acc)
+        finally:
+            bar.close()
+        self._write_log(log)
+        if step >= cfg.steps:
+            self._export(learner, step, log)
+        return self.out
+
+    # --- checkpoints -------------------------------------------------------------------
+    def _identity(self) -> dict:
+        return {"method": self.spec.name, "seed": self.seed, "data_hash": self.data_hash,
+                "config": self.cfg.weights_dict()}
+
+    def _save_checkpoint(self, learner, gen, step: int, log: list, acc: dict, n_acc: int) -> None:
+        import torch
+
+        from peda.provenance import write_bytes_atomic
+
+        # The partial loss sums go along so a resumed run logs the same rows.
+        state = {"step": step, "identity": _jsonable(self._identity()),
+                 "learner": learner.state_dict(), "torch_rng": torch.get_rng_state(),
+                 "sampler_rng": gen.get_state(), "log": log,
+                 "acc": {k: torch.as_tensor(v).detach().cpu() for k, v in acc.items()},
+                 "n_acc": n_acc}
+        if self.device.type == "cuda":
+            state["cuda_rng"] = torch.cuda.get_rng_state(self.device)
+        buf = io.BytesIO()
+        torch.save(state, buf)
+        write_bytes_atomic(self.out / CHECKPOINT, buf.getvalue())
+
+    def _load_checkpoint(self, learner, gen) -> tuple:
+        import torch
+
+        path = self.out / CHECKPOINT
+        if not path.is_file():
+            return 0, [], {}, 0
+        try:
+            state = torch.load(path, map_location=self.device, weights_only=True)
+        except Exception as e:  # a truncated or foreign file: say which, do not guess
+            raise ValueError(f"checkpoint {path} is unreadable ({type(e).__name__}); delete it "
+                             "to start afresh") from None
+        if state.get("identity") != _jsonable(self._identity()):
+            raise ValueError(f"checkpoint {path} was made with another method, seed, dataset or "
+                             "config; delete it (or pass --no-resume) to start afresh")
+        learner.load_state_dict(state["learner"])
+        torch.set_rng_state(state["torch_rng"].cpu())
+        gen.set_state(state["sampler_rng"].cpu())
+        if "cuda_rng" in state and self.device.type == "cuda":
+            torch.cuda.set_rng_state(state["cuda_rng"].cpu(), self.device)
+        acc = {k: v.to(self.device) for k, v in state.get("acc", {}).items()}
+        return int(state["step"]), list(state["log"]), acc, int(state.get("n_acc", 0))
+
+    # --- outputs -----------------------------------------------------------------------
+    def _write_log(self, log: list) -> None:
+        from peda.provenance import write_text_atomic
+
+        keys = ["step", "loss", "lr"]
+        for row in log:
+            keys += [k for k in row if k not in keys and k != "time_s"]
+        keys.append("time_s")
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=keys, lineterminator="\n", extrasaction="ignore")
+        w.writeheader()
+        for row in log:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) and k != "time_s" else v)
+                        for k, v in row.items()})
+        write_text_atomic(self.out / LOG, buf.getvalue())
+
+    def _export(self, learner, step: int, log: list) -> None:
+        import torch
+
+        from peda.methods import save_policy
+        from peda.provenance import provenance
+
+        learner.train(False)
+        ds = self.ds
+        meta = {
+            "method": self.spec.name, "display": self.spec.display, "env_id": ds.env_id,
+            "dims": {"obs_dim": ds.obs_dim, "act_dim": ds.act_dim, "n_obj": ds.n_obj},
+            "config": self.cfg.to_dict(), "profile": self.profile,
+            "normalisation": self.norm.to_json(),
+            "rtg": self.rtg.to_json() if self.rtg is not None else None,
+            "data": {"name": ds.meta.get("name") or (self.dataset_path.stem if self.dataset_path
+                                                      else ""),
+                     "hash": self.data_hash, "n_traj": ds.n_traj, "n_steps": ds.n_steps},
+            "steps": step, "seed": self.seed, "optimizer": f"AdamW ({learner.optimizer_kind})",
+            "final_loss": log[-1]["loss"] if log else None,
+            "train_time_s": log[-1]["time_s"] if log else None,
+            "provenance": provenance(
+                inputs={k: v for k, v in (("dataset", self.dataset_path), ("rtg", self.rtg_path))
+                        if v is not None},
+                config=self.cfg.to_dict(), device=str(self.device),
+                torch_threads=torch.get_num_threads()),
+        }
+        save_policy(self.out, meta, learner.export())
+
+
+def _jsonable(d: dict) -> dict:
+    """Identity records compare equal after a round trip through the checkpoint."""
+    import json
+
+    return json.loads(json.dumps(d, sort_keys=True))
+
+
+def _arrays_hash(ds) -> str:
+    import hashlib
+
+    h = hashlib.sha256(ds.env_id.encode())
+    for name, a in ds.arrays().items():
+        h.update(name.encode())
+        h.update(np.ascontiguousarray(a).tobytes())
+    return h.hexdigest()
+
+
+def train(method: str, dataset, rtg, seed: int, out_dir, **kwargs) -> Path:
+    """Function form of :class:`Trainer`: ``train(...)`` == ``Trainer(...).run()``."""
+    stop_at = kwargs.pop("stop_at", None)
+    return Trainer(method, dataset, rtg, seed, out_dir, **kwargs).run(stop_at=stop_at)
+
+
+# --- CLI -------------------------------------------------------------------------------
+def add_cli(sub) -> None:
+    from peda.rtg import add_cli as add_rtg
+
+    add_rtg(sub)
+    p = sub.add_parser("train", help="train one PEDA method on one dataset",
+                       description="Train a PEDA method (paper sections 5-6) and write "
+                                   "OUT/policy.json, OUT/model.safetensors, OUT/train_log.csv.")
+    p.add_argument("--method", required=True,
+                   help="modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql (or a discovered one)")
+    p.add_argument("--dataset", required=True, help="dataset .h5")
+    p.add_argument("--rtg", default=None, help="RTG regressor JSON (peda fit-rtg)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config field (repeatable), e.g. --set steps=500")
+    p.add_argument("--profile", choices=("default", "paper"), default="default",
+                   help="default: CPU-sized budgets; paper: Appendix E sizes and steps")
+    p.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
+    p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint")
+    p.set_defaults(func=_cli_train)
+
+
+def _cli_train(args) -> int:
+    t = Trainer(args.method, args.dataset, args.rtg, args.seed, args.out, args.overrides,
+                args.profile, args.device, args.threads, not args.no_progress,
+                resume=not args.no_resume)
+    out = t.run()
+    print(f"{out}: {t.spec.display} trained {t.cfg.steps} steps on {t.ds.env_id}", file=sys.stderr)
+    return 0

@@ -1,0 +1,420 @@
+"""The eight PEDA methods behind one interface: shapes, learning, round trips, conditioning,
+auto-discovery of a new method (spec/peda.md "Methods"; docs/methods.md)."""
+
+from __future__ import annotations
+
+import textwrap
+
+import numpy as np
+import pytest
+import torch
+
+from peda.datasets import Dataset
+from peda.methods import METHODS, get_method, load_policy
+
+torch.set_num_threads(1)
+
+ALL = ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
+#: Tiny sizes so every method trains in well under a second per hundred steps.
+TINY = {
+    "dt": {"hidden": "32", "n_inner": "64", "context": "5", "eval_context": "5", "n_layer": "2",
+           "batch_size": "32", "warmup_steps": "10", "lr": "3e-3", "dropout": "0"},
+    "mlp": {"hidden": "64", "n_layer": "2", "batch_size": "64", "lr": "3e-3", "dropout": "0",
+            "warmup_steps": "10"},
+    "cql": {"hidden": "32", "n_layer": "2", "batch_size": "32", "n_action_samples": "2",
+            "bc_steps": "10"},
+}
+
+
+def tiny(method: str, steps: int, **extra) -> dict:
+    fam = "dt" if method.startswith("modt") else "cql" if method.startswith("cql") else "mlp"
+    o = dict(TINY[fam], steps=str(steps), log_every="10")
+    if method.startswith("morvs"):
+        o.pop("warmup_steps")
+    if method.startswith("bc"):
+        o["context"] = "3"
+    o.update({k: str(v) for k, v in extra.items()})
+    return o
+
+
+def expert_action(obs, prefs, act_high):
+    """A smooth preference-dependent expert: what BC(P) should learn to imitate."""
+    W = np.random.default_rng(123).normal(size=(obs.shape[1] + prefs.shape[1], act_high.shape[0]))
+    x = np.concatenate([obs, 3 * prefs], axis=1)
+    return (act_high * np.tanh(x @ W / np.sqrt(x.shape[1]))).astype(np.float32)
+
+
+def synthetic_dataset(env_id: str = "MO-Hopper-v2", n_traj: int = 12, T: int = 40,
+                      seed: int = 0) -> Dataset:
+    """Trajectories of ``env_id``'s shapes: random states, the :func:`expert_action`,
+    rewards that grow with the preference of their objective; varying lengths."""
+    from peda.envs import get_task
+    from peda.methods.data import env_action_bounds
+
+    task = get_task(env_id)
+    _, high = env_action_bounds(env_id)
+    rng = np.random.default_rng(seed)
+    prefs = rng.dirichlet(np.ones(task.n_obj), size=n_traj)
+    lengths = rng.integers(T // 2, T + 1, size=n_traj).astype(np.int64)
+    N = int(lengths.sum())
+    traj = np.repeat(np.arange(n_traj), lengths)
+    obs = rng.normal(size=(N, task.obs_dim)).astype(np.float32)
+    act = expert_action(obs, prefs[traj], high)
+    rew = 2 * prefs[traj] + 0.1 * rng.normal(size=(N, task.n_obj))
+    starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+    term = np.zeros(N, bool)
+    term[starts + lengths - 1] = lengths < T
+    timeouts = np.zeros(N, bool)
+    timeouts[starts + lengths - 1] = lengths == T
+    return Dataset(env_id, obs, act, rew, term, timeouts, prefs,
+                   np.add.reduceat(rew, starts, axis=0), lengths, starts,
+                   np.zeros(n_traj, np.int64), np.arange(n_traj, dtype=np.int64),
+                   rng.normal(size=(n_traj, task.obs_dim)).astype(np.float32), {})
+
+
+@pytest.fixture(scope="module")
+def ds():
+    return synthetic_dataset()
+
+
+@pytest.fixture(scope="module")
+def rtg(ds):
+    from peda.rtg import RTGRegressor
+
+    return RTGRegressor.fit(ds.preferences, ds.returns, env_id=ds.env_id)
+
+
+def _train(method, ds, rtg, out, steps, seed=0, **extra):
+    from peda.train import Trainer
+
+    t = Trainer(method, ds, rtg, seed, out, tiny(method, steps, **extra), progress=False,
+                device="cpu")
+    t.run()
+    return t
+
+
+def _log(out):
+    import csv
+
+    with open(out / "train_log.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def test_registry_has_the_papers_eight_methods():
+    assert set(ALL) <= set(METHODS)
+    names = {m: get_method(m).display for m in ALL}
+    assert names["modt_p"] == "MODT(P)" and names["cql"] == "CQL"
+    # Twins are one family in two configurations, not copies.
+    for p, u in (("modt_p", "modt"), ("morvs_p", "morvs"), ("bc_p", "bc"), ("cql_p", "cql")):
+        assert get_method(p).learner_cls is get_method(u).learner_cls
+        assert get_method(p).fixed == {"use_pref": True}
+        assert get_method(u).fixed == {"use_pref": False}
+    with pytest.raises(ValueError, match="unknown method 'nope'.*modt_p"):
+        get_method("nope")
+
+
+def test_paper_profile_carries_appendix_e():
+    c = get_method("modt_p").make_config("MO-Hopper-v2", "paper")
+    assert (c.batch_size, c.hidden, c.n_layer, c.dropout, c.lr, c.weight_decay) == \
+        (64, 512, 3, 0.1, 1e-4, 1e-3)
+    assert (c.warmup_steps, c.n_head, c.n_inner, c.context, c.max_timestep, c.grad_clip) == \
+        (10_000, 1, 2048, 20, 500, 0.25)
+    assert c.steps == 400_000
+    assert get_method("modt").make_config("MO-Ant-v2", "paper").steps == 20_000
+    assert get_method("modt").make_config("MO-Swimmer-v2", "paper").steps == 260_000
+    b = get_method("bc_p").make_config("MO-Ant-v2", "paper")
+    assert (b.warmup_steps, b.context, b.steps) == (4000, 20, 200_000)
+    r = get_method("morvs").make_config("MO-Ant-v2", "paper")
+    assert (r.warmup_steps, r.steps, r.use_pref) == (0, 200_000, False)
+
+
+def test_overrides_are_typed_and_unknown_or_fixed_keys_are_errors():
+    spec = get_method("modt_p")
+    c = spec.make_config("MO-Hopper-v2", "default", ["steps=2e3", "bf16=false", "lr=0.5"])
+    assert c.steps == 2000 and c.bf16 is False and c.lr == 0.5
+    with pytest.raises(ValueError, match="unknown config key 'hiden'.*valid keys:.*hidden"):
+        spec.make_config("MO-Hopper-v2", "default", ["hiden=3"])
+    with pytest.raises(ValueError, match="cannot read 'maybe' as bool"):
+        spec.make_config("MO-Hopper-v2", "default", ["bf16=maybe"])
+    with pytest.raises(ValueError, match="fixed"):
+        spec.make_config("MO-Hopper-v2", "default", ["use_pref=false"])
+    with pytest.raises(ValueError, match="eval_context"):
+        spec.make_config("MO-Hopper-v2", "default", ["eval_context=50"])
+    with pytest.raises(ValueError, match="key=value"):
+        spec.make_config("MO-Hopper-v2", "default", ["steps"])
+
+
+@pytest.mark.parametrize("method", ALL)
+def test_training_reduces_loss_and_the_artifact_round_trips(method, ds, rtg, tmp_path):
+    out = tmp_path / method
+    t = _train(method, ds, rtg, out, steps=120)
+    log = _log(out)
+    assert [int(r["step"]) for r in log][-1] == 120
+    first, last = float(log[0]["loss"]), float(log[-1]["loss"])
+    assert np.isfinite(last) and last < first, (first, last)
+
+    B = 7
+    pol = load_policy(out)
+    assert (pol.env_id, pol.method, pol.n_obj) == (ds.env_id, method, 2)
+    pol2 = load_policy(out)
+    prefs = ds.preferences[:B]
+    targets = rtg.predict(prefs)
+    acts = []
+    for p in (pol, pol2):
+        p.reset(prefs, targets)
+        seq = []
+        for k in range(4):
+            seq.append(p.act(ds.observations[k * B:(k + 1) * B],
+                             ds.raw_rewards[k * B:(k + 1) * B] if k else np.zeros((B, 2))))
+        acts.append(np.stack(seq))
+    assert acts[0].shape == (4, B, ds.act_dim) and acts[0].dtype == np.float32
+    np.testing.assert_array_equal(acts[0], acts[1])
+    low, high = t.norm.act_low.numpy(), t.norm.act_high.numpy()
+    assert (acts[0] >= low - 1e-6).all() and (acts[0] <= high + 1e-6).all()
+
+
+def _first_actions(pol, prefs, targets, obs):
+    pol.reset(prefs, targets)
+    return pol.act(obs, np.zeros_like(prefs))
+
+
+def _same_weighted_target(pol, w_old, G_old, w_new):
+    """Raw targets for ``w_new`` whose w-weighted normalised RTG equals that of
+    (``w_old``, ``G_old``): then only a direct w input can tell them apart."""
+    n = pol.norm
+    g_old = n.target(torch.as_tensor(G_old, dtype=torch.float32)).numpy()
+    g_new = w_old * g_old / w_new
+    return g_new * n.reward_range.numpy() + n.horizon * n.reward_min.numpy()
+
+
+@pytest.mark.parametrize("method", ALL)
+def test_p_variants_use_w_and_unconditioned_ones_do_not_see_it(method, ds, rtg, tmp_path):
+    out = tmp_path / method
+    _train(method, ds, rtg, out, steps=30)
+    pol = load_policy(out)
+    B = 5
+    obs = ds.observations[:B]
+    w1 = np.tile([[0.2, 0.8]], (B, 1))
+    w2 = np.tile([[0.7, 0.3]], (B, 1))
+    G1 = rtg.predict(w1)
+    G2 = _same_weighted_target(pol, w1, G1, w2)
+    a1 = _first_actions(pol, w1, G1, obs)
+    a2 = _first_actions(pol, w2, G2, obs)
+    if method.endswith("_p"):
+        assert np.abs(a1 - a2).max() > 1e-4
+    else:
+        np.testing.assert_allclose(a1, a2, atol=1e-5)
+
+
+@pytest.mark.parametrize("method", ["modt_p", "modt", "morvs_p", "morvs"])
+def test_return_conditioned_methods_use_the_target(method, ds, rtg, tmp_path):
+    out = tmp_path / method
+    _train(method, ds, rtg, out, steps=30)
+    pol = load_policy(out)
+    B = 5
+    w = np.tile([[0.5, 0.5]], (B, 1))
+    a1 = _first_actions(pol, w, rtg.predict(w), ds.observations[:B])
+    a2 = _first_actions(pol, w, 3 * rtg.predict(w), ds.observations[:B])
+    assert np.abs(a1 - a2).max() > 1e-4
+
+
+def test_target_is_decremented_by_the_normalised_reward(ds, rtg, tmp_path):
+    out = tmp_path / "morvs_p"
+    _train("morvs_p", ds, rtg, out, steps=5)
+    pol = load_policy(out)
+    w = ds.preferences[:3]
+    G = rtg.predict(w)
+    pol.reset(w, G)
+    g0 = pol.g.clone()
+    pol.act(ds.observations[:3], np.zeros((3, 2)))
+    r = ds.raw_rewards[:3]
+    pol.act(ds.observations[3:6], r)
+    expected = g0 - pol.norm.reward(torch.as_tensor(r, dtype=torch.float32))
+    torch.testing.assert_close(pol.g, expected)
+
+
+def test_trained_bc_p_imitates_the_expert_better_than_untrained(tmp_path):
+    from peda.methods.data import env_action_bounds
+    from peda.rtg import RTGRegressor
+
+    train = synthetic_dataset(n_traj=40, T=40, seed=1)
+    test = synthetic_dataset(n_traj=6, T=30, seed=2)
+    rtg = RTGRegressor.fit(train.preferences, train.returns, train.env_id)
+    _, high = env_action_bounds(train.env_id)
+
+    def imitation_error(out):
+        pol = load_policy(out)
+        errs = []
+        for i in range(test.n_traj):
+            tr = test.trajectory(i)
+            w = tr["preference"][None]
+            pol.reset(w, rtg.predict(w))
+            last = np.zeros((1, 2))
+            for t in range(tr["length"]):
+                a = pol.act(tr["observations"][t:t + 1], last)
+                errs.append(((a - tr["actions"][t]) / high) ** 2)
+                last = tr["raw_rewards"][t:t + 1]
+        return float(np.mean(errs))
+
+    _train("bc_p", train, rtg, tmp_path / "untrained", steps=1)
+    _train("bc_p", train, rtg, tmp_path / "trained", steps=600)
+    e0, e1 = imitation_error(tmp_path / "untrained"), imitation_error(tmp_path / "trained")
+    assert e1 < 0.5 * e0, (e0, e1)
+
+
+def test_policy_rejects_bad_shapes_and_act_before_reset(ds, rtg, tmp_path):
+    _train("bc", ds, rtg, tmp_path / "bc", steps=2)
+    pol = load_policy(tmp_path / "bc")
+    with pytest.raises(RuntimeError, match="reset"):
+        pol.act(ds.observations[:2], np.zeros((2, 2)))
+    with pytest.raises(ValueError, match=r"prefs must have shape \(B, 2\)"):
+        pol.reset(np.ones((2, 3)) / 3, np.zeros((2, 3)))
+    pol.reset(ds.preferences[:2], np.zeros((2, 2)))
+    with pytest.raises(ValueError, match=r"obs must have shape \(2, 11\)"):
+        pol.act(np.zeros((3, 11)), np.zeros((3, 2)))
+
+
+def test_load_policy_detects_tampered_weights(ds, rtg, tmp_path):
+    _train("morvs", ds, rtg, tmp_path / "m", steps=2)
+    w = tmp_path / "m" / "model.safetensors"
+    blob = bytearray(w.read_bytes())
+    blob[-1] ^= 0xFF
+    w.write_bytes(bytes(blob))
+    with pytest.raises(ValueError, match="sha256"):
+        load_policy(tmp_path / "m")
+    with pytest.raises(FileNotFoundError):
+        load_policy(tmp_path / "nowhere")
+
+
+def test_three_objective_environment(tmp_path):
+    from peda.rtg import RTGRegressor
+
+    ds3 = synthetic_dataset("MO-Hopper-v3", n_traj=6, T=20, seed=3)
+    rtg3 = RTGRegressor.fit(ds3.preferences, ds3.returns, ds3.env_id)
+    for m in ("modt_p", "morvs_p", "cql_p"):
+        _train(m, ds3, rtg3, tmp_path / m, steps=5)
+        pol = load_policy(tmp_path / m)
+        pol.reset(ds3.preferences[:4], rtg3.predict(ds3.preferences[:4]))
+        assert pol.act(ds3.observations[:4], np.zeros((4, 3))).shape == (4, ds3.act_dim)
+
+
+NEW_METHOD = '''
+"""A tiny example method: a linear policy on [s, w] (the docs/methods.md recipe)."""
+from dataclasses import dataclass
+from typing import ClassVar
+
+import torch
+from torch import nn
+
+from peda.methods.base import BaseConfig, Learner, Policy
+from peda.methods.registry import register
+
+
+@dataclass
+class LinearConfig(BaseConfig):
+    CPU: ClassVar[dict] = {"steps": 50, "lr": 1e-2}
+
+
+class LinearLearner(Learner):
+    def build(self):
+        d = self.data
+        return nn.ModuleDict({"actor": nn.Linear(d.obs_dim + d.n_obj, d.act_dim)})
+
+    def sample(self, gen):
+        i = self.data.random_steps(self.cfg.batch_size, gen)
+        return {"x": torch.cat([self.data.obs[i], self.data.pref[i]], -1), "a": self.data.act[i]}
+
+    def loss(self, batch):
+        return ((torch.tanh(self.nets["actor"](batch["x"])) - batch["a"]) ** 2).mean()
+
+
+class LinearPolicy(Policy):
+    config_cls = LinearConfig
+
+    def build_net(self):
+        return nn.Linear(self.obs_dim + self.n_obj, self.act_dim)
+
+    def _act(self, obs):
+        return torch.tanh(self.net(torch.cat([obs, self.w], -1)))
+
+
+register("linear_p", "Linear(P)", LinearConfig, LinearLearner, LinearPolicy, use_pref=True)
+'''
+
+
+def test_a_new_module_in_the_package_is_discovered_and_trainable(ds, rtg, tmp_path):
+    import sys
+
+    import peda.methods as pkg
+    from peda.methods import registry
+    from peda.train import Trainer
+
+    extra = tmp_path / "extra_methods"
+    extra.mkdir()
+    (extra / "linear_example.py").write_text(textwrap.dedent(NEW_METHOD))
+    pkg.__path__.append(str(extra))  # as if the file were dropped into src/peda/methods/
+    try:
+        registry.discover(refresh=True)
+        assert get_method("linear_p").display == "Linear(P)"
+        t = Trainer("linear_p", ds, rtg, 0, tmp_path / "lin", ["log_every=10"], progress=False)
+        t.run()
+        log = _log(tmp_path / "lin")
+        assert float(log[-1]["loss"]) < float(log[0]["loss"])
+        pol = load_policy(tmp_path / "lin")
+        pol.reset(ds.preferences[:3], rtg.predict(ds.preferences[:3]))
+        assert pol.act(ds.observations[:3], np.zeros((3, 2))).shape == (3, ds.act_dim)
+    finally:
+        pkg.__path__.remove(str(extra))
+        registry.METHODS.pop("linear_p", None)
+        sys.modules.pop("peda.methods.linear_example", None)
+
+
+def test_fused_adamw_equals_torch_optim_fused_adamw_bitwise():
+    from peda.methods.optim import FusedAdamW, make_adamw
+
+    torch.manual_seed(0)
+    a = torch.nn.Sequential(torch.nn.Linear(5, 8), torch.nn.ReLU(), torch.nn.Linear(8, 2))
+    b = torch.nn.Sequential(torch.nn.Linear(5, 8), torch.nn.ReLU(), torch.nn.Linear(8, 2))
+    b.load_state_dict(a.state_dict())
+    ours = FusedAdamW(a.parameters(), 1e-2, 1e-3)
+    ref = torch.optim.AdamW(b.parameters(), lr=1e-2, weight_decay=1e-3, fused=True)
+    x, y = torch.randn(16, 5), torch.randn(16, 2)
+    for k in range(5):
+        ours.lr = 1e-2 * (k + 1) / 5
+        for g in ref.param_groups:
+            g["lr"] = ours.lr
+        for net, opt in ((a, ours), (b, ref)):
+            opt.zero_grad()
+            ((net(x) - y) ** 2).mean().backward()
+            opt.step()
+    for p, q in zip(a.parameters(), b.parameters()):
+        assert torch.equal(p, q)
+    assert make_adamw(a.parameters(), 1e-3, 0.0, "cpu")[1] == "fused"
+
+
+def test_dt_forward_last_equals_the_full_forward_at_the_last_step():
+    from peda.methods.dt import DecisionTransformer, DTConfig
+
+    torch.manual_seed(0)
+    cfg = DTConfig(hidden=32, n_inner=64, n_layer=3, dropout=0.0)
+    net = DecisionTransformer(cfg, 11, 3, 2).eval()
+    B, n = 4, 7
+    g, s, a = torch.randn(B, n, 4), torch.randn(B, n, 13), torch.randn(B, n, 5)
+    t = torch.randint(0, 500, (B, n))
+    with torch.inference_mode():
+        full = net(g, s, a, t)[:, -1]
+        last = net.forward_last(g, s, a, t)
+        a2 = a.clone()
+        a2[:, -1] = 100.0  # the current action token is invisible to the state token
+        torch.testing.assert_close(net.forward_last(g, s, a2, t), last)
+    torch.testing.assert_close(last, full, rtol=1e-5, atol=1e-6)
+
+
+def test_bf16_inference_is_close_to_float32(ds, rtg, tmp_path):
+    _train("modt_p", ds, rtg, tmp_path / "m", steps=5)
+    pol = load_policy(tmp_path / "m")
+    w = ds.preferences[:6]
+    a32 = _first_actions(pol, w, rtg.predict(w), ds.observations[:6])
+    pol.bf16 = True
+    a16 = _first_actions(pol, w, rtg.predict(w), ds.observations[:6])
+    assert not np.array_equal(a32, a16) and np.abs(a32 - a16).max() < 0.1 * 4

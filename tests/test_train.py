@@ -1,0 +1,189 @@
+"""The shared trainer: determinism, checkpoint/resume, the loss log, ``peda train`` and its
+errors (issue 5 "How it is checked")."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from peda.methods import load_policy
+from peda.train import Trainer
+from tests.test_methods import synthetic_dataset, tiny
+
+torch.set_num_threads(1)
+
+
+@pytest.fixture(scope="module")
+def ds():
+    return synthetic_dataset(n_traj=10, T=30, seed=7)
+
+
+@pytest.fixture(scope="module")
+def rtg(ds):
+    from peda.rtg import RTGRegressor
+
+    return RTGRegressor.fit(ds.preferences, ds.returns, env_id=ds.env_id)
+
+
+def _weights(out):
+    return (out / "model.safetensors").read_bytes()
+
+
+@pytest.mark.parametrize("method", ["modt_p", "morvs_p", "bc", "cql_p"])
+def test_same_seed_same_weights_other_seed_other_weights(method, ds, rtg, tmp_path):
+    o = tiny(method, 20)
+    for name, seed in (("a", 0), ("b", 0), ("c", 1)):
+        Trainer(method, ds, rtg, seed, tmp_path / name, o, progress=False, device="cpu").run()
+    assert _weights(tmp_path / "a") == _weights(tmp_path / "b")
+    assert _weights(tmp_path / "a") != _weights(tmp_path / "c")
+
+
+@pytest.mark.parametrize("method", ["modt_p", "morvs", "bc_p", "cql"])
+def test_interrupted_and_resumed_training_equals_uninterrupted(method, ds, rtg, tmp_path):
+    N = 24
+    o = tiny(method, N, checkpoint_every=5, log_every=4)
+    Trainer(method, ds, rtg, 3, tmp_path / "full", o, progress=False).run()
+    # "Killed" after step 12 (last checkpoint there), then a fresh trainer resumes.
+    Trainer(method, ds, rtg, 3, tmp_path / "cut", o, progress=False).run(stop_at=12)
+    assert not (tmp_path / "cut" / "model.safetensors").exists()
+    state = torch.load(tmp_path / "cut" / "checkpoint" / "state.pt", weights_only=True)
+    assert state["step"] == 12
+    Trainer(method, ds, rtg, 3, tmp_path / "cut", o, progress=False).run()
+    assert _weights(tmp_path / "full") == _weights(tmp_path / "cut")
+
+    def rows(d):
+        with open(d / "train_log.csv") as f:
+            return [{k: v for k, v in r.items() if k != "time_s"} for r in csv.DictReader(f)]
+
+    assert rows(tmp_path / "full") == rows(tmp_path / "cut")
+
+
+def test_checkpoint_of_another_config_is_refused(ds, rtg, tmp_path):
+    o = tiny("morvs_p", 10, checkpoint_every=2)
+    Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", o, progress=False).run(stop_at=4)
+    o2 = dict(o, lr="0.5")
+    with pytest.raises(ValueError, match="another method, seed, dataset or config"):
+        Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", o2, progress=False).run()
+    # Bookkeeping fields do not change the weights: still resumable.
+    Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", dict(o, log_every="3"), progress=False).run()
+    # --no-resume starts afresh.
+    Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", o2, progress=False, resume=False).run()
+    (tmp_path / "r" / "checkpoint" / "state.pt").write_bytes(b"garbage")
+    with pytest.raises(ValueError, match="unreadable"):
+        Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", o2, progress=False).run()
+
+
+def test_policy_json_records_the_contract_fields(ds, rtg, tmp_path):
+    Trainer("modt_p", ds, rtg, 4, tmp_path / "m", tiny("modt_p", 10), progress=False).run()
+    meta = json.loads((tmp_path / "m" / "policy.json").read_text())
+    for key in ("method", "display", "env_id", "dims", "config", "normalisation", "rtg", "data",
+                "steps", "seed", "weights", "optimizer", "provenance"):
+        assert key in meta, key
+    assert meta["method"] == "modt_p" and meta["steps"] == 10 and meta["seed"] == 4
+    assert meta["config"]["use_pref"] is True and meta["config"]["hidden"] == 32
+    assert len(meta["normalisation"]["reward_min"]) == 2
+    assert meta["rtg"]["format"] == "peda-rtg"
+    assert len(meta["data"]["hash"]) == 64
+    assert "fused" in meta["optimizer"]
+    pol = load_policy(tmp_path / "m")
+    np.testing.assert_allclose(pol.rtg.predict(ds.preferences), rtg.predict(ds.preferences))
+    with open(tmp_path / "m" / "train_log.csv") as f:
+        header = f.readline().strip().split(",")
+    assert header[:3] == ["step", "loss", "lr"] and header[-1] == "time_s"
+
+
+def test_warmup_schedule_follows_appendix_e(ds, rtg, tmp_path):
+    o = tiny("bc_p", 8, warmup_steps=4, log_every=1, lr=0.01)
+    Trainer("bc_p", ds, rtg, 0, tmp_path / "w", o, progress=False).run()
+    with open(tmp_path / "w" / "train_log.csv") as f:
+        lrs = [float(r["lr"]) for r in csv.DictReader(f)]
+    np.testing.assert_allclose(lrs, [0.01 * min((s + 1) / 4, 1) for s in range(8)], rtol=1e-5)
+
+
+def test_bad_inputs_are_clear_errors(ds, rtg, tmp_path):
+    from peda.rtg import RTGRegressor
+
+    with pytest.raises(ValueError, match="unknown method 'dt'"):
+        Trainer("dt", ds, rtg, 0, tmp_path / "x")
+    with pytest.raises(ValueError, match="unknown config key 'stepz'"):
+        Trainer("bc", ds, rtg, 0, tmp_path / "x", ["stepz=3"])
+    wrong = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Ant-v2")
+    with pytest.raises(ValueError, match="RTG regressor is for MO-Ant-v2"):
+        Trainer("bc", ds, wrong, 0, tmp_path / "x")
+    other_env = synthetic_dataset(n_traj=3, T=10)
+    other_env.env_id = "MO-HalfCheetah-v2"  # Hopper-shaped data claiming to be HalfCheetah
+    with pytest.raises(ValueError, match="dataset says env MO-HalfCheetah-v2 but has obs_dim 11"):
+        Trainer("bc", other_env, None, 0, tmp_path / "x")
+    nan = synthetic_dataset(n_traj=3, T=10)
+    nan.observations[5, 2] = np.nan
+    with pytest.raises(ValueError, match="trajectory 0: field 'observations' is not finite"):
+        Trainer("bc", nan, None, 0, tmp_path / "x")
+
+
+def test_cli_train_end_to_end_and_one_line_errors(ds, rtg, tmp_path, capsys):
+    from peda import datasets
+    from peda.cli import main
+
+    data = datasets.save(ds, tmp_path / "MO-Hopper-v2_10_expert_uniform.h5")
+    rtg_path = rtg.save(tmp_path / "rtg.json")
+    out = tmp_path / "models" / "bc_p" / "seed0"
+    sets = [a for k, v in tiny("bc_p", 15).items() for a in ("--set", f"{k}={v}")]
+    argv = ["train", "--method", "bc_p", "--dataset", str(data), "--rtg", str(rtg_path),
+            "--seed", "0", "--out", str(out), "--device", "cpu", "--threads", "1", "--no-progress",
+            *sets]
+    assert main(argv) == 0
+    meta = json.loads((out / "policy.json").read_text())
+    assert meta["data"]["name"] == "MO-Hopper-v2_10_expert_uniform"
+    assert meta["provenance"]["inputs"]["dataset"] is not None
+    first = _weights(out)
+    # Same command again: resumes from the final checkpoint, same weights.
+    assert main(argv) == 0 and _weights(out) == first
+    capsys.readouterr()
+
+    bad = [("--method", "nope", "unknown method 'nope'"),
+           ("--set", "batchsize=3", "unknown config key 'batchsize'"),
+           ("--dataset", str(tmp_path / "missing.h5"), "dataset file not found"),
+           ("--rtg", str(tmp_path / "missing.json"), "RTG regressor file not found")]
+    for flag, value, msg in bad:
+        args = list(argv)
+        args[args.index(flag) + 1] = value
+        args[args.index("--out") + 1] = str(tmp_path / "bad")
+        assert main(args) == 2
+        err = capsys.readouterr().err.strip()
+        assert msg in err and len(err.splitlines()) == 1, err
+
+
+def test_policy_drives_the_real_environment(tmp_path):
+    """A dataset rolled out in the real env with a tiny behaviour ensemble, a trained
+    MODT(P), and batched acting in :class:`peda.envs.BatchedEnv`."""
+    from peda import datasets
+    from peda.collect import CollectConfig, collect
+    from peda.envs import BatchedEnv
+    from peda.rtg import RTGRegressor
+    from tests.conftest import make_tiny_ensemble
+
+    env_id = "MO-Swimmer-v2"
+    ens = make_tiny_ensemble(env_id, n_policies=3, seed=0, episodes=1)
+    # Med-H: the tiny ensemble's region is narrow, High-H rejection sampling would be slow.
+    cfg = CollectConfig(env_id, "expert", "wide", n_traj=4, seed=0, batch_size=4,
+                        max_episode_steps=40)
+    path = collect(cfg, tmp_path / "d.h5", progress=False, ensemble=ens)
+    reg = RTGRegressor.fit_dataset(datasets.load(path))
+    reg.save(tmp_path / "r.json")
+    Trainer("modt_p", path, tmp_path / "r.json", 0, tmp_path / "m", tiny("modt_p", 10),
+            progress=False).run()
+    pol = load_policy(tmp_path / "m")
+    B = 6
+    env = BatchedEnv(env_id, B, max_episode_steps=30)
+    obs = env.reset(np.arange(B))
+    w = np.stack([np.linspace(0, 1, B), 1 - np.linspace(0, 1, B)], 1)
+    pol.reset(w, reg.predict(w))
+    last = np.zeros((B, 2))
+    for _ in range(30):
+        a = pol.act(obs, last)
+        assert a.shape == (B, 2) and np.isfinite(a).all() and np.abs(a).max() <= 1
+        obs, last, *_ = env.step(a)

@@ -1,0 +1,607 @@
+"""The workflow (Snakemake + DVC): config validation, the DAG's shape, and on the smoke
+config the end-to-end behaviour users rely on (nothing reruns after a run; only stale
+jobs rerun; a new method is one rule file + module + config line).
+
+Everything runs in a temporary copy of the workflow files and src/peda (on PYTHONPATH, so
+edits made by a test are the code the jobs run); the checkout's results/ is never touched.
+The end-to-end tests are marked ``slow``.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from peda import workflow as pw
+from peda.workflow import ConfigError, DatasetId, Plan
+
+REPO = Path(__file__).resolve().parents[1]
+WORKFLOW_FILES = ("Snakefile", "workflow", "config", "profiles")
+SMOKE_ENVS = ("MO-Swimmer-v2", "MO-Hopper-v3")
+
+
+# --- helpers ----------------------------------------------------------------------------
+def make_workspace(dest: Path, envs=SMOKE_ENVS, evaluate=False) -> Path:
+    """A copy of the workflow and of src/peda, with tiny behaviour ensembles for ``envs``."""
+    from tests.conftest import make_tiny_ensemble
+
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in WORKFLOW_FILES:
+        src = REPO / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name)
+        else:
+            shutil.copy2(src, dest / name)
+    shutil.copytree(REPO / "src" / "peda", dest / "src" / "peda",
+                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    for env in envs:
+        make_tiny_ensemble(env, 4, 0, evaluate=evaluate, episodes=1).save(
+            dest / "data" / "behavior" / env)
+    return dest
+
+
+def ws_env(ws: Path) -> dict:
+    env = dict(os.environ)
+    env.update(PYTHONPATH=str(ws / "src"), OMP_NUM_THREADS="1", MKL_NUM_THREADS="1",
+               MPLBACKEND="Agg", DVC_NO_ANALYTICS="1", PYTHONDONTWRITEBYTECODE="1")
+    return env
+
+
+def run(ws: Path, *args, check=True, timeout=1800) -> subprocess.CompletedProcess:
+    p = subprocess.run(list(args), cwd=ws, env=ws_env(ws), capture_output=True, text=True,
+                       timeout=timeout)
+    if check and p.returncode != 0:
+        raise AssertionError(f"{' '.join(map(str, args))} failed ({p.returncode}):\n"
+                             f"{p.stdout[-4000:]}\n{p.stderr[-4000:]}")
+    return p
+
+
+def smk(ws: Path, *args, check=True, profile="profiles/smoke"):
+    # profile=None: no profile at all (Snakemake would otherwise pick up profiles/default)
+    extra = ["--profile", profile] if profile else ["--workflow-profile", "none"]
+    return run(ws, sys.executable, "-m", "snakemake", *extra, *args, check=check)
+
+
+def dvc(ws: Path, *args, check=True):
+    return run(ws, sys.executable, "-m", "dvc", *args, check=check)
+
+
+def scheduled(ws: Path, *args, profile="profiles/smoke") -> dict[str, int]:
+    """Jobs per rule of a dry run (``{}`` when nothing is to be done)."""
+    p = smk(ws, "-n", *args, profile=profile)
+    out = p.stdout + p.stderr
+    if "Nothing to be done" in out:
+        return {}
+    m = re.search(r"Job stats:\n(.*?)\n\s*total\s+\d+", out, re.S)
+    assert m, out[-3000:]
+    jobs = {}
+    for line in m.group(1).splitlines():
+        parts = line.split()
+        if len(parts) == 2 and parts[1].isdigit():
+            jobs[parts[0]] = int(parts[1])
+    jobs.pop("all", None)
+    return jobs
+
+
+def write_config(ws: Path, name: str, edit) -> str:
+    cfg = yaml.safe_load((ws / "config" / "smoke.yaml").read_text())
+    edit(cfg)
+    (ws / "config" / name).write_text(yaml.safe_dump(cfg, sort_keys=False))
+    return f"config/{name}"
+
+
+def stage_modules_present(*commands) -> bool:
+    from peda.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.dest == "command")
+    return all(c in sub.choices for c in commands)
+
+
+STAGE_COMMANDS = ("collect", "variant", "dataset-stats", "fit-rtg", "train", "evaluate",
+                  "evaluate-behavior", "tables", "plots")
+def test_every_stage_command_is_registered():
+    assert stage_modules_present(*STAGE_COMMANDS)
+
+
+# The end-to-end tests run the whole DAG: slow, but part of CI.
+needs_stages = pytest.mark.slow
+
+
+def throwaway_method(ws: Path) -> None:
+    """A new method the way users add one: a module, a rule file (the config line is the
+    caller's). It is MORvS(P) under another name, so it trains like a real method."""
+    (ws / "src/peda/methods/throwaway.py").write_text(
+        '"""A throw-away method for tests/test_workflow.py."""\n'
+        "from peda.methods.registry import register\n"
+        "from peda.methods.rvs import RvSConfig, RvSLearner, RvSPolicy\n\n"
+        'register("throwaway", "Throwaway(P)", RvSConfig, RvSLearner, RvSPolicy,\n'
+        '         "MORvS(P) under another name", use_pref=True)\n')
+    (ws / "workflow/rules/methods/throwaway.smk").write_text(
+        "# Throwaway(P): a test method.\n"
+        'method_rules("throwaway", sources=["methods/throwaway.py"])\n')
+
+
+# --- config -----------------------------------------------------------------------------
+@pytest.mark.parametrize("name", ["config.yaml", "smoke.yaml", "paper.yaml"])
+def test_shipped_configs_are_valid(name):
+    plan = Plan.from_file(REPO / "config" / name, REPO)
+    assert plan.config_path == f"config/{name}"
+    for stage in pw.STAGE_SOURCES:
+        if stage in pw.METHOD_STAGES:
+            for m in plan.method_names:
+                assert plan.sources(stage, m)
+        else:
+            plan.sources(stage)
+
+
+def test_default_smoke_and_paper_sizes():
+    default = Plan.from_file(REPO / "config/config.yaml", REPO)
+    assert sorted(default.envs) == sorted(
+        ["MO-Ant-v2", "MO-HalfCheetah-v2", "MO-Hopper-v2", "MO-Hopper-v3", "MO-Swimmer-v2",
+         "MO-Walker2d-v2"])
+    assert {d.quality for d in default.train_datasets()} == {"expert", "amateur"}
+    assert {d.dist for d in default.train_datasets()} == {"uniform"}
+    assert len(default.method_names) == 8 and default.seeds == [0, 1, 2]
+    assert default.summary()["train"] == 6 * 2 * 8 * 3
+
+    smoke = Plan.from_file(REPO / "config/smoke.yaml", REPO)
+    assert set(smoke.envs) == set(SMOKE_ENVS) and len(smoke.seeds) == 1
+    assert set(smoke.summary()) == set(default.summary())
+    assert all(v > 0 for v in smoke.summary().values())   # every stage, at toy size
+
+    paper = Plan.from_file(REPO / "config/paper.yaml", REPO)
+    assert paper.config["datasets"]["n_traj"] == 50000
+    assert len(paper.train_datasets()) == 36
+    assert paper.divisions("MO-Hopper-v2") == 500 and paper.divisions("MO-Hopper-v3") == 24
+    assert paper.config["eval"]["episodes"] == 5
+    assert "--profile paper" in paper.train_args("modt_p", paper.train_datasets()[0], 0)
+    assert paper.resources("train", "modt_p").get("gpu") == 1
+    assert "gpu" not in paper.resources("train", "bc_p")
+    assert "gpu" not in default.resources("train", "modt_p")
+
+
+def _smoke_cfg():
+    return yaml.safe_load((REPO / "config/smoke.yaml").read_text())
+
+
+@pytest.mark.parametrize("edit, named", [
+    (lambda c: c["datasets"].update(n_trajs=c["datasets"].pop("n_traj")), "datasets.n_trajs"),
+    (lambda c: c.update(seed=1), "unknown config key seed"),
+    (lambda c: c["eval"].update(episodes=0), "eval.episodes"),
+    (lambda c: c.update(envs=["MO-Hoper-v2"]), "envs[0]"),
+    (lambda c: c["datasets"].update(dists=["high"]), "datasets.dists[0]"),
+    (lambda c: c["train"].update(device="tpu"), "train.device"),
+    (lambda c: c.update(methods=["morvs_p", "nosuch"]), "'nosuch' has no rule file"),
+    (lambda c: c["method_params"].update(bcp={"steps": 1}), "method_params.bcp"),
+    (lambda c: c["method_params"]["bc_p"].update(hidden=[64]), "method_params.bc_p.hidden"),
+    (lambda c: c.update(methods=["behavior"]), "methods[0]"),
+    (lambda c: c["behavior"]["retrain"].update(out="data/behavior"), "behavior.retrain.out"),
+])
+def test_bad_config_is_one_line_naming_the_key(tmp_path, edit, named):
+    cfg = _smoke_cfg()
+    edit(cfg)
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(ConfigError) as e:
+        Plan.from_file(path, REPO)
+    msg = str(e.value)
+    assert named in msg and "\n" not in msg, msg
+    assert str(path) in msg
+
+
+def test_check_config_cli(tmp_path, capsys):
+    from peda.cli import main
+
+    assert main(["check-config", "--config", str(REPO / "config/smoke.yaml")]) == 0
+    assert "valid" in capsys.readouterr().out
+    cfg = _smoke_cfg()
+    cfg["eval"]["divisons_2obj"] = 3
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(cfg))
+    assert main(["check-config", "--config", str(bad)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "eval.divisons_2obj" in err
+    assert main(["check-config", "--config", str(tmp_path / "missing.yaml")]) == 2
+    assert "not found" in capsys.readouterr().err
+
+
+def test_schema_defaults_are_filled():
+    cfg = _smoke_cfg()
+    cfg.pop("threads", None)
+    cfg["rtg"] = {}
+    out = pw.validate_config(cfg, pw.load_schema(REPO))
+    assert out["rtg"] == {"fit_on": "expert", "best_fraction": None}
+    assert out["threads"]["train"] == 1
+    assert cfg["rtg"] == {}  # the caller's dict is left alone
+
+
+def test_schema_envs_are_the_package_envs():
+    from peda.envs import ENV_IDS
+
+    schema = pw.load_schema(REPO)
+    assert set(schema["$defs"]["env_id"]["enum"]) == set(ENV_IDS)
+
+
+# --- the plan ---------------------------------------------------------------------------
+def test_dataset_names_round_trip_and_reject_garbage():
+    for name in ["MO-Hopper-v2_50000_expert_uniform", "MO-Ant-v2_300_amateur_narrow",
+                 "MO-Hopper-v3_10_expert_narrow_narrow", "MO-Swimmer-v2_10_expert_wide_shattered"]:
+        assert DatasetId.parse(name).name == name
+    ds = DatasetId.parse("MO-Hopper-v3_10_expert_narrow_shattered")
+    assert (ds.env, ds.n_traj, ds.quality, ds.dist, ds.variant) == \
+        ("MO-Hopper-v3", 10, "expert", "narrow", "shattered")
+    assert ds.path == "data/d4morl/MO-Hopper-v3/MO-Hopper-v3_10_expert_narrow_shattered.h5"
+    for bad in ["MO-Hopper-v2_expert_uniform", "MO-Hopper-v2_10_good_uniform", "x"]:
+        with pytest.raises(ValueError, match="not a D4MORL dataset name"):
+            DatasetId.parse(bad)
+
+
+def _plan(edit=None) -> Plan:
+    cfg = _smoke_cfg()
+    if edit:
+        edit(cfg)
+    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), pw.read_method_rules(REPO), REPO)
+
+
+def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
+    plan = _plan(lambda c: c["datasets"].update(qualities=["amateur"]))
+    (ds,) = [d for d in plan.train_datasets() if d.env == "MO-Swimmer-v2"]
+    assert ds.quality == "amateur"
+    assert f"--dataset {ds.with_quality('expert').path}" in plan.fit_rtg_args(ds)
+    assert f"--out results/rtg/{ds.name}.json" in plan.fit_rtg_args(ds)
+    # the expert dataset is collected although only amateur data is trained on
+    assert ds.with_quality("expert") in plan.collect_datasets()
+    same = _plan(lambda c: c["rtg"].update(fit_on="same", best_fraction=0.2))
+    ds = same.train_datasets()[1]
+    assert same.fit_rtg_args(ds) == f"--dataset {ds.path} --out results/rtg/{ds.name}.json " \
+                                    f"--best-fraction 0.2"
+
+
+def test_set_params_layering_and_divisions():
+    def edit(c):
+        c["method_params"] = {"default": {"steps": 5, "lr": 0.1}, "bc_p": {"steps": 7}}
+        c["method_env_params"] = {"bc_p": {"MO-Hopper-v3": {"steps": 9, "dropout": 0.0}}}
+
+    plan = _plan(edit)
+    assert plan.set_params("morvs_p", "MO-Hopper-v3") == {"lr": 0.1, "steps": 5}
+    assert plan.set_params("bc_p", "MO-Swimmer-v2") == {"lr": 0.1, "steps": 7}
+    assert plan.set_params("bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
+    hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
+    args = plan.train_args("bc_p", hop, 3)
+    assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in args
+    assert "--seed 3" in args and f"--out results/models/bc_p/{hop.name}/seed3" in args
+    assert "--no-resume" in args
+    assert plan.divisions("MO-Hopper-v3") == 2 and plan.divisions("MO-Swimmer-v2") == 4
+    assert "--divisions 2 " in plan.evaluate_args("bc_p", hop, 0)
+
+
+def test_sources_follow_the_code_each_stage_runs():
+    plan = _plan()
+    collect = plan.sources("collect")
+    assert "src/peda/collect.py" in collect and "src/peda/envs/tasks.py" in collect
+    assert "src/peda/train.py" not in collect and "src/peda/cli.py" not in collect
+    train = plan.sources("train", "bc_p")
+    assert "src/peda/methods/bc.py" in train and "src/peda/methods/registry.py" in train
+    # another family's module is not an input: editing it must not retrain BC(P)
+    assert "src/peda/methods/rvs.py" not in train
+    assert "src/peda/methods/bc.py" in plan.sources("evaluate", "bc_p")
+    assert all((REPO / f).is_file() for f in train)
+
+
+def test_missing_source_is_a_clear_error(tmp_path):
+    (tmp_path / "src/peda").mkdir(parents=True)
+    plan = Plan(pw.validate_config(_smoke_cfg(), pw.load_schema(REPO)),
+                pw.read_method_rules(REPO), tmp_path)
+    with pytest.raises(ConfigError, match="src/peda/collect.py does not exist"):
+        plan.sources("collect")
+
+
+def test_method_rule_files_declare_existing_sources():
+    rules = pw.read_method_rules(REPO)
+    assert set(rules) == {"modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"}
+    assert rules["modt_p"].gpu and not rules["bc_p"].gpu
+    for r in rules.values():
+        assert r.sources and all((REPO / "src/peda" / s).is_file() for s in r.sources)
+
+
+@pytest.mark.parametrize("text, msg", [
+    ('method_rules("bc_p")\nmethod_rules("bc")\n', "exactly one method_rules"),
+    ('x = 1\nmethod_rules("foo")\n', "exactly one method_rules"),
+    ('method_rules("foo", sources=SRC)\n', "literals"),
+    ('method_rules("bar")\n', "must be named bar.smk"),
+    ('rule train_foo:\n    shell: "true"\n', "one method_rules"),
+    ('method_rules("foo", sources=["../x.py"])\n', "under src/peda"),
+])
+def test_bad_method_rule_file(tmp_path, text, msg):
+    p = tmp_path / "foo.smk"
+    p.write_text(text)
+    with pytest.raises(ConfigError, match=re.escape(msg)):
+        pw.parse_method_rule(p)
+
+
+def test_conda_env_pins_follow_environment_txt():
+    pins = {line.strip() for line in (REPO / "environment.txt").read_text().splitlines()
+            if "==" in line and not line.startswith("#")}
+    env = (REPO / "workflow/envs/peda.yaml").read_text()
+    tools = {"snakemake", "snakemake-executor-plugin-slurm", "dvc", "pytest"}
+    missing = [p for p in pins if p.split("==")[0] not in tools and p not in env]
+    assert not missing, f"workflow/envs/peda.yaml lacks {missing}"
+
+
+# --- DVC ---------------------------------------------------------------------------------
+def test_committed_dvc_yaml_is_the_generated_one():
+    plan = Plan.from_file(REPO / "config/config.yaml", REPO)
+    assert (REPO / "dvc.yaml").read_text() == pw.dvc_yaml(plan), \
+        "dvc.yaml is stale: run `peda dvc-yaml --config config/config.yaml --out dvc.yaml`"
+
+
+def test_dvc_stages_mirror_the_plan():
+    plan = _plan()
+    stages = pw.dvc_stages(plan)
+    n = plan.summary()
+    assert len(stages["collect"]["foreach"]) == n["collect"]
+    assert len(stages["variant"]["foreach"]) == n["variant"]
+    assert sum(len(stages[f"train_{m}"]["foreach"]) for m in plan.method_names) == n["train"]
+    do = stages["train_bc_p"]["do"]
+    assert do["cmd"] == "peda train ${item.args}"
+    assert "src/peda/methods/bc.py" in do["deps"]
+    assert do["plots"] == ["${item.dir}/train_log.csv"]
+    assert stages["evaluate_bc_p"]["do"]["metrics"] == ["${item.out}.json"]
+    params = do["params"][0][plan.config_path]
+    assert "method_params.bc_p" in params and "method_params.morvs_p" not in params
+    assert set(stages["tables"]["deps"]) >= set(plan.eval_results())
+
+
+# --- Snakemake, without running jobs ----------------------------------------------------
+@pytest.fixture(scope="module")
+def dry_ws(tmp_path_factory):
+    from peda.envs import ENV_IDS
+
+    return make_workspace(tmp_path_factory.mktemp("dry"), envs=ENV_IDS)
+
+
+def test_snakemake_lint_is_clean(dry_ws):
+    p = smk(dry_ws, "--lint", profile=None)
+    assert "Congratulations, your workflow is in a good condition!" in p.stdout + p.stderr, \
+        p.stdout + p.stderr
+
+
+def test_default_dry_run_schedules_the_plan(dry_ws):
+    plan = Plan.from_file(dry_ws / "config/config.yaml", dry_ws)
+    jobs = scheduled(dry_ws, profile="profiles/default")
+    n = plan.summary()
+    for stage in ("collect", "variant", "fit_rtg", "evaluate_behavior", "dataset_stats",
+                  "tables", "plots"):
+        assert jobs[stage] == n[stage], (stage, jobs)
+    for m in plan.method_names:
+        assert jobs[f"train_{m}"] == jobs[f"evaluate_{m}"] == len(plan.train_jobs(m))
+    assert "train_behavior_env" not in jobs   # retraining is never part of `all`
+
+
+def test_wrong_key_fails_snakemake_at_once(dry_ws):
+    path = write_config(dry_ws, "bad.yaml", lambda c: c["eval"].update(episode=2))
+    p = smk(dry_ws, "-n", "--configfile", path, check=False, profile=None)
+    out = p.stdout + p.stderr
+    assert p.returncode != 0 and "unknown config key eval.episode" in out, out[-2000:]
+    assert "Building DAG" not in out
+
+
+def test_snakemake_and_dvc_run_the_same_commands(dry_ws):
+    p = smk(dry_ws, "-n", "-p")
+    shell = set()
+    for line in (p.stdout + p.stderr).splitlines():
+        if line.startswith("Shell command: peda "):
+            shell.add(line[len("Shell command: "):].split(" > logs/")[0])
+    plan = Plan.from_file(dry_ws / "config/smoke.yaml", dry_ws)
+    expected = set()
+    for name, st in pw.dvc_stages(plan).items():
+        if name == pw.DVC_CHECK_STAGE:
+            continue
+        cmd = st.get("do", st)["cmd"]
+        if "foreach" in st:
+            expected |= {cmd.replace("${item.args}", it["args"]) for it in st["foreach"].values()}
+        else:
+            expected.add(cmd)
+    assert shell == expected
+
+
+def test_train_behavior_is_an_explicit_target(dry_ws):
+    jobs = scheduled(dry_ws, "train_behavior")
+    assert jobs == {"train_behavior": 1, "train_behavior_env": 2}
+    p = smk(dry_ws, "-n", "-p", "train_behavior")
+    assert "peda train-behavior --env MO-Hopper-v3 --work-dir data/behavior_train " \
+           "--out data/behavior_retrained --no-progress" in p.stdout
+
+
+def test_new_method_is_a_rule_file_a_module_and_a_config_line(tmp_path):
+    ws = make_workspace(tmp_path / "ws")
+    throwaway_method(ws)
+    before = scheduled(ws)
+    path = write_config(ws, "new.yaml", lambda c: c["methods"].append("throwaway"))
+    after = scheduled(ws, "--configfile", path)
+    assert after.pop("train_throwaway") == after.pop("evaluate_throwaway") == 4
+    assert after == before
+    p = smk(ws, "-n", "-p", "--configfile", path)
+    assert "--methods morvs_p bc_p throwaway" in p.stdout
+    stages = pw.dvc_stages(Plan.from_file(ws / path, ws))
+    assert len(stages["train_throwaway"]["foreach"]) == 4
+    assert "src/peda/methods/throwaway.py" in stages["train_throwaway"]["do"]["deps"]
+    # the new module is the throw-away method's code alone: the others do not depend on it
+    assert "src/peda/methods/throwaway.py" not in stages["train_bc_p"]["do"]["deps"]
+
+
+# --- end to end on the smoke config -------------------------------------------------------
+@pytest.fixture(scope="module")
+def smoke_ws(tmp_path_factory):
+    if not stage_modules_present(*STAGE_COMMANDS):
+        pytest.skip("a stage command of the DAG is not registered yet")
+    ws = make_workspace(tmp_path_factory.mktemp("smoke"), evaluate=True)
+    t0 = time.perf_counter()
+    smk(ws)
+    ws.joinpath("smoke_seconds.txt").write_text(f"{time.perf_counter() - t0:.0f}\n")
+    return ws
+
+
+@pytest.mark.slow
+@needs_stages
+def test_smoke_run_then_nothing_to_do(smoke_ws):
+    plan = Plan.from_file(smoke_ws / "config/smoke.yaml", smoke_ws)
+    for f in plan.eval_results((".json", ".npz")):
+        assert (smoke_ws / f).is_file(), f
+    for m, ds, s in plan.train_jobs():
+        for f in plan.model_files(m, ds, s):
+            assert (smoke_ws / f).is_file(), f
+    for d in (pw.TABLES, pw.PLOTS, pw.DATASET_STATS):
+        assert any((smoke_ws / d).iterdir()), d
+    assert "MORvS(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
+    assert scheduled(smoke_ws) == {}
+
+
+@pytest.mark.slow
+@needs_stages
+def test_touch_without_change_reruns_nothing(smoke_ws):
+    later = time.time() + 5
+    for pattern in ("data/d4morl/*/*.h5", "data/behavior/*/*", "results/rtg/*.json",
+                    "results/models/*/*/*/*", "src/peda/**/*.py"):
+        for f in smoke_ws.glob(pattern):
+            os.utime(f, (later, later))
+    assert scheduled(smoke_ws) == {}
+
+
+@pytest.mark.slow
+@needs_stages
+def test_hyperparameter_change_reruns_that_method_only(smoke_ws):
+    path = write_config(smoke_ws, "hp.yaml",
+                        lambda c: c["method_params"]["bc_p"].update(hidden=48))
+    assert scheduled(smoke_ws, "--configfile", path) == {
+        "train_bc_p": 4, "evaluate_bc_p": 4, "tables": 1, "plots": 1}
+
+
+@pytest.mark.slow
+@needs_stages
+def test_collection_change_reruns_everything_downstream(smoke_ws):
+    path = write_config(smoke_ws, "coll.yaml", lambda c: c["datasets"].update(seed=1))
+    jobs = scheduled(smoke_ws, "--configfile", path)
+    assert jobs == {"collect": 4, "variant": 4, "dataset_stats": 1, "fit_rtg": 4,
+                    "train_morvs_p": 4, "train_bc_p": 4, "evaluate_morvs_p": 4,
+                    "evaluate_bc_p": 4, "evaluate_behavior": 4, "tables": 1, "plots": 1}
+
+
+@pytest.mark.slow
+@needs_stages
+def test_source_edit_reruns_its_rules_jobs(smoke_ws):
+    rvs = smoke_ws / "src/peda/methods/rvs.py"
+    original = rvs.read_text()
+    rvs.write_text(original + "\n# an edit\n")
+    try:
+        assert scheduled(smoke_ws) == {"train_morvs_p": 4, "evaluate_morvs_p": 4,
+                                       "tables": 1, "plots": 1}
+    finally:
+        rvs.write_text(original)
+    anchors = smoke_ws / "src/peda/anchors.py"       # the paper's numbers: tables only
+    anchors.write_text(anchors.read_text() + "\n# an edit\n")
+    assert scheduled(smoke_ws) == {"tables": 1}
+    smk(smoke_ws)    # really rerun it; afterwards the run is complete again
+    assert scheduled(smoke_ws) == {}
+
+
+@pytest.mark.slow
+@needs_stages
+def test_killed_job_is_not_taken_as_complete(smoke_ws):
+    plan = Plan.from_file(smoke_ws / "config/smoke.yaml", smoke_ws)
+    _, ds, s = plan.train_jobs("bc_p")[0]
+    outputs = [smoke_ws / f for f in plan.model_files("bc_p", ds, s)]
+    saved = {f: f.read_bytes() for f in outputs}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "snakemake", "--profile", "profiles/smoke", "--forcerun",
+         "train_bc_p", "--", str(outputs[0].relative_to(smoke_ws))], cwd=smoke_ws,
+        env=ws_env(smoke_ws), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        start_new_session=True)
+    deadline = time.time() + 300
+    # Snakemake deletes a job's old outputs right before it starts the job.
+    while time.time() < deadline and outputs[0].exists():
+        assert proc.poll() is None, "snakemake ended before the job could be killed"
+        time.sleep(0.1)
+    assert not outputs[0].exists(), "the job never started"
+    time.sleep(2.0)
+    os.killpg(proc.pid, signal.SIGKILL)      # snakemake and the job, mid-run
+    proc.wait()
+    smk(smoke_ws, "--unlock")
+    # As if the job had written its files and died before Snakemake saw it end:
+    for f, data in saved.items():
+        f.write_bytes(data)
+    # Without rerun-incomplete Snakemake refuses to go on rather than trust the files...
+    p = smk(smoke_ws, "-n", "--configfile", "config/smoke.yaml", check=False, profile=None)
+    assert p.returncode != 0 and "IncompleteFilesException" in p.stdout + p.stderr
+    # ... and with the profiles it reruns the job and everything after it.
+    assert scheduled(smoke_ws) == {"train_bc_p": 1, "evaluate_bc_p": 1, "tables": 1,
+                                   "plots": 1}
+    smk(smoke_ws)
+    assert scheduled(smoke_ws) == {}
+
+
+@pytest.mark.slow
+@needs_stages
+def test_throwaway_method_appears_in_the_tables(smoke_ws):
+    throwaway_method(smoke_ws)
+    path = write_config(smoke_ws, "new.yaml", lambda c: c["methods"].append("throwaway"))
+    assert scheduled(smoke_ws, "--configfile", path) == {
+        "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1}
+    smk(smoke_ws, "--configfile", path)
+    assert "Throwaway(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
+    assert scheduled(smoke_ws, "--configfile", path) == {}
+
+
+@pytest.mark.slow
+@needs_stages
+def test_dvc_repro_end_to_end(tmp_path):
+    ws = make_workspace(tmp_path / "ws", envs=("MO-Swimmer-v2",), evaluate=True)
+    # DVC runs its stages one at a time: one env and one method keep this test short
+    # while every stage still runs.
+    path = write_config(ws, "tiny.yaml", lambda c: (c.update(envs=["MO-Swimmer-v2"],
+                                                             methods=["bc_p"])))
+    run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
+    dvc(ws, "init", "--no-scm", "-q")
+    dvc(ws, "config", "core.analytics", "false")
+    dvc(ws, "repro")
+    plan = Plan.from_file(ws / path, ws)
+    for f in plan.eval_results((".json", ".npz")):
+        assert (ws / f).is_file(), f
+    assert "BC(P)" in (ws / pw.TABLES / "tables.md").read_text()
+    assert (ws / "dvc.lock").is_file()
+
+    def changed():
+        out = dvc(ws, "status").stdout
+        stages = {line.rstrip(":") for line in out.splitlines()
+                  if line and not line.startswith((" ", "\t"))}
+        return sorted(stages - {"Data and pipelines are up to date."})
+
+    assert changed() == []
+    later = time.time() + 5
+    for f in list(ws.glob("data/**/*.h5")) + list(ws.glob("src/peda/**/*.py")):
+        os.utime(f, (later, later))
+    assert changed() == []
+    cfg = yaml.safe_load((ws / path).read_text())
+    cfg["method_params"]["bc_p"]["hidden"] = 48
+    (ws / path).write_text(yaml.safe_dump(cfg, sort_keys=False))
+    # dvc.yaml holds the command lines: with the config edited but dvc.yaml not regenerated
+    # the pipeline refuses to run instead of training with the old hyperparameters.
+    p = dvc(ws, "repro", check=False)
+    assert p.returncode != 0 and "dvc.yaml is stale" in p.stdout + p.stderr
+    run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
+    assert changed() == sorted([pw.DVC_CHECK_STAGE] + [f"train_bc_p@{ds.name}-seed0"
+                                                       for ds in plan.train_datasets()])
+    dvc(ws, "repro")
+    assert changed() == []
+    tables = ws / "src/peda/report/tables.py"
+    tables.write_text(tables.read_text() + "\n# an edit\n")
+    assert changed() == ["plots", "tables"]     # plots draw on the tables' helpers

@@ -1,0 +1,49 @@
+# D4MORL datasets: Algorithm 1 on the behaviour ensemble, and the MODULI variants.
+
+
+rule collect:
+    """One dataset: n_traj preferences drawn from the dist, each rolled out with its policy."""
+    input:
+        ensemble=lambda wc: PLAN.behavior_files(wc.env),
+        code=PLAN.sources("collect"),
+    output:
+        "data/d4morl/{env}/{env}_{n_traj}_{quality}_{dist}.h5",
+    params:
+        args=lambda wc: PLAN.collect_args(
+            DatasetId(wc.env, int(wc.n_traj), wc.quality, wc.dist)
+        ),
+    log:
+        log_path("collect", "{env}_{n_traj}_{quality}_{dist}"),
+    benchmark:
+        benchmark_path("collect", "{env}_{n_traj}_{quality}_{dist}")
+    threads: PLAN.threads("collect")
+    resources:
+        **PLAN.resources("collect"),
+    conda:
+        PEDA_ENV
+    shell:
+        "peda collect {params.args} > {log} 2>&1"
+
+
+rule variant:
+    """Shattered (three 10 % holes) or Narrow (15 % cut at each end) copy of a dataset."""
+    input:
+        dataset=lambda wc: DatasetId.parse(wc.base).path,
+        code=PLAN.sources("variant"),
+    output:
+        "data/d4morl/{env}/{base}_{kind}.h5",
+    wildcard_constraints:
+        base=r"MO-[A-Za-z0-9]+-v\d+_\d+_(expert|amateur)_(uniform|wide|narrow)",
+    params:
+        args=lambda wc: PLAN.variant_args(DatasetId.parse(f"{wc.base}_{wc.kind}")),
+    log:
+        log_path("variant", "{env}/{base}_{kind}"),
+    benchmark:
+        benchmark_path("variant", "{env}/{base}_{kind}")
+    threads: PLAN.threads("variant")
+    resources:
+        **PLAN.resources("variant"),
+    conda:
+        PEDA_ENV
+    shell:
+        "peda variant {params.args} > {log} 2>&1"

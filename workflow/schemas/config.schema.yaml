@@ -1,0 +1,216 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: peda workflow configuration
+description: >-
+  One file drives the whole DAG (config/config.yaml, config/smoke.yaml, config/paper.yaml).
+  Snakemake validates it with snakemake.utils.validate; `peda check-config` and
+  `peda dvc-yaml` validate it with the same schema (src/peda/workflow.py). Every object is
+  closed: a misspelt key is an error naming it.
+type: object
+additionalProperties: false
+required: [envs, behavior, datasets, rtg, methods, seeds, train, eval]
+
+$defs:
+  count:
+    type: integer
+    minimum: 1
+  optional_count:
+    type: [integer, "null"]
+    minimum: 1
+  env_id:
+    enum: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
+  method_name:
+    type: string
+    pattern: "^[a-z][a-z0-9_]*$"
+    not: {const: behavior}
+  set_value:
+    description: one `--set key=value` for `peda train`
+    type: [string, number, boolean, "null"]
+  set_map:
+    type: object
+    propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/set_value"}
+  stage_resources:
+    type: object
+    additionalProperties: false
+    properties:
+      mem_mb: {$ref: "#/$defs/count"}
+      runtime: {description: minutes, $ref: "#/$defs/count"}
+
+properties:
+  envs:
+    description: D4MORL environment ids
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/env_id"}
+
+  behavior:
+    type: object
+    additionalProperties: false
+    required: [dir]
+    properties:
+      dir:
+        description: >-
+          where the behaviour ensembles are read from ({dir}/{env}/ensemble.json +
+          policies.npz); data/behavior is shipped in git
+        type: string
+        minLength: 1
+      retrain:
+        description: the explicit `snakemake train_behavior` target (never part of `all`)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          out: {type: string, minLength: 1, default: data/behavior_retrained}
+          work_dir: {type: string, minLength: 1, default: data/behavior_train}
+          steps_per_weight: {$ref: "#/$defs/optional_count", default: null}
+          round_steps: {$ref: "#/$defs/optional_count", default: null}
+          snapshot_every: {$ref: "#/$defs/optional_count", default: null}
+          seed: {type: [integer, "null"], minimum: 0, default: null}
+
+  datasets:
+    type: object
+    additionalProperties: false
+    required: [n_traj, qualities, dists, seed]
+    properties:
+      n_traj: {description: trajectories per dataset (paper 50000), $ref: "#/$defs/count"}
+      qualities:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [expert, amateur]}
+      dists:
+        description: uniform = High-H, wide = Med-H, narrow = Low-H
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [uniform, wide, narrow]}
+      variants:
+        description: MODULI variants made from every dataset (data + statistics only)
+        type: array
+        uniqueItems: true
+        items: {enum: [shattered, narrow]}
+        default: []
+      seed: {type: integer, minimum: 0}
+      batch_size: {description: environments stepped in lockstep, $ref: "#/$defs/count", default: 64}
+
+  rtg:
+    type: object
+    additionalProperties: false
+    properties:
+      fit_on:
+        description: >-
+          expert = the paper (every quality's regressor is fitted on the expert dataset of the
+          same env and dist); same = each dataset's own trajectories
+        enum: [expert, same]
+        default: expert
+      best_fraction:
+        description: fit only on this fraction of the best trajectories per preference region
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        maximum: 1
+        default: null
+
+  methods:
+    description: >-
+      the methods to train and report, by path name; each needs a rule file
+      workflow/rules/methods/{name}.smk
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/method_name"}
+
+  method_params:
+    description: >-
+      `peda train --set key=value` per method; `default` applies to every method, a method's
+      own entry wins
+    type: object
+    propertyNames: {$ref: "#/$defs/method_name"}
+    additionalProperties: {$ref: "#/$defs/set_map"}
+    default: {}
+
+  method_env_params:
+    description: "per-environment `--set` values, {method or default: {env: {key: value}}}; they win over method_params"
+    type: object
+    propertyNames: {$ref: "#/$defs/method_name"}
+    additionalProperties:
+      type: object
+      propertyNames: {$ref: "#/$defs/env_id"}
+      additionalProperties: {$ref: "#/$defs/set_map"}
+    default: {}
+
+  seeds:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: integer, minimum: 0}
+
+  train:
+    type: object
+    additionalProperties: false
+    properties:
+      profile:
+        description: the methods' budget profile (`peda train --profile`); paper = Appendix E steps
+        enum: [default, paper]
+        default: default
+      device: {enum: [auto, cpu, cuda], default: cpu}
+      resume:
+        description: >-
+          resume a killed training job from its checkpoint (OUT/checkpoint/); off = every
+          (re)run trains from scratch
+        type: boolean
+        default: false
+      gpu:
+        description: >-
+          request a `gpu` resource for the methods whose rule file says gpu=True (the
+          transformers); the slurm profile turns it into --gpus
+        type: boolean
+        default: false
+
+  eval:
+    type: object
+    additionalProperties: false
+    required: [divisions_2obj, divisions_3obj, episodes]
+    properties:
+      divisions_2obj: {description: lattice step 1/N, N+1 points (paper 500), $ref: "#/$defs/count"}
+      divisions_3obj: {description: "lattice step 1/N, (N+1)(N+2)/2 points (paper 24: 325)", $ref: "#/$defs/count"}
+      episodes: {description: episodes per preference (paper 5), $ref: "#/$defs/count"}
+      aggregate: {enum: [median, mean], default: median}
+      seed: {description: reset seed shared by every evaluation (common random numbers), type: integer, minimum: 0, default: 0}
+
+  threads:
+    description: threads per job of each stage
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      train_behavior: {$ref: "#/$defs/count", default: 1}
+      collect: {$ref: "#/$defs/count", default: 1}
+      variant: {$ref: "#/$defs/count", default: 1}
+      dataset_stats: {$ref: "#/$defs/count", default: 1}
+      fit_rtg: {$ref: "#/$defs/count", default: 1}
+      train: {$ref: "#/$defs/count", default: 1}
+      evaluate: {$ref: "#/$defs/count", default: 1}
+      evaluate_behavior: {$ref: "#/$defs/count", default: 1}
+      tables: {$ref: "#/$defs/count", default: 1}
+      plots: {$ref: "#/$defs/count", default: 1}
+
+  resources:
+    description: memory (MB) and wall time (minutes) per job of each stage; `default` fills the gaps
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      default:
+        allOf: [{$ref: "#/$defs/stage_resources"}]
+        default: {mem_mb: 2000, runtime: 60}
+      train_behavior: {$ref: "#/$defs/stage_resources"}
+      collect: {$ref: "#/$defs/stage_resources"}
+      variant: {$ref: "#/$defs/stage_resources"}
+      dataset_stats: {$ref: "#/$defs/stage_resources"}
+      fit_rtg: {$ref: "#/$defs/stage_resources"}
+      train: {$ref: "#/$defs/stage_resources"}
+      evaluate: {$ref: "#/$defs/stage_resources"}
+      evaluate_behavior: {$ref: "#/$defs/stage_resources"}
+      tables: {$ref: "#/$defs/stage_resources"}
+      plots: {$ref: "#/$defs/stage_resources"}
