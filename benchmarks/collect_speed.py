@@ -27,7 +27,6 @@ from pathlib import Path
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")  # one core, as the target says
 
-import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 import peda.collect as pc  # noqa: E402
@@ -35,6 +34,7 @@ from peda.behavior.ensemble import Ensemble, load_ensemble  # noqa: E402
 from peda.datasets import load  # noqa: E402
 from peda.envs import get_task  # noqa: E402
 from peda.envs.models import build_model  # noqa: E402
+from _raw import raw_rate  # noqa: E402  (benchmarks/_raw.py)
 
 #: Ensemble sizes of the paper's PGMORL behaviour policies (spec d4morl.md).
 PAPER_ENSEMBLE = {"MO-Ant-v2": 70, "MO-HalfCheetah-v2": 234, "MO-Hopper-v2": 96,
@@ -61,22 +61,6 @@ def random_ensemble(env_id: str, n_policies: int, seed: int = 0) -> Ensemble:
     return Ensemble(env_id, layers, rng.normal(size=(n_policies, task.obs_dim)) * 0.1,
                     np.ones((n_policies, task.obs_dim)), G, np.zeros_like(G),
                     records=[{"id": i} for i in range(n_policies)], meta={"benchmark": True})
-
-
-def raw_rate(env_id: str, seconds: float) -> float:
-    m = build_model(env_id)
-    d = mujoco.MjData(m)
-    fs = get_task(env_id).frame_skip
-    rng = np.random.default_rng(0)
-    actions = rng.uniform(m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1], size=(1000, m.nu))
-    steps, t0 = 0, time.process_time()
-    while time.process_time() - t0 < seconds:
-        for a in actions:
-            d.ctrl[:] = a
-            mujoco.mj_step(m, d, nstep=fs)
-        steps += len(actions)
-        mujoco.mj_resetData(m, d)
-    return steps / (time.process_time() - t0)
 
 
 def collect_rate(env_id: str, quality: str, n_traj: int, batch_size: int,
@@ -125,9 +109,9 @@ def main():
     for env_id in args.envs:
         n_traj = args.n_traj or DEFAULT_TRAJ.get(env_id, 64)
         P = PAPER_ENSEMBLE[env_id]
-        raw0 = raw_rate(env_id, args.seconds)
+        raw0 = raw_rate(env_id, args.seconds, clock=time.process_time)
         rate, policy_share, steps = collect_rate(env_id, args.quality, n_traj, args.batch_size, P)
-        raw1 = raw_rate(env_id, args.seconds)
+        raw1 = raw_rate(env_id, args.seconds, clock=time.process_time)
         raw = 0.5 * (raw0 + raw1)
         print(f"{env_id:<16}{P:>9}{steps:>8}{f'{raw0:.0f}/{raw1:.0f}':>18}{rate:>11.0f}"
               f"{rate / raw:>7.2f}{100 * policy_share:>9.1f}%")

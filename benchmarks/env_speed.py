@@ -15,27 +15,10 @@ import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from peda.envs import BatchedEnv, get_task  # noqa: E402
-from peda.envs.models import build_model  # noqa: E402
-
-
-def raw_rate(env_id: str, seconds: float) -> float:
-    m = build_model(env_id)
-    d = mujoco.MjData(m)
-    fs = get_task(env_id).frame_skip
-    rng = np.random.default_rng(0)
-    actions = rng.uniform(m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1], size=(1000, m.nu))
-    steps, t0 = 0, time.perf_counter()
-    while time.perf_counter() - t0 < seconds:
-        for a in actions:
-            d.ctrl[:] = a
-            mujoco.mj_step(m, d, nstep=fs)
-        steps += len(actions)
-        mujoco.mj_resetData(m, d)  # a fresh start every 1000 steps, like short episodes
-    return steps / (time.perf_counter() - t0)
+from peda.envs import BatchedEnv  # noqa: E402
+from _raw import raw_rate  # noqa: E402  (benchmarks/_raw.py)
 
 
 def batched_rate(env_id: str, num_envs: int, seconds: float) -> float:

@@ -28,12 +28,12 @@ import time
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")  # one core, as the target says
 
-import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from peda.envs import get_task  # noqa: E402
 from peda.envs.models import build_model  # noqa: E402
 from peda.evaluate import BehaviorPolicy, evaluate_policy  # noqa: E402
+from _raw import raw_rate  # noqa: E402  (benchmarks/_raw.py)
 
 #: Ensemble sizes of the paper's PGMORL behaviour policies (spec d4morl.md).
 PAPER_ENSEMBLE = {"MO-Ant-v2": 70, "MO-HalfCheetah-v2": 234, "MO-Hopper-v2": 96,
@@ -58,23 +58,6 @@ def random_ensemble(env_id: str, n_policies: int, seed: int = 0):
                     np.ones((n_policies, task.obs_dim)), G, np.zeros_like(G),
                     action_low=model.actuator_ctrlrange[:, 0].copy(),
                     action_high=model.actuator_ctrlrange[:, 1].copy())
-
-
-def raw_rate(env_id: str, seconds: float) -> float:
-    """Env steps/s of bare ``mj_step`` x frame_skip on one MjData with random controls."""
-    m = build_model(env_id)
-    d = mujoco.MjData(m)
-    fs = get_task(env_id).frame_skip
-    rng = np.random.default_rng(0)
-    actions = rng.uniform(m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1], size=(500, m.nu))
-    steps, t0 = 0, time.perf_counter()
-    while time.perf_counter() - t0 < seconds:
-        for a in actions:
-            d.ctrl[:] = a
-            mujoco.mj_step(m, d, nstep=fs)
-        steps += len(actions)
-        mujoco.mj_resetData(m, d)
-    return steps / (time.perf_counter() - t0)
 
 
 def method_policy(method: str, env_id: str, profile: str, tmp: str):

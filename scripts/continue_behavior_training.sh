@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Continue training the shipped behaviour ensembles, round by round, resumably.
+#
+#   scripts/continue_behavior_training.sh [TARGET_STEPS_PER_WEIGHT]    (default 1000000)
+#
+# Two queues (one per core), niced so interactive work keeps priority. Each call of
+# train-behavior resumes from data/behavior_train/{env}/ (checkpoints + archive, in git),
+# trains every weight up to the next round and rewrites data/behavior/{env}/ at the end.
+# Commit data/behavior and data/behavior_train as rounds finish; rerun this script after an
+# interruption: nothing is lost but the last < 50k steps of the weight in progress.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+TARGET=${1:-1000000}
+ROUND=250000
+run() {  # env steps_per_weight round_steps
+  nice -n 15 python -m peda.behavior.cli train-behavior --env "$1" --steps-per-weight "$2" \
+    --round-steps "$3" --snapshot-every 50000 --no-progress >> "data/behavior_train/$1.log" 2>&1
+}
+queue() {
+  for ((t = ROUND; t <= TARGET; t += ROUND)); do
+    for env in "$@"; do
+      if [ "$env" = MO-Ant-v2 ] || [ "$env" = MO-Hopper-v3 ]; then
+        run "$env" $((t / 2)) $((ROUND / 2))   # the slow / 15-weight envs get half a round
+      else
+        run "$env" "$t" "$ROUND"
+      fi
+    done
+  done
+}
+queue MO-Hopper-v2 MO-Swimmer-v2 MO-Ant-v2 &
+queue MO-Walker2d-v2 MO-HalfCheetah-v2 MO-Hopper-v3 &
+wait
