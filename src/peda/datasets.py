@@ -241,8 +241,12 @@ def _json_default(o):
     raise TypeError(type(o).__name__)
 
 
-def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
-    """Load and (by default) validate a dataset file; errors name the file and field."""
+def read_fields(path: str | os.PathLike, fields) -> tuple[str, dict, dict[str, np.ndarray]]:
+    """``(env_id, meta, {field: array})`` for some fields of a dataset file, unvalidated.
+
+    For readers that need only the small per-trajectory arrays (``returns``, ``lengths``,
+    ...) of a file whose step arrays may be gigabytes; errors name the file and field.
+    """
     import h5py
 
     path = Path(path)
@@ -255,7 +259,7 @@ def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
             env_id = str(f.attrs["env_id"])
             meta = json.loads(f.attrs.get("meta", "{}"))
             arrays = {}
-            for name in (*STEP_FIELDS, *TRAJ_FIELDS):
+            for name in fields:
                 if name not in f:
                     raise DatasetError(f"{path}: field {name!r} is missing")
                 arrays[name] = f[name][()]
@@ -263,6 +267,12 @@ def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
         raise
     except (OSError, KeyError, ValueError) as e:
         raise DatasetError(f"corrupt dataset file {path}: {e}") from None
+    return env_id, meta, arrays
+
+
+def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
+    """Load and (by default) validate a dataset file; errors name the file and field."""
+    env_id, meta, arrays = read_fields(path, (*STEP_FIELDS, *TRAJ_FIELDS))
     if validate:
         validate_arrays(arrays, str(path))
     return Dataset(env_id=env_id, meta=meta, **arrays)

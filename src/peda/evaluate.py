@@ -304,24 +304,14 @@ def dataset_return_stats(path: str | os.PathLike, env_id: str | None = None,
     Reads only the per-trajectory ``returns`` and ``preferences`` (the step arrays of a
     50,000-trajectory file are large); checks the file's environment and quality.
     """
-    import h5py
-
-    from peda.datasets import DatasetError
+    from peda.datasets import DatasetError, read_fields
     from peda.metrics import hypervolume, sparsity
 
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"dataset file not found: {path}")
-    try:
-        with h5py.File(path, "r") as f:
-            if f.attrs.get("format") != "peda-d4morl":
-                raise DatasetError(f"{path}: not a peda D4MORL dataset (missing format attribute)")
-            file_env = str(f.attrs["env_id"])
-            meta = json.loads(f.attrs.get("meta", "{}"))
-            G = f["returns"][()]
-            W = f["preferences"][()]
-    except (OSError, KeyError) as e:
-        raise DatasetError(f"corrupt dataset file {path}: {e}") from None
+    file_env, meta, arrays = read_fields(path, ("returns", "preferences"))
+    G, W = arrays["returns"], arrays["preferences"]
     if env_id is not None and file_env != env_id:
         raise EvaluationError(f"dataset {path} is for {file_env}, not {env_id}")
     if quality is not None and meta.get("quality") not in (None, quality):

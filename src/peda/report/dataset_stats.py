@@ -21,7 +21,6 @@ from __future__ import annotations
 import csv
 import io
 import itertools
-import json
 import os
 from pathlib import Path
 
@@ -37,28 +36,10 @@ COLORS = {"expert": "tab:blue", "amateur": "tab:orange"}
 
 def read_summary(path: str | os.PathLike) -> dict:
     """Per-trajectory lengths and returns plus the identity of one dataset file."""
-    import h5py
-
-    from peda.datasets import DatasetError
+    from peda.datasets import DatasetError, read_fields
 
     path = Path(path)
-    if not path.is_file():
-        raise DatasetError(f"dataset file not found: {path}")
-    try:
-        with h5py.File(path, "r") as f:
-            if f.attrs.get("format") != "peda-d4morl":
-                raise DatasetError(f"{path}: not a peda D4MORL dataset (missing format attribute)")
-            env_id = str(f.attrs["env_id"])
-            meta = json.loads(f.attrs.get("meta", "{}"))
-            arrays = {}
-            for name in ("lengths", "returns"):
-                if name not in f:
-                    raise DatasetError(f"{path}: field {name!r} is missing")
-                arrays[name] = f[name][()]
-    except DatasetError:
-        raise
-    except (OSError, KeyError, ValueError) as e:
-        raise DatasetError(f"corrupt dataset file {path}: {e}") from None
+    env_id, meta, arrays = read_fields(path, ("lengths", "returns"))
     lengths, returns = arrays["lengths"], arrays["returns"]
     if lengths.ndim != 1 or returns.ndim != 2 or returns.shape[0] != lengths.shape[0]:
         raise DatasetError(f"{path}: fields 'lengths' {lengths.shape} and 'returns' "
