@@ -72,6 +72,7 @@ def test_checkpoint_of_another_config_is_refused(ds, rtg, tmp_path):
     Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", dict(o, log_every="3"), progress=False).run()
     # --no-resume starts afresh.
     Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", o2, progress=False, resume=False).run()
+    (tmp_path / "r" / "checkpoint").mkdir(exist_ok=True)  # finished runs remove it
     (tmp_path / "r" / "checkpoint" / "state.pt").write_bytes(b"garbage")
     with pytest.raises(ValueError, match="unreadable"):
         Trainer("morvs_p", ds, rtg, 0, tmp_path / "r", o2, progress=False).run()
@@ -140,7 +141,9 @@ def test_cli_train_end_to_end_and_one_line_errors(ds, rtg, tmp_path, capsys):
     assert meta["data"]["name"] == "MO-Hopper-v2_10_expert_uniform"
     assert meta["provenance"]["inputs"]["dataset"] is not None
     first = _weights(out)
-    # Same command again: resumes from the final checkpoint, same weights.
+    # A finished run keeps no resume state, so the same command again trains afresh and,
+    # being deterministic, ends with the same weights.
+    assert not (out / "checkpoint").exists()
     assert main(argv) == 0 and _weights(out) == first
     capsys.readouterr()
 

@@ -12,10 +12,10 @@ warm-up); the methods themselves live in :mod:`peda.methods`. The trainer adds:
 * checkpoints in ``OUT/checkpoint/state.pt`` every ``checkpoint_every`` steps holding the
   networks, optimisers, schedulers, both RNG states and the log so far (loaded with
   ``torch.load(weights_only=True)``); a run started again on the same inputs resumes from
-  it and ends with the same weights as an uninterrupted run.
+  it and ends with the same weights as an uninterrupted run; a finished run removes it.
 
 Outputs (docs/methods.md "Policy artifact"): ``OUT/model.safetensors``, ``OUT/policy.json``,
-``OUT/train_log.csv``, ``OUT/checkpoint/``.
+``OUT/train_log.csv`` (and ``OUT/checkpoint/`` while a run is unfinished).
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from __future__ import annotations
 import csv
 import io
 import os
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -32,7 +33,8 @@ import numpy as np
 # torch is imported inside the functions: `peda --help` and the other stages build this
 # module's parser and should not pay for importing torch.
 
-CHECKPOINT = "checkpoint/state.pt"
+CHECKPOINT_DIR = "checkpoint"
+CHECKPOINT = f"{CHECKPOINT_DIR}/state.pt"
 LOG = "train_log.csv"
 
 
@@ -156,6 +158,9 @@ class Trainer:
         self._write_log(log)
         if step >= cfg.steps:
             self._export(learner, step, log)
+            # A finished artifact needs no resume state; keeping it would make a rerun (say,
+            # after a code change) "resume" at the last step and re-export the old weights.
+            shutil.rmtree(self.out / CHECKPOINT_DIR, ignore_errors=True)
         return self.out
 
     # --- checkpoints -------------------------------------------------------------------
