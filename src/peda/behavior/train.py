@@ -41,6 +41,9 @@ ENV_OVERRIDES: dict[str, dict] = {
     # an easy optimum of the energy term. So training starts at the speed end, w = (1, 0), and
     # the other weights inherit a swimming gait through the warm start.
     "MO-Swimmer-v2": {"gamma": 0.9999, "start_weight": [1.0, 0.0]},
+    # Walker2d showed the same collapse from the middle (speed ~500 = the alive bonus,
+    # energy ~2494 of 2500: standing still), so it also starts at the speed end.
+    "MO-Walker2d-v2": {"start_weight": [1.0, 0.0]},
 }
 
 
