@@ -27,40 +27,15 @@ from pathlib import Path
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")  # one core, as the target says
 
-import numpy as np  # noqa: E402
 
 import peda.collect as pc  # noqa: E402
-from peda.behavior.ensemble import Ensemble, load_ensemble  # noqa: E402
+from peda.behavior.ensemble import load_ensemble  # noqa: E402
 from peda.datasets import load  # noqa: E402
-from peda.envs import get_task  # noqa: E402
-from peda.envs.models import build_model  # noqa: E402
-from _raw import raw_rate  # noqa: E402  (benchmarks/_raw.py)
+from _raw import PAPER_ENSEMBLE, random_ensemble, raw_rate  # noqa: E402  (benchmarks/_raw.py)
 
-#: Ensemble sizes of the paper's PGMORL behaviour policies (spec d4morl.md).
-PAPER_ENSEMBLE = {"MO-Ant-v2": 70, "MO-HalfCheetah-v2": 234, "MO-Hopper-v2": 96,
-                  "MO-Swimmer-v2": 174, "MO-Walker2d-v2": 365, "MO-Hopper-v3": 2445}
 #: Trajectories per collection run: random Hopper policies fall within ~50 steps, Ant and
 #: the others never terminate (500 steps each).
 DEFAULT_TRAJ = {"MO-Hopper-v2": 512, "MO-Hopper-v3": 512}
-
-
-def random_ensemble(env_id: str, n_policies: int, seed: int = 0) -> Ensemble:
-    """Random 64-64 tanh policies with return vectors spread over the simplex."""
-    task = get_task(env_id)
-    model = build_model(env_id)
-    rng = np.random.default_rng(seed)
-    sizes = [task.obs_dim, 64, 64, model.nu]
-    layers = []
-    for k in range(3):
-        w = rng.normal(size=(n_policies, sizes[k + 1], sizes[k])) / np.sqrt(sizes[k])
-        b = 0.1 * rng.normal(size=(n_policies, sizes[k + 1]))
-        layers.append((w.astype(np.float32), b.astype(np.float32)))
-    # Spread w_hat over the simplex so the closest-policy rule uses every policy.
-    share = rng.dirichlet(np.ones(task.n_obj), size=n_policies)
-    G = 1000.0 * share
-    return Ensemble(env_id, layers, rng.normal(size=(n_policies, task.obs_dim)) * 0.1,
-                    np.ones((n_policies, task.obs_dim)), G, np.zeros_like(G),
-                    records=[{"id": i} for i in range(n_policies)], meta={"benchmark": True})
 
 
 def collect_rate(env_id: str, quality: str, n_traj: int, batch_size: int,

@@ -31,33 +31,9 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 from peda.envs import get_task  # noqa: E402
-from peda.envs.models import build_model  # noqa: E402
 from peda.evaluate import BehaviorPolicy, evaluate_policy  # noqa: E402
-from _raw import raw_rate  # noqa: E402  (benchmarks/_raw.py)
+from _raw import PAPER_ENSEMBLE, random_ensemble, raw_rate  # noqa: E402  (benchmarks/_raw.py)
 
-#: Ensemble sizes of the paper's PGMORL behaviour policies (spec d4morl.md).
-PAPER_ENSEMBLE = {"MO-Ant-v2": 70, "MO-HalfCheetah-v2": 234, "MO-Hopper-v2": 96,
-                  "MO-Swimmer-v2": 174, "MO-Walker2d-v2": 365, "MO-Hopper-v3": 2445}
-
-
-def random_ensemble(env_id: str, n_policies: int, seed: int = 0):
-    """Random 64-64 tanh policies with return vectors spread over the simplex."""
-    from peda.behavior.ensemble import Ensemble
-
-    task = get_task(env_id)
-    model = build_model(env_id)
-    rng = np.random.default_rng(seed)
-    sizes = [task.obs_dim, 64, 64, model.nu]
-    layers = []
-    for k in range(3):
-        w = rng.normal(size=(n_policies, sizes[k + 1], sizes[k])) / np.sqrt(sizes[k])
-        b = 0.1 * rng.normal(size=(n_policies, sizes[k + 1]))
-        layers.append((w.astype(np.float32), b.astype(np.float32)))
-    G = 1000.0 * rng.dirichlet(np.ones(task.n_obj), size=n_policies)
-    return Ensemble(env_id, layers, rng.normal(size=(n_policies, task.obs_dim)) * 0.1,
-                    np.ones((n_policies, task.obs_dim)), G, np.zeros_like(G),
-                    action_low=model.actuator_ctrlrange[:, 0].copy(),
-                    action_high=model.actuator_ctrlrange[:, 1].copy())
 
 
 def method_policy(method: str, env_id: str, profile: str, tmp: str):
