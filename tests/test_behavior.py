@@ -156,3 +156,40 @@ def test_tiny_training_run_end_to_end(tmp_path):
     obs = np.random.default_rng(0).normal(size=(16, 8)) * 3
     sb3, _ = model.predict(venv.normalize_obs(obs), deterministic=True)
     np.testing.assert_allclose(single.act(obs, np.zeros(16, int)), sb3, atol=1e-5)
+
+
+def test_cross_env_warm_start_picks_best_source_policy(tmp_path, monkeypatch):
+    """init_from: every weight starts from the source policy with the best ``w . G`` here."""
+    pytest.importorskip("stable_baselines3")
+    from peda.behavior import train as tr
+
+    tiny = dict(steps_per_weight=128, round_steps=128, snapshot_every=128, n_envs=2, n_steps=64,
+                batch_size=64, n_epochs=1, eval_episodes=1)
+    src = tr.BehaviorConfig.for_env("MO-Hopper-v2", weights=[[1.0, 0.0], [0.0, 1.0]], **tiny)
+    tr.BehaviorTrainer(src, tmp_path / "work", tmp_path / "out", log=lambda m: None).train(False)
+
+    cfg = tr.BehaviorConfig.for_env("MO-Hopper-v3", weights=[[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]],
+                                    **tiny)
+    assert cfg.init_from == "MO-Hopper-v2"
+    # Hand-made G of the two source policies on the 3-objective env: w00 is fast and
+    # wasteful, w01 is frugal, so the speed weight takes w00 and the energy weight w01.
+    monkeypatch.setattr(tr, "evaluate_policies",
+                        lambda ens, episodes: (np.array([[900.0, 50, 10], [10.0, 50, 900]]), None))
+    log = []
+    trainer = tr.BehaviorTrainer(cfg, tmp_path / "work", tmp_path / "out", log=log.append)
+    assert trainer.cross_env_parents() == {0: "MO-Hopper-v2/w00", 1: "MO-Hopper-v2/w01"}
+    monkeypatch.undo()
+    trainer.train(progress=False)
+    assert any("0 -> 128 steps (warm start: MO-Hopper-v2/w01)" in line for line in log)
+    state = json.loads((tmp_path / "work" / "MO-Hopper-v3" / "state.json").read_text())
+    assert state["cross_env_parents"] == {"0": "MO-Hopper-v2/w00", "1": "MO-Hopper-v2/w01"}
+    assert [w["steps"] for w in state["weights"].values()] == [128, 128]
+
+
+def test_cross_env_warm_start_without_source_names_it(tmp_path):
+    from peda.behavior.train import BehaviorConfig, BehaviorTrainer
+
+    cfg = BehaviorConfig.for_env("MO-Hopper-v3", steps_per_weight=64)
+    trainer = BehaviorTrainer(cfg, tmp_path / "work", tmp_path / "out")
+    with pytest.raises(FileNotFoundError, match=r"MO-Hopper-v2.*state.json; train MO-Hopper-v2"):
+        trainer.train(progress=False)

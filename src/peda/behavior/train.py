@@ -44,6 +44,11 @@ ENV_OVERRIDES: dict[str, dict] = {
     # Walker2d showed the same collapse from the middle (speed ~500 = the alive bonus,
     # energy ~2494 of 2500: standing still), so it also starts at the speed end.
     "MO-Walker2d-v2": {"start_weight": [1.0, 0.0]},
+    # Hopper-3obj is the Hopper body with the energy term split out as a third objective
+    # (spec/environments.md): trained from scratch, 100k steps per weight left every policy
+    # falling early (1 % of the paper's B). Every weight starts instead from the trained
+    # MO-Hopper-v2 policy that already scores best on its 3-objective scalarisation.
+    "MO-Hopper-v3": {"init_from": "MO-Hopper-v2"},
 }
 
 
@@ -71,6 +76,10 @@ class BehaviorConfig:
     seed: int = 0
     weights: list[list[float]] | None = None  # default: the PGMORL grid for the env
     start_weight: list[float] | None = None  # trained first, from scratch; default: centre
+    # Another environment with the same body (observation and action spaces) whose trained
+    # work directory (a sibling under the same work root) seeds every weight; see
+    # BehaviorTrainer.cross_env_parents.
+    init_from: str | None = None
     torch_threads: int = 1
 
     @classmethod
@@ -302,6 +311,9 @@ class BehaviorTrainer:
         """
         cfg = self.cfg
         order = training_order(self.weights, cfg.start_weight)
+        if cfg.init_from is not None:
+            parents = self.cross_env_parents()
+            order = [(widx, parents[widx]) for widx, _ in order]
         round_steps = cfg.round_steps or cfg.steps_per_weight
         target = 0
         while target < cfg.steps_per_weight:
@@ -310,7 +322,52 @@ class BehaviorTrainer:
                 self._train_weight(widx, parent, target, progress)
         self.build_ensemble()
 
-    def _train_weight(self, widx: int, parent: int | None, target: int, progress: bool) -> None:
+    def _source_dir(self) -> Path:
+        return self.work.parent / self.cfg.init_from
+
+    def cross_env_parents(self) -> dict[int, str]:
+        """Warm-start source per weight when ``init_from`` names a sibling environment.
+
+        Each trained policy of the source (its latest checkpoint) is evaluated on this
+        environment, and weight ``w`` starts from the one with the largest ``w . G``: the
+        best-scoring starting point for its own scalarisation, whatever the source's
+        objectives were. Returns ``{weight index: "SOURCE_ENV/wNN"}``; the choice is stored
+        in the state so a resumed run never re-picks.
+        """
+        cfg, src = self.cfg, self._source_dir()
+        chosen = self.state.setdefault("cross_env_parents", {})
+        if len(chosen) == len(self.weights):
+            return {int(k): v for k, v in chosen.items()}
+        src_state_path = src / "state.json"
+        if not src_state_path.exists():
+            raise FileNotFoundError(f"init_from={cfg.init_from!r}: no trained work directory "
+                                    f"{src_state_path}; train {cfg.init_from} first")
+        src_state = json.loads(src_state_path.read_text())
+        latest: dict[int, dict] = {}
+        for a in src_state["archive"]:
+            if a["steps"] >= latest.get(a["weight_index"], {"steps": -1})["steps"]:
+                latest[a["weight_index"]] = a
+        if not latest:
+            raise RuntimeError(f"init_from={cfg.init_from!r}: {src} has no archived policies")
+        names, items = [], []
+        for widx, a in sorted(latest.items()):
+            with np.load(src / a["file"], allow_pickle=False) as z:
+                items.append({k: z[k] for k in z.files})
+            names.append(f"{cfg.init_from}/w{widx:02d}")
+        if items[0]["obs_mean"].shape[0] != get_task(cfg.env_id).obs_dim:
+            raise ValueError(f"init_from={cfg.init_from!r} has another observation space "
+                             f"than {cfg.env_id}")
+        G, _ = evaluate_policies(ensemble_from_arrays(cfg.env_id, items), cfg.eval_episodes)
+        for widx in range(len(self.weights)):
+            best = int(np.argmax(G @ self.weights[widx]))
+            chosen[str(widx)] = names[best]
+            self.log(f"[{cfg.env_id}] weight {widx} {np.round(self.weights[widx], 3).tolist()}: "
+                     f"warm start from {names[best]} (G here {np.round(G[best], 1).tolist()})")
+        self._save_state()
+        return {int(k): v for k, v in chosen.items()}
+
+    def _train_weight(self, widx: int, parent: int | str | None, target: int,
+                      progress: bool) -> None:
         cfg = self.cfg
         wstate = self.state["weights"].setdefault(str(widx), {"steps": 0, "parent": parent})
         if wstate["steps"] >= target:
@@ -321,7 +378,13 @@ class BehaviorTrainer:
             steps = self._load_ckpt(ck, model, venv, with_optimizer=True)
         else:
             steps = 0
-            if parent is not None:
+            if isinstance(parent, str):  # another environment's policy (init_from)
+                env_name, wname = parent.split("/")
+                self._load_ckpt(self.work.parent / env_name / wname / "checkpoint.pt", model, venv,
+                                with_optimizer=False)
+                # The source's return statistics describe another reward: start them afresh.
+                venv.ret_rms = type(venv.ret_rms)(shape=venv.ret_rms.mean.shape)
+            elif parent is not None:
                 self._load_ckpt(self._ckpt_path(parent), model, venv, with_optimizer=False)
             ck.parent.mkdir(parents=True, exist_ok=True)
         model.num_timesteps = steps
