@@ -416,10 +416,12 @@ def test_snakemake_and_dvc_run_the_same_commands(dry_ws):
 
 def test_train_behavior_is_an_explicit_target(dry_ws):
     jobs = scheduled(dry_ws, "train_behavior")
-    assert jobs == {"train_behavior": 1, "train_behavior_env": 2}
+    # the smoke config's two envs, plus MO-Hopper-v2, which Hopper-3obj starts from
+    assert jobs == {"train_behavior": 1, "train_behavior_env": 3}
     p = smk(dry_ws, "-n", "-p", "train_behavior")
-    assert "peda train-behavior --env MO-Hopper-v3 --work-dir data/behavior_train " \
-           "--out data/behavior_retrained --no-progress" in p.stdout
+    for env in ("MO-Hopper-v3", "MO-Hopper-v2"):
+        assert f"peda train-behavior --env {env} --work-dir data/behavior_train " \
+               "--out data/behavior_retrained --no-progress" in p.stdout
 
 
 def test_new_method_is_a_rule_file_a_module_and_a_config_line(tmp_path):

@@ -540,6 +540,16 @@ class Plan:
         return (f"{args} --work-dir {_q(r.get('work_dir', 'data/behavior_train'))} "
                 f"--out {_q(r.get('out', 'data/behavior_retrained'))} --no-progress")
 
+    def train_behavior_sources(self, env: str) -> list[str]:
+        """Ensembles another environment's retraining must finish first (``init_from``)."""
+        from peda.behavior.train import ENV_OVERRIDES
+
+        source = ENV_OVERRIDES.get(env, {}).get("init_from")
+        if source is None:
+            return []
+        out = self.config["behavior"].get("retrain", {}).get("out", "data/behavior_retrained")
+        return [f"{out}/{source}/ensemble.json"]
+
     def summary(self) -> dict:
         """Jobs per stage (what ``peda check-config`` prints)."""
         return {

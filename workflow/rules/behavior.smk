@@ -22,6 +22,8 @@ rule train_behavior_env:
     """PGMORL-style PPO ensemble of one environment (resumes from behavior.retrain.work_dir)."""
     input:
         code=PLAN.sources("train_behavior"),
+        # Hopper-3obj starts from the trained MO-Hopper-v2 policies (init_from).
+        sources=lambda wc: PLAN.train_behavior_sources(wc.env),
     output:
         ensemble=f"{config['behavior']['retrain']['out']}/{{env}}/ensemble.json",
         policies=f"{config['behavior']['retrain']['out']}/{{env}}/policies.npz",
