@@ -282,7 +282,7 @@ def test_non_finite_actions_are_reported():
 
 
 def test_missing_and_corrupt_results(tmp_path):
-    with pytest.raises(FileNotFoundError, match="evaluation result missing: .*seed0.json"):
+    with pytest.raises(FileNotFoundError, match="evaluation result not found: .*seed0.json"):
         ev.load_result(tmp_path / "seed0.json")
     (tmp_path / "bad.json").write_text("{nope")
     with pytest.raises(ev.EvaluationError, match="corrupt evaluation result"):
@@ -418,7 +418,7 @@ def test_cli_evaluate_with_recorded_rtg(tmp_path, stub_methods, capsys):
     err = capsys.readouterr().err
     assert rc == 2 and "is for MO-Hopper-v2, the policy for MO-Swimmer-v2" in err
     rc = main(["evaluate", "--policy", str(tmp_path / "nowhere"), "--out", str(out)])
-    assert rc == 2 and "policy artifact missing" in capsys.readouterr().err
+    assert rc == 2 and "policy artifact not found" in capsys.readouterr().err
     rc = main(["evaluate", "--policy", str(pdir), "--out", str(out), "--divisions", "0"])
     assert rc == 2 and "empty preference lattice" in capsys.readouterr().err
 

@@ -33,7 +33,6 @@ from __future__ import annotations
 
 import argparse
 import io
-import json
 import os
 import sys
 import zipfile
@@ -42,7 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
-from peda.provenance import provenance, write_bytes_atomic, write_json_atomic
+from peda.provenance import provenance, read_json, write_bytes_atomic, write_json_atomic
 
 #: How the episodes of one lattice point are combined (paper text: median).
 AGGREGATES = ("median", "mean")
@@ -370,12 +369,7 @@ def write_result(path: str | os.PathLike, result: EvalResult, *, method: str, da
 def load_result(path: str | os.PathLike, arrays: bool = True) -> tuple[dict, dict | None]:
     """Read a result JSON (and its npz); clear errors for a missing or inconsistent one."""
     path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"evaluation result missing: {path}")
-    try:
-        record = json.loads(path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise EvaluationError(f"corrupt evaluation result {path}: {e}") from None
+    record = read_json(path, "evaluation result", EvaluationError)
     for key in ("env_id", "method", "metrics"):
         if key not in record:
             raise EvaluationError(f"evaluation result {path} has no {key!r}")
@@ -473,10 +467,7 @@ def _cmd_evaluate(args) -> int:
     torch.set_num_threads(max(1, int(os.environ.get("PEDA_THREADS")
                                      or os.environ.get("OMP_NUM_THREADS") or 1)))
     policy_dir = Path(args.policy)
-    meta_path = policy_dir / "policy.json"
-    if not meta_path.is_file():
-        raise FileNotFoundError(f"policy artifact missing: {meta_path}")
-    meta = json.loads(meta_path.read_text())
+    meta = read_json(policy_dir / "policy.json", "policy artifact")
     policy = load_policy(policy_dir, device=args.device)
     prefs = lattice(int(policy.n_obj), args.divisions)
     targets, rtg_path = policy_targets(policy, policy_dir, meta, prefs, args.rtg)

@@ -55,6 +55,19 @@ def _json_default(o):
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
+def read_json(path: str | os.PathLike, what: str, error: type[Exception] = ValueError,
+              missing: type[Exception] = FileNotFoundError):
+    """Parse a JSON file; a missing or unparsable one raises ``missing`` / ``error`` with a
+    one-line message naming ``what`` and the path."""
+    path = Path(path)
+    if not path.is_file():
+        raise missing(f"{what} not found: {path}")
+    try:
+        return json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise error(f"corrupt {what} {path}: not valid JSON ({e})") from None
+
+
 def sha256_bytes(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 

@@ -24,13 +24,14 @@ File (``results/rtg/{dataset}.json``)::
 
 from __future__ import annotations
 
-import json
 import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from peda.provenance import read_json
 
 FORMAT = "peda-rtg"
 VERSION = 1
@@ -164,13 +165,7 @@ class RTGRegressor:
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "RTGRegressor":
-        path = Path(path)
-        if not path.is_file():
-            raise FileNotFoundError(f"RTG regressor file not found: {path}")
-        try:
-            d = json.loads(path.read_text())
-        except (json.JSONDecodeError, UnicodeDecodeError) as e:
-            raise RTGError(f"{path}: not valid JSON ({e})") from None
+        d = read_json(path, "RTG regressor file", RTGError)
         return cls.from_json(d, str(path))
 
 

@@ -19,14 +19,13 @@ per-policy records, provenance and the npz's sha256.
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from peda.provenance import sha256_file, write_json_atomic
+from peda.provenance import read_json, sha256_file, write_json_atomic
 
 FORMAT_VERSION = 1
 OBS_CLIP = 10.0
@@ -184,10 +183,7 @@ def load_ensemble(env_id: str, root: str | os.PathLike | None = None,
         if not p.is_file():
             raise EnsembleError(f"behaviour ensemble file missing: {p} "
                                 f"(train it with `peda train-behavior --env {env_id}`)")
-    try:
-        meta = json.loads(meta_path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise EnsembleError(f"corrupt ensemble file {meta_path}: {e}") from None
+    meta = read_json(meta_path, "ensemble file", EnsembleError, missing=EnsembleError)
     if meta.get("env_id") != env_id:
         raise EnsembleError(f"{meta_path} is for {meta.get('env_id')!r}, not {env_id!r}")
     if meta.get("policies_sha256") != sha256_file(npz_path):

@@ -11,9 +11,10 @@ directory with a ``policy.json`` is complete.
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
+
+from peda.provenance import read_json
 
 FORMAT = "peda-policy"
 VERSION = 1
@@ -38,12 +39,7 @@ def save_policy(out_dir: str | os.PathLike, meta: dict, tensors: dict) -> Path:
 def read_policy_json(path: str | os.PathLike) -> dict:
     path = Path(path)
     p = path / META if path.is_dir() else path
-    if not p.is_file():
-        raise FileNotFoundError(f"policy artifact not found: {p}")
-    try:
-        meta = json.loads(p.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise ValueError(f"{p}: not valid JSON ({e})") from None
+    meta = read_json(p, "policy artifact")
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         raise ValueError(f"{p}: not a peda policy artifact (format is not {FORMAT!r})")
     if meta.get("version") != VERSION:
