@@ -27,6 +27,7 @@ queue() {
     done
   done
 }
-queue MO-Hopper-v2 MO-Swimmer-v2 MO-Ant-v2 &
-queue MO-Walker2d-v2 MO-HalfCheetah-v2 MO-Hopper-v3 &
+# Hopper-3obj starts from the MO-Hopper-v2 policies (init_from), so it queues behind them.
+queue MO-Hopper-v2 MO-Hopper-v3 MO-Ant-v2 &
+queue MO-Walker2d-v2 MO-Swimmer-v2 MO-HalfCheetah-v2 &
 wait
