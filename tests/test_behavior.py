@@ -11,6 +11,7 @@ import pytest
 
 from peda.behavior.ensemble import Ensemble, EnsembleError, load_ensemble, pareto_thin
 from peda.envs import ENV_IDS, BatchedEnv
+from peda.metrics import hypervolume
 
 ROOT = Path(__file__).resolve().parents[1] / "data" / "behavior"
 
@@ -193,3 +194,32 @@ def test_cross_env_warm_start_without_source_names_it(tmp_path):
     trainer = BehaviorTrainer(cfg, tmp_path / "work", tmp_path / "out")
     with pytest.raises(FileNotFoundError, match=r"MO-Hopper-v2.*state.json; train MO-Hopper-v2"):
         trainer.train(progress=False)
+
+
+def test_report_marks_targets_and_draws_the_training_curve(tiny_behavior_root, tmp_path):
+    from peda.anchors import paper_hypervolume
+    from peda.behavior.report import TARGET_SHARE, training_curve, write_report
+
+    root = tiny_behavior_root("MO-Swimmer-v2", 3)
+    ens = load_ensemble("MO-Swimmer-v2", root=root)
+    share = hypervolume(ens.G) / paper_hypervolume("MO-Swimmer-v2", "expert", "B")
+    assert share < TARGET_SHARE["MO-Swimmer-v2"]  # random policies do not swim
+
+    work = tmp_path / "work"
+    archive = [{"weight_index": 0, "steps": 100, "G": [10.0, 100.0]},
+               {"weight_index": 1, "steps": 100, "G": [50.0, 50.0]},
+               {"weight_index": 0, "steps": 200, "G": [5.0, 90.0]},   # dominated: no gain
+               {"weight_index": 1, "steps": 300, "G": [60.0, 60.0]}]
+    (work / "MO-Swimmer-v2").mkdir(parents=True)
+    (work / "MO-Swimmer-v2" / "state.json").write_text(json.dumps({"archive": archive}))
+    steps, hv = training_curve("MO-Swimmer-v2", work)
+    np.testing.assert_array_equal(steps, [100, 200, 300, 500])
+    np.testing.assert_allclose(hv, [1000, 1000 + 40 * 50, 1000 + 40 * 50,
+                                    10 * 100 + 50 * 60])
+    assert training_curve("MO-Hopper-v2", work) is None
+
+    text = write_report(root, ["MO-Swimmer-v2", "MO-Hopper-v2"], work).read_text()
+    row = next(line for line in text.splitlines() if line.startswith("| MO-Swimmer-v2"))
+    assert f"{100 * share:.0f}% | 50% (not met)" in row
+    assert "- MO-Hopper-v2: behaviour ensemble file missing" in text
+    assert (root / "training_curves.png").stat().st_size > 0

@@ -32,6 +32,8 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     r = sub.add_parser("behavior-report", help="write data/behavior/REPORT.md and front plots")
     r.add_argument("--root", default="data/behavior")
     r.add_argument("--envs", nargs="*", default=None)
+    r.add_argument("--work-dir", default="data/behavior_train",
+                   help="training state for the training curves (skipped where absent)")
     r.set_defaults(func=_report)
 
 
@@ -54,7 +56,7 @@ def _train(args) -> int:
 def _report(args) -> int:
     from peda.behavior.report import write_report
 
-    path = write_report(args.root, args.envs)
+    path = write_report(args.root, args.envs, args.work_dir)
     print(path)
     return 0
 
