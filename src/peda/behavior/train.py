@@ -20,7 +20,6 @@ and the archive; rerunning the same command continues where it stopped.
 from __future__ import annotations
 
 import dataclasses
-import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,7 +30,7 @@ from peda.behavior.ensemble import Ensemble, pareto_thin
 from peda.envs import BatchedEnv, get_task
 from peda.metrics import pareto_mask
 from peda.preferences import simplex_grid
-from peda.provenance import provenance, write_json_atomic
+from peda.provenance import provenance, read_json, write_json_atomic
 
 #: Per-environment PPO settings that differ from the defaults, and why.
 ENV_OVERRIDES: dict[str, dict] = {
@@ -200,7 +199,7 @@ class BehaviorTrainer:
 
     def _load_state(self) -> dict:
         if self.state_path.exists():
-            state = json.loads(self.state_path.read_text())
+            state = read_json(self.state_path, "behaviour training state")
             # A larger budget extends a run; anything else would mix incompatible policies.
             extendable = {"steps_per_weight", "round_steps", "max_policies", "torch_threads"}
             current = self._config_json()
@@ -322,9 +321,6 @@ class BehaviorTrainer:
                 self._train_weight(widx, parent, target, progress)
         self.build_ensemble()
 
-    def _source_dir(self) -> Path:
-        return self.work.parent / self.cfg.init_from
-
     def cross_env_parents(self) -> dict[int, str]:
         """Warm-start source per weight when ``init_from`` names a sibling environment.
 
@@ -334,7 +330,7 @@ class BehaviorTrainer:
         objectives were. Returns ``{weight index: "SOURCE_ENV/wNN"}``; the choice is stored
         in the state so a resumed run never re-picks.
         """
-        cfg, src = self.cfg, self._source_dir()
+        cfg, src = self.cfg, self.work.parent / self.cfg.init_from
         chosen = self.state.setdefault("cross_env_parents", {})
         if len(chosen) == len(self.weights):
             return {int(k): v for k, v in chosen.items()}
@@ -342,7 +338,7 @@ class BehaviorTrainer:
         if not src_state_path.exists():
             raise FileNotFoundError(f"init_from={cfg.init_from!r}: no trained work directory "
                                     f"{src_state_path}; train {cfg.init_from} first")
-        src_state = json.loads(src_state_path.read_text())
+        src_state = read_json(src_state_path, "behaviour training state")
         latest: dict[int, dict] = {}
         for a in src_state["archive"]:
             if a["steps"] >= latest.get(a["weight_index"], {"steps": -1})["steps"]:
@@ -379,8 +375,7 @@ class BehaviorTrainer:
         else:
             steps = 0
             if isinstance(parent, str):  # another environment's policy (init_from)
-                env_name, wname = parent.split("/")
-                self._load_ckpt(self.work.parent / env_name / wname / "checkpoint.pt", model, venv,
+                self._load_ckpt(self.work.parent / parent / "checkpoint.pt", model, venv,
                                 with_optimizer=False)
                 # The source's return statistics describe another reward: start them afresh.
                 venv.ret_rms = type(venv.ret_rms)(shape=venv.ret_rms.mean.shape)
