@@ -19,8 +19,8 @@ run() {  # env steps_per_weight round_steps
 queue() {
   for ((t = ROUND; t <= TARGET; t += ROUND)); do
     for env in "$@"; do
-      if [ "$env" = MO-Ant-v2 ] || [ "$env" = MO-Hopper-v3 ]; then
-        run "$env" $((t / 2)) $((ROUND / 2))   # the slow / 15-weight envs get half a round
+      if [ "$env" = MO-Hopper-v3 ]; then
+        run "$env" $((t / 2)) $((ROUND / 2))   # 15 weights: half a round each
       else
         run "$env" "$t" "$ROUND"
       fi
