@@ -223,3 +223,21 @@ def test_report_marks_targets_and_draws_the_training_curve(tiny_behavior_root, t
     assert f"{100 * share:.0f}% | 50% (not met)" in row
     assert "- MO-Hopper-v2: behaviour ensemble file missing" in text
     assert (root / "training_curves.png").stat().st_size > 0
+
+
+def test_per_env_ppo_settings_reach_the_model(tmp_path):
+    """Swimmer's Zoo setting (no reward normalisation, 1 env x 2048) is what PPO gets."""
+    pytest.importorskip("stable_baselines3")
+    from peda.behavior.train import BehaviorConfig, BehaviorTrainer
+
+    swim = BehaviorTrainer(BehaviorConfig.for_env("MO-Swimmer-v2"), tmp_path / "w", tmp_path / "o")
+    model, venv = swim._make_model(0)
+    assert (venv.norm_reward, venv.num_envs, model.n_steps, model.batch_size) == (False, 1, 2048, 64)
+    assert model.gamma == 0.9999
+    hop = BehaviorTrainer(BehaviorConfig.for_env("MO-Hopper-v2", norm_reward=False, n_envs=2),
+                          tmp_path / "w", tmp_path / "o")
+    _, venv = hop._make_model(0)
+    assert (venv.norm_reward, venv.num_envs) == (False, 2)
+    _, venv = BehaviorTrainer(BehaviorConfig.for_env("MO-Hopper-v2", n_envs=2), tmp_path / "w2",
+                              tmp_path / "o")._make_model(0)
+    assert venv.norm_reward

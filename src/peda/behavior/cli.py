@@ -18,6 +18,9 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--n-steps", type=int, default=None)
     p.add_argument("--batch-size", type=int, default=None)
     p.add_argument("--gamma", type=float, default=None)
+    p.add_argument("--norm-reward", action=argparse.BooleanOptionalAction, default=None,
+                   help="scale rewards by the running return std (default: on, except where "
+                        "the env's settings say otherwise)")
     p.add_argument("--max-policies", type=int, default=None)
     p.add_argument("--eval-episodes", type=int, default=None)
     p.add_argument("--seed", type=int, default=None)
@@ -44,6 +47,7 @@ def _train(args) -> int:
         args.env, steps_per_weight=args.steps_per_weight, snapshot_every=args.snapshot_every,
         round_steps=args.round_steps,
         n_envs=args.n_envs, n_steps=args.n_steps, batch_size=args.batch_size, gamma=args.gamma,
+        norm_reward=args.norm_reward,
         max_policies=args.max_policies, eval_episodes=args.eval_episodes, seed=args.seed)
     trainer = BehaviorTrainer(cfg, args.work_dir, args.out)
     if args.build_only:

@@ -39,7 +39,16 @@ ENV_OVERRIDES: dict[str, dict] = {
     # middle, every weight collapsed to "do nothing" (energy 150, speed ~0): standing still is
     # an easy optimum of the energy term. So training starts at the speed end, w = (1, 0), and
     # the other weights inherit a swimming gait through the warm start.
-    "MO-Swimmer-v2": {"gamma": 0.9999, "start_weight": [1.0, 0.0]},
+    #
+    # Session 3 calibration (w = (1, 0), from scratch, one seed each, /tmp probes): with 8
+    # envs x 512 steps, minibatch 256 and reward normalisation the top speed plateaus at
+    # ~105-110 (also without reward normalisation: 110 at 425k steps; 4 envs x 512, minibatch
+    # 64: 92 at 205k); RL Zoo's Swimmer setting (1 env x 2048 steps, minibatch 64, no reward
+    # normalisation) reached 154 at 100k, 206 at 205k and 218 at 358k steps. Speed is the
+    # Swimmer front's bottleneck (the paper's B needs a policy faster than ~217), so this
+    # one runs with the Zoo setting.
+    "MO-Swimmer-v2": {"gamma": 0.9999, "start_weight": [1.0, 0.0], "n_envs": 1,
+                      "n_steps": 2048, "batch_size": 64, "norm_reward": False},
     # Walker2d showed the same collapse from the middle (speed ~500 = the alive bonus,
     # energy ~2494 of 2500: standing still), so it also starts at the speed end.
     "MO-Walker2d-v2": {"start_weight": [1.0, 0.0]},
@@ -65,6 +74,8 @@ class BehaviorConfig:
     n_epochs: int = 10
     learning_rate: float = 3e-4
     gamma: float = 0.995
+    # Scale rewards by the running std of the discounted return (SB3 VecNormalize).
+    norm_reward: bool = True
     gae_lambda: float = 0.95
     clip_range: float = 0.2
     ent_coef: float = 0.0
@@ -236,7 +247,7 @@ class BehaviorTrainer:
         torch.set_num_threads(cfg.torch_threads)
         venv = ScalarizedBatchedVecEnv(cfg.env_id, cfg.n_envs, self.weights[widx],
                                        seed=cfg.seed * 1000 + widx)
-        venv = VecNormalize(venv, norm_obs=True, norm_reward=True, clip_obs=10.0, gamma=cfg.gamma)
+        venv = VecNormalize(venv, norm_obs=True, norm_reward=cfg.norm_reward, clip_obs=10.0, gamma=cfg.gamma)
         model = PPO(
             "MlpPolicy", venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps,
             batch_size=cfg.batch_size, n_epochs=cfg.n_epochs, gamma=cfg.gamma,
