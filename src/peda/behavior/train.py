@@ -51,12 +51,11 @@ ENV_OVERRIDES: dict[str, dict] = {
                       "n_steps": 2048, "batch_size": 64, "norm_reward": False},
     # Walker2d showed the same collapse from the middle (speed ~500 = the alive bonus,
     # energy ~2494 of 2500: standing still), so it also starts at the speed end.
-    # Session 3 probe (w = (1, 0), from scratch): 4 envs x 512 steps per update with
-    # minibatch 64 (4x the gradient steps per sample) reached speed 1451 at 307k steps; the
-    # default setting had 590 at 307k and 1454 at 1M (the shipped session-2 run, 67 % of B
-    # after 1.5M steps per weight).
-    "MO-Walker2d-v2": {"start_weight": [1.0, 0.0], "n_envs": 4, "n_steps": 512,
-                       "batch_size": 64},
+    "MO-Walker2d-v2": {"start_weight": [1.0, 0.0]},
+    # Tried in session 3 and not kept: 4 envs x 512 steps per update with minibatch 64. Its
+    # probe at w = (1, 0) learned ~3x faster early (speed 1451 at 307k steps vs 590), but the
+    # full run reached 64 % of B at 600k steps per weight (the default run: 62 % at ~0.7M, 67 %
+    # at 1.5M, which ships); its log is data/behavior_train/MO-Walker2d-v2.minibatch64.log.
     # Hopper-3obj is the Hopper body with the energy term split out as a third objective
     # (spec/environments.md): trained from scratch, 100k steps per weight left every policy
     # falling early (1 % of the paper's B). Every weight starts instead from the trained
