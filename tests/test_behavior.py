@@ -137,12 +137,13 @@ def test_tiny_training_run_end_to_end(tmp_path):
     assert 1 <= ens.n_policies <= 4
     assert ens.meta["total_env_steps"] == 1024
 
-    # Resume with a larger budget continues from the checkpoints, not from scratch.
-    cfg2 = dataclasses.replace(cfg, steps_per_weight=768)
+    # Resume with a larger budget continues from the checkpoints, not from scratch; a denser
+    # archive (snapshot_every) is an allowed change.
+    cfg2 = dataclasses.replace(cfg, steps_per_weight=768, snapshot_every=128)
     trainer2 = BehaviorTrainer(cfg2, tmp_path / "work", tmp_path / "out", log=log.append)
     trainer2.train(progress=False)
     assert [w["steps"] for w in trainer2.state["weights"].values()] == [768, 768]
-    assert len(trainer2.state["archive"]) == 6
+    assert len(trainer2.state["archive"]) == 8
     assert any("512 -> 768" in line for line in log)
 
     # A changed PPO setting cannot silently reuse the work directory.

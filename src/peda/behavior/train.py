@@ -216,7 +216,10 @@ class BehaviorTrainer:
         if self.state_path.exists():
             state = read_json(self.state_path, "behaviour training state")
             # A larger budget extends a run; anything else would mix incompatible policies.
-            extendable = {"steps_per_weight", "round_steps", "max_policies", "torch_threads"}
+            # snapshot_every only sets how often the archive copies the policy: learn() runs
+            # whole rollouts and keeps its env state across calls, so training is the same.
+            extendable = {"steps_per_weight", "round_steps", "snapshot_every", "max_policies",
+                          "torch_threads"}
             current = self._config_json()
             # Keys added to the config after a run started take their default values.
             defaults = {f.name: (list(f.default) if isinstance(f.default, tuple) else f.default)
