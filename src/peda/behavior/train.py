@@ -216,8 +216,8 @@ class BehaviorTrainer:
         if self.state_path.exists():
             state = read_json(self.state_path, "behaviour training state")
             # A larger budget extends a run; anything else would mix incompatible policies.
-            # snapshot_every only sets how often the archive copies the policy: learn() runs
-            # whole rollouts and keeps its env state across calls, so training is the same.
+            # snapshot_every only sets how often the archive copies the policy, not how PPO
+            # trains (learn() runs whole rollouts and keeps its env state across calls).
             extendable = {"steps_per_weight", "round_steps", "snapshot_every", "max_policies",
                           "torch_threads"}
             current = self._config_json()
