@@ -51,11 +51,11 @@ ENV_OVERRIDES: dict[str, dict] = {
                       "n_steps": 2048, "batch_size": 64, "norm_reward": False},
     # Walker2d showed the same collapse from the middle (speed ~500 = the alive bonus,
     # energy ~2494 of 2500: standing still), so it also starts at the speed end.
-    "MO-Walker2d-v2": {"start_weight": [1.0, 0.0]},
     # Tried in session 3 and not kept: 4 envs x 512 steps per update with minibatch 64. Its
     # probe at w = (1, 0) learned ~3x faster early (speed 1451 at 307k steps vs 590), but the
     # full run reached 64 % of B at 600k steps per weight (the default run: 62 % at ~0.7M, 67 %
     # at 1.5M, which ships); its log is data/behavior_train/MO-Walker2d-v2.minibatch64.log.
+    "MO-Walker2d-v2": {"start_weight": [1.0, 0.0]},
     # Hopper-3obj is the Hopper body with the energy term split out as a third objective
     # (spec/environments.md): trained from scratch, 100k steps per weight left every policy
     # falling early (1 % of the paper's B). Every weight starts instead from the trained
@@ -254,7 +254,8 @@ class BehaviorTrainer:
         torch.set_num_threads(cfg.torch_threads)
         venv = ScalarizedBatchedVecEnv(cfg.env_id, cfg.n_envs, self.weights[widx],
                                        seed=cfg.seed * 1000 + widx)
-        venv = VecNormalize(venv, norm_obs=True, norm_reward=cfg.norm_reward, clip_obs=10.0, gamma=cfg.gamma)
+        venv = VecNormalize(venv, norm_obs=True, norm_reward=cfg.norm_reward, clip_obs=10.0,
+                            gamma=cfg.gamma)
         model = PPO(
             "MlpPolicy", venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps,
             batch_size=cfg.batch_size, n_epochs=cfg.n_epochs, gamma=cfg.gamma,
