@@ -239,6 +239,39 @@ def test_per_env_ppo_settings_reach_the_model(tmp_path):
                           tmp_path / "w", tmp_path / "o")
     _, venv = hop._make_model(0)
     assert (venv.norm_reward, venv.num_envs) == (False, 2)
-    _, venv = BehaviorTrainer(BehaviorConfig.for_env("MO-Hopper-v2", n_envs=2), tmp_path / "w2",
-                              tmp_path / "o")._make_model(0)
+    model, venv = BehaviorTrainer(BehaviorConfig.for_env("MO-Hopper-v2", n_envs=2), tmp_path / "w2",
+                                  tmp_path / "o")._make_model(0)
     assert venv.norm_reward
+    assert float(model.policy.log_std.detach().abs().max()) == 0.0
+    cfg = BehaviorConfig.for_env("MO-Hopper-v2", n_envs=2, log_std_init=-1.0, vf_coef=0.8,
+                                 n_epochs=3, clip_range=0.1, learning_rate=5e-5)
+    model, _ = BehaviorTrainer(cfg, tmp_path / "w3", tmp_path / "o")._make_model(0)
+    assert model.policy.log_std.detach().numpy().tolist() == [-1.0] * 3
+    assert (model.vf_coef, model.n_epochs, model.clip_range(1.0), model.learning_rate) == (0.8, 3, 0.1, 5e-5)
+
+
+def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
+    """Every PPO flag of ``peda train-behavior`` lands in the trainer's config."""
+    import peda.behavior.train as tr
+    from peda.cli import main
+
+    seen = {}
+
+    class Recorder:
+        def __init__(self, cfg, work_dir, out_dir):
+            seen.update(cfg=cfg, work=work_dir)
+
+        def build_ensemble(self):
+            seen["built"] = True
+
+    monkeypatch.setattr(tr, "BehaviorTrainer", Recorder)
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--build-only", "--work-dir",
+                 str(tmp_path), "--n-epochs", "20", "--learning-rate", "5e-5", "--clip-range",
+                 "0.1", "--ent-coef", "0.001", "--max-grad-norm", "1", "--vf-coef", "0.9",
+                 "--log-std-init", "-1"]) == 0
+    cfg = seen["cfg"]
+    assert seen["built"] and seen["work"] == str(tmp_path)
+    assert (cfg.n_epochs, cfg.learning_rate, cfg.clip_range, cfg.ent_coef, cfg.max_grad_norm,
+            cfg.vf_coef, cfg.log_std_init) == (20, 5e-5, 0.1, 0.001, 1.0, 0.9, -1.0)
+    # Flags left out keep the environment's own settings.
+    assert cfg.start_weight == tr.ENV_OVERRIDES["MO-Walker2d-v2"]["start_weight"]

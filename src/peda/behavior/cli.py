@@ -18,6 +18,14 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--n-steps", type=int, default=None)
     p.add_argument("--batch-size", type=int, default=None)
     p.add_argument("--gamma", type=float, default=None)
+    p.add_argument("--n-epochs", type=int, default=None)
+    p.add_argument("--learning-rate", type=float, default=None)
+    p.add_argument("--clip-range", type=float, default=None)
+    p.add_argument("--ent-coef", type=float, default=None)
+    p.add_argument("--max-grad-norm", type=float, default=None)
+    p.add_argument("--vf-coef", type=float, default=None)
+    p.add_argument("--log-std-init", type=float, default=None,
+                   help="initial log-std of the policy's action noise (SB3 default 0)")
     p.add_argument("--norm-reward", action=argparse.BooleanOptionalAction, default=None,
                    help="scale rewards by the running return std (default: on, except where "
                         "the env's settings say otherwise)")
@@ -47,7 +55,9 @@ def _train(args) -> int:
         args.env, steps_per_weight=args.steps_per_weight, snapshot_every=args.snapshot_every,
         round_steps=args.round_steps,
         n_envs=args.n_envs, n_steps=args.n_steps, batch_size=args.batch_size, gamma=args.gamma,
-        norm_reward=args.norm_reward,
+        norm_reward=args.norm_reward, n_epochs=args.n_epochs, learning_rate=args.learning_rate,
+        clip_range=args.clip_range, ent_coef=args.ent_coef, max_grad_norm=args.max_grad_norm,
+        vf_coef=args.vf_coef, log_std_init=args.log_std_init,
         max_policies=args.max_policies, eval_episodes=args.eval_episodes, seed=args.seed)
     trainer = BehaviorTrainer(cfg, args.work_dir, args.out)
     if args.build_only:

@@ -84,6 +84,10 @@ class BehaviorConfig:
     clip_range: float = 0.2
     ent_coef: float = 0.0
     max_grad_norm: float = 0.5
+    vf_coef: float = 0.5
+    # Initial log-std of the Gaussian policy (SB3's default 0 = action noise std 1). Only
+    # exploration changes: the shipped actor is the deterministic mean.
+    log_std_init: float = 0.0
     hidden: tuple[int, ...] = (64, 64)
     eval_episodes: int = 5
     max_policies: int = 150
@@ -260,9 +264,10 @@ class BehaviorTrainer:
             "MlpPolicy", venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps,
             batch_size=cfg.batch_size, n_epochs=cfg.n_epochs, gamma=cfg.gamma,
             gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range, ent_coef=cfg.ent_coef,
-            max_grad_norm=cfg.max_grad_norm, seed=cfg.seed * 1000 + widx, device="cpu", verbose=0,
+            max_grad_norm=cfg.max_grad_norm, vf_coef=cfg.vf_coef, seed=cfg.seed * 1000 + widx,
+            device="cpu", verbose=0,
             policy_kwargs=dict(net_arch=dict(pi=list(cfg.hidden), vf=list(cfg.hidden)),
-                               activation_fn=torch.nn.Tanh),
+                               activation_fn=torch.nn.Tanh, log_std_init=cfg.log_std_init),
         )
         return model, venv
 
