@@ -258,20 +258,79 @@ def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
     seen = {}
 
     class Recorder:
-        def __init__(self, cfg, work_dir, out_dir):
-            seen.update(cfg=cfg, work=work_dir)
+        def __init__(self, cfg, work_dir, out_dir, log=print, run=None):
+            seen.update(cfg=cfg, work=work_dir, run=run)
 
-        def build_ensemble(self):
-            seen["built"] = True
+        def train(self, progress=True, build=True):
+            seen.update(progress=progress, build=build)
 
     monkeypatch.setattr(tr, "BehaviorTrainer", Recorder)
-    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--build-only", "--work-dir",
+    monkeypatch.setitem(tr.EXTRA_RUNS, "MO-Walker2d-v2", {})
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--no-progress", "--work-dir",
                  str(tmp_path), "--n-epochs", "20", "--learning-rate", "5e-5", "--clip-range",
                  "0.1", "--ent-coef", "0.001", "--max-grad-norm", "1", "--vf-coef", "0.9",
-                 "--log-std-init", "-1"]) == 0
+                 "--log-std-init", "-1", "--weights", "1,0", "0.5,0.5"]) == 0
     cfg = seen["cfg"]
-    assert seen["built"] and seen["work"] == str(tmp_path)
+    assert seen["work"] == str(tmp_path) and seen["run"] is None
+    assert seen["build"] and not seen["progress"]
     assert (cfg.n_epochs, cfg.learning_rate, cfg.clip_range, cfg.ent_coef, cfg.max_grad_norm,
             cfg.vf_coef, cfg.log_std_init) == (20, 5e-5, 0.1, 0.001, 1.0, 0.9, -1.0)
+    assert cfg.weights == [[1.0, 0.0], [0.5, 0.5]]
     # Flags left out keep the environment's own settings.
     assert cfg.start_weight == tr.ENV_OVERRIDES["MO-Walker2d-v2"]["start_weight"]
+
+
+@pytest.mark.parametrize("bad", ["0.7,0.2", "a,b", "1.5,-0.5"])
+def test_train_behavior_cli_rejects_bad_weights(bad, capsys):
+    from peda.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad])
+    assert f"bad weight {bad!r}" in capsys.readouterr().err
+
+
+def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):
+    """An env's extra run trains in WORK/ENV@NAME and its archive joins the main run's."""
+    pytest.importorskip("stable_baselines3")
+    import peda.behavior.train as tr
+    from peda.cli import main
+
+    tiny = dict(snapshot_every=128, n_envs=2, n_steps=64, batch_size=64, n_epochs=1,
+                eval_episodes=1)
+    monkeypatch.setitem(tr.EXTRA_RUNS, "MO-Swimmer-v2",
+                        {"mid": dict(weights=[[0.5, 0.5]], steps_per_weight=256,
+                                     log_std_init=-1.0, **tiny)})
+    work, out = tmp_path / "work", tmp_path / "out"
+    common = ["train-behavior", "--env", "MO-Swimmer-v2", "--work-dir", str(work), "--out",
+              str(out), "--no-progress"]
+    main_flags = ["--steps-per-weight", "128", "--snapshot-every", "128", "--n-envs", "2",
+                  "--n-steps", "64", "--batch-size", "64", "--n-epochs", "1",
+                  "--eval-episodes", "1", "--weights", "1,0", "0,1"]
+    assert main(common + main_flags) == 0
+    extra_state = json.loads((work / "MO-Swimmer-v2@mid" / "state.json").read_text())
+    assert extra_state["config"]["log_std_init"] == -1.0
+    assert [w["steps"] for w in extra_state["weights"].values()] == [256]
+    ens = load_ensemble("MO-Swimmer-v2", root=out)
+    assert ens.meta["total_env_steps"] == 2 * 128 + 256
+    assert ens.meta["extra_runs"]["mid"]["total_env_steps"] == 256
+    assert ens.meta["extra_runs"]["mid"]["n_archived"] == 2
+    assert ens.meta["n_archived"] == 2 + 2
+    assert ens.meta["complete"]
+    assert {r["run"] for r in ens.records} <= {"main", "mid"}
+    assert sum(r["run"] == "mid" for r in ens.records) == \
+        ens.meta["extra_runs"]["mid"]["policies_shipped"]
+
+    # --run trains only that run (its budget extended), then rebuilds from both archives.
+    assert main(common + ["--run", "mid", "--steps-per-weight", "384"]) == 0
+    ens = load_ensemble("MO-Swimmer-v2", root=out)
+    assert ens.meta["steps_per_weight"] == {"0": 128, "1": 128}
+    assert ens.meta["extra_runs"]["mid"]["steps_per_weight"] == {"0": 384}
+    assert ens.meta["total_env_steps"] == 2 * 128 + 384
+
+    with pytest.raises(ValueError, match="no extra training run 'nope'; known: mid"):
+        tr.BehaviorConfig.for_env("MO-Swimmer-v2", run="nope")
+    extra = tr.BehaviorTrainer(tr.BehaviorConfig.for_env("MO-Swimmer-v2", run="mid",
+                                                          steps_per_weight=384),
+                               work, out, run="mid")
+    with pytest.raises(ValueError, match="from the main run"):
+        extra.build_ensemble()

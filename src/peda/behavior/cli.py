@@ -29,9 +29,14 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--norm-reward", action=argparse.BooleanOptionalAction, default=None,
                    help="scale rewards by the running return std (default: on, except where "
                         "the env's settings say otherwise)")
+    p.add_argument("--weights", nargs="+", type=_weight, default=None, metavar="W1,W2[,W3]",
+                   help="train these preference weights instead of the env's PGMORL grid")
     p.add_argument("--max-policies", type=int, default=None)
     p.add_argument("--eval-episodes", type=int, default=None)
     p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--run", default=None, metavar="NAME",
+                   help="train only this extra run of the env (WORK/ENV@NAME; see EXTRA_RUNS in "
+                        "peda.behavior.train); default: the main run, then every extra run")
     p.add_argument("--work-dir", default="data/behavior_train",
                    help="checkpoints and the archive (resumable)")
     p.add_argument("--out", default="data/behavior", help="ensembles are written to OUT/ENV")
@@ -48,22 +53,49 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     r.set_defaults(func=_report)
 
 
-def _train(args) -> int:
-    from peda.behavior.train import BehaviorConfig, BehaviorTrainer
+def _weight(text: str) -> list[float]:
+    try:
+        w = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"bad weight {text!r}: expected numbers like 0.8,0.2")
+    if min(w) < 0 or abs(sum(w) - 1.0) > 1e-6:
+        raise argparse.ArgumentTypeError(f"bad weight {text!r}: entries must be >= 0 and sum to 1")
+    return w
 
-    cfg = BehaviorConfig.for_env(
-        args.env, steps_per_weight=args.steps_per_weight, snapshot_every=args.snapshot_every,
+
+def _train(args) -> int:
+    """Train the run(s), then build the ensemble from the main run and its extra runs.
+
+    The flags set the run being trained: the main run by default (after which every extra
+    run resumes at its own declared settings), or the extra run named by ``--run``.
+    """
+    from peda.behavior.train import EXTRA_RUNS, BehaviorConfig, BehaviorTrainer, main_trainer
+
+    flags = dict(
+        steps_per_weight=args.steps_per_weight, snapshot_every=args.snapshot_every,
         round_steps=args.round_steps,
         n_envs=args.n_envs, n_steps=args.n_steps, batch_size=args.batch_size, gamma=args.gamma,
         norm_reward=args.norm_reward, n_epochs=args.n_epochs, learning_rate=args.learning_rate,
         clip_range=args.clip_range, ent_coef=args.ent_coef, max_grad_norm=args.max_grad_norm,
-        vf_coef=args.vf_coef, log_std_init=args.log_std_init,
+        vf_coef=args.vf_coef, log_std_init=args.log_std_init, weights=args.weights,
         max_policies=args.max_policies, eval_episodes=args.eval_episodes, seed=args.seed)
-    trainer = BehaviorTrainer(cfg, args.work_dir, args.out)
+    progress = not args.no_progress
     if args.build_only:
+        main_trainer(args.env, args.work_dir, args.out).build_ensemble()
+        return 0
+    if args.run is not None:
+        cfg = BehaviorConfig.for_env(args.env, run=args.run, **flags)
+        BehaviorTrainer(cfg, args.work_dir, args.out, run=args.run).train(progress, build=False)
+        main_trainer(args.env, args.work_dir, args.out).build_ensemble()
+        return 0
+    trainer = BehaviorTrainer(BehaviorConfig.for_env(args.env, **flags), args.work_dir, args.out)
+    extra = list(EXTRA_RUNS.get(args.env, {}))
+    trainer.train(progress, build=not extra)
+    for run in extra:
+        BehaviorTrainer(BehaviorConfig.for_env(args.env, run=run), args.work_dir, args.out,
+                        run=run).train(progress, build=False)
+    if extra:
         trainer.build_ensemble()
-    else:
-        trainer.train(progress=not args.no_progress)
     return 0
 
 

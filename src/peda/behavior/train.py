@@ -63,6 +63,15 @@ ENV_OVERRIDES: dict[str, dict] = {
     "MO-Hopper-v3": {"init_from": "MO-Hopper-v2"},
 }
 
+#: Extra training runs per environment, each with its own settings (on top of the env's),
+#: trained in ``WORK/ENV@NAME`` after the main run. Their archives join the main run's when
+#: the ensemble is built: the non-dominated set of the union ships (PGMORL's archive, too,
+#: collects every policy of every task). Used where one part of the front needs more or
+#: other training than the grid run gives it.
+EXTRA_RUNS: dict[str, dict[str, dict]] = {}
+
+RUN_SEPARATOR = "@"
+
 
 @dataclass
 class BehaviorConfig:
@@ -101,16 +110,28 @@ class BehaviorConfig:
     torch_threads: int = 1
 
     @classmethod
-    def for_env(cls, env_id: str, **overrides) -> "BehaviorConfig":
+    def for_env(cls, env_id: str, run: str | None = None, **overrides) -> "BehaviorConfig":
+        """The env's settings (``ENV_OVERRIDES``), those of its extra ``run`` if named, then
+        ``overrides`` (None values ignored)."""
         get_task(env_id)
         kw = dict(ENV_OVERRIDES.get(env_id, {}))
+        if run is not None:
+            runs = EXTRA_RUNS.get(env_id, {})
+            if run not in runs:
+                raise ValueError(f"{env_id} has no extra training run {run!r}; known: "
+                                 f"{', '.join(runs) or 'none'}")
+            kw.update(runs[run])
         kw.update({k: v for k, v in overrides.items() if v is not None})
         return cls(env_id=env_id, **kw)
 
     def weight_grid(self) -> np.ndarray:
-        if self.weights is not None:
-            return np.asarray(self.weights, dtype=np.float64)
         n_obj = get_task(self.env_id).n_obj
+        if self.weights is not None:
+            w = np.asarray(self.weights, dtype=np.float64)
+            if w.ndim != 2 or w.shape[1] != n_obj:
+                raise ValueError(f"{self.env_id} has {n_obj} objectives; weights of shape "
+                                 f"{w.shape} do not fit")
+            return w
         return simplex_grid(n_obj, 5 if n_obj == 2 else 4)
 
 
@@ -202,13 +223,20 @@ def evaluate_policies(ens: Ensemble, episodes: int = 5, seed: int = EVAL_SEED,
 
 
 # --- the trainer -------------------------------------------------------------------------
+def run_dir_name(env_id: str, run: str | None = None) -> str:
+    """Work-directory name of an environment's main run (``ENV``) or extra run (``ENV@RUN``)."""
+    return env_id if run is None else f"{env_id}{RUN_SEPARATOR}{run}"
+
+
 class BehaviorTrainer:
     """Resumable training of one environment's ensemble (see module docstring)."""
 
     def __init__(self, cfg: BehaviorConfig, work_dir: str | Path, out_dir: str | Path,
-                 log=print):
+                 log=print, run: str | None = None):
         self.cfg = cfg
-        self.work = Path(work_dir) / cfg.env_id
+        self.run = run
+        self.work_root = Path(work_dir)
+        self.work = self.work_root / run_dir_name(cfg.env_id, run)
         self.out = Path(out_dir) / cfg.env_id
         self.weights = cfg.weight_grid()
         self.log = log
@@ -325,7 +353,7 @@ class BehaviorTrainer:
                                       "G": G[0].tolist(), "G_std": G_std[0].tolist()})
         return G[0]
 
-    def train(self, progress: bool = True) -> None:
+    def train(self, progress: bool = True, build: bool = True) -> None:
         """Train every weight to ``steps_per_weight`` in rounds of ``round_steps``.
 
         Rounds keep the whole front growing together: after round 1 every weight has a
@@ -343,7 +371,8 @@ class BehaviorTrainer:
             target = min(target + round_steps, cfg.steps_per_weight)
             for widx, parent in order:
                 self._train_weight(widx, parent, target, progress)
-        self.build_ensemble()
+        if build:
+            self.build_ensemble()
 
     def cross_env_parents(self) -> dict[int, str]:
         """Warm-start source per weight when ``init_from`` names a sibling environment.
@@ -434,51 +463,106 @@ class BehaviorTrainer:
         if bar is not None:
             bar.close()
 
+    def extra_run_states(self) -> dict[str, dict]:
+        """Training states of this environment's extra runs that exist under the work root."""
+        out = {}
+        for run in EXTRA_RUNS.get(self.cfg.env_id, {}):
+            path = self.work_root / run_dir_name(self.cfg.env_id, run) / "state.json"
+            if path.exists():
+                out[run] = read_json(path, "behaviour training state")
+            else:
+                self.log(f"[{self.cfg.env_id}] extra run {run!r} not trained ({path} missing): "
+                         f"left out of the ensemble")
+        return out
+
     def build_ensemble(self) -> Ensemble:
         """Keep the non-dominated archive members (thinned to ``max_policies``) and ship them.
 
-        The candidates are re-evaluated together (same seeds, row-independent acting) and
-        filtered again, so the shipped G and per-episode returns are exactly what a replay
-        of the shipped files gives.
+        Called on the main run, the archive is its own plus those of the env's trained extra
+        runs (``EXTRA_RUNS``). The candidates are re-evaluated together (same seeds,
+        row-independent acting) and filtered again, so the shipped G and per-episode returns
+        are exactly what a replay of the shipped files gives.
         """
-        archive = self.state["archive"]
+        if self.run is not None:
+            raise ValueError(f"build the ensemble from the main run of {self.cfg.env_id}, "
+                             f"not from its extra run {self.run!r}")
+        runs = {None: self.state, **self.extra_run_states()}
+        archive = [(run, a) for run, state in runs.items() for a in state["archive"]]
         if not archive:
             raise RuntimeError(f"no archived policies in {self.work}")
-        G_arch = np.array([a["G"] for a in archive])
+        G_arch = np.array([a["G"] for _, a in archive])
         cand = np.flatnonzero(pareto_mask(G_arch))
         cand = cand[pareto_thin(G_arch[cand], self.cfg.max_policies)]
         items = []
         for i in cand.tolist():
-            with np.load(self.work / archive[i]["file"], allow_pickle=False) as z:
+            run, a = archive[i]
+            path = self.work_root / run_dir_name(self.cfg.env_id, run) / a["file"]
+            with np.load(path, allow_pickle=False) as z:
                 items.append({k: z[k] for k in z.files})
         R = evaluate_episodes(ensemble_from_arrays(self.cfg.env_id, items), self.cfg.eval_episodes)
         G, G_std = R.mean(axis=1), R.std(axis=1)
         nd = np.flatnonzero(pareto_mask(G))
         records = []
         for j, k in enumerate(nd.tolist()):
-            a = archive[int(cand[k])]
+            run, a = archive[int(cand[k])]
             records.append({"id": j, "weight": a["weight"], "G": G[k].tolist(),
                             "G_std": G_std[k].tolist(), "train_steps": a["steps"],
-                            "weight_index": a["weight_index"], "archive_file": a["file"],
+                            "weight_index": a["weight_index"], "run": run or "main",
+                            "archive_file": a["file"],
                             "obs_norm": "running mean/var of the training run (policies.npz)"})
-        total_steps = int(sum(w["steps"] for w in self.state["weights"].values()))
+
+        def steps_of(state):
+            return int(sum(w["steps"] for w in state["weights"].values()))
+
+        def finished(state, steps_per_weight, n_weights):
+            return (len(state["weights"]) == n_weights
+                    and all(v["steps"] >= steps_per_weight for v in state["weights"].values()))
+
+        complete = (finished(self.state, self.cfg.steps_per_weight, len(self.weights))
+                    and len(runs) == len(EXTRA_RUNS.get(self.cfg.env_id, {})) + 1
+                    and all(finished(st, st["config"]["steps_per_weight"],
+                                     len(st["config"]["weights"]))
+                            for run, st in runs.items() if run is not None))
         meta = {
             "n_archived": len(archive),
             "n_nondominated_archive": int(pareto_mask(G_arch).sum()),
             "eval_seed": EVAL_SEED, "eval_episodes": self.cfg.eval_episodes,
-            "total_env_steps": total_steps,
+            "total_env_steps": sum(steps_of(st) for st in runs.values()),
             "steps_per_weight": {str(k): v["steps"] for k, v in sorted(self.state["weights"].items())},
-            "training_wall_s": round(self.state["wall_s"], 1),
-            "complete": all(v["steps"] >= self.cfg.steps_per_weight
-                            for v in self.state["weights"].values())
-                        and len(self.state["weights"]) == len(self.weights),
+            "training_wall_s": round(sum(st["wall_s"] for st in runs.values()), 1),
+            "complete": complete,
             "config": self._config_json(),
             "provenance": provenance(),
         }
+        if len(runs) > 1:
+            meta["extra_runs"] = {
+                run: {"config": st["config"], "n_archived": len(st["archive"]),
+                      "total_env_steps": steps_of(st), "training_wall_s": round(st["wall_s"], 1),
+                      "steps_per_weight": {k: v["steps"] for k, v in sorted(st["weights"].items())},
+                      "policies_shipped": sum(r["run"] == run for r in records)}
+                for run, st in runs.items() if run is not None}
         ens = ensemble_from_arrays(self.cfg.env_id, [items[k] for k in nd], G[nd], G_std[nd],
                                    records, meta)
         ens.G_episodes = R[nd]
         ens.save(self.out)
         self.log(f"[{self.cfg.env_id}] ensemble: {ens.n_policies} policies "
-                 f"({len(archive)} archived, {total_steps} env steps) -> {self.out}")
+                 f"({len(archive)} archived in {len(runs)} run(s), {meta['total_env_steps']} "
+                 f"env steps) -> {self.out}")
         return ens
+
+
+def main_trainer(env_id: str, work_dir: str | Path, out_dir: str | Path,
+                 log=print) -> BehaviorTrainer:
+    """The trainer of an environment's main run, with the config it was trained with.
+
+    Used to build the ensemble after an extra run: the main run's stored config (whatever
+    flags it was trained with) is the one that matches its state.
+    """
+    path = Path(work_dir) / env_id / "state.json"
+    if not path.exists():
+        return BehaviorTrainer(BehaviorConfig.for_env(env_id), work_dir, out_dir, log)
+    stored = dict(read_json(path, "behaviour training state")["config"])
+    names = {f.name for f in dataclasses.fields(BehaviorConfig)}
+    stored = {k: v for k, v in stored.items() if k in names}
+    stored["hidden"] = tuple(stored.get("hidden", (64, 64)))
+    return BehaviorTrainer(BehaviorConfig(**stored), work_dir, out_dir, log)
