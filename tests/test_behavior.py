@@ -327,6 +327,14 @@ def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):
     assert ens.meta["extra_runs"]["mid"]["steps_per_weight"] == {"0": 384}
     assert ens.meta["total_env_steps"] == 2 * 128 + 384
 
+    from peda.behavior.report import training_curve, write_report
+
+    steps, hv = training_curve("MO-Swimmer-v2", work)
+    assert steps[-1] == 2 * 128 + 384 and len(steps) == 2 + 3  # main archive, then the extra's
+    assert (np.diff(hv) >= 0).all()
+    text = write_report(out, ["MO-Swimmer-v2"], work).read_text()
+    assert "from the extra run `mid` (weights (0.5, 0.5); 384 env steps" in text
+
     with pytest.raises(ValueError, match="no extra training run 'nope'; known: mid"):
         tr.BehaviorConfig.for_env("MO-Swimmer-v2", run="nope")
     extra = tr.BehaviorTrainer(tr.BehaviorConfig.for_env("MO-Swimmer-v2", run="mid",

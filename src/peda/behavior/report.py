@@ -29,8 +29,7 @@ def ensemble_summary(env_id: str, root) -> dict:
     ens = load_ensemble(env_id, root=root)
     hv = hypervolume(ens.G)
     paper = paper_hypervolume(env_id, "expert", "B")
-    steps_per_weight = {int(r["weight_index"]): r["train_steps"] for r in ens.records
-                        if "weight_index" in r}
+    train_steps = [r["train_steps"] for r in ens.records if "train_steps" in r]
     return {
         "env_id": env_id, "n_policies": ens.n_policies,
         "n_archived": ens.meta.get("n_archived"),
@@ -38,27 +37,33 @@ def ensemble_summary(env_id: str, root) -> dict:
         "training_wall_s": ens.meta.get("training_wall_s"),
         "steps_per_weight": ens.meta.get("config", {}).get("steps_per_weight"),
         "hypervolume": hv, "paper_B": paper, "share_of_paper_B": hv / paper,
-        "G": ens.G, "max_train_steps": max(steps_per_weight.values(), default=None),
+        "G": ens.G, "max_train_steps": max(train_steps, default=None),
         "config": ens.meta.get("config"),
+        "extra_runs": ens.meta.get("extra_runs"),
     }
 
 
 def training_curve(env_id: str, work_dir) -> tuple[np.ndarray, np.ndarray] | None:
     """``(total env steps, hypervolume of the archive so far)`` after every archived snapshot.
 
-    Read from the training state (``{work_dir}/{env}/state.json``); None when it is absent.
+    Read from the training state (``{work_dir}/{env}/state.json``), then that of each extra
+    run (``{work_dir}/{env}@{run}/``, trained after it); None when the main run is absent.
     The archive's G are the snapshot evaluations (same protocol as the shipped G).
     """
-    path = Path(work_dir) / env_id / "state.json"
-    if not path.is_file():
+    from peda.behavior.train import EXTRA_RUNS, run_dir_name
+
+    runs = [None, *EXTRA_RUNS.get(env_id, {})]
+    paths = [Path(work_dir) / run_dir_name(env_id, run) / "state.json" for run in runs]
+    if not paths[0].is_file():
         return None
-    archive = read_json(path, "behaviour training state")["archive"]
+    archive = [(run, a) for run, path in zip(runs, paths) if path.is_file()
+               for a in read_json(path, "behaviour training state")["archive"]]
     if not archive:
         return None
-    latest: dict[int, int] = {}
-    steps, hv, front = [], [], np.zeros((0, len(archive[0]["G"])))
-    for a in archive:
-        latest[a["weight_index"]] = a["steps"]
+    latest: dict[tuple, int] = {}
+    steps, hv, front = [], [], np.zeros((0, len(archive[0][1]["G"])))
+    for run, a in archive:
+        latest[(run, a["weight_index"])] = a["steps"]
         front = np.vstack([front, a["G"]])
         front = front[pareto_mask(front)]
         steps.append(sum(latest.values()))
@@ -156,6 +161,13 @@ def write_report(root="data/behavior", envs=None, work_dir="data/behavior_train"
         if init_from:
             notes.append(f"- {s['env_id']}: every weight started from a trained {init_from} "
                          f"policy (`init_from`); its steps are not counted here.")
+        for run, info in (s.get("extra_runs") or {}).items():
+            weights = ", ".join("(" + ", ".join(f"{x:g}" for x in w) + ")"
+                                for w in info["config"]["weights"])
+            notes.append(f"- {s['env_id']}: {info['policies_shipped']} of the {s['n_policies']} "
+                         f"policies come from the extra run `{run}` (weights {weights}; "
+                         f"{_count(info['total_env_steps'])} env steps, counted above), whose "
+                         f"archive joins the main run's.")
     if notes:
         lines += ["", *notes]
     if curves:
