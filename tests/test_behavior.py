@@ -335,6 +335,12 @@ def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):
     text = write_report(out, ["MO-Swimmer-v2"], work).read_text()
     assert "from the extra run `mid` (weights (0.5, 0.5); 384 env steps" in text
 
+    # --build-only ships the union again without training; --max-policies thins it.
+    assert main(common + ["--build-only", "--max-policies", "1"]) == 0
+    ens = load_ensemble("MO-Swimmer-v2", root=out)
+    assert ens.meta["config"]["max_policies"] == 1 and ens.meta["total_env_steps"] == 2 * 128 + 384
+    assert ens.n_policies <= 2  # pareto_thin keeps the two extremes at least
+
     with pytest.raises(ValueError, match="no extra training run 'nope'; known: mid"):
         tr.BehaviorConfig.for_env("MO-Swimmer-v2", run="nope")
     extra = tr.BehaviorTrainer(tr.BehaviorConfig.for_env("MO-Swimmer-v2", run="mid",

@@ -81,7 +81,8 @@ def _train(args) -> int:
         max_policies=args.max_policies, eval_episodes=args.eval_episodes, seed=args.seed)
     progress = not args.no_progress
     if args.build_only:
-        main_trainer(args.env, args.work_dir, args.out).build_ensemble()
+        main_trainer(args.env, args.work_dir, args.out,
+                     max_policies=args.max_policies).build_ensemble()
         return 0
     if args.run is not None:
         cfg = BehaviorConfig.for_env(args.env, run=args.run, **flags)

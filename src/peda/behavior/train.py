@@ -68,7 +68,19 @@ ENV_OVERRIDES: dict[str, dict] = {
 #: the ensemble is built: the non-dominated set of the union ships (PGMORL's archive, too,
 #: collects every policy of every task). Used where one part of the front needs more or
 #: other training than the grid run gives it.
-EXTRA_RUNS: dict[str, dict[str, dict]] = {}
+EXTRA_RUNS: dict[str, dict[str, dict]] = {
+    # Walker2d's grid run plateaus at speed ~1530-1570 at the speed end (1.75M steps per
+    # weight, 68 % of B) and the front's missing area is there. Session 4: from scratch with
+    # action noise std e^-1 (log_std_init -1, SB3 default e^0) the speed end learns a gait
+    # that keeps more energy at the same speed, and keeps getting faster with more steps.
+    "MO-Walker2d-v2": {
+        "speed-end": {"weights": [[1.0, 0.0], [0.8, 0.2], [0.6, 0.4]], "log_std_init": -1.0,
+                      "steps_per_weight": 3_000_000},
+        # The same setting at w = (1, 0) alone, another seed: more policies at top speed.
+        "top-speed": {"weights": [[1.0, 0.0]], "log_std_init": -1.0, "seed": 2,
+                      "steps_per_weight": 4_000_000},
+    },
+}
 
 RUN_SEPARATOR = "@"
 
@@ -551,8 +563,8 @@ class BehaviorTrainer:
         return ens
 
 
-def main_trainer(env_id: str, work_dir: str | Path, out_dir: str | Path,
-                 log=print) -> BehaviorTrainer:
+def main_trainer(env_id: str, work_dir: str | Path, out_dir: str | Path, log=print,
+                 max_policies: int | None = None) -> BehaviorTrainer:
     """The trainer of an environment's main run, with the config it was trained with.
 
     Used to build the ensemble after an extra run: the main run's stored config (whatever
@@ -560,9 +572,12 @@ def main_trainer(env_id: str, work_dir: str | Path, out_dir: str | Path,
     """
     path = Path(work_dir) / env_id / "state.json"
     if not path.exists():
-        return BehaviorTrainer(BehaviorConfig.for_env(env_id), work_dir, out_dir, log)
+        cfg = BehaviorConfig.for_env(env_id, max_policies=max_policies)
+        return BehaviorTrainer(cfg, work_dir, out_dir, log)
     stored = dict(read_json(path, "behaviour training state")["config"])
     names = {f.name for f in dataclasses.fields(BehaviorConfig)}
     stored = {k: v for k, v in stored.items() if k in names}
     stored["hidden"] = tuple(stored.get("hidden", (64, 64)))
+    if max_policies is not None:
+        stored["max_policies"] = max_policies
     return BehaviorTrainer(BehaviorConfig(**stored), work_dir, out_dir, log)
