@@ -76,9 +76,6 @@ EXTRA_RUNS: dict[str, dict[str, dict]] = {
     "MO-Walker2d-v2": {
         "speed-end": {"weights": [[1.0, 0.0], [0.8, 0.2], [0.6, 0.4]], "log_std_init": -1.0,
                       "steps_per_weight": 3_000_000},
-        # The same setting at w = (1, 0) alone, another seed: more policies at top speed.
-        "top-speed": {"weights": [[1.0, 0.0]], "log_std_init": -1.0, "seed": 2,
-                      "steps_per_weight": 4_000_000},
     },
 }
 
