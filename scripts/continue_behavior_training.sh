@@ -5,7 +5,9 @@
 #
 # Two queues (one per core), niced so interactive work keeps priority. Each call of
 # train-behavior resumes from data/behavior_train/{env}/ (checkpoints + archive, in git),
-# trains every weight up to the next round and rewrites data/behavior/{env}/ at the end.
+# trains every weight up to the next round, then the env's extra runs (EXTRA_RUNS in
+# peda/behavior/train.py, data/behavior_train/{env}@{run}/) to their declared budgets, and
+# rewrites data/behavior/{env}/ at the end from the pooled archives.
 # Commit data/behavior and data/behavior_train as rounds finish; rerun this script after an
 # interruption: nothing is lost but the last < 50k steps of the weight in progress.
 set -euo pipefail

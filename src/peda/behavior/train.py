@@ -12,6 +12,10 @@ Choice: one scalar value head (SB3's) on the normalised scalarised reward, not P
 vector value head: with a fixed weight per run the scalar critic is the same estimator, and
 it keeps the trainer a stock SB3 PPO.
 
+An environment may add extra runs (``EXTRA_RUNS``: a few weights with other settings,
+trained after the grid run in ``WORK/ENV@NAME``); the ensemble is the non-dominated set of
+the pooled archives.
+
 Everything is resumable: the work directory holds, per weight, the latest checkpoint
 (policy + optimizer state via ``torch.save``/``weights_only`` load, normalisation statistics)
 and the archive; rerunning the same command continues where it stopped.
