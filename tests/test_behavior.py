@@ -348,3 +348,16 @@ def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):
                                work, out, run="mid")
     with pytest.raises(ValueError, match="from the main run"):
         extra.build_ensemble()
+
+
+def test_public_api_loads_without_stable_baselines3():
+    """``peda.behavior.load_ensemble`` is the documented entry point; acting needs no SB3."""
+    import subprocess
+    import sys
+
+    code = ("import sys, numpy as np, peda.behavior as b; "
+            "e = b.load_ensemble('MO-Hopper-v2'); "
+            "a = e.act(np.zeros((2, e.obs_dim)), e.select(np.array([[0.5, 0.5], [1.0, 0.0]]))); "
+            "assert a.shape == (2, e.act_dim); "
+            "assert 'stable_baselines3' not in sys.modules, 'SB3 imported'")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[1])

@@ -79,7 +79,7 @@ EXTRA_RUNS: dict[str, dict[str, dict]] = {
     # that keeps more energy at the same speed, and keeps getting faster with more steps.
     "MO-Walker2d-v2": {
         "speed-end": {"weights": [[1.0, 0.0], [0.8, 0.2], [0.6, 0.4]], "log_std_init": -1.0,
-                      "steps_per_weight": 3_000_000},
+                      "steps_per_weight": 4_000_000},
     },
 }
 
