@@ -50,14 +50,14 @@ def training_curve(env_id: str, work_dir) -> tuple[np.ndarray, np.ndarray] | Non
     run (``{work_dir}/{env}@{run}/``, trained after it); None when the main run is absent.
     The archive's G are the snapshot evaluations (same protocol as the shipped G).
     """
-    from peda.behavior.train import EXTRA_RUNS, run_dir_name
+    from peda.behavior.train import extra_run_states
 
-    runs = [None, *EXTRA_RUNS.get(env_id, {})]
-    paths = [Path(work_dir) / run_dir_name(env_id, run) / "state.json" for run in runs]
-    if not paths[0].is_file():
+    path = Path(work_dir) / env_id / "state.json"
+    if not path.is_file():
         return None
-    archive = [(run, a) for run, path in zip(runs, paths) if path.is_file()
-               for a in read_json(path, "behaviour training state")["archive"]]
+    runs = {None: read_json(path, "behaviour training state"),
+            **extra_run_states(env_id, work_dir)}
+    archive = [(run, a) for run, state in runs.items() for a in state["archive"]]
     if not archive:
         return None
     latest: dict[tuple, int] = {}

@@ -241,6 +241,22 @@ def run_dir_name(env_id: str, run: str | None = None) -> str:
     return env_id if run is None else f"{env_id}{RUN_SEPARATOR}{run}"
 
 
+def extra_run_states(env_id: str, work_root: str | Path, log=None) -> dict[str, dict]:
+    """Training states of the env's extra runs (``EXTRA_RUNS``) present under ``work_root``.
+
+    ``log``, if given, is told about each declared run that has no state yet.
+    """
+    out = {}
+    for run in EXTRA_RUNS.get(env_id, {}):
+        path = Path(work_root) / run_dir_name(env_id, run) / "state.json"
+        if path.exists():
+            out[run] = read_json(path, "behaviour training state")
+        elif log is not None:
+            log(f"[{env_id}] extra run {run!r} not trained ({path} missing): left out of the "
+                f"ensemble")
+    return out
+
+
 class BehaviorTrainer:
     """Resumable training of one environment's ensemble (see module docstring)."""
 
@@ -476,18 +492,6 @@ class BehaviorTrainer:
         if bar is not None:
             bar.close()
 
-    def extra_run_states(self) -> dict[str, dict]:
-        """Training states of this environment's extra runs that exist under the work root."""
-        out = {}
-        for run in EXTRA_RUNS.get(self.cfg.env_id, {}):
-            path = self.work_root / run_dir_name(self.cfg.env_id, run) / "state.json"
-            if path.exists():
-                out[run] = read_json(path, "behaviour training state")
-            else:
-                self.log(f"[{self.cfg.env_id}] extra run {run!r} not trained ({path} missing): "
-                         f"left out of the ensemble")
-        return out
-
     def build_ensemble(self) -> Ensemble:
         """Keep the non-dominated archive members (thinned to ``max_policies``) and ship them.
 
@@ -499,7 +503,7 @@ class BehaviorTrainer:
         if self.run is not None:
             raise ValueError(f"build the ensemble from the main run of {self.cfg.env_id}, "
                              f"not from its extra run {self.run!r}")
-        runs = {None: self.state, **self.extra_run_states()}
+        runs = {None: self.state, **extra_run_states(self.cfg.env_id, self.work_root, self.log)}
         archive = [(run, a) for run, state in runs.items() for a in state["archive"]]
         if not archive:
             raise RuntimeError(f"no archived policies in {self.work}")
