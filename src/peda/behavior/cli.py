@@ -90,13 +90,11 @@ def _train(args) -> int:
         main_trainer(args.env, args.work_dir, args.out).build_ensemble()
         return 0
     trainer = BehaviorTrainer(BehaviorConfig.for_env(args.env, **flags), args.work_dir, args.out)
-    extra = list(EXTRA_RUNS.get(args.env, {}))
-    trainer.train(progress, build=not extra)
-    for run in extra:
+    trainer.train(progress, build=False)
+    for run in EXTRA_RUNS.get(args.env, {}):
         BehaviorTrainer(BehaviorConfig.for_env(args.env, run=run), args.work_dir, args.out,
                         run=run).train(progress, build=False)
-    if extra:
-        trainer.build_ensemble()
+    trainer.build_ensemble()
     return 0
 
 
