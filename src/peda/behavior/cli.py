@@ -90,11 +90,13 @@ def _train(args) -> int:
         main_trainer(args.env, args.work_dir, args.out).build_ensemble()
         return 0
     trainer = BehaviorTrainer(BehaviorConfig.for_env(args.env, **flags), args.work_dir, args.out)
-    trainer.train(progress, build=False)
-    for run in EXTRA_RUNS.get(args.env, {}):
+    extra = list(EXTRA_RUNS.get(args.env, {}))
+    trainer.train(progress, build=not extra)
+    for run in extra:
         BehaviorTrainer(BehaviorConfig.for_env(args.env, run=run), args.work_dir, args.out,
                         run=run).train(progress, build=False)
-    trainer.build_ensemble()
+    if extra:
+        trainer.build_ensemble()
     return 0
 
 
