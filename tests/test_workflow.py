@@ -516,27 +516,60 @@ def test_source_edit_reruns_its_rules_jobs(smoke_ws):
     assert scheduled(smoke_ws) == {}
 
 
+GATE_HOOK = """
+
+# --- test hook (tests/test_workflow.py): block the first batch while the gate file exists
+import time as _gate_time
+from pathlib import Path as _GatePath
+
+_GATE = _GatePath({gate!r})
+_ungated_sample = BCLearner.sample
+
+
+def _gated_sample(self, gen):
+    _GATE.with_suffix(".entered").touch()
+    while _GATE.exists():
+        _gate_time.sleep(0.05)
+    return _ungated_sample(self, gen)
+
+
+BCLearner.sample = _gated_sample
+"""
+
+
 @pytest.mark.slow
 @needs_stages
-def test_killed_job_is_not_taken_as_complete(smoke_ws):
+def test_killed_job_is_not_taken_as_complete(smoke_ws, tmp_path):
     plan = Plan.from_file(smoke_ws / "config/smoke.yaml", smoke_ws)
     _, ds, s = plan.train_jobs("bc_p")[0]
     outputs = [smoke_ws / f for f in plan.model_files("bc_p", ds, s)]
     saved = {f: f.read_bytes() for f in outputs}
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "snakemake", "--profile", "profiles/smoke", "--forcerun",
-         "train_bc_p", "--", str(outputs[0].relative_to(smoke_ws))], cwd=smoke_ws,
-        env=ws_env(smoke_ws), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        start_new_session=True)
-    deadline = time.time() + 300
-    # Snakemake deletes a job's old outputs right before it starts the job.
-    while time.time() < deadline and outputs[0].exists():
-        assert proc.poll() is None, "snakemake ended before the job could be killed"
-        time.sleep(0.1)
-    assert not outputs[0].exists(), "the job never started"
-    time.sleep(2.0)
-    os.killpg(proc.pid, signal.SIGKILL)      # snakemake and the job, mid-run
-    proc.wait()
+    # The job blocks in its first training step until the gate is removed, so it is
+    # provably running when it is killed, however fast the machine (no sleeps to tune).
+    gate = tmp_path / "gate"
+    gate.touch()
+    bc = smoke_ws / "src/peda/methods/bc.py"
+    original = bc.read_text()
+    bc.write_text(original + GATE_HOOK.format(gate=str(gate)))
+    try:
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "snakemake", "--profile", "profiles/smoke", "--forcerun",
+             "train_bc_p", "--", str(outputs[0].relative_to(smoke_ws))], cwd=smoke_ws,
+            env=ws_env(smoke_ws), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            start_new_session=True)
+        deadline = time.time() + 300
+        entered = gate.with_suffix(".entered")
+        while time.time() < deadline and not entered.exists():
+            assert proc.poll() is None, "snakemake ended before the job could be killed"
+            time.sleep(0.1)
+        assert entered.exists(), "the job never started training"
+        # Snakemake deletes a job's old outputs right before it starts the job.
+        assert not outputs[0].exists()
+        os.killpg(proc.pid, signal.SIGKILL)      # snakemake and the job, mid-run
+        proc.wait()
+    finally:
+        gate.unlink(missing_ok=True)
+        bc.write_text(original)
     smk(smoke_ws, "--unlock")
     # As if the job had written its files and died before Snakemake saw it end:
     for f, data in saved.items():
