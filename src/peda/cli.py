@@ -23,6 +23,7 @@ STAGE_MODULES = [
     "peda.evaluate",
     "peda.report.cli",
     "peda.workflow",
+    "peda.budget",
 ]
 
 

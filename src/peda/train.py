@@ -110,9 +110,13 @@ class Trainer:
         self.data = TrainData(ds, self.norm, self.device)
 
     # --- the run -----------------------------------------------------------------------
-    def run(self, stop_at: int | None = None) -> Path:
+    def run(self, stop_at: int | None = None, on_step=None) -> Path:
         """Train to ``cfg.steps`` (or stop after ``stop_at`` steps, checkpointed, as if
-        killed there) and write the artifact; returns the output directory."""
+        killed there) and write the artifact; returns the output directory.
+
+        ``on_step(step, learner)``, when given, is called after every update (the budget
+        study evaluates snapshots there, :mod:`peda.budget`); it must leave the global
+        torch RNG as it found it, or the run would no longer match an unhooked one."""
         import torch
         from tqdm.auto import tqdm
 
@@ -139,6 +143,8 @@ class Trainer:
             while step < end:
                 out = learner.update(learner.sample(gen))
                 step += 1
+                if on_step is not None:
+                    on_step(step, learner)
                 for k, v in out.items():
                     # Summed as tensors: no device sync per step on CUDA.
                     v = v.detach().float() if isinstance(v, torch.Tensor) else torch.tensor(float(v))
@@ -224,14 +230,19 @@ class Trainer:
         write_text_atomic(self.out / LOG, buf.getvalue())
 
     def _export(self, learner, step: int, log: list) -> None:
-        import torch
-
         from peda.methods import save_policy
-        from peda.provenance import provenance
 
         learner.train(False)
+        save_policy(self.out, self.policy_meta(learner, step, log), learner.export())
+
+    def policy_meta(self, learner, step: int, log: list) -> dict:
+        """``policy.json``'s fields for the learner's weights after ``step`` updates."""
+        import torch
+
+        from peda.provenance import provenance
+
         ds = self.ds
-        meta = {
+        return {
             "method": self.spec.name, "display": self.spec.display, "env_id": ds.env_id,
             "dims": {"obs_dim": ds.obs_dim, "act_dim": ds.act_dim, "n_obj": ds.n_obj},
             "config": self.cfg.to_dict(), "profile": self.profile,
@@ -249,7 +260,6 @@ class Trainer:
                 config=self.cfg.to_dict(), device=str(self.device),
                 torch_threads=torch.get_num_threads()),
         }
-        save_policy(self.out, meta, learner.export())
 
 
 def _jsonable(d: dict) -> dict:

@@ -1,0 +1,407 @@
+"""The budget study: hypervolume as a share of B against training steps and CPU-seconds.
+
+For each (environment, quality, method, architecture, seed) of a study config
+(``config/budget.yaml``; schema ``workflow/schemas/budget.schema.yaml``) one training run
+goes to the top of the step ladder; at every rung the weights are evaluated on the study's
+lattice as they are (the run is not interrupted, and the snapshot evaluation leaves the
+training RNG untouched, so rung ``k`` is exactly a ``k``-step run: nothing in the trainer
+depends on the total step count). The datasets, regressors and B are the default run's:
+the same collection command and seed, the RTG fitted on the expert data (paper Appendix D).
+
+Each finished run is one JSON file under ``OUT/runs/``, so an interrupted study resumes
+where it stopped and a study with more seeds or rungs reuses what it has. ``peda
+budget-study`` runs what is missing and writes ``OUT/budget.csv`` (every rung of every run),
+``OUT/budget.md`` (mean +- s.e. over seeds, the plateau and the smallest rung within
+``plateau_fraction`` of it) and ``OUT/budget.png`` (curves against steps and CPU-seconds).
+docs/methods.md "Budgets" explains how the default config's budgets come from it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+SCHEMA = "workflow/schemas/budget.schema.yaml"
+CSV_COLUMNS = ("env", "quality", "method", "arch", "seed", "steps", "train_cpu_s", "hv",
+               "hv_b", "share", "sparsity")
+
+
+# --- config ----------------------------------------------------------------------------
+def load_study(path: str | os.PathLike) -> dict:
+    """The study config, validated against its schema (one-line errors naming the key)."""
+    import yaml
+
+    from peda.workflow import ConfigError, _error_line, repo_root
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"budget study config not found: {path}")
+    try:
+        cfg = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as e:
+        raise ValueError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
+    import jsonschema
+
+    schema = yaml.safe_load((repo_root() / SCHEMA).read_text())
+    validator = jsonschema.Draft7Validator(schema)
+    errors = sorted(validator.iter_errors(cfg if cfg is not None else {}), key=lambda e: e.path)
+    if errors:
+        raise ConfigError(f"{path}: {_error_line(errors[0])}")
+    from peda.envs import get_task
+    from peda.methods import get_method
+
+    for env in cfg["envs"]:
+        get_task(env)
+    for m in cfg["methods"]:
+        spec = get_method(m)
+        for arch, sets in cfg["archs"].items():
+            try:
+                spec.make_config(cfg["envs"][0], "default", {**sets, "steps": max(cfg["ladder"])})
+            except ValueError as e:
+                raise ConfigError(f"{path}: archs.{arch} for {m}: {e}") from None
+    cfg["ladder"] = sorted(set(int(k) for k in cfg["ladder"]))
+    return cfg
+
+
+def runs(cfg: dict) -> list[tuple]:
+    """Every (env, quality, method, arch, seed) of the study, most informative first:
+    seed-major, so a study stopped half-way has whole curves for the first seeds."""
+    return [(env, q, m, a, s) for s in cfg["seeds"] for env in cfg["envs"]
+            for q in cfg["qualities"] for m in cfg["methods"] for a in cfg["archs"]]
+
+
+def run_identity(cfg: dict, env: str, quality: str, method: str, arch: str, seed: int) -> dict:
+    """What a run's result depends on; a stored run with another identity is redone."""
+    return {"env": env, "quality": quality, "method": method, "arch": arch, "seed": seed,
+            "sets": cfg["archs"][arch], "ladder": cfg["ladder"], "data": cfg["data"],
+            "eval": cfg["eval"]}
+
+
+def _id_hash(identity: dict) -> str:
+    return hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def run_path(out: Path, env, quality, method, arch, seed) -> Path:
+    return out / "runs" / env / f"{quality}_{method}_{arch}_seed{seed}.json"
+
+
+# --- inputs shared with the default run ------------------------------------------------
+def dataset(cfg: dict, env: str, quality: str, progress: bool) -> Path:
+    """The default run's dataset file, collected with the same command when missing."""
+    from peda.collect import CollectConfig, collect
+    from peda.workflow import DatasetId
+
+    d = cfg["data"]
+    ds = DatasetId(env, d["n_traj"], quality, d["dist"])
+    path = Path(ds.path)
+    if not path.is_file():
+        collect(CollectConfig(env, quality, d["dist"], d["n_traj"], d["seed"],
+                              batch_size=d["batch_size"], behavior_dir=d["behavior_dir"]),
+                path, progress=progress)
+    return path
+
+
+def lattice_for(cfg: dict, env: str) -> np.ndarray:
+    from peda.envs import get_task
+    from peda.evaluate import lattice
+
+    n_obj = get_task(env).n_obj
+    return lattice(n_obj, cfg["eval"]["divisions_2obj" if n_obj == 2 else "divisions_3obj"])
+
+
+def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) -> float:
+    """B's hypervolume on the study's lattice (cached in ``OUT/behavior/``)."""
+    from peda.behavior.ensemble import load_ensemble
+    from peda.evaluate import evaluate_behavior
+    from peda.provenance import read_json, write_json_atomic
+
+    e = cfg["eval"]
+    identity = {"env": env, "quality": quality, "eval": e,
+                "behavior_dir": cfg["data"]["behavior_dir"]}
+    path = out / "behavior" / f"{env}_{quality}.json"
+    if path.is_file():
+        stored = read_json(path, "budget study behaviour result")
+        if stored.get("identity") == identity:
+            return float(stored["hv"])
+    ens = load_ensemble(env, root=cfg["data"]["behavior_dir"])
+    res = evaluate_behavior(ens, quality, lattice_for(cfg, env), e["episodes"], e["seed"],
+                            e["aggregate"], progress=progress)
+    hv = float(res.metrics()["hypervolume"])
+    write_json_atomic(path, {"identity": identity, "hv": hv})
+    return hv
+
+
+# --- one run ---------------------------------------------------------------------------
+def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: str, seed: int,
+              progress: bool = False) -> Path:
+    """Train one run to the top of the ladder, evaluating every rung; writes its JSON."""
+    import tempfile
+
+    import torch
+
+    from peda.evaluate import evaluate_policy
+    from peda.metrics import hypervolume, sparsity
+    from peda.provenance import provenance, write_json_atomic
+    from peda.rtg import DEFAULT_BINS, RTGRegressor, dataset_hash
+    from peda.train import Trainer
+    from peda import datasets
+
+    identity = run_identity(cfg, env, quality, method, arch, seed)
+    path = run_path(out, env, quality, method, arch, seed)
+    torch.set_num_threads(1)
+    expert = dataset(cfg, env, "expert", progress)
+    data = expert if quality == "expert" else dataset(cfg, env, quality, progress)
+    eds = datasets.load(expert)
+    reg = RTGRegressor.fit_dataset(eds, None, DEFAULT_BINS, data_hash=dataset_hash(eds, expert),
+                                   dataset=expert.stem)
+    hv_b = behavior_hv(cfg, out, env, quality, progress)
+    prefs = lattice_for(cfg, env)
+    targets = reg.predict(prefs)
+    e = cfg["eval"]
+    rungs = set(cfg["ladder"])
+    rows: list[dict] = []
+    clock = {"cpu": 0.0, "since": time.process_time()}
+
+    def on_step(step, learner):
+        if step not in rungs:
+            return
+        clock["cpu"] += time.process_time() - clock["since"]
+        with torch.random.fork_rng():      # building the policy must not move the stream
+            meta = trainer.policy_meta(learner, step, [])
+            meta["config"] = {**meta["config"], "steps": step}
+            learner.train(False)
+            policy = trainer.spec.policy_cls(meta, learner.export(), "cpu")
+            res = evaluate_policy(policy, env, prefs, targets, e["episodes"], e["seed"],
+                                  e["aggregate"], progress=progress,
+                                  desc=f"{method}/{arch} seed {seed} @ {step}")
+            learner.train(True)
+        points = res.aggregated
+        hv = float(hypervolume(points))
+        rows.append({"steps": step, "train_cpu_s": round(clock["cpu"], 2), "hv": hv,
+                     "share": hv / hv_b if hv_b > 0 else float("nan"),
+                     "sparsity": float(sparsity(points))})
+        clock["since"] = time.process_time()
+
+    with tempfile.TemporaryDirectory(prefix="peda-budget-") as tmp:
+        trainer = Trainer(method, data, reg, seed, tmp,
+                          overrides={**cfg["archs"][arch], "steps": max(rungs),
+                                     "checkpoint_every": max(rungs)},
+                          profile="default", device="cpu", threads=1, progress=progress,
+                          resume=False)
+        trainer.run(on_step=on_step)
+    write_json_atomic(path, {"identity": identity, "id": _id_hash(identity), "hv_b": hv_b,
+                             "rows": rows,
+                             "provenance": provenance(inputs={"dataset": data},
+                                                      config=identity)})
+    return path
+
+
+def _run_if_needed(args) -> tuple[str, bool]:
+    cfg, out, key, progress = args
+    path = run_path(out, *key)
+    if _stored(cfg, out, key) is not None:
+        return str(path), False
+    study_run(cfg, out, *key, progress=progress)
+    return str(path), True
+
+
+def _stored(cfg: dict, out: Path, key: tuple) -> dict | None:
+    from peda.provenance import read_json
+
+    path = run_path(out, *key)
+    if not path.is_file():
+        return None
+    rec = read_json(path, "budget study run")
+    return rec if rec.get("identity") == run_identity(cfg, *key) else None
+
+
+# --- the report ------------------------------------------------------------------------
+def collect_rows(cfg: dict, out: Path) -> list[dict]:
+    rows = []
+    for key in runs(cfg):
+        rec = _stored(cfg, out, key)
+        if rec is None:
+            continue
+        env, q, m, a, s = key
+        for r in rec["rows"]:
+            rows.append({"env": env, "quality": q, "method": m, "arch": a, "seed": s,
+                         "hv_b": rec["hv_b"], **r})
+    return rows
+
+
+def summarise(rows: list[dict], plateau_fraction: float) -> list[dict]:
+    """Per (env, quality, method, arch): mean/s.e. share per rung, the plateau (best mean),
+    and the smallest rung whose mean is within ``plateau_fraction`` of it."""
+    import pandas as pd
+
+    if not rows:
+        return []
+    df = pd.DataFrame(rows)
+    out = []
+    for (env, q, m, a), g in df.groupby(["env", "quality", "method", "arch"], sort=False):
+        per = g.groupby("steps")
+        mean = per["share"].mean()
+        se = per["share"].std(ddof=1) / np.sqrt(per["share"].count())
+        cpu = per["train_cpu_s"].mean()
+        plateau = float(mean.max())
+        enough = [int(k) for k, v in mean.items() if v >= plateau_fraction * plateau]
+        out.append({"env": env, "quality": q, "method": m, "arch": a,
+                    "seeds": int(g["seed"].nunique()),
+                    "share": {int(k): float(v) for k, v in mean.items()},
+                    "se": {int(k): (float(v) if np.isfinite(v) else None) for k, v in se.items()},
+                    "cpu_s": {int(k): float(v) for k, v in cpu.items()},
+                    "plateau": plateau, "budget": min(enough)})
+    return out
+
+
+def _table(cfg: dict, summary: list[dict]) -> str:
+    from peda.methods import get_method
+
+    ladder = cfg["ladder"]
+    e = cfg["eval"]
+    head = ["env", "quality", "method", "arch", "seeds"] + [f"{k:,}" for k in ladder] + \
+        ["plateau", f"budget ({cfg['plateau_fraction']:.0%})"]
+    lines = [
+        "# Budget study: hypervolume as a share of B (%) against training steps",
+        "",
+        f"Mean over seeds (+- s.e. where 2 or more); {cfg['data']['n_traj']} trajectories per "
+        f"dataset ({cfg['data']['dist']}), lattice 1/{e['divisions_2obj']} (2 objectives) and "
+        f"1/{e['divisions_3obj']} (3 objectives), {e['episodes']} episodes per point "
+        f"({e['aggregate']}). *budget* is the smallest rung whose mean is within "
+        f"{cfg['plateau_fraction']:.0%} of the best rung's. Architectures: "
+        + "; ".join(f"`{a}` = {v or 'the default profile'}" for a, v in cfg["archs"].items())
+        + ". Regenerate: `peda budget-study --config CONFIG`.",
+        "",
+        "| " + " | ".join(head) + " |",
+        "|" + "---|" * 5 + "---:|" * (len(ladder) + 2),
+    ]
+    for s in summary:
+        cells = []
+        for k in ladder:
+            if k not in s["share"]:
+                cells.append("")
+                continue
+            se = s["se"].get(k)
+            cells.append(f"{100 * s['share'][k]:.1f}" + (f" ± {100 * se:.1f}" if se else ""))
+        lines.append("| " + " | ".join([s["env"], s["quality"], get_method(s["method"]).display,
+                                         s["arch"], str(s["seeds"]), *cells,
+                                         f"{100 * s['plateau']:.1f}", f"{s['budget']:,}"]) + " |")
+    lines += ["", "## Training CPU-seconds per run (one thread, mean over seeds)", "",
+              "| env | quality | method | arch | " + " | ".join(f"{k:,}" for k in ladder) + " |",
+              "|" + "---|" * 4 + "---:|" * len(ladder)]
+    for s in summary:
+        lines.append("| " + " | ".join([s["env"], s["quality"], get_method(s["method"]).display,
+                                         s["arch"]] + [f"{s['cpu_s'][k]:.0f}" if k in s["cpu_s"]
+                                                       else "" for k in ladder]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _plot(cfg: dict, summary: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from peda.methods import get_method
+    from peda.provenance import write_bytes_atomic
+
+    envs = [e for e in cfg["envs"] if any(s["env"] == e for s in summary)]
+    if not envs:
+        return
+    fig, axes = plt.subplots(2, len(envs), figsize=(4.2 * len(envs), 7), squeeze=False)
+    styles = {q: ls for q, ls in zip(cfg["qualities"], ("-", "--", ":", "-."))}
+    for j, env in enumerate(envs):
+        for s in (s for s in summary if s["env"] == env):
+            ks = sorted(s["share"])
+            label = f"{get_method(s['method']).display} {s['arch']} {s['quality']}"
+            y = [100 * s["share"][k] for k in ks]
+            for row, x in ((0, ks), (1, [s["cpu_s"][k] for k in ks])):
+                axes[row, j].plot(x, y, styles[s["quality"]], marker="o", ms=3, label=label)
+        for row, xl in ((0, "training steps"), (1, "training CPU-seconds (1 thread)")):
+            ax = axes[row, j]
+            ax.set_xscale("log")
+            ax.set_xlabel(xl)
+            ax.axhline(100, color="grey", lw=0.6)
+            ax.grid(alpha=0.3)
+            if j == 0:
+                ax.set_ylabel("HV share of B (%)")
+        axes[0, j].set_title(env)
+        axes[0, j].legend(fontsize=6)
+    fig.tight_layout()
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    write_bytes_atomic(path, buf.getvalue())
+
+
+def report(cfg: dict, out: Path) -> list[Path]:
+    """Write ``budget.csv``, ``budget.md`` and ``budget.png`` from the stored runs."""
+    import csv
+    import io
+
+    from peda.provenance import write_text_atomic
+
+    rows = collect_rows(cfg, out)
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n", extrasaction="ignore")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    summary = summarise(rows, cfg["plateau_fraction"])
+    paths = [write_text_atomic(out / "budget.csv", buf.getvalue()),
+             write_text_atomic(out / "budget.md", _table(cfg, summary))]
+    _plot(cfg, summary, out / "budget.png")
+    return paths + [out / "budget.png"]
+
+
+# --- CLI -------------------------------------------------------------------------------
+def add_cli(sub) -> None:
+    p = sub.add_parser("budget-study", help="HV share of B against training steps (budgets)",
+                       description="Train each method of a study config at a ladder of step "
+                                   "counts, evaluate every rung and write a table and a plot "
+                                   "(docs/methods.md, 'Budgets').")
+    p.add_argument("--config", default="config/budget.yaml", help="study config")
+    p.add_argument("--out", default=None, help="output directory (default: the config's out)")
+    p.add_argument("--jobs", type=int, default=1, help="runs in parallel (one thread each)")
+    p.add_argument("--report-only", action="store_true", help="only rewrite the report")
+    p.add_argument("--max-runs", type=int, default=None,
+                   help="stop after this many new runs (the rest resume next time)")
+    p.add_argument("--progress", action="store_true", help="progress bars per run")
+    p.set_defaults(func=_cli_study)
+
+
+def _cli_study(args) -> int:
+    cfg = load_study(args.config)
+    out = Path(args.out or cfg["out"])
+    if args.jobs < 1:
+        raise ValueError(f"--jobs must be >= 1, got {args.jobs}")
+    if not args.report_only:
+        todo = [k for k in runs(cfg) if _stored(cfg, out, k) is None]
+        if args.max_runs is not None:
+            todo = todo[:max(0, args.max_runs)]
+        print(f"budget study: {len(runs(cfg)) - len(todo)} runs stored, {len(todo)} to run",
+              file=sys.stderr)
+        work = [(cfg, out, k, args.progress) for k in todo]
+        if args.jobs == 1:
+            done = map(_run_if_needed, work)
+        else:
+            from concurrent.futures import ProcessPoolExecutor
+
+            pool = ProcessPoolExecutor(args.jobs)
+            done = pool.map(_run_if_needed, work)
+        t0 = time.perf_counter()
+        for i, (path, _) in enumerate(done, 1):
+            print(f"[{i}/{len(todo)}] {path} ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
+            report(cfg, out)
+    for p in report(cfg, out):
+        print(p)
+    return 0
