@@ -1,0 +1,148 @@
+"""The budget study (peda budget-study) at toy size: a rung is exactly a run of that many
+steps, a rerun reproduces the table, stored runs are reused, bad configs are one line."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+ENV = "MO-Swimmer-v2"
+
+
+def toy_config(tmp: Path, behavior_root: Path, **changes) -> Path:
+    cfg = {
+        "out": str(tmp / "study"),
+        "envs": [ENV],
+        "qualities": ["expert", "amateur"],
+        "methods": ["morvs_p"],
+        "archs": {"cpu": {}, "small": {"hidden": 16}},
+        "ladder": [6, 3],
+        "seeds": [0, 1],
+        "plateau_fraction": 0.95,
+        "data": {"n_traj": 6, "dist": "uniform", "seed": 0, "batch_size": 6,
+                 "behavior_dir": str(behavior_root)},
+        "eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1,
+                 "aggregate": "median", "seed": 0},
+    }
+    cfg.update(changes)
+    path = tmp / "budget.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path
+
+
+def study(cwd: Path, config: Path, *args, check=True):
+    p = subprocess.run([sys.executable, "-m", "peda", "budget-study", "--config", str(config),
+                        *args], cwd=cwd, capture_output=True, text=True, timeout=900)
+    if check:
+        assert p.returncode == 0, p.stderr[-3000:]
+    return p
+
+
+def hv_table(md: str) -> str:
+    """The share table of budget.md (the CPU-seconds table below it is timing)."""
+    return md.split("## Training CPU-seconds")[0]
+
+
+@pytest.fixture(scope="module")
+def toy(tmp_path_factory):
+    from tests.conftest import make_tiny_ensemble
+
+    tmp = tmp_path_factory.mktemp("budget")
+    make_tiny_ensemble(ENV, 3, 0, episodes=1).save(tmp / "behavior" / ENV)
+    shutil.copytree(REPO / "workflow" / "schemas", tmp / "workflow" / "schemas")
+    config = toy_config(tmp, tmp / "behavior")
+    study(tmp, config)
+    return tmp, config
+
+
+def test_study_writes_every_run_and_the_report(toy):
+    tmp, _ = toy
+    out = tmp / "study"
+    runs = sorted(p.name for p in (out / "runs" / ENV).glob("*.json"))
+    assert runs == sorted(f"{q}_morvs_p_{a}_seed{s}.json" for q in ("expert", "amateur")
+                          for a in ("cpu", "small") for s in (0, 1))
+    import csv
+
+    rows = list(csv.DictReader((out / "budget.csv").open()))
+    assert len(rows) == 8 * 2                     # 8 runs x 2 rungs
+    assert sorted({int(r["steps"]) for r in rows}) == [3, 6]
+    for r in rows:
+        assert float(r["share"]) == pytest.approx(float(r["hv"]) / float(r["hv_b"]), rel=1e-5)
+    md = (out / "budget.md").read_text()
+    assert "| MO-Swimmer-v2 | amateur | MORvS(P) | small | 2 |" in md
+    assert (out / "budget.png").stat().st_size > 1000
+    # the datasets are the default run's names, collected in the working directory
+    assert (tmp / f"data/d4morl/{ENV}/{ENV}_6_amateur_uniform.h5").is_file()
+
+
+def test_rerun_reuses_stored_runs_and_reproduces_the_table(toy):
+    tmp, config = toy
+    out = tmp / "study"
+    before = (out / "budget.md").read_text()
+    p = study(tmp, config)
+    assert "8 runs stored, 0 to run" in p.stderr
+    assert (out / "budget.md").read_text() == before
+    # from scratch: the same numbers
+    shutil.rmtree(out / "runs")
+    study(tmp, config, "--max-runs", "3")
+    assert len(list((out / "runs" / ENV).glob("*.json"))) == 3
+    study(tmp, config)
+    assert hv_table((out / "budget.md").read_text()) == hv_table(before)
+
+
+def test_a_rung_is_a_run_of_that_many_steps(toy):
+    """The snapshot evaluated at rung 3 of a 6-step run is a 3-step run's policy."""
+    from peda import budget
+    from peda.evaluate import evaluate_policy
+    from peda.methods import load_policy
+    from peda.metrics import hypervolume
+    from peda.provenance import read_json
+    from peda.rtg import RTGRegressor
+    from peda.train import train
+
+    tmp, config = toy
+    rec = read_json(tmp / "study/runs" / ENV / "amateur_morvs_p_small_seed1.json", "run")
+    import os
+
+    cwd = os.getcwd()
+    os.chdir(tmp)
+    try:
+        cfg = budget.load_study(config)
+        data = tmp / f"data/d4morl/{ENV}/{ENV}_6_amateur_uniform.h5"
+        reg = RTGRegressor.fit_dataset(
+            __import__("peda.datasets", fromlist=["load"]).load(
+                tmp / f"data/d4morl/{ENV}/{ENV}_6_expert_uniform.h5"), None)
+        out = train("morvs_p", data, reg, 1, tmp / "solo", overrides={"hidden": 16, "steps": 3},
+                    device="cpu", threads=1, progress=False)
+        prefs = budget.lattice_for(cfg, ENV)
+        res = evaluate_policy(load_policy(out), ENV, prefs, reg.predict(prefs), 1, 0, "median",
+                              progress=False)
+    finally:
+        os.chdir(cwd)
+    rung3 = next(r for r in rec["rows"] if r["steps"] == 3)
+    assert hypervolume(res.aggregated) == pytest.approx(rung3["hv"], rel=1e-9, abs=1e-9)
+    assert np.isfinite(rec["hv_b"]) and rec["hv_b"] > 0
+
+
+@pytest.mark.parametrize("change, named", [
+    ({"ladder": [0, 5]}, "ladder"),
+    ({"qualities": ["expert", "great"]}, "qualities"),
+    ({"archs": {"cpu": {"stepz": 3}}}, "stepz"),
+    ({"archs": {"cpu": {"hidden": "wide"}}}, "hidden"),
+    ({"envs": ["MO-Nope-v1"]}, "MO-Nope-v1"),
+    ({"methods": ["nope"]}, "nope"),
+])
+def test_bad_study_config_is_one_line(tmp_path, change, named):
+    shutil.copytree(REPO / "workflow" / "schemas", tmp_path / "workflow" / "schemas")
+    config = toy_config(tmp_path, tmp_path / "behavior", **change)
+    p = study(tmp_path, config, check=False)
+    assert p.returncode == 2, p.stderr
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0], p.stderr
