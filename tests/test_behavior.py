@@ -119,7 +119,6 @@ def test_ensemble_for_another_env_is_refused(tiny_behavior_root, tmp_path):
 
 def test_tiny_training_run_end_to_end(tmp_path):
     """Seconds of PPO: archive, checkpoints, resume, ensemble, and exact numpy acting."""
-    pytest.importorskip("stable_baselines3")
     from peda.behavior.train import (BehaviorConfig, BehaviorTrainer, ensemble_from_arrays,
                                      policy_arrays)
 
@@ -162,7 +161,6 @@ def test_tiny_training_run_end_to_end(tmp_path):
 
 def test_cross_env_warm_start_picks_best_source_policy(tmp_path, monkeypatch):
     """init_from: every weight starts from the source policy with the best ``w . G`` here."""
-    pytest.importorskip("stable_baselines3")
     from peda.behavior import train as tr
 
     tiny = dict(steps_per_weight=128, round_steps=128, snapshot_every=128, n_envs=2, n_steps=64,
@@ -228,7 +226,6 @@ def test_report_marks_targets_and_draws_the_training_curve(tiny_behavior_root, t
 
 def test_per_env_ppo_settings_reach_the_model(tmp_path):
     """Swimmer's Zoo setting (no reward normalisation, 1 env x 2048) is what PPO gets."""
-    pytest.importorskip("stable_baselines3")
     from peda.behavior.train import BehaviorConfig, BehaviorTrainer
 
     swim = BehaviorTrainer(BehaviorConfig.for_env("MO-Swimmer-v2"), tmp_path / "w", tmp_path / "o")
@@ -284,14 +281,13 @@ def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
 def test_train_behavior_cli_rejects_bad_weights(bad, capsys):
     from peda.cli import main
 
-    with pytest.raises(SystemExit):
-        main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad])
-    assert f"bad weight {bad!r}" in capsys.readouterr().err
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad]) == 2
+    err = capsys.readouterr().err
+    assert f"bad weight {bad!r}" in err and len(err.strip().splitlines()) == 1
 
 
 def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):
     """An env's extra run trains in WORK/ENV@NAME and its archive joins the main run's."""
-    pytest.importorskip("stable_baselines3")
     import peda.behavior.train as tr
     from peda.cli import main
 

@@ -263,8 +263,8 @@ def test_preference_distributions_on_collected_data(tmp_path, hopper_ens):
 
 @pytest.mark.parametrize("args,msg", [
     (["--env", "MO-Foo-v0"], "MO-Foo-v0"),
-    (["--quality", "novice"], "unknown quality"),
-    (["--dist", "flat"], "unknown preference distribution"),
+    (["--quality", "novice"], "argument --quality: invalid choice: 'novice'"),
+    (["--dist", "flat"], "argument --dist: invalid choice: 'flat'"),
     (["--n-traj", "0"], "n_traj must be a positive integer"),
     (["--batch-size", "-1"], "batch_size must be a positive integer"),
 ])

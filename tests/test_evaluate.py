@@ -8,11 +8,11 @@ import types
 
 import numpy as np
 import pytest
+import torch
 
 from peda import cli
 from peda import evaluate as ev
 
-torch = pytest.importorskip("torch")
 torch.set_num_threads(1)
 
 
@@ -426,7 +426,6 @@ def test_cli_evaluate_with_recorded_rtg(tmp_path, stub_methods, capsys):
 @pytest.mark.slow
 def test_cli_evaluate_real_artifact(tmp_path):
     """End to end on a real (one-step) MORvS(P) artifact with its embedded RTG regressor."""
-    pytest.importorskip("peda.train")
     from peda.datasets import load
     from peda.rtg import RTGRegressor
     from peda.train import Trainer

@@ -99,7 +99,8 @@ def test_variant_cli(tmp_path, capsys):
     capsys.readouterr()
     assert main(["variant", "--kind", "holey", "--dataset", str(tmp_path / "in.h5"),
                  "--out", str(tmp_path / "x.h5")]) == 2
-    assert "unknown variant 'holey'" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "argument --kind: invalid choice: 'holey'" in err and len(err.strip().splitlines()) == 1
     bad = tmp_path / "bad.h5"
     bad.write_bytes((tmp_path / "in.h5").read_bytes()[:500])
     assert main(["variant", "--kind", "narrow", "--dataset", str(bad), "--out",

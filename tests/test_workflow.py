@@ -444,8 +444,6 @@ def test_new_method_is_a_rule_file_a_module_and_a_config_line(tmp_path):
 # --- end to end on the smoke config -------------------------------------------------------
 @pytest.fixture(scope="module")
 def smoke_ws(tmp_path_factory):
-    if not stage_modules_present(*STAGE_COMMANDS):
-        pytest.skip("a stage command of the DAG is not registered yet")
     ws = make_workspace(tmp_path_factory.mktemp("smoke"), evaluate=True)
     t0 = time.perf_counter()
     smk(ws)
@@ -588,12 +586,20 @@ def test_killed_job_is_not_taken_as_complete(smoke_ws, tmp_path):
 @needs_stages
 def test_throwaway_method_appears_in_the_tables(smoke_ws):
     throwaway_method(smoke_ws)
-    path = write_config(smoke_ws, "new.yaml", lambda c: c["methods"].append("throwaway"))
-    assert scheduled(smoke_ws, "--configfile", path) == {
-        "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1}
-    smk(smoke_ws, "--configfile", path)
-    assert "Throwaway(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
-    assert scheduled(smoke_ws, "--configfile", path) == {}
+    try:
+        path = write_config(smoke_ws, "new.yaml", lambda c: c["methods"].append("throwaway"))
+        assert scheduled(smoke_ws, "--configfile", path) == {
+            "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1}
+        smk(smoke_ws, "--configfile", path)
+        assert "Throwaway(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
+        assert scheduled(smoke_ws, "--configfile", path) == {}
+    finally:
+        # Leave the shared workspace as the smoke run made it, so no other test depends on
+        # running before this one: the method's files go, the smoke config's tables return.
+        for f in ("src/peda/methods/throwaway.py", "workflow/rules/methods/throwaway.smk"):
+            (smoke_ws / f).unlink(missing_ok=True)
+        smk(smoke_ws)
+    assert scheduled(smoke_ws) == {}
 
 
 @pytest.mark.slow

@@ -28,7 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
-from peda.datasets import DIST_LABELS, DISTRIBUTIONS, QUALITIES, DatasetWriter, dataset_name
+from peda.datasets import DatasetWriter
+from peda.vocab import DIST_LABELS, DISTRIBUTIONS, ENV_IDS, MAX_EPISODE_STEPS, QUALITIES, dataset_name
 
 GENERATOR = "peda.collect"
 #: Bump when a change alters the content produced for the same inputs.
@@ -174,7 +175,7 @@ class CollectConfig:
     batch_size: int = 256
     alpha_max: float = 1e7
     behavior_dir: str = "data/behavior"
-    max_episode_steps: int = 500
+    max_episode_steps: int = MAX_EPISODE_STEPS
     chunk_steps: int = 200_000
 
     def validate(self) -> "CollectConfig":
@@ -371,9 +372,11 @@ def add_cli(sub) -> None:
     p = sub.add_parser("collect", help="collect one D4MORL dataset (Algorithm 1)",
                        description="Roll out the behaviour ensemble under a preference "
                                    "distribution and write a D4MORL dataset (HDF5).")
-    p.add_argument("--env", required=True, help="environment id, e.g. MO-Hopper-v2")
-    p.add_argument("--quality", required=True, help="expert | amateur")
-    p.add_argument("--dist", required=True, help="uniform (High-H) | wide (Med-H) | narrow (Low-H)")
+    p.add_argument("--env", required=True, choices=ENV_IDS, metavar="ENV",
+                   help=f"environment id: {', '.join(ENV_IDS)}")
+    p.add_argument("--quality", required=True, choices=QUALITIES)
+    p.add_argument("--dist", required=True, choices=DISTRIBUTIONS,
+                   help=", ".join(f"{d} ({DIST_LABELS[d]})" for d in DISTRIBUTIONS))
     p.add_argument("--n-traj", type=int, required=True)
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--out", required=True, help="output file, e.g. data/d4morl/ENV/NAME.h5")

@@ -23,21 +23,18 @@ from __future__ import annotations
 import codecs
 import os
 import pickle
-import re
 from pathlib import Path
 
 import numpy as np
 
-from peda.datasets import DIST_LABELS, DISTRIBUTIONS, QUALITIES
+from peda.vocab import DIST_LABELS, DISTRIBUTIONS, MAX_EPISODE_STEPS, QUALITIES, parse_dataset_name
 
 GENERATOR_IMPORT = "peda.d4morl_io.import"
 GENERATOR_EXPORT = "peda.d4morl_io.export"
 GENERATOR_VERSION = 1
-MAX_EPISODE_STEPS = 500
 #: Keys of one trajectory dict in the original layout.
 ORIGINAL_KEYS = ("observations", "next_observations", "actions", "raw_rewards", "preference",
                  "terminals")
-_NAME_RE = re.compile(r"^(?P<env>.+?)_(?P<n>\d+)_(?P<quality>[a-z]+)_(?P<dist>[a-z]+)$")
 
 
 class UnsafePickleError(ValueError):
@@ -106,12 +103,15 @@ def parse_name(path: str | os.PathLike) -> dict:
     for suffix in (".pkl", ".pickle", ".h5"):
         if stem.endswith(suffix):
             stem = stem[: -len(suffix)]
-    m = _NAME_RE.match(stem)
-    if not m or m["quality"] not in QUALITIES or m["dist"] not in DISTRIBUTIONS:
+    try:
+        name = parse_dataset_name(stem)
+    except ValueError:
+        name = None
+    if name is None or name.variant is not None:
         raise ValueError(f"cannot parse env/quality/distribution from the file name {Path(path).name!r} "
                          f"(expected ENV_N_{{{'|'.join(QUALITIES)}}}_{{{'|'.join(DISTRIBUTIONS)}}}.pkl; "
                          f"pass --env)")
-    return {"env_id": m["env"], "n_traj": int(m["n"]), "quality": m["quality"], "dist": m["dist"]}
+    return {"env_id": name.env, "n_traj": name.n_traj, "quality": name.quality, "dist": name.dist}
 
 
 def _numeric(arr, source: str, key: str, i: int) -> np.ndarray:

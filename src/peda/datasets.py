@@ -17,11 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
+# The vocabulary (qualities, distributions, names) is declared in peda.vocab; re-exported here.
+from peda.vocab import DIST_LABELS, DISTRIBUTIONS, QUALITIES, dataset_name  # noqa: F401
+
 FORMAT_VERSION = 1
-QUALITIES = ("expert", "amateur")
-#: D4MORL names of the preference distributions (paper: High-H, Med-H, Low-H).
-DISTRIBUTIONS = ("uniform", "wide", "narrow")
-DIST_LABELS = {"uniform": "High-H", "wide": "Med-H", "narrow": "Low-H"}
 
 #: Per-step fields: name -> (dtype, trailing shape given (obs_dim, act_dim, n_obj)).
 STEP_FIELDS = {
@@ -45,16 +44,6 @@ TRAJ_FIELDS = {
 
 class DatasetError(ValueError):
     """A dataset file that is missing, corrupt or violates the format (message names it)."""
-
-
-def dataset_name(env_id: str, n_traj: int, quality: str, dist: str, variant: str | None = None) -> str:
-    """D4MORL-style name, e.g. ``MO-Hopper-v2_50000_expert_uniform`` (+ ``_shattered``)."""
-    if quality not in QUALITIES:
-        raise ValueError(f"unknown quality {quality!r}; expected one of {QUALITIES}")
-    if dist not in DISTRIBUTIONS:
-        raise ValueError(f"unknown preference distribution {dist!r}; expected one of {DISTRIBUTIONS}")
-    name = f"{env_id}_{n_traj}_{quality}_{dist}"
-    return f"{name}_{variant}" if variant else name
 
 
 @dataclass

@@ -42,6 +42,7 @@ from pathlib import Path
 import numpy as np
 
 from peda.provenance import provenance, read_json, write_bytes_atomic, write_json_atomic
+from peda.vocab import QUALITIES
 
 #: How the episodes of one lattice point are combined (paper text: median).
 AGGREGATES = ("median", "mean")
@@ -51,7 +52,6 @@ DEFAULT_EPISODES = 5
 RESULT_FORMAT_VERSION = 1
 #: Arrays of the ``.npz`` next to every result JSON.
 RESULT_ARRAYS = ("prefs", "targets", "returns", "aggregated", "lengths")
-QUALITIES = ("expert", "amateur")
 # Keys of the per-episode seed derivation: a domain tag keeps evaluation resets apart from
 # other uses of the same user seed (e.g. the amateur noise stream below).
 _RESET_TAG = 0x5EED

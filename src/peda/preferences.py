@@ -20,11 +20,9 @@ import itertools
 
 import numpy as np
 
-#: The spec's three distributions, by their D4MORL file-name tag.
-DISTRIBUTIONS = ("uniform", "wide", "narrow")
-
-#: Paper names of the distributions (section 4).
-ENTROPY_NAMES = {"uniform": "High-H", "wide": "Med-H", "narrow": "Low-H"}
+#: The three distributions by their D4MORL names, and the paper's names for them (Section 4).
+from peda.vocab import DIST_LABELS as ENTROPY_NAMES  # noqa: F401
+from peda.vocab import DISTRIBUTIONS
 
 #: Upper bound of the Dirichlet concentrations (the authors' code; the appendix says 1e6).
 DEFAULT_ALPHA_MAX = 1e7

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-VARIANTS = ("shattered", "narrow")
+from peda.vocab import VARIANTS
+
 GENERATOR = "peda.variants"
 GENERATOR_VERSION = 1
 SHATTERED_HOLES = 3
@@ -111,7 +112,7 @@ def add_cli(sub) -> None:
     p = sub.add_parser("variant", help="derive the Shattered or Narrow variant of a dataset",
                        description="Sort by the first preference component and delete "
                                    "3 x 10 %% (shattered) or 15 %% at each end (narrow).")
-    p.add_argument("--kind", required=True, help="shattered | narrow")
+    p.add_argument("--kind", required=True, choices=VARIANTS)
     p.add_argument("--dataset", required=True, help="input .h5")
     p.add_argument("--out", required=True, help="output .h5")
     p.set_defaults(func=_variant_cmd)

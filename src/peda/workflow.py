@@ -25,6 +25,8 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from peda import vocab
+
 SCHEMA_PATH = "workflow/schemas/config.schema.yaml"
 METHOD_RULES_DIR = "workflow/rules/methods"
 DEFAULT_CONFIG = "config/config.yaml"
@@ -66,10 +68,6 @@ METHOD_STAGES = ("train", "evaluate")
 #: Sources every method shares unless a method rule file claims them.
 METHODS_PACKAGE = "methods"
 
-_DATASET_RE = re.compile(
-    r"^(?P<env>MO-[A-Za-z0-9]+-v\d+)_(?P<n_traj>\d+)_(?P<quality>expert|amateur)_"
-    r"(?P<dist>uniform|wide|narrow)(?:_(?P<variant>shattered|narrow))?$")
-
 
 class ConfigError(ValueError):
     """A config, schema or method-rule problem, as one line naming the key or file."""
@@ -88,8 +86,7 @@ class DatasetId:
 
     @property
     def name(self) -> str:
-        base = f"{self.env}_{self.n_traj}_{self.quality}_{self.dist}"
-        return f"{base}_{self.variant}" if self.variant else base
+        return vocab.dataset_name(self.env, self.n_traj, self.quality, self.dist, self.variant)
 
     @property
     def path(self) -> str:
@@ -104,11 +101,8 @@ class DatasetId:
 
     @classmethod
     def parse(cls, name: str) -> "DatasetId":
-        m = _DATASET_RE.match(name)
-        if m is None:
-            raise ValueError(f"not a D4MORL dataset name: {name!r} "
-                             f"(expected ENV_NTRAJ_QUALITY_DIST[_VARIANT])")
-        return cls(m["env"], int(m["n_traj"]), m["quality"], m["dist"], m["variant"])
+        n = vocab.parse_dataset_name(name)
+        return cls(n.env, n.n_traj, n.quality, n.dist, n.variant)
 
 
 def n_obj(env_id: str) -> int:

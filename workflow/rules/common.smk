@@ -6,6 +6,7 @@ import glob as _glob
 from pathlib import Path as _Path
 
 import peda.workflow as pw
+from peda import vocab as _vocab
 
 
 def _config_path():
@@ -35,14 +36,15 @@ DATASET_STATS = pw.DATASET_STATS
 PEDA_ENV = "../envs/peda.yaml"
 
 
+# Derived from the one vocabulary (src/peda/vocab.py).
 wildcard_constraints:
-    env=r"MO-[A-Za-z0-9]+-v\d+",
-    dataset=r"MO-[A-Za-z0-9]+-v\d+_\d+_(expert|amateur)_(uniform|wide|narrow)",
+    env=_vocab.ENV_PATTERN,
+    dataset=_vocab.BASE_DATASET_PATTERN,
     seed=r"\d+",
     n_traj=r"\d+",
-    quality="expert|amateur",
-    dist="uniform|wide|narrow",
-    kind="shattered|narrow",
+    quality=_vocab.QUALITY_PATTERN,
+    dist=_vocab.DIST_PATTERN,
+    kind=_vocab.VARIANT_PATTERN,
 
 
 def method_rule_files():

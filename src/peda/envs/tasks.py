@@ -16,7 +16,8 @@ from typing import Callable
 
 import numpy as np
 
-MAX_EPISODE_STEPS = 500
+from peda.vocab import ENV_IDS, MAX_EPISODE_STEPS  # noqa: F401  (declared once there)
+
 #: Reset-noise scale of the paper's data-collection convention.
 RESET_NOISE = 1e-3
 
@@ -164,7 +165,8 @@ TASKS: dict[str, Task] = {
     )
 }
 
-ENV_IDS: tuple[str, ...] = tuple(TASKS)
+if tuple(TASKS) != ENV_IDS:  # the tasks must be exactly the vocabulary's environments
+    raise ImportError(f"peda.envs.tasks defines {tuple(TASKS)}, peda.vocab.ENV_IDS is {ENV_IDS}")
 
 
 class UnknownEnvError(KeyError):

@@ -24,8 +24,10 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-#: Episode horizon of every D4MORL environment (TimeLimit 500).
-HORIZON = 500
+from peda.vocab import MAX_EPISODE_STEPS
+
+#: Episode horizon of every D4MORL environment (the episode limit of peda.vocab).
+HORIZON = MAX_EPISODE_STEPS
 _STD_EPS = 1e-6
 _RANGE_EPS = 1e-8
 

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import argparse
 
+from peda.vocab import DIST_LABELS, DISTRIBUTIONS, MAIN_DISTRIBUTION, QUALITIES
+
 
 def _selection_args(p: argparse.ArgumentParser, out_default: str) -> None:
     p.add_argument("--eval-dir", default="results/eval", help="evaluation results root")
@@ -16,10 +18,11 @@ def _selection_args(p: argparse.ArgumentParser, out_default: str) -> None:
     p.add_argument("--envs", nargs="+", required=True, help="environment ids (table rows)")
     p.add_argument("--methods", nargs="+", required=True,
                    help="method path names (columns; paper order first, then the others)")
-    p.add_argument("--qualities", nargs="+", default=["expert", "amateur"],
-                   choices=["expert", "amateur"])
-    p.add_argument("--dists", nargs="+", default=["uniform"], choices=["uniform", "wide", "narrow"],
-                   help="preference distributions (wide/narrow add the Med-H/Low-H ablation)")
+    p.add_argument("--qualities", nargs="+", default=list(QUALITIES), choices=QUALITIES)
+    p.add_argument("--dists", nargs="+", default=[MAIN_DISTRIBUTION], choices=DISTRIBUTIONS,
+                   help="preference distributions ("
+                        + ", ".join(f"{d} = {DIST_LABELS[d]}" for d in DISTRIBUTIONS)
+                        + "; more than one adds the distribution ablation)")
     p.add_argument("--n-traj", type=int, default=50000, help="trajectories per dataset (its name)")
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="training seeds")
 

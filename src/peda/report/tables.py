@@ -33,19 +33,17 @@ from pathlib import Path
 
 import numpy as np
 
+from peda import vocab
+from peda.vocab import (DIST_LABELS, DISTRIBUTIONS, ENV_IDS, ENV_LABELS, MAIN_DISTRIBUTION,
+                        QUALITIES)
+
 #: The paper's column order (path names), then display names.
 PAPER_METHODS = ("modt_p", "morvs_p", "bc_p", "cql_p", "modt", "morvs", "bc", "cql")
 DISPLAY_NAMES = {"modt_p": "MODT(P)", "morvs_p": "MORvS(P)", "bc_p": "BC(P)", "cql_p": "CQL(P)",
                  "modt": "MODT", "morvs": "MORvS", "bc": "BC", "cql": "CQL", "behavior": "B"}
-#: The paper's row order and names.
-ENV_ORDER = ("MO-Ant-v2", "MO-HalfCheetah-v2", "MO-Hopper-v2", "MO-Hopper-v3", "MO-Swimmer-v2",
-             "MO-Walker2d-v2")
-ENV_LABELS = {"MO-Ant-v2": "Ant", "MO-HalfCheetah-v2": "HalfCheetah", "MO-Hopper-v2": "Hopper",
-              "MO-Hopper-v3": "Hopper-3obj", "MO-Swimmer-v2": "Swimmer",
-              "MO-Walker2d-v2": "Walker2d"}
-DIST_ORDER = ("uniform", "wide", "narrow")
-DIST_LABELS = {"uniform": "High-H", "wide": "Med-H", "narrow": "Low-H"}
-QUALITY_LABELS = {"expert": "Expert", "amateur": "Amateur"}
+#: The paper's row order and names, its distribution and quality order (``peda.vocab``).
+ENV_ORDER = ENV_IDS
+DIST_ORDER = DISTRIBUTIONS
 BEHAVIOR = "behavior"
 B_COLUMN = "B"
 
@@ -83,7 +81,7 @@ def env_label(env_id: str) -> str:
 
 def dataset_label(quality: str, dist: str) -> str:
     """The paper's dataset name, e.g. ``High-H-Expert``."""
-    return f"{DIST_LABELS.get(dist, dist)}-{QUALITY_LABELS.get(quality, quality)}"
+    return vocab.dataset_label(quality, dist)
 
 
 def row_scale(metric: str, env_id: str) -> float:
@@ -102,8 +100,8 @@ class Selection:
     eval_dir: Path
     envs: list[str]
     methods: list[str]
-    qualities: list[str] = field(default_factory=lambda: ["expert", "amateur"])
-    dists: list[str] = field(default_factory=lambda: ["uniform"])
+    qualities: list[str] = field(default_factory=lambda: list(QUALITIES))
+    dists: list[str] = field(default_factory=lambda: [MAIN_DISTRIBUTION])
     n_traj: int = 50000
     seeds: list[int] = field(default_factory=lambda: [0, 1, 2])
 
@@ -118,9 +116,9 @@ class Selection:
 
         for e in self.envs:
             get_task(e)  # an unknown environment id is a clear error here
-        bad = [q for q in self.qualities if q not in QUALITY_LABELS]
+        bad = [q for q in self.qualities if q not in QUALITIES]
         if bad:
-            raise ValueError(f"unknown quality {bad[0]!r}; expected expert or amateur")
+            raise ValueError(f"unknown quality {bad[0]!r}; expected one of {', '.join(QUALITIES)}")
         bad = [d for d in self.dists if d not in DIST_LABELS]
         if bad:
             raise ValueError(f"unknown preference distribution {bad[0]!r}; expected one of "
@@ -128,11 +126,11 @@ class Selection:
         self.envs = env_order(self.envs)
         self.methods = method_order(self.methods)
         self.dists = [d for d in DIST_ORDER if d in self.dists]
-        self.qualities = [q for q in ("expert", "amateur") if q in self.qualities]
+        self.qualities = [q for q in QUALITIES if q in self.qualities]
         self.seeds = list(dict.fromkeys(int(s) for s in self.seeds))
 
     def dataset(self, env_id: str, quality: str, dist: str) -> str:
-        return f"{env_id}_{self.n_traj}_{quality}_{dist}"
+        return vocab.dataset_name(env_id, self.n_traj, quality, dist)
 
     def result_path(self, method: str, dataset: str, seed: int | None = None) -> Path:
         if method == BEHAVIOR:
@@ -337,7 +335,7 @@ def build_tables(sel: Selection) -> list[Table]:
         for q in sel.qualities:
             tables += [metric_table(sel, "hypervolume", q, d), metric_table(sel, "sparsity", q, d),
                        share_table(sel, q, d)]
-    if set(sel.dists) & {"wide", "narrow"}:
+    if set(sel.dists) - {MAIN_DISTRIBUTION}:
         tables.append(dists_table(sel))
     return tables
 
