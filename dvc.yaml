@@ -70,11 +70,13 @@ stages:
       - src/peda/datasets.py
       - src/peda/preferences.py
       - src/peda/behavior/ensemble.py
+      - src/peda/behavior/policy.py
       - src/peda/envs/__init__.py
       - src/peda/envs/batched.py
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - data/behavior/${item.env}/ensemble.json
       - data/behavior/${item.env}/policies.npz
       params:
@@ -187,6 +189,7 @@ stages:
       deps:
       - src/peda/variants.py
       - src/peda/datasets.py
+      - src/peda/vocab.py
       - ${item.src}
       outs:
       - ${item.path}
@@ -196,6 +199,7 @@ stages:
     - src/peda/report/dataset_stats.py
     - src/peda/datasets.py
     - src/peda/envs/tasks.py
+    - src/peda/vocab.py
     - data/d4morl/MO-Ant-v2/MO-Ant-v2_200_expert_uniform.h5
     - data/d4morl/MO-Ant-v2/MO-Ant-v2_200_amateur_uniform.h5
     - data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_200_expert_uniform.h5
@@ -289,6 +293,7 @@ stages:
       deps:
       - src/peda/rtg.py
       - src/peda/datasets.py
+      - src/peda/vocab.py
       - ${item.src}
       params:
       - config/config.yaml:
@@ -488,6 +493,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/dt.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -658,6 +664,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -666,6 +673,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/dt.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -876,6 +884,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/dt.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -1046,6 +1055,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -1054,6 +1064,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/dt.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -1264,6 +1275,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/rvs.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -1434,6 +1446,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -1442,6 +1455,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/rvs.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -1652,6 +1666,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/rvs.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -1822,6 +1837,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -1830,6 +1846,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/rvs.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -2040,6 +2057,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/bc.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -2210,6 +2228,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -2218,6 +2237,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/bc.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -2428,6 +2448,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/bc.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -2598,6 +2619,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -2606,6 +2628,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/bc.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -2816,6 +2839,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/cql.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -2986,6 +3010,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -2994,6 +3019,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/cql.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -3204,6 +3230,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/cql.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -3374,6 +3401,7 @@ stages:
       cmd: peda evaluate ${item.args}
       deps:
       - src/peda/evaluate.py
+      - src/peda/results.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/rtg.py
@@ -3382,6 +3410,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - src/peda/methods/cql.py
       - src/peda/methods/__init__.py
       - src/peda/methods/artifact.py
@@ -3465,7 +3494,8 @@ stages:
       cmd: peda evaluate-behavior ${item.args}
       deps:
       - src/peda/evaluate.py
-      - src/peda/collect.py
+      - src/peda/results.py
+      - src/peda/behavior/policy.py
       - src/peda/metrics.py
       - src/peda/preferences.py
       - src/peda/datasets.py
@@ -3475,6 +3505,7 @@ stages:
       - src/peda/envs/mo_env.py
       - src/peda/envs/models.py
       - src/peda/envs/tasks.py
+      - src/peda/vocab.py
       - data/behavior/${item.env}/ensemble.json
       - data/behavior/${item.env}/policies.npz
       - ${item.dataset}
@@ -3492,7 +3523,8 @@ stages:
     - src/peda/report/tables.py
     - src/peda/report/cli.py
     - src/peda/anchors.py
-    - src/peda/evaluate.py
+    - src/peda/results.py
+    - src/peda/vocab.py
     - results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed0.json
     - results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed1.json
     - results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed2.json
@@ -3810,7 +3842,8 @@ stages:
     - src/peda/report/tables.py
     - src/peda/report/cli.py
     - src/peda/metrics.py
-    - src/peda/evaluate.py
+    - src/peda/results.py
+    - src/peda/vocab.py
     - results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed0.json
     - results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed0.npz
     - results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed1.json

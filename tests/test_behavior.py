@@ -277,6 +277,52 @@ def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
     assert cfg.start_weight == tr.ENV_OVERRIDES["MO-Walker2d-v2"]["start_weight"]
 
 
+def test_every_behavior_setting_is_a_train_behavior_flag(monkeypatch, tmp_path):
+    """The flags are derived from BehaviorConfig: each field has one, typed like the field."""
+    import dataclasses
+
+    import peda.behavior.train as tr
+    from peda.behavior.settings import BehaviorConfig
+    from peda.cli import main
+
+    seen = {}
+
+    class Recorder:
+        def __init__(self, cfg, work_dir, out_dir, log=print, run=None):
+            seen["cfg"] = cfg
+
+        def train(self, progress=True, build=True):
+            pass
+
+    monkeypatch.setattr(tr, "BehaviorTrainer", Recorder)
+    monkeypatch.setitem(tr.EXTRA_RUNS, "MO-Swimmer-v2", {})
+    values = {"norm_reward": (["--no-norm-reward"], False),
+              "hidden": (["--hidden", "32", "16"], (32, 16)),
+              "weights": (["--weights", "1,0", "0.5,0.5"], [[1.0, 0.0], [0.5, 0.5]]),
+              "start_weight": (["--start-weight", "0,1"], [0.0, 1.0]),
+              "init_from": (["--init-from", "MO-Hopper-v2"], "MO-Hopper-v2")}
+    argv = ["train-behavior", "--env", "MO-Swimmer-v2", "--no-progress", "--work-dir",
+            str(tmp_path)]
+    expected = {}
+    for f in dataclasses.fields(BehaviorConfig):
+        if f.name == "env_id":
+            continue
+        flag = "--" + f.name.replace("_", "-")
+        if f.name in values:
+            args, value = values[f.name]
+        elif isinstance(f.default, int):
+            value = f.default + 3
+            args = [flag, str(value)]
+        else:
+            assert isinstance(f.default, float), f.name
+            value = f.default + 0.25
+            args = [flag, repr(value)]
+        argv += args
+        expected[f.name] = value
+    assert main(argv) == 0
+    assert {k: getattr(seen["cfg"], k) for k in expected} == expected
+
+
 @pytest.mark.parametrize("bad", ["0.7,0.2", "a,b", "1.5,-0.5"])
 def test_train_behavior_cli_rejects_bad_weights(bad, capsys):
     from peda.cli import main

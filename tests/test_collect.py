@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 
 from peda.cli import main
-from peda.collect import (BRANCH_EXPERT, BRANCH_RANDOM, BRANCH_SCALED, ActionRule, CollectConfig,
-                          collect, rowwise_act, trajectory_streams)
+from peda.behavior.policy import (BRANCH_EXPERT, BRANCH_RANDOM, BRANCH_SCALED, ActionRule,
+                                 rowwise_act)
+from peda.collect import CollectConfig, collect, trajectory_streams
 from peda.datasets import DatasetError, content_hash, load
 from tests.conftest import make_tiny_ensemble
 

@@ -12,6 +12,7 @@ import torch
 
 from peda import cli
 from peda import evaluate as ev
+from peda import results
 
 torch.set_num_threads(1)
 
@@ -198,7 +199,7 @@ def swimmer_ens():
 
 
 def test_behavior_expert_is_closest_policy_rollout(swimmer_ens):
-    from peda.collect import rowwise_act
+    from peda.behavior.policy import rowwise_act
 
     ens, steps = swimmer_ens, 50
     prefs = ev.lattice(2, 3)
@@ -228,18 +229,18 @@ def test_behavior_amateur_is_seeded_and_noisy(swimmer_ens):
 
 def test_behavior_policy_applies_the_dataset_action_rule(swimmer_ens):
     """The B row acts like the collector: ActionRule on the unclipped closest-policy action."""
-    from peda.collect import ActionRule, rowwise_act
+    from peda.behavior.policy import BEHAVIOR_NOISE_TAG, ActionRule, BehaviorPolicy, rowwise_act
 
     ens = swimmer_ens
     prefs = ev.lattice(2, 4)
     obs = np.random.default_rng(0).normal(size=(len(prefs), ens.obs_dim))
     ids = ens.select(prefs)
     for quality in ("expert", "amateur"):
-        pol = ev.BehaviorPolicy(ens, quality, seed=4)
+        pol = BehaviorPolicy(ens, quality, seed=4)
         pol.reset(prefs, None)
         a1, a2 = pol.act(obs), pol.act(obs)
         rule = ActionRule(ens.env_id, quality)
-        rng = np.random.default_rng(np.random.SeedSequence([ev._NOISE_TAG, 4]))
+        rng = np.random.default_rng(np.random.SeedSequence([BEHAVIOR_NOISE_TAG, 4]))
         expert = rowwise_act(ens, obs, ids)
         noise = rng if quality == "amateur" else None
         np.testing.assert_allclose(a1, rule(expert, noise))
@@ -283,10 +284,10 @@ def test_non_finite_actions_are_reported():
 
 def test_missing_and_corrupt_results(tmp_path):
     with pytest.raises(FileNotFoundError, match="evaluation result not found: .*seed0.json"):
-        ev.load_result(tmp_path / "seed0.json")
+        results.load_result(tmp_path / "seed0.json")
     (tmp_path / "bad.json").write_text("{nope")
     with pytest.raises(ev.EvaluationError, match="corrupt evaluation result"):
-        ev.load_result(tmp_path / "bad.json")
+        results.load_result(tmp_path / "bad.json")
 
 
 # --- result files ----------------------------------------------------------------------------
@@ -296,11 +297,11 @@ def test_result_roundtrip_and_reproducible_bytes(tmp_path, swimmer_ens):
     for k in range(2):
         res = ev.evaluate_behavior(swimmer_ens, "amateur", prefs, episodes=2, seed=3,
                                    progress=False, max_episode_steps=20)
-        paths.append(ev.write_result(tmp_path / f"r{k}.json", res, method="behavior",
+        paths.append(results.write_result(tmp_path / f"r{k}.json", res, method="behavior",
                                      dataset="d", seed=None))
-    a, b = (ev.npz_path(p).read_bytes() for p in paths)
+    a, b = (results.npz_path(p).read_bytes() for p in paths)
     assert a == b  # same seed, same inputs -> the same artifact
-    rec, arr = ev.load_result(paths[0])
+    rec, arr = results.load_result(paths[0])
     assert rec["n_points"] == 3 and rec["episodes"] == 2 and rec["aggregate"] == "median"
     assert all(isinstance(v, (int, float)) for v in rec["metrics"].values())
     np.testing.assert_allclose(arr["aggregated"], np.median(arr["returns"], axis=1))
@@ -347,7 +348,7 @@ def test_cli_evaluate_behavior(tmp_path, tiny_behavior_root, capsys):
                str(out), "--behavior-dir", str(root), "--dataset", str(h5), "--divisions", "2",
                "--episodes", "1", "--no-progress"])
     assert rc == 0
-    rec, arr = ev.load_result(out)
+    rec, arr = results.load_result(out)
     from peda.metrics import hypervolume
 
     assert rec["method"] == "behavior" and rec["dataset"] == h5.stem and rec["seed"] is None
@@ -407,7 +408,7 @@ def test_cli_evaluate_with_recorded_rtg(tmp_path, stub_methods, capsys):
     rc = main(["evaluate", "--policy", str(pdir), "--out", str(out), "--divisions", "2",
                "--episodes", "2", "--no-progress"])
     assert rc == 0
-    rec, arr = ev.load_result(out)
+    rec, arr = results.load_result(out)
     assert rec["method"] == "modt_p" and rec["seed"] == 2
     assert rec["dataset"] == "MO-Swimmer-v2_4_expert_uniform"
     np.testing.assert_allclose(arr["targets"], arr["prefs"] @ np.array([[30.0, 100.0], [5.0, 140.0]]))
@@ -440,7 +441,7 @@ def test_cli_evaluate_real_artifact(tmp_path):
     rc = main(["evaluate", "--policy", str(pdir), "--out", str(out), "--divisions", "2",
                "--episodes", "1", "--no-progress"])
     assert rc == 0
-    rec, arr = ev.load_result(out)
+    rec, arr = results.load_result(out)
     assert (rec["method"], rec["env_id"], rec["seed"], rec["dataset"]) == \
         ("morvs_p", "MO-Swimmer-v2", 0, h5.stem)
     np.testing.assert_allclose(arr["targets"], reg.predict(arr["prefs"]))

@@ -63,7 +63,7 @@ def _front(env, hv, n=5):
 
 def write_synthetic_results(eval_dir: Path, dists=("uniform",), with_arrays: bool = True) -> Path:
     """A results tree laid out like results/eval, with known metrics (and small npz files)."""
-    from peda.evaluate import _npz_bytes
+    from peda.results import npz_bytes as _npz_bytes
     from peda.report.tables import row_scale
 
     for env in ENVS:

@@ -28,6 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
+from peda.behavior.policy import (P_FIRST_BRANCH, SCALE_HIGH, SCALE_LOW, SWIMMER, ActionRule,
+                                 rowwise_act)
 from peda.datasets import DatasetWriter
 from peda.vocab import DIST_LABELS, DISTRIBUTIONS, ENV_IDS, MAX_EPISODE_STEPS, QUALITIES, dataset_name
 
@@ -35,119 +37,8 @@ GENERATOR = "peda.collect"
 #: Bump when a change alters the content produced for the same inputs.
 GENERATOR_VERSION = 1
 
-#: Spec "Action rule": probability of keeping the expert action (non-Swimmer) or of a
-#: uniform random action (Swimmer), and the range of the one scalar scale factor.
-P_FIRST_BRANCH = 0.35
-SCALE_LOW, SCALE_HIGH = 0.35, 1.65
-#: The environment whose amateur rule replaces the kept-expert branch by random actions.
-SWIMMER = "MO-Swimmer-v2"
-
 #: Per-trajectory random streams: spawn_key = (trajectory index, purpose).
 STREAM_PREFERENCE, STREAM_RESET, STREAM_ACTION = 0, 1, 2
-
-#: Branch codes returned by :meth:`ActionRule.branches`.
-BRANCH_EXPERT, BRANCH_SCALED, BRANCH_RANDOM = 0, 1, 2
-
-
-class ActionRule:
-    """The expert / amateur action rule (spec ``d4morl.md`` "Action rule"; paper App. C).
-
-    ``rule = ActionRule(env_id, quality)``; ``rule(expert_actions, noise) -> actions``:
-
-    * ``expert_actions``: ``(B, act_dim)`` the selected policies' deterministic actions,
-      unclipped (``Ensemble.act(..., clip=False)``): the rule clips last, so a scaled-down
-      out-of-range action is scaled before it is clipped.
-    * ``noise``: ``(B, rule.n_uniforms)`` independent ``U[0, 1)`` numbers, or a
-      ``numpy.random.Generator`` to draw them from, or ``None`` (expert only).
-      Column 0 picks the branch (``< 0.35``: first branch), column 1 gives the scale
-      ``u = 0.35 + 1.3 * U``, columns ``2:`` (Swimmer only) the random action
-      ``low + (high - low) * U``.
-    * returns ``(B, act_dim)`` float64 actions, clipped to the action range: what is applied
-      and stored.
-
-    Expert: the action itself. Amateur (not Swimmer): with probability 0.35 the expert
-    action, else the expert action times ONE scalar ``u ~ U(0.35, 1.65)``. Amateur Swimmer:
-    with probability 0.35 a uniform random action, else the scaled expert action.
-    """
-
-    def __init__(self, env_id: str, quality: str, low=None, high=None,
-                 p_first: float = P_FIRST_BRANCH, scale_low: float = SCALE_LOW,
-                 scale_high: float = SCALE_HIGH):
-        if quality not in QUALITIES:
-            raise ValueError(f"unknown quality {quality!r}; expected one of {', '.join(QUALITIES)}")
-        if low is None or high is None:
-            from peda.envs import get_task
-            from peda.envs.models import build_model
-
-            get_task(env_id)
-            model = build_model(env_id)
-            low = model.actuator_ctrlrange[:, 0] if low is None else low
-            high = model.actuator_ctrlrange[:, 1] if high is None else high
-        self.env_id = env_id
-        self.quality = quality
-        self.low = np.asarray(low, dtype=np.float64).copy()
-        self.high = np.asarray(high, dtype=np.float64).copy()
-        self.act_dim = int(self.low.shape[0])
-        self.p_first = float(p_first)
-        self.scale_low, self.scale_high = float(scale_low), float(scale_high)
-        self.random_branch = quality == "amateur" and env_id == SWIMMER
-
-    @property
-    def n_uniforms(self) -> int:
-        """How many ``U[0, 1)`` numbers one action needs (per row)."""
-        if self.quality == "expert":
-            return 0
-        return 2 + (self.act_dim if self.random_branch else 0)
-
-    def _noise(self, noise, n: int) -> np.ndarray:
-        k = self.n_uniforms
-        if isinstance(noise, np.random.Generator):
-            return noise.random((n, k))
-        if noise is None:
-            if k:
-                raise ValueError(f"the {self.quality} action rule needs noise (U[0,1) numbers "
-                                 f"of shape (B, {k}) or a numpy Generator)")
-            return np.zeros((n, 0))
-        u = np.asarray(noise, dtype=np.float64)
-        if u.shape != (n, k):
-            raise ValueError(f"action-rule noise must have shape {(n, k)}, got {u.shape}")
-        return u
-
-    def branches(self, noise) -> np.ndarray:
-        """Branch per row: 0 expert action, 1 scaled expert action, 2 random action."""
-        u = np.asarray(noise, dtype=np.float64)
-        if self.quality == "expert":
-            return np.full(u.shape[0], BRANCH_EXPERT, dtype=np.int64)
-        first = u[:, 0] < self.p_first
-        return np.where(first, BRANCH_RANDOM if self.random_branch else BRANCH_EXPERT,
-                        BRANCH_SCALED).astype(np.int64)
-
-    def __call__(self, expert_actions, noise=None) -> np.ndarray:
-        a = np.asarray(expert_actions, dtype=np.float64)
-        if a.ndim != 2 or a.shape[1] != self.act_dim:
-            raise ValueError(f"expert actions must have shape (B, {self.act_dim}), got {a.shape}")
-        u = self._noise(noise, a.shape[0])
-        if self.quality == "amateur":
-            scale = self.scale_low + (self.scale_high - self.scale_low) * u[:, 1:2]
-            scaled = a * scale
-            first = (u[:, 0] < self.p_first)[:, None]
-            if self.random_branch:
-                rand = self.low + (self.high - self.low) * u[:, 2:]
-                a = np.where(first, rand, scaled)
-            else:
-                a = np.where(first, a, scaled)
-        return np.clip(a, self.low, self.high)
-
-
-def rowwise_act(ens, obs, policy_ids) -> np.ndarray:
-    """Unclipped deterministic actions of ``ens``, each row computed independently.
-
-    :meth:`Ensemble.act` computes every row on its own (no BLAS), so a row's result does not
-    depend on how many rows share the call; that is what makes collection independent of
-    the batch size. The rule clips last, so the policy output is taken unclipped.
-    """
-    return ens.act(obs, policy_ids, clip=False)
-
 
 def trajectory_streams(seed: int, index: int) -> tuple[np.random.Generator, int, np.random.Generator]:
     """``(preference rng, reset seed, action-noise rng)`` of trajectory ``index``.

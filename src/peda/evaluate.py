@@ -19,47 +19,36 @@ Protocol (paper section 6, spec ``peda.md`` "Evaluation protocol"):
   achieved (aggregated) return ``G_p`` and the conditioned target ``g_p``.
 
 The behaviour (B) row (spec ``peda.md``: "hypervolume of the behaviour policy evaluated the
-same way") wraps the ensemble as a policy, :class:`BehaviorPolicy`: the closest policy per
+same way") wraps the ensemble as a policy, :class:`peda.behavior.policy.BehaviorPolicy`: the closest policy per
 lattice point (Appendix B) and the dataset's expert or amateur action rule (Appendix C,
 spec ``d4morl.md`` "Action rule").
 
-Results: ``PATH.json`` (schema in ``docs/architecture.md``; a flat numeric ``metrics``
-dict for ``dvc metrics show``) and ``PATH.npz`` with ``prefs``, ``targets``, ``returns``,
-``aggregated``, ``lengths``. The npz is written byte-reproducibly (fixed zip timestamps),
-so the same inputs and seed give the same file.
+Results: ``PATH.json`` and ``PATH.npz``, written and read by :mod:`peda.results`.
 """
 
 from __future__ import annotations
 
 import argparse
-import io
 import os
 import sys
-import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from peda.provenance import provenance, read_json, write_bytes_atomic, write_json_atomic
-from peda.vocab import QUALITIES
+from peda.provenance import provenance, read_json
+# EvaluationError is shared with the result files (bad input or a bad result file).
+from peda.results import EvaluationError, write_result
+from peda.vocab import EVAL_LATTICE_DIVISIONS, QUALITIES
 
 #: How the episodes of one lattice point are combined (paper text: median).
 AGGREGATES = ("median", "mean")
 #: Lattice divisions per number of objectives (paper section 6: 501 and 325 points).
-DEFAULT_DIVISIONS = {2: 500, 3: 24}
+DEFAULT_DIVISIONS = EVAL_LATTICE_DIVISIONS
 DEFAULT_EPISODES = 5
-RESULT_FORMAT_VERSION = 1
-#: Arrays of the ``.npz`` next to every result JSON.
-RESULT_ARRAYS = ("prefs", "targets", "returns", "aggregated", "lengths")
 # Keys of the per-episode seed derivation: a domain tag keeps evaluation resets apart from
-# other uses of the same user seed (e.g. the amateur noise stream below).
+# other uses of the same user seed (e.g. the B row's amateur noise, peda.behavior.policy).
 _RESET_TAG = 0x5EED
-_NOISE_TAG = 0xA3A7
-
-
-class EvaluationError(ValueError):
-    """Bad evaluation input (wrong environment, empty lattice, inconsistent shapes)."""
 
 
 # --- protocol pieces -----------------------------------------------------------------------
@@ -239,56 +228,12 @@ def evaluate_policy(policy, env_id: str, prefs, targets=None, episodes: int = DE
 
 
 # --- the behaviour row ---------------------------------------------------------------------
-class BehaviorPolicy:
-    """The behaviour ensemble behind the method contract, for the B row.
-
-    ``reset`` picks the closest policy of every row's preference (Appendix B,
-    ``Ensemble.select``); ``act`` applies the dataset's action rule
-    (:class:`peda.collect.ActionRule`: expert = the deterministic action; amateur = with
-    probability 0.35 the expert action (Swimmer: a uniform random one), else the expert
-    action times one scalar ``u ~ U(0.35, 1.65)``; clipped last) to the policy's unclipped
-    action, computed row by row (:func:`peda.collect.rowwise_act`) so a point's result does
-    not depend on the lattice size. Targets are ignored; :meth:`conditioned_returns` gives
-    the selected policies' recorded ``G``, which the evaluator stores as the B row's targets.
-    """
-
-    method = "behavior"
-
-    def __init__(self, ensemble, quality: str = "expert", seed: int = 0):
-        from peda.collect import ActionRule
-
-        if quality not in QUALITIES:
-            raise EvaluationError(f"unknown quality {quality!r}; expected one of {QUALITIES}")
-        self.ensemble = ensemble
-        self.quality = quality
-        self.seed = int(seed)
-        self.env_id = ensemble.env_id
-        self.n_obj = ensemble.n_obj
-        self.rule = ActionRule(ensemble.env_id, quality, ensemble.action_low, ensemble.action_high)
-        self._ids = None
-        self._rng = None
-
-    def conditioned_returns(self, prefs) -> np.ndarray:
-        return self.ensemble.G[self.ensemble.select(prefs)]
-
-    def reset(self, prefs, targets=None) -> None:
-        self._ids = self.ensemble.select(prefs)
-        # A fresh stream per reset: the same evaluation gives the same amateur noise.
-        self._rng = np.random.default_rng(np.random.SeedSequence([_NOISE_TAG, self.seed]))
-
-    def act(self, obs, last_rewards=None) -> np.ndarray:
-        from peda.collect import rowwise_act
-
-        if self._ids is None:
-            raise RuntimeError("BehaviorPolicy.act called before reset")
-        expert = rowwise_act(self.ensemble, obs, self._ids)
-        return self.rule(expert, self._rng if self.rule.n_uniforms else None)
-
-
 def evaluate_behavior(ensemble, quality: str, prefs, episodes: int = DEFAULT_EPISODES,
                       seed: int = 0, aggregate: str = "median", progress: bool = True,
                       **kwargs) -> EvalResult:
     """The B row: :func:`evaluate_policy` on :class:`BehaviorPolicy` (targets: recorded G)."""
+    from peda.behavior.policy import BehaviorPolicy
+
     pol = BehaviorPolicy(ensemble, quality, seed)
     return evaluate_policy(pol, ensemble.env_id, prefs, pol.conditioned_returns(prefs),
                            episodes, seed, aggregate, progress,
@@ -324,72 +269,6 @@ def dataset_return_stats(path: str | os.PathLike, env_id: str | None = None,
         "return_min": G.min(axis=0).tolist(), "return_max": G.max(axis=0).tolist(),
         "weighted_return_min": float(wg.min()), "weighted_return_max": float(wg.max()),
     }
-
-
-# --- result files --------------------------------------------------------------------------
-def _npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
-    """An ``.npz`` (loadable by ``np.load``) with fixed zip timestamps, for reproducibility."""
-    buf = io.BytesIO()
-    with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED) as zf:
-        for name, arr in arrays.items():
-            info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
-            info.compress_type = zipfile.ZIP_DEFLATED
-            item = io.BytesIO()
-            np.lib.format.write_array(item, np.ascontiguousarray(arr), allow_pickle=False)
-            zf.writestr(info, item.getvalue())
-    return buf.getvalue()
-
-
-def npz_path(json_path: str | os.PathLike) -> Path:
-    return Path(json_path).with_suffix(".npz")
-
-
-def write_result(path: str | os.PathLike, result: EvalResult, *, method: str, dataset: str | None,
-                 seed: int | None, extra: dict | None = None, extra_metrics: dict | None = None,
-                 prov: dict | None = None) -> Path:
-    """Write ``PATH.json`` and ``PATH.npz`` (npz first: a JSON always has its arrays)."""
-    path = Path(path)
-    if path.suffix != ".json":
-        raise EvaluationError(f"--out must end in .json, got {path}")
-    metrics = result.metrics()
-    metrics.update(extra_metrics or {})
-    write_bytes_atomic(npz_path(path), _npz_bytes(result.arrays()))
-    record = {
-        "format_version": RESULT_FORMAT_VERSION,
-        "env_id": result.env_id, "method": method, "dataset": dataset, "seed": seed,
-        "eval_seed": result.seed, "n_points": result.n_points, "episodes": result.episodes,
-        "aggregate": result.aggregate, "metrics": metrics,
-    }
-    record.update(extra or {})
-    record["provenance"] = prov or {}
-    write_json_atomic(path, record)
-    return path
-
-
-def load_result(path: str | os.PathLike, arrays: bool = True) -> tuple[dict, dict | None]:
-    """Read a result JSON (and its npz); clear errors for a missing or inconsistent one."""
-    path = Path(path)
-    record = read_json(path, "evaluation result", EvaluationError)
-    for key in ("env_id", "method", "metrics"):
-        if key not in record:
-            raise EvaluationError(f"evaluation result {path} has no {key!r}")
-    if not arrays:
-        return record, None
-    z = npz_path(path)
-    if not z.is_file():
-        raise FileNotFoundError(f"evaluation arrays missing: {z} (next to {path.name})")
-    try:
-        with np.load(z, allow_pickle=False) as f:
-            data = {k: f[k] for k in f.files}
-    except Exception as e:  # zipfile / ValueError on a damaged archive
-        raise EvaluationError(f"corrupt evaluation arrays {z}: {e}") from None
-    missing = [k for k in RESULT_ARRAYS if k not in data]
-    if missing:
-        raise EvaluationError(f"evaluation arrays {z} lack {missing}")
-    n = data["prefs"].shape[0]
-    if data["aggregated"].shape != data["prefs"].shape or data["returns"].shape[0] != n:
-        raise EvaluationError(f"evaluation arrays {z} have inconsistent shapes")
-    return record, data
 
 
 # --- the command line ----------------------------------------------------------------------

@@ -15,9 +15,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from peda.vocab import EVAL_LATTICE_DIVISIONS
+
 #: Lattice divisions :func:`all_metrics` uses for the expected-utility weights when none
-#: are given: the paper's evaluation grids (501 points for 2 objectives, 325 for 3).
-DEFAULT_EU_DIVISIONS = {1: 1, 2: 500, 3: 24}
+#: are given: the paper's evaluation grids (peda.vocab.EVAL_LATTICE_DIVISIONS).
+DEFAULT_EU_DIVISIONS = {1: 1, **EVAL_LATTICE_DIVISIONS}
 _FALLBACK_EU_DIVISIONS = 10
 
 # Bound on the boolean elements of one pairwise-comparison block in pareto_mask (memory).

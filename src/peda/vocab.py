@@ -28,6 +28,9 @@ ENV_LABELS: dict[str, str] = {
 }
 #: Every episode (collection, evaluation) is cut after this many steps.
 MAX_EPISODE_STEPS = 500
+#: Divisions of the evaluation's preference lattice per number of objectives (paper
+#: Section 6: 501 points for two objectives, 325 for three).
+EVAL_LATTICE_DIVISIONS: dict[int, int] = {2: 500, 3: 24}
 
 #: Dataset qualities: the behaviour rule that collected the data (``docs/datasets.md``).
 QUALITIES: tuple[str, ...] = ("expert", "amateur")

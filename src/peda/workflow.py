@@ -49,19 +49,23 @@ BENCHMARKS = "logs/benchmarks"
 #: provenance.py and __init__.py are left out on purpose: registering a new stage, or the
 #: sidecar format, must not invalidate every artifact. Patterns with ``*`` may match nothing.
 STAGE_SOURCES = {
-    "train_behavior": ["behavior/*.py", "envs/*.py", "preferences.py"],
+    "train_behavior": ["behavior/train.py", "behavior/vecenv.py", "behavior/ensemble.py",
+                       "behavior/cli.py", "envs/*.py", "preferences.py", "metrics.py",
+                       "vocab.py"],
     "collect": ["collect.py", "datasets.py", "preferences.py", "behavior/ensemble.py",
-                "envs/*.py"],
-    "variant": ["variants.py", "datasets.py"],
-    "dataset_stats": ["report/dataset_stats.py", "datasets.py", "envs/tasks.py"],
-    "fit_rtg": ["rtg.py", "datasets.py"],
-    "train": ["train.py", "datasets.py", "rtg.py", "envs/*.py"],
-    "evaluate": ["evaluate.py", "metrics.py", "preferences.py", "rtg.py", "envs/*.py"],
-    "evaluate_behavior": ["evaluate.py", "collect.py", "metrics.py", "preferences.py",
-                          "datasets.py", "behavior/ensemble.py", "envs/*.py"],
-    "tables": ["report/tables.py", "report/cli.py", "anchors.py", "evaluate.py"],
+                "behavior/policy.py", "envs/*.py", "vocab.py"],
+    "variant": ["variants.py", "datasets.py", "vocab.py"],
+    "dataset_stats": ["report/dataset_stats.py", "datasets.py", "envs/tasks.py", "vocab.py"],
+    "fit_rtg": ["rtg.py", "datasets.py", "vocab.py"],
+    "train": ["train.py", "datasets.py", "rtg.py", "envs/*.py", "vocab.py"],
+    "evaluate": ["evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py",
+                 "envs/*.py", "vocab.py"],
+    "evaluate_behavior": ["evaluate.py", "results.py", "behavior/policy.py", "metrics.py",
+                          "preferences.py", "datasets.py", "behavior/ensemble.py", "envs/*.py",
+                          "vocab.py"],
+    "tables": ["report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py"],
     "plots": ["report/plots.py", "report/tables.py", "report/cli.py", "metrics.py",
-              "evaluate.py"],
+              "results.py", "vocab.py"],
 }
 #: Stages whose jobs also depend on the method's own code (see :meth:`Plan.method_sources`).
 METHOD_STAGES = ("train", "evaluate")

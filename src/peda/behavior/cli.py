@@ -3,40 +3,23 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import types
+
+from peda.vocab import ENV_IDS
 
 
 def add_cli(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train-behavior", help="train (or resume) a PPO behaviour ensemble",
                        description="Train, or resume, the PGMORL-style PPO ensemble of one "
-                                   "environment and write it to OUT/ENV.")
-    p.add_argument("--env", required=True, help="environment id, e.g. MO-Hopper-v2")
-    p.add_argument("--steps-per-weight", type=int, default=None)
-    p.add_argument("--snapshot-every", type=int, default=None)
-    p.add_argument("--round-steps", type=int, default=None,
-                   help="train all weights in rounds of this many steps each")
-    p.add_argument("--n-envs", type=int, default=None)
-    p.add_argument("--n-steps", type=int, default=None)
-    p.add_argument("--batch-size", type=int, default=None)
-    p.add_argument("--gamma", type=float, default=None)
-    p.add_argument("--n-epochs", type=int, default=None)
-    p.add_argument("--learning-rate", type=float, default=None)
-    p.add_argument("--clip-range", type=float, default=None)
-    p.add_argument("--ent-coef", type=float, default=None)
-    p.add_argument("--max-grad-norm", type=float, default=None)
-    p.add_argument("--vf-coef", type=float, default=None)
-    p.add_argument("--log-std-init", type=float, default=None,
-                   help="initial log-std of the policy's action noise (SB3 default 0)")
-    p.add_argument("--norm-reward", action=argparse.BooleanOptionalAction, default=None,
-                   help="scale rewards by the running return std (default: on, except where "
-                        "the env's settings say otherwise)")
-    p.add_argument("--weights", nargs="+", type=_weight, default=None, metavar="W1,W2[,W3]",
-                   help="train these preference weights instead of the env's PGMORL grid")
-    p.add_argument("--max-policies", type=int, default=None)
-    p.add_argument("--eval-episodes", type=int, default=None)
-    p.add_argument("--seed", type=int, default=None)
+                                   "environment and write it to OUT/ENV. A setting left out "
+                                   "keeps the environment's own (peda.behavior.settings).")
+    p.add_argument("--env", required=True, choices=ENV_IDS, metavar="ENV",
+                   help=f"environment id: {', '.join(ENV_IDS)}")
+    _config_flags(p)
     p.add_argument("--run", default=None, metavar="NAME",
                    help="train only this extra run of the env (WORK/ENV@NAME; see EXTRA_RUNS in "
-                        "peda.behavior.train); default: the main run, then every extra run")
+                        "peda.behavior.settings); default: the main run, then every extra run")
     p.add_argument("--work-dir", default="data/behavior_train",
                    help="checkpoints and the archive (resumable)")
     p.add_argument("--out", default="data/behavior", help="ensembles are written to OUT/ENV")
@@ -63,6 +46,38 @@ def _weight(text: str) -> list[float]:
     return w
 
 
+def _config_flags(p: argparse.ArgumentParser) -> None:
+    """One flag per :class:`BehaviorConfig` field (``--n-envs`` for ``n_envs``), typed by
+    the field; every default is None, so a flag left out keeps the env's own setting."""
+    import typing
+
+    from peda.behavior.settings import BehaviorConfig
+
+    hints = typing.get_type_hints(BehaviorConfig)
+    for f in dataclasses.fields(BehaviorConfig):
+        if f.name == "env_id":
+            continue
+        flag, hint = "--" + f.name.replace("_", "-"), hints[f.name]
+        kw = {"default": None, "dest": f.name,
+              "help": f"{f.metadata.get('help', '')} (base default: {f.default})"}
+        if typing.get_origin(hint) in (typing.Union, types.UnionType):   # X | None
+            hint = next(a for a in typing.get_args(hint) if a is not type(None))
+        origin, args = typing.get_origin(hint), typing.get_args(hint)
+        if hint is bool:
+            kw["action"] = argparse.BooleanOptionalAction
+        elif hint in (int, float, str):
+            kw["type"] = hint
+        elif origin is list and args == (list[float],):       # a list of weights
+            kw.update(nargs="+", type=_weight, metavar="W1,W2[,W3]")
+        elif origin is list and args == (float,):             # one weight
+            kw.update(type=_weight, metavar="W1,W2[,W3]")
+        elif origin is tuple and args[:1] == (int,):
+            kw.update(nargs="+", type=int)
+        else:
+            raise TypeError(f"BehaviorConfig.{f.name}: no command-line form for {hint}")
+        p.add_argument(flag, **kw)
+
+
 def _train(args) -> int:
     """Train the run(s), then build the ensemble from the main run and its extra runs.
 
@@ -71,14 +86,10 @@ def _train(args) -> int:
     """
     from peda.behavior.train import EXTRA_RUNS, BehaviorConfig, BehaviorTrainer, main_trainer
 
-    flags = dict(
-        steps_per_weight=args.steps_per_weight, snapshot_every=args.snapshot_every,
-        round_steps=args.round_steps,
-        n_envs=args.n_envs, n_steps=args.n_steps, batch_size=args.batch_size, gamma=args.gamma,
-        norm_reward=args.norm_reward, n_epochs=args.n_epochs, learning_rate=args.learning_rate,
-        clip_range=args.clip_range, ent_coef=args.ent_coef, max_grad_norm=args.max_grad_norm,
-        vf_coef=args.vf_coef, log_std_init=args.log_std_init, weights=args.weights,
-        max_policies=args.max_policies, eval_episodes=args.eval_episodes, seed=args.seed)
+    flags = {f.name: getattr(args, f.name) for f in dataclasses.fields(BehaviorConfig)
+             if f.name != "env_id"}
+    if flags["hidden"] is not None:
+        flags["hidden"] = tuple(flags["hidden"])
     progress = not args.no_progress
     if args.build_only:
         main_trainer(args.env, args.work_dir, args.out,

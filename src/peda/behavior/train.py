@@ -25,128 +25,17 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from peda.behavior.ensemble import Ensemble, pareto_thin
+# The settings live in peda.behavior.settings; re-exported for the trainer's users.
+from peda.behavior.settings import (ENV_OVERRIDES, EXTRA_RUNS, RUN_SEPARATOR,  # noqa: F401
+                                    BehaviorConfig)
 from peda.envs import BatchedEnv, get_task
 from peda.metrics import pareto_mask
-from peda.preferences import simplex_grid
 from peda.provenance import provenance, read_json, write_json_atomic
-
-#: Per-environment PPO settings that differ from the defaults, and why.
-ENV_OVERRIDES: dict[str, dict] = {
-    # Swimmer's forward objective needs a long horizon (calibration: gamma 0.9999 reached
-    # (102, 61) at w=(1,0) in 300k steps, 0.995 does not learn to swim). Started from the
-    # middle, every weight collapsed to "do nothing" (energy 150, speed ~0): standing still is
-    # an easy optimum of the energy term. So training starts at the speed end, w = (1, 0), and
-    # the other weights inherit a swimming gait through the warm start.
-    #
-    # Session 3 calibration (w = (1, 0), from scratch, one seed each, /tmp probes): with 8
-    # envs x 512 steps, minibatch 256 and reward normalisation the top speed plateaus at
-    # ~105-110 (also without reward normalisation: 110 at 425k steps; 4 envs x 512, minibatch
-    # 64: 92 at 205k); RL Zoo's Swimmer setting (1 env x 2048 steps, minibatch 64, no reward
-    # normalisation) reached 154 at 100k, 206 at 205k and 218 at 358k steps. Speed is the
-    # Swimmer front's bottleneck (the paper's B needs a policy faster than ~217), so this
-    # one runs with the Zoo setting.
-    "MO-Swimmer-v2": {"gamma": 0.9999, "start_weight": [1.0, 0.0], "n_envs": 1,
-                      "n_steps": 2048, "batch_size": 64, "norm_reward": False},
-    # Walker2d showed the same collapse from the middle (speed ~500 = the alive bonus,
-    # energy ~2494 of 2500: standing still), so it also starts at the speed end.
-    # Tried in session 3 and not kept: 4 envs x 512 steps per update with minibatch 64. Its
-    # probe at w = (1, 0) learned ~3x faster early (speed 1451 at 307k steps vs 590), but the
-    # full run reached 64 % of B at 600k steps per weight (the default run: 62 % at ~0.7M, 67 %
-    # at 1.5M, which ships); its log is data/behavior_train/MO-Walker2d-v2.minibatch64.log.
-    "MO-Walker2d-v2": {"start_weight": [1.0, 0.0]},
-    # Hopper-3obj is the Hopper body with the energy term split out as a third objective
-    # (spec/environments.md): trained from scratch, 100k steps per weight left every policy
-    # falling early (1 % of the paper's B). Every weight starts instead from the trained
-    # MO-Hopper-v2 policy that already scores best on its 3-objective scalarisation.
-    "MO-Hopper-v3": {"init_from": "MO-Hopper-v2"},
-}
-
-#: Extra training runs per environment, each with its own settings (on top of the env's),
-#: trained in ``WORK/ENV@NAME`` after the main run. Their archives join the main run's when
-#: the ensemble is built: the non-dominated set of the union ships (PGMORL's archive, too,
-#: collects every policy of every task). Used where one part of the front needs more or
-#: other training than the grid run gives it.
-EXTRA_RUNS: dict[str, dict[str, dict]] = {
-    # Walker2d's grid run plateaus at speed ~1530-1570 at the speed end (1.75M steps per
-    # weight, 68 % of B) and the front's missing area is there. Session 4: from scratch with
-    # action noise std e^-1 (log_std_init -1, SB3 default e^0) the speed end learns a gait
-    # that keeps more energy at the same speed, and keeps getting faster with more steps.
-    "MO-Walker2d-v2": {
-        "speed-end": {"weights": [[1.0, 0.0], [0.8, 0.2], [0.6, 0.4]], "log_std_init": -1.0,
-                      "steps_per_weight": 4_000_000},
-    },
-}
-
-RUN_SEPARATOR = "@"
-
-
-@dataclass
-class BehaviorConfig:
-    """PPO and archive settings. Defaults follow PGMORL where the spec gives them."""
-
-    env_id: str
-    steps_per_weight: int = 1_000_000
-    snapshot_every: int = 50_000
-    round_steps: int = 250_000
-    n_envs: int = 8
-    n_steps: int = 512
-    batch_size: int = 256
-    n_epochs: int = 10
-    learning_rate: float = 3e-4
-    gamma: float = 0.995
-    # Scale rewards by the running std of the discounted return (SB3 VecNormalize).
-    norm_reward: bool = True
-    gae_lambda: float = 0.95
-    clip_range: float = 0.2
-    ent_coef: float = 0.0
-    max_grad_norm: float = 0.5
-    vf_coef: float = 0.5
-    # Initial log-std of the Gaussian policy (SB3's default 0 = action noise std 1). Only
-    # exploration changes: the shipped actor is the deterministic mean.
-    log_std_init: float = 0.0
-    hidden: tuple[int, ...] = (64, 64)
-    eval_episodes: int = 5
-    max_policies: int = 150
-    seed: int = 0
-    weights: list[list[float]] | None = None  # default: the PGMORL grid for the env
-    start_weight: list[float] | None = None  # trained first, from scratch; default: centre
-    # Another environment with the same body (observation and action spaces) whose trained
-    # work directory (a sibling under the same work root) seeds every weight; see
-    # BehaviorTrainer.cross_env_parents.
-    init_from: str | None = None
-    torch_threads: int = 1
-
-    @classmethod
-    def for_env(cls, env_id: str, run: str | None = None, **overrides) -> "BehaviorConfig":
-        """The env's settings (``ENV_OVERRIDES``), those of its extra ``run`` if named, then
-        ``overrides`` (None values ignored)."""
-        get_task(env_id)
-        kw = dict(ENV_OVERRIDES.get(env_id, {}))
-        if run is not None:
-            runs = EXTRA_RUNS.get(env_id, {})
-            if run not in runs:
-                raise ValueError(f"{env_id} has no extra training run {run!r}; known: "
-                                 f"{', '.join(runs) or 'none'}")
-            kw.update(runs[run])
-        kw.update({k: v for k, v in overrides.items() if v is not None})
-        return cls(env_id=env_id, **kw)
-
-    def weight_grid(self) -> np.ndarray:
-        n_obj = get_task(self.env_id).n_obj
-        if self.weights is not None:
-            w = np.asarray(self.weights, dtype=np.float64)
-            if w.ndim != 2 or w.shape[1] != n_obj:
-                raise ValueError(f"{self.env_id} has {n_obj} objectives; weights of shape "
-                                 f"{w.shape} do not fit")
-            return w
-        return simplex_grid(n_obj, 5 if n_obj == 2 else 4)
-
 
 def training_order(weights: np.ndarray, start=None) -> list[tuple[int, int | None]]:
     """``(weight index, warm-start parent index or None)``, growing out from ``start``.

@@ -75,7 +75,7 @@ class SeriesData:
 
 def load_series(sel: Selection, method: str, env_id: str, quality: str, dist: str) -> SeriesData:
     """Mean over the selected seeds of a method's per-point results (B: its one file)."""
-    from peda.evaluate import load_result
+    from peda.results import load_result
 
     ds = sel.dataset(env_id, quality, dist)
     paths = ([sel.result_path(BEHAVIOR, ds)] if method == BEHAVIOR else
@@ -99,7 +99,7 @@ def load_series(sel: Selection, method: str, env_id: str, quality: str, dist: st
 def dataset_range(sel: Selection, env_id: str, quality: str,
                   dist: str) -> tuple[float, float] | None:
     """The dataset's min / max weighted trajectory return, from the behaviour result."""
-    from peda.evaluate import load_result
+    from peda.results import load_result
 
     p = sel.result_path(BEHAVIOR, sel.dataset(env_id, quality, dist))
     if not p.is_file():

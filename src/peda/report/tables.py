@@ -179,7 +179,7 @@ class Cell:
 
 
 def _read_metric(path: Path, metric: str, env_id: str) -> float | None:
-    from peda.evaluate import load_result
+    from peda.results import load_result
 
     if not path.is_file():
         return None

@@ -1,0 +1,97 @@
+"""Evaluation result files: ``PATH.json`` and its arrays ``PATH.npz``.
+
+The JSON holds the run's identity (environment, method, dataset, seeds), a flat numeric
+``metrics`` dict (for ``dvc metrics show``) and the provenance; the npz holds
+:data:`RESULT_ARRAYS`. The schema is in ``docs/evaluation.md`` and ``docs/architecture.md``.
+The npz is written byte-reproducibly (fixed zip timestamps), so the same inputs and seed
+give the same file, and before the JSON, so a JSON always has its arrays.
+
+The evaluation protocol (``peda.evaluate``) writes these files; the report
+(``peda.report``) only reads them, through :func:`load_result`.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from peda.provenance import read_json, write_bytes_atomic, write_json_atomic
+
+RESULT_FORMAT_VERSION = 1
+#: Arrays of the ``.npz`` next to every result JSON.
+RESULT_ARRAYS = ("prefs", "targets", "returns", "aggregated", "lengths")
+
+
+class EvaluationError(ValueError):
+    """Bad evaluation input (wrong environment, empty lattice, inconsistent shapes) or a
+    missing, corrupt or inconsistent result file."""
+
+
+def npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
+    """An ``.npz`` (loadable by ``np.load``) with fixed zip timestamps, for reproducibility."""
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name, arr in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_DEFLATED
+            item = io.BytesIO()
+            np.lib.format.write_array(item, np.ascontiguousarray(arr), allow_pickle=False)
+            zf.writestr(info, item.getvalue())
+    return buf.getvalue()
+
+
+def npz_path(json_path: str | os.PathLike) -> Path:
+    return Path(json_path).with_suffix(".npz")
+
+
+def write_result(path: str | os.PathLike, result, *, method: str, dataset: str | None,
+                 seed: int | None, extra: dict | None = None, extra_metrics: dict | None = None,
+                 prov: dict | None = None) -> Path:
+    """Write ``PATH.json`` and ``PATH.npz`` of an :class:`peda.evaluate.EvalResult` (npz
+    first: a JSON always has its arrays)."""
+    path = Path(path)
+    if path.suffix != ".json":
+        raise EvaluationError(f"--out must end in .json, got {path}")
+    metrics = result.metrics()
+    metrics.update(extra_metrics or {})
+    write_bytes_atomic(npz_path(path), npz_bytes(result.arrays()))
+    record = {
+        "format_version": RESULT_FORMAT_VERSION,
+        "env_id": result.env_id, "method": method, "dataset": dataset, "seed": seed,
+        "eval_seed": result.seed, "n_points": result.n_points, "episodes": result.episodes,
+        "aggregate": result.aggregate, "metrics": metrics,
+    }
+    record.update(extra or {})
+    record["provenance"] = prov or {}
+    write_json_atomic(path, record)
+    return path
+
+
+def load_result(path: str | os.PathLike, arrays: bool = True) -> tuple[dict, dict | None]:
+    """Read a result JSON (and its npz); clear errors for a missing or inconsistent one."""
+    path = Path(path)
+    record = read_json(path, "evaluation result", EvaluationError)
+    for key in ("env_id", "method", "metrics"):
+        if key not in record:
+            raise EvaluationError(f"evaluation result {path} has no {key!r}")
+    if not arrays:
+        return record, None
+    z = npz_path(path)
+    if not z.is_file():
+        raise FileNotFoundError(f"evaluation arrays missing: {z} (next to {path.name})")
+    try:
+        with np.load(z, allow_pickle=False) as f:
+            data = {k: f[k] for k in f.files}
+    except Exception as e:  # zipfile / ValueError on a damaged archive
+        raise EvaluationError(f"corrupt evaluation arrays {z}: {e}") from None
+    missing = [k for k in RESULT_ARRAYS if k not in data]
+    if missing:
+        raise EvaluationError(f"evaluation arrays {z} lack {missing}")
+    n = data["prefs"].shape[0]
+    if data["aggregated"].shape != data["prefs"].shape or data["returns"].shape[0] != n:
+        raise EvaluationError(f"evaluation arrays {z} have inconsistent shapes")
+    return record, data
