@@ -33,7 +33,7 @@ def raw_rate(env_id: str, seconds: float, clock=time.perf_counter) -> float:
     return steps / (clock() - t0)
 
 
-#: Ensemble sizes of the paper's PGMORL behaviour policies (spec d4morl.md).
+#: Ensemble sizes of the paper's PGMORL behaviour policies (docs/behavior.md).
 PAPER_ENSEMBLE = {"MO-Ant-v2": 70, "MO-HalfCheetah-v2": 234, "MO-Hopper-v2": 96,
                   "MO-Swimmer-v2": 174, "MO-Walker2d-v2": 365, "MO-Hopper-v3": 2445}
 

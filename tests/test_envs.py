@@ -1,4 +1,4 @@
-"""The six environments against spec/environments.md, recomputed from MuJoCo state."""
+"""The six environments against docs/environments.md, recomputed from MuJoCo state."""
 
 from __future__ import annotations
 

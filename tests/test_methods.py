@@ -1,5 +1,5 @@
 """The eight PEDA methods behind one interface: shapes, learning, round trips, conditioning,
-auto-discovery of a new method (spec/peda.md "Methods"; docs/methods.md)."""
+auto-discovery of a new method (docs/methods.md)."""
 
 from __future__ import annotations
 

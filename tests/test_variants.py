@@ -1,4 +1,4 @@
-"""Shattered and Narrow variants (spec d4morl.md, last section)."""
+"""Shattered and Narrow variants (docs/datasets.md, "Variants")."""
 
 from __future__ import annotations
 

@@ -1,7 +1,6 @@
 """D4MORL collection: the paper's Algorithm 1 on the shipped behaviour ensembles.
 
-Spec ``d4morl.md`` ("Preference distributions", "Choosing the policy", "Action rule",
-"Collection"); paper section 4 and appendices B-C. For each of ``n_traj`` trajectories:
+``docs/datasets.md`` ("Algorithm 1, as implemented"); paper section 4 and appendices B-C. For each of ``n_traj`` trajectories:
 sample a preference from the distribution over the ensemble's achievable region, pick the
 closest policy (``argmin_b ||w - w_hat_b||``), reset the environment with reset noise, and
 roll out until termination or the 500-step cut, acting with the expert or amateur rule.

@@ -1,5 +1,5 @@
-"""Import and export of the original D4MORL pickles (spec ``d4morl.md``, "The original
-file format").
+"""Import and export of the original D4MORL pickles (``docs/datasets.md``,
+"The original D4MORL pickles").
 
 The authors ship one pickle per dataset, ``{env}_50000_{quality}_{dist}.pkl``: a list of
 dicts, one per trajectory, of float64 arrays ``observations``, ``next_observations``,

@@ -1,6 +1,6 @@
 """Evaluation over the preference simplex, for any policy artifact and for the behaviour row.
 
-Protocol (paper section 6, spec ``peda.md`` "Evaluation protocol"):
+Protocol (paper section 6; ``docs/evaluation.md`` "Protocol"):
 
 * the preference lattice :func:`peda.preferences.simplex_grid` with step ``1/500`` for two
   objectives (501 points) and ``1/24`` for three (325 points), configurable;
@@ -18,10 +18,10 @@ Protocol (paper section 6, spec ``peda.md`` "Evaluation protocol"):
   itself) and the return-following error ``mean_p |w_p . G_p - w_p . g_p|`` between the
   achieved (aggregated) return ``G_p`` and the conditioned target ``g_p``.
 
-The behaviour (B) row (spec ``peda.md``: "hypervolume of the behaviour policy evaluated the
-same way") wraps the ensemble as a policy, :class:`peda.behavior.policy.BehaviorPolicy`: the closest policy per
+The behaviour (B) row (the paper's B: the behaviour policy's hypervolume, evaluated the
+same way) wraps the ensemble as a policy, :class:`peda.behavior.policy.BehaviorPolicy`: the closest policy per
 lattice point (Appendix B) and the dataset's expert or amateur action rule (Appendix C,
-spec ``d4morl.md`` "Action rule").
+``docs/datasets.md``).
 
 Results: ``PATH.json`` and ``PATH.npz``, written and read by :mod:`peda.results`.
 """

@@ -1,10 +1,11 @@
 """Pareto-front metrics for maximisation (paper section 3 "Pareto optimality", section 6).
 
-* :func:`hypervolume` -- Definition "Hypervolume", reference point 0 by default (spec
-  ``peda.md``, "Evaluation protocol"); computed by pymoo.
+* :func:`hypervolume` -- Definition "Hypervolume", reference point 0 by default
+  (``docs/evaluation.md``, "Metrics"); computed by pymoo.
 * :func:`sparsity` -- Definition "Sparsity" on the non-dominated points.
-* :func:`expected_utility`, :func:`cardinality` -- the standard extra MORL metrics named
-  in spec ``peda.md`` (EUM = mean over w of max over the evaluated points v of w . v).
+* :func:`expected_utility`, :func:`cardinality` -- standard MORL metrics beyond the
+  paper's two (``docs/evaluation.md``; EUM = mean over w of max over the evaluated points
+  v of w . v).
 * :func:`pareto_mask`, :func:`non_dominated` -- non-dominated filtering.
 
 All functions take the raw (unnormalised) return vectors, shape ``(n, n_obj)``, larger is
@@ -149,7 +150,7 @@ def non_dominated(points, unique: bool = False) -> np.ndarray:
 def hypervolume(points, ref=None) -> float:
     """Volume dominated by ``points`` and dominating ``ref`` (maximisation; default ref 0).
 
-    Paper section 3, Definition "Hypervolume"; spec ``peda.md``: reference point 0, raw
+    Paper section 3, Definition "Hypervolume"; ``docs/evaluation.md``: reference point 0, raw
     returns of all evaluated points. Points that do not strictly dominate ``ref`` in every
     objective contribute nothing; an empty set gives 0.0. Computed by pymoo's ``HV`` (which
     minimises, so points and reference are negated).
@@ -175,7 +176,7 @@ def hypervolume(points, ref=None) -> float:
 def sparsity(points, drop_negative: bool = False, unique: bool = True) -> float:
     """Sparsity of the non-dominated points P (lower is better).
 
-    Paper section 3, Definition "Sparsity" (spec ``peda.md``):
+    Paper section 3, Definition "Sparsity" (``docs/evaluation.md``, "Metrics"):
     ``S = 1/(|P|-1) * sum_j sum_k (P~_j(k) - P~_j(k+1))^2``, P~_j the j-th objective of P
     sorted; 0 when ``|P| < 2``.
 
@@ -198,7 +199,7 @@ def sparsity(points, drop_negative: bool = False, unique: bool = True) -> float:
 def expected_utility(points, weights) -> float:
     """Expected utility ``mean_w max_v w . v`` over the preference rows ``weights``.
 
-    The EUM of spec ``peda.md`` ("Standard MORL metrics"), with linear utilities. The
+    The expected utility metric (EUM; ``docs/evaluation.md``, "Metrics") with linear utilities. The
     weights are checked to be on the simplex; empty ``points`` is an error.
     """
     from peda.preferences import check_preferences

@@ -3,8 +3,8 @@
 * :func:`simplex_grid` -- the evaluation lattice (paper section 6: 501 points for two
   objectives, 325 / 351 for three).
 * :func:`sample_preferences` and the three samplers behind it -- the D4MORL preference
-  distributions of the paper's section 4 / Appendix B, as given in the spec's
-  ``d4morl.md`` "Preference distributions": High-H (``"uniform"``), Med-H (``"wide"``) and
+  distributions of the paper's section 4 / Appendix B (``docs/datasets.md``,
+  "Preference distributions"): High-H (``"uniform"``), Med-H (``"wide"``) and
   Low-H (``"narrow"``), each bounded by the achievable preference region ``[lo, hi]``
   (per-objective min / max of the behaviour ensemble's ``w_hat``).
 * :func:`check_preferences` -- validation of user-supplied preferences.
@@ -142,7 +142,7 @@ def sample_uniform(n: int, lo, hi, rng: np.random.Generator,
                    max_candidates: int = DEFAULT_MAX_CANDIDATES) -> np.ndarray:
     """High-H: uniform on the simplex, restricted to the region ``[lo, hi]``.
 
-    Spec ``d4morl.md``, "Preference distributions", High-H: ``k_i ~ Exponential(1)``,
+    ``docs/datasets.md``, "Preference distributions", High-H: ``k_i ~ Exponential(1)``,
     ``w = k / sum(k)`` (uniform on the simplex), rejection-sampled until
     ``lo_i <= w_i <= hi_i`` for every ``i``. Candidates are drawn in vectorised batches.
     Raises ``ValueError`` if the region has no area on the simplex (then rejection can never
@@ -216,7 +216,7 @@ def sample_wide(n: int, lo, hi, rng: np.random.Generator,
                 alpha_max: float = DEFAULT_ALPHA_MAX) -> np.ndarray:
     """Med-H: a Dirichlet draw with random huge concentrations, mapped into the region.
 
-    Spec ``d4morl.md``, "Preference distributions", Med-H: ``alpha_i ~ U(0, alpha_max)``,
+    ``docs/datasets.md``, "Preference distributions", Med-H: ``alpha_i ~ U(0, alpha_max)``,
     ``w ~ Dirichlet(alpha)``, then ``w = w * range + lo`` and ``w = w / sum(w)``, with
     ``range = hi - lo``. With ``alpha_max`` this large ``w`` is nearly
     ``alpha / sum(alpha)``.
@@ -232,7 +232,7 @@ def sample_narrow(n: int, lo, hi, rng: np.random.Generator,
                   alpha_max: float = DEFAULT_ALPHA_MAX) -> np.ndarray:
     """Low-H: as Med-H with ``alpha_i ~ U(alpha_max/3, 2*alpha_max/3)`` and a raised ``lo``.
 
-    Spec ``d4morl.md``, "Preference distributions", Low-H: ``lo`` is raised by
+    ``docs/datasets.md``, "Preference distributions", Low-H: ``lo`` is raised by
     ``range/3`` before the mapping, the range itself unchanged, i.e.
     ``w = w * range + lo + range/3`` and then ``w = w / sum(w)``.
     """

@@ -4,7 +4,7 @@ Paper, Appendix D ("Finding appropriate multi-objective RTG"): a linear regressi
 trajectory preference to its return vector, one output per objective, fitted on the expert
 dataset and used for both qualities; the paper also suggests fitting it "only on the
 best-performing trajectories for respective preferences" (``best_fraction`` here).
-spec/peda.md "Returns-to-go and normalisation" restates both.
+docs/methods.md "RTG regression" restates both.
 
 Collinearity. Preferences lie on the simplex (``sum(w) = 1``), so the design matrix
 ``[w, 1]`` is singular and an unregularised fit of ``G = A w + b`` has no unique solution:

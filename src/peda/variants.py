@@ -1,4 +1,4 @@
-"""Shattered and Narrow variants of a dataset (spec ``d4morl.md``, last section; MODULI 2024).
+"""Shattered and Narrow variants of a dataset (``docs/datasets.md``; MODULI 2024).
 
 Trajectories are ordered by the first component of their preference (a stable sort, ties
 kept in index order). **Shattered** deletes 30 % of them as 3 holes of 10 % each, evenly

@@ -1,6 +1,6 @@
 """A shipped behaviour-policy ensemble: loading, the closest-policy rule and batched acting.
 
-The paper's behaviour policy is a PGMORL ensemble (spec/d4morl.md): many single-objective
+The paper's behaviour policy is a PGMORL ensemble (docs/behavior.md): many single-objective
 PPO policies, each with the mean undiscounted return vector ``G`` it achieves. Collection
 and the behaviour (B) row of the tables only need three things from it, all here:
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from peda.vocab import QUALITIES
 
-#: Spec "Action rule": probability of keeping the expert action (non-Swimmer) or of a
+#: The action rule (docs/datasets.md): probability of keeping the expert action (non-Swimmer) or of a
 #: uniform random action (Swimmer), and the range of the one scalar scale factor.
 P_FIRST_BRANCH = 0.35
 SCALE_LOW, SCALE_HIGH = 0.35, 1.65
@@ -30,7 +30,7 @@ BRANCH_EXPERT, BRANCH_SCALED, BRANCH_RANDOM = 0, 1, 2
 
 
 class ActionRule:
-    """The expert / amateur action rule (spec ``d4morl.md`` "Action rule"; paper App. C).
+    """The expert / amateur action rule (``docs/datasets.md``; paper App. C).
 
     ``rule = ActionRule(env_id, quality)``; ``rule(expert_actions, noise) -> actions``:
 

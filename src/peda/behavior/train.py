@@ -1,4 +1,4 @@
-"""Training a PGMORL-style PPO ensemble for one environment (spec/d4morl.md, first section).
+"""Training a PGMORL-style PPO ensemble for one environment (docs/behavior.md).
 
 For each weight of a grid on the simplex (2 objectives: w1 = 0, 0.2, ..., 1; 3 objectives:
 the step-0.25 lattice, 15 weights) one PPO policy (stable-baselines3, 64-64 tanh MLP,

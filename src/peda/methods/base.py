@@ -1,8 +1,8 @@
 """What every PEDA method shares: the config dataclass, typed ``--set`` overrides, the
 optimiser, and the :class:`Learner` / :class:`Policy` base classes.
 
-Shared hyperparameters are the paper's Appendix E table (spec/peda.md "Shared
-hyperparameters"): batch 64, hidden 512, 3 layers, dropout 0.1, ReLU, AdamW lr 1e-4,
+Shared hyperparameters are the paper's Appendix E table (docs/methods.md, "Architectures
+and settings"): batch 64, hidden 512, 3 layers, dropout 0.1, ReLU, AdamW lr 1e-4,
 weight decay 1e-3, MSE on actions (tanh output scaled to the action range). A family's
 config subclass adds its own fields; the ``paper`` profile is the class defaults plus the
 paper's step table, the ``default`` profile is sized for this project's 2-core CPU budget
@@ -111,7 +111,7 @@ def _parse_value(key: str, text, typ):
         typ = args[0]
     try:
         if typ is bool:
-            # Strict: the authors' parser read "False" as True (spec/peda.md, last section).
+            # Strict: the authors' parser read "False" as True (docs/methods.md).
             low = text.lower()
             if low in _TRUE:
                 return True
@@ -246,7 +246,7 @@ class Policy:
     targets; ``act(obs (B, obs_dim), last_rewards (B, n_obj)) -> actions (B, act_dim)``.
     The target ``g`` is kept normalised (per-objective min-max of the training rewards)
     and decreased by the normalised reward received at every step (paper section 5,
-    spec/peda.md "Returns-to-go"). Subclasses implement :meth:`build_net`,
+    docs/methods.md "Normalisation"). Subclasses implement :meth:`build_net`,
     :meth:`_reset_context` and :meth:`_act` (tensors in, normalised actions out).
     """
 

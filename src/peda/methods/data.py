@@ -1,8 +1,8 @@
 """Training arrays of a dataset, precomputed once: normalised states, actions, rewards,
 full-episode vector returns-to-go, and per-step trajectory bounds for vectorised sampling.
 
-Paper section 5 ("Multi-objective returns-to-go", normalisation) and spec/peda.md
-"Returns-to-go and normalisation":
+Paper section 5 ("Multi-objective returns-to-go", normalisation) and docs/methods.md
+"Normalisation":
 
 * vector RTG ``g_t = sum_{t' >= t} r_t'`` to the end of the episode (not of the
   20-step window, as the authors' code did);

@@ -1,5 +1,5 @@
 """MODT(P) and MODT: the Decision Transformer with vector returns (paper section 5;
-Appendix E and spec/peda.md "Shared hyperparameters").
+Appendix E; docs/methods.md "Architectures and settings").
 
 Tokens per step, in order ``(g*, s*, a*)``, each embedded by one linear layer plus a learned
 timestep embedding (500 entries; no positional embedding), LayerNorm after embedding,
@@ -13,7 +13,7 @@ Training windows are K = 20 consecutive steps starting at a uniformly drawn step
 the episode end and padded on the right; with a causal mask and no positional embedding,
 right padding never reaches a real token, so only the loss is masked. At test time the
 context is the last ``eval_context`` steps (a parameter: the authors' code used 5 while
-training on 20; spec/peda.md, last section).
+training on 20; docs/methods.md).
 """
 
 from __future__ import annotations

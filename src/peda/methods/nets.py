@@ -1,5 +1,5 @@
 """Network building blocks: the ReLU MLP of the BC / RvS / CQL families and the GPT-2 style
-causal transformer block of MODT (paper Appendix E; spec/peda.md "Shared hyperparameters")."""
+causal transformer block of MODT (paper Appendix E; docs/methods.md "Architectures and settings")."""
 
 from __future__ import annotations
 

@@ -2,9 +2,9 @@
 "Multi-objective RvS"; Appendix E: context 1, no warm-up, 200K steps).
 
 One MLP on the current step only: the normalised state, the preference ``w`` (MORvS(P)
-only) and the preference-weighted *average* vector RTG ``w * g_t / (T_max - t)`` (spec
-/peda.md "Returns-to-go": MORvS uses the average over the remaining steps; the model is
-fed the w-weighted RTG), concatenated into one input.
+only) and the preference-weighted *average* vector RTG ``w * g_t / (T_max - t)`` (docs/methods.md
+"Normalisation": MORvS uses the average over the remaining steps; the model is fed the
+w-weighted RTG), concatenated into one input.
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """The paper's result tables, regenerated from ``results/eval`` (paper section 6, Tables 1-4
-and Appendix F; spec ``anchors.md`` for the layout and the per-row scales).
+and Appendix F; ``docs/evaluation.md`` "Tables" for the layout and the per-row scales).
 
 Tables (``{q}`` quality, ``{d}`` preference distribution), each as ``.tex`` (booktabs),
 ``.md`` and ``.csv``:
@@ -8,7 +8,7 @@ Tables (``{q}`` quality, ``{d}`` preference distribution), each as ``.tex`` (boo
   ``B`` first, then the methods in the paper's order, then any other method;
 * ``sp_{q}_{d}`` -- sparsity (lower is better), same layout;
 * ``hv_share_{q}_{d}`` -- each method's hypervolume as a percentage of B's (the figure that
-  carries over between behaviour policies, ``anchors.md``);
+  carries over between behaviour policies, ``docs/evaluation.md``);
 * ``hv_dists`` -- the Med-H / Low-H ablation (paper Table "wide_narrow"), when the
   selection includes ``wide`` or ``narrow``: one row per environment, quality and
   distribution.
@@ -85,7 +85,7 @@ def dataset_label(quality: str, dist: str) -> str:
 
 
 def row_scale(metric: str, env_id: str) -> float:
-    """The paper's per-row scale (``anchors.md``): HV 1e6/1e7/1e10/1e4, sparsity 1e4/1e5/1."""
+    """The paper's per-row scale (``docs/evaluation.md``): HV 1e6/1e7/1e10/1e4, sparsity 1e4/1e5/1."""
     from peda.anchors import HV_SCALE, SPARSITY_SCALE
 
     table = {"hypervolume": HV_SCALE, "sparsity": SPARSITY_SCALE}.get(metric, {})
