@@ -38,6 +38,22 @@ def test_environment_tables_use_the_vocabulary():
     assert MAX_EPISODE_STEPS == HORIZON == vocab.MAX_EPISODE_STEPS
 
 
+def test_per_environment_tables_cover_exactly_the_vocabulary():
+    from peda import anchors
+    from peda.behavior.report import TARGET_SHARE
+    from peda.envs.models import BASE_ASSETS
+    from peda.methods.dt import DTConfig
+
+    envs = set(vocab.ENV_IDS)
+    for name, table in [("HV_SCALE", anchors.HV_SCALE), ("SPARSITY_SCALE", anchors.SPARSITY_SCALE),
+                        ("TARGET_SHARE", TARGET_SHARE), ("BASE_ASSETS", BASE_ASSETS),
+                        ("DTConfig.PAPER_STEPS", DTConfig.PAPER_STEPS)]:
+        assert set(table) == envs, name
+    for q in vocab.QUALITIES:
+        for env in vocab.ENV_IDS:
+            assert anchors.paper_hypervolume(env, q) > 0
+
+
 @pytest.mark.parametrize("parts", [
     ("MO-Hopper-v2", 50000, "expert", "uniform", None),
     ("MO-Ant-v2", 300, "amateur", "narrow", None),

@@ -27,7 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
-from peda.vocab import DIST_LABELS, DISTRIBUTIONS, MAX_EPISODE_STEPS, QUALITIES, parse_dataset_name
+from peda.vocab import (DIST_LABELS, DISTRIBUTIONS, ENV_IDS, MAX_EPISODE_STEPS, QUALITIES,
+                        parse_dataset_name)
 
 GENERATOR_IMPORT = "peda.d4morl_io.import"
 GENERATOR_EXPORT = "peda.d4morl_io.export"
@@ -292,7 +293,8 @@ def add_cli(sub) -> None:
                                    "and write our dataset format.")
     p.add_argument("file", help="e.g. MO-Hopper-v2_50000_expert_uniform.pkl")
     p.add_argument("--out", required=True, help="output .h5")
-    p.add_argument("--env", default=None, help="environment id (default: parsed from the name)")
+    p.add_argument("--env", default=None, choices=ENV_IDS, metavar="ENV",
+                   help="environment id (default: parsed from the name)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_import_cmd)
 

@@ -39,7 +39,7 @@ import numpy as np
 from peda.provenance import provenance, read_json
 # EvaluationError is shared with the result files (bad input or a bad result file).
 from peda.results import EvaluationError, write_result
-from peda.vocab import EVAL_LATTICE_DIVISIONS, QUALITIES
+from peda.vocab import ENV_IDS, EVAL_LATTICE_DIVISIONS, QUALITIES
 
 #: How the episodes of one lattice point are combined (paper text: median).
 AGGREGATES = ("median", "mean")
@@ -428,7 +428,8 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     b = sub.add_parser("evaluate-behavior", help="evaluate the behaviour ensemble (the B row)",
                        description="Evaluate the behaviour ensemble on the preference lattice "
                                    "with the dataset's action rule (the tables' B column).")
-    b.add_argument("--env", required=True, help="environment id, e.g. MO-Hopper-v2")
+    b.add_argument("--env", required=True, choices=ENV_IDS, metavar="ENV",
+                   help=f"environment id: {', '.join(ENV_IDS)}")
     b.add_argument("--quality", required=True, choices=QUALITIES)
     b.add_argument("--behavior-dir", default="data/behavior", help="ensembles root (ROOT/ENV)")
     b.add_argument("--dataset", default=None,
