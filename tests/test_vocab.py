@@ -19,14 +19,33 @@ def test_every_label_table_covers_exactly_its_vocabulary():
     assert vocab.dataset_label("amateur", "narrow") == "Low-H-Amateur"
 
 
+def _enums(node, where="$"):
+    if isinstance(node, dict):
+        if isinstance(node.get("enum"), list):
+            yield where, node["enum"]
+        for k, v in node.items():
+            yield from _enums(v, f"{where}.{k}")
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from _enums(v, f"{where}[{i}]")
+
+
+VOCABULARIES = {"ENV_IDS": vocab.ENV_IDS, "QUALITIES": vocab.QUALITIES,
+                "DISTRIBUTIONS": vocab.DISTRIBUTIONS, "VARIANTS": vocab.VARIANTS}
+
+
 def test_schema_enums_are_the_vocabulary():
-    # The schema is YAML read by Snakemake's validate, so it cannot import the vocabulary.
-    schema = yaml.safe_load((REPO / "workflow/schemas/config.schema.yaml").read_text())
-    ds = schema["properties"]["datasets"]["properties"]
-    assert tuple(schema["$defs"]["env_id"]["enum"]) == vocab.ENV_IDS
-    assert tuple(ds["qualities"]["items"]["enum"]) == vocab.QUALITIES
-    assert tuple(ds["dists"]["items"]["enum"]) == vocab.DISTRIBUTIONS
-    assert tuple(ds["variants"]["items"]["enum"]) == vocab.VARIANTS
+    """A schema is YAML read by Snakemake's validate, so it cannot import the vocabulary:
+    every enum made only of one vocabulary's words must be that whole vocabulary, in order."""
+    schemas = sorted((REPO / "workflow/schemas").glob("*.yaml"))
+    seen = set()
+    for path in schemas:
+        for where, enum in _enums(yaml.safe_load(path.read_text())):
+            for name, words in VOCABULARIES.items():
+                if set(enum) <= set(words):
+                    assert tuple(enum) == words, f"{path.name} {where}: {enum} is not {name}"
+                    seen.add(name)
+    assert seen == set(VOCABULARIES)  # the main schema names every one of them
 
 
 def test_environment_tables_use_the_vocabulary():

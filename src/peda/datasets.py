@@ -17,9 +17,6 @@ from pathlib import Path
 
 import numpy as np
 
-# The vocabulary (qualities, distributions, names) is declared in peda.vocab; re-exported here.
-from peda.vocab import DIST_LABELS, DISTRIBUTIONS, QUALITIES, dataset_name  # noqa: F401
-
 FORMAT_VERSION = 1
 
 #: Per-step fields: name -> (dtype, trailing shape given (obs_dim, act_dim, n_obj)).

@@ -20,8 +20,6 @@ import itertools
 
 import numpy as np
 
-#: The three distributions by their D4MORL names, and the paper's names for them (Section 4).
-from peda.vocab import DIST_LABELS as ENTROPY_NAMES  # noqa: F401
 from peda.vocab import DISTRIBUTIONS
 
 #: Upper bound of the Dirichlet concentrations (the authors' code; the appendix says 1e6).

@@ -86,10 +86,12 @@ def _train(args) -> int:
     """
     from peda.behavior.train import EXTRA_RUNS, BehaviorConfig, BehaviorTrainer, main_trainer
 
-    flags = {f.name: getattr(args, f.name) for f in dataclasses.fields(BehaviorConfig)
-             if f.name != "env_id"}
-    if flags["hidden"] is not None:
-        flags["hidden"] = tuple(flags["hidden"])
+    flags = {}
+    for f in dataclasses.fields(BehaviorConfig):
+        value = getattr(args, f.name, None)
+        # argparse gives a list for nargs="+"; a tuple-typed field keeps its type.
+        flags[f.name] = tuple(value) if isinstance(f.default, tuple) and value else value
+    flags.pop("env_id")
     progress = not args.no_progress
     if args.build_only:
         main_trainer(args.env, args.work_dir, args.out,

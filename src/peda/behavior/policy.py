@@ -18,8 +18,8 @@ import numpy as np
 
 from peda.vocab import QUALITIES
 
-#: The action rule (docs/datasets.md): probability of keeping the expert action (non-Swimmer) or of a
-#: uniform random action (Swimmer), and the range of the one scalar scale factor.
+#: The action rule (docs/datasets.md): probability of keeping the expert action (not
+#: Swimmer) or of a uniform random action (Swimmer), and the range of the one scale factor.
 P_FIRST_BRANCH = 0.35
 SCALE_LOW, SCALE_HIGH = 0.35, 1.65
 #: The environment whose amateur rule replaces the kept-expert branch by random actions.
