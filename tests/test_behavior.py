@@ -119,7 +119,6 @@ def test_ensemble_for_another_env_is_refused(tiny_behavior_root, tmp_path):
 
 def test_tiny_training_run_end_to_end(tmp_path):
     """Seconds of PPO: archive, checkpoints, resume, ensemble, and exact numpy acting."""
-    pytest.importorskip("stable_baselines3")
     from peda.behavior.train import (BehaviorConfig, BehaviorTrainer, ensemble_from_arrays,
                                      policy_arrays)
 
@@ -162,7 +161,6 @@ def test_tiny_training_run_end_to_end(tmp_path):
 
 def test_cross_env_warm_start_picks_best_source_policy(tmp_path, monkeypatch):
     """init_from: every weight starts from the source policy with the best ``w . G`` here."""
-    pytest.importorskip("stable_baselines3")
     from peda.behavior import train as tr
 
     tiny = dict(steps_per_weight=128, round_steps=128, snapshot_every=128, n_envs=2, n_steps=64,
@@ -228,7 +226,6 @@ def test_report_marks_targets_and_draws_the_training_curve(tiny_behavior_root, t
 
 def test_per_env_ppo_settings_reach_the_model(tmp_path):
     """Swimmer's Zoo setting (no reward normalisation, 1 env x 2048) is what PPO gets."""
-    pytest.importorskip("stable_baselines3")
     from peda.behavior.train import BehaviorConfig, BehaviorTrainer
 
     swim = BehaviorTrainer(BehaviorConfig.for_env("MO-Swimmer-v2"), tmp_path / "w", tmp_path / "o")
@@ -280,18 +277,63 @@ def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
     assert cfg.start_weight == tr.ENV_OVERRIDES["MO-Walker2d-v2"]["start_weight"]
 
 
+def test_every_behavior_setting_is_a_train_behavior_flag(monkeypatch, tmp_path):
+    """The flags are derived from BehaviorConfig: each field has one, typed like the field."""
+    import dataclasses
+
+    import peda.behavior.train as tr
+    from peda.behavior.settings import BehaviorConfig
+    from peda.cli import main
+
+    seen = {}
+
+    class Recorder:
+        def __init__(self, cfg, work_dir, out_dir, log=print, run=None):
+            seen["cfg"] = cfg
+
+        def train(self, progress=True, build=True):
+            pass
+
+    monkeypatch.setattr(tr, "BehaviorTrainer", Recorder)
+    monkeypatch.setitem(tr.EXTRA_RUNS, "MO-Swimmer-v2", {})
+    values = {"norm_reward": (["--no-norm-reward"], False),
+              "hidden": (["--hidden", "32", "16"], (32, 16)),
+              "weights": (["--weights", "1,0", "0.5,0.5"], [[1.0, 0.0], [0.5, 0.5]]),
+              "start_weight": (["--start-weight", "0,1"], [0.0, 1.0]),
+              "init_from": (["--init-from", "MO-Hopper-v2"], "MO-Hopper-v2")}
+    argv = ["train-behavior", "--env", "MO-Swimmer-v2", "--no-progress", "--work-dir",
+            str(tmp_path)]
+    expected = {}
+    for f in dataclasses.fields(BehaviorConfig):
+        if f.name == "env_id":
+            continue
+        flag = "--" + f.name.replace("_", "-")
+        if f.name in values:
+            args, value = values[f.name]
+        elif isinstance(f.default, int):
+            value = f.default + 3
+            args = [flag, str(value)]
+        else:
+            assert isinstance(f.default, float), f.name
+            value = f.default + 0.25
+            args = [flag, repr(value)]
+        argv += args
+        expected[f.name] = value
+    assert main(argv) == 0
+    assert {k: getattr(seen["cfg"], k) for k in expected} == expected
+
+
 @pytest.mark.parametrize("bad", ["0.7,0.2", "a,b", "1.5,-0.5"])
 def test_train_behavior_cli_rejects_bad_weights(bad, capsys):
     from peda.cli import main
 
-    with pytest.raises(SystemExit):
-        main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad])
-    assert f"bad weight {bad!r}" in capsys.readouterr().err
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad]) == 2
+    err = capsys.readouterr().err
+    assert f"bad weight {bad!r}" in err and len(err.strip().splitlines()) == 1
 
 
 def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):
     """An env's extra run trains in WORK/ENV@NAME and its archive joins the main run's."""
-    pytest.importorskip("stable_baselines3")
     import peda.behavior.train as tr
     from peda.cli import main
 

@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 
 from peda.cli import main
-from peda.collect import (BRANCH_EXPERT, BRANCH_RANDOM, BRANCH_SCALED, ActionRule, CollectConfig,
-                          collect, rowwise_act, trajectory_streams)
+from peda.behavior.policy import (BRANCH_EXPERT, BRANCH_RANDOM, BRANCH_SCALED, ActionRule,
+                                 rowwise_act)
+from peda.collect import CollectConfig, collect, trajectory_streams
 from peda.datasets import DatasetError, content_hash, load
 from tests.conftest import make_tiny_ensemble
 
@@ -263,8 +264,8 @@ def test_preference_distributions_on_collected_data(tmp_path, hopper_ens):
 
 @pytest.mark.parametrize("args,msg", [
     (["--env", "MO-Foo-v0"], "MO-Foo-v0"),
-    (["--quality", "novice"], "unknown quality"),
-    (["--dist", "flat"], "unknown preference distribution"),
+    (["--quality", "novice"], "argument --quality: invalid choice: 'novice'"),
+    (["--dist", "flat"], "argument --dist: invalid choice: 'flat'"),
     (["--n-traj", "0"], "n_traj must be a positive integer"),
     (["--batch-size", "-1"], "batch_size must be a positive integer"),
 ])

@@ -25,6 +25,8 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from peda import vocab
+
 SCHEMA_PATH = "workflow/schemas/config.schema.yaml"
 METHOD_RULES_DIR = "workflow/rules/methods"
 DEFAULT_CONFIG = "config/config.yaml"
@@ -47,28 +49,28 @@ BENCHMARKS = "logs/benchmarks"
 #: provenance.py and __init__.py are left out on purpose: registering a new stage, or the
 #: sidecar format, must not invalidate every artifact. Patterns with ``*`` may match nothing.
 STAGE_SOURCES = {
-    "train_behavior": ["behavior/*.py", "envs/*.py", "preferences.py"],
+    "train_behavior": ["behavior/train.py", "behavior/vecenv.py", "behavior/ensemble.py",
+                       "behavior/cli.py", "envs/*.py", "preferences.py", "metrics.py",
+                       "vocab.py"],
     "collect": ["collect.py", "datasets.py", "preferences.py", "behavior/ensemble.py",
-                "envs/*.py"],
-    "variant": ["variants.py", "datasets.py"],
-    "dataset_stats": ["report/dataset_stats.py", "datasets.py", "envs/tasks.py"],
-    "fit_rtg": ["rtg.py", "datasets.py"],
-    "train": ["train.py", "datasets.py", "rtg.py", "envs/*.py"],
-    "evaluate": ["evaluate.py", "metrics.py", "preferences.py", "rtg.py", "envs/*.py"],
-    "evaluate_behavior": ["evaluate.py", "collect.py", "metrics.py", "preferences.py",
-                          "datasets.py", "behavior/ensemble.py", "envs/*.py"],
-    "tables": ["report/tables.py", "report/cli.py", "anchors.py", "evaluate.py"],
+                "behavior/policy.py", "envs/*.py", "vocab.py"],
+    "variant": ["variants.py", "datasets.py", "vocab.py"],
+    "dataset_stats": ["report/dataset_stats.py", "datasets.py", "envs/tasks.py", "vocab.py"],
+    "fit_rtg": ["rtg.py", "datasets.py", "vocab.py"],
+    "train": ["train.py", "datasets.py", "rtg.py", "envs/*.py", "vocab.py"],
+    "evaluate": ["evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py",
+                 "envs/*.py", "vocab.py"],
+    "evaluate_behavior": ["evaluate.py", "results.py", "behavior/policy.py", "metrics.py",
+                          "preferences.py", "datasets.py", "behavior/ensemble.py", "envs/*.py",
+                          "vocab.py"],
+    "tables": ["report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py"],
     "plots": ["report/plots.py", "report/tables.py", "report/cli.py", "metrics.py",
-              "evaluate.py"],
+              "results.py", "vocab.py"],
 }
 #: Stages whose jobs also depend on the method's own code (see :meth:`Plan.method_sources`).
 METHOD_STAGES = ("train", "evaluate")
 #: Sources every method shares unless a method rule file claims them.
 METHODS_PACKAGE = "methods"
-
-_DATASET_RE = re.compile(
-    r"^(?P<env>MO-[A-Za-z0-9]+-v\d+)_(?P<n_traj>\d+)_(?P<quality>expert|amateur)_"
-    r"(?P<dist>uniform|wide|narrow)(?:_(?P<variant>shattered|narrow))?$")
 
 
 class ConfigError(ValueError):
@@ -88,8 +90,7 @@ class DatasetId:
 
     @property
     def name(self) -> str:
-        base = f"{self.env}_{self.n_traj}_{self.quality}_{self.dist}"
-        return f"{base}_{self.variant}" if self.variant else base
+        return vocab.dataset_name(self.env, self.n_traj, self.quality, self.dist, self.variant)
 
     @property
     def path(self) -> str:
@@ -104,11 +105,8 @@ class DatasetId:
 
     @classmethod
     def parse(cls, name: str) -> "DatasetId":
-        m = _DATASET_RE.match(name)
-        if m is None:
-            raise ValueError(f"not a D4MORL dataset name: {name!r} "
-                             f"(expected ENV_NTRAJ_QUALITY_DIST[_VARIANT])")
-        return cls(m["env"], int(m["n_traj"]), m["quality"], m["dist"], m["variant"])
+        n = vocab.parse_dataset_name(name)
+        return cls(n.env, n.n_traj, n.quality, n.dist, n.variant)
 
 
 def n_obj(env_id: str) -> int:

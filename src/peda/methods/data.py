@@ -1,8 +1,8 @@
 """Training arrays of a dataset, precomputed once: normalised states, actions, rewards,
 full-episode vector returns-to-go, and per-step trajectory bounds for vectorised sampling.
 
-Paper section 5 ("Multi-objective returns-to-go", normalisation) and spec/peda.md
-"Returns-to-go and normalisation":
+Paper section 5 ("Multi-objective returns-to-go", normalisation) and docs/methods.md
+"Normalisation":
 
 * vector RTG ``g_t = sum_{t' >= t} r_t'`` to the end of the episode (not of the
   20-step window, as the authors' code did);
@@ -24,8 +24,10 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-#: Episode horizon of every D4MORL environment (TimeLimit 500).
-HORIZON = 500
+from peda.vocab import MAX_EPISODE_STEPS
+
+#: Episode horizon of every D4MORL environment (the episode limit of peda.vocab).
+HORIZON = MAX_EPISODE_STEPS
 _STD_EPS = 1e-6
 _RANGE_EPS = 1e-8
 
