@@ -280,13 +280,42 @@ def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
     assert cfg.start_weight == tr.ENV_OVERRIDES["MO-Walker2d-v2"]["start_weight"]
 
 
-@pytest.mark.parametrize("bad", ["0.7,0.2", "a,b", "1.5,-0.5"])
-def test_train_behavior_cli_rejects_bad_weights(bad, capsys):
+@pytest.mark.parametrize("bad", ["0.7,0.2", "a,b", "1.5,-0.5", "nan,0.5", "inf,-inf", "0.5,nan"])
+def test_train_behavior_cli_rejects_bad_weights(bad, capsys, tmp_path):
     from peda.cli import main
 
-    with pytest.raises(SystemExit):
-        main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad])
-    assert f"bad weight {bad!r}" in capsys.readouterr().err
+    work = tmp_path / "work"
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad,
+                 "--work-dir", str(work), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert f"bad weight {bad!r}" in err and len(err.strip().splitlines()) == 1
+    assert not work.exists() and not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("flag,value,msg", [
+    ("--steps-per-weight", "-5", "--steps-per-weight must be a positive integer"),
+    ("--steps-per-weight", "0", "--steps-per-weight must be a positive integer"),
+    ("--n-envs", "0", "--n-envs must be a positive integer"),
+    ("--batch-size", "-1", "--batch-size must be a positive integer"),
+    ("--seed", "-1", "--seed must be a non-negative integer"),
+    ("--gamma", "nan", "--gamma must be in (0, 1]"),
+    ("--gamma", "1.5", "--gamma must be in (0, 1]"),
+    ("--learning-rate", "inf", "--learning-rate must be a positive number"),
+    ("--learning-rate", "-1e-3", "--learning-rate must be a positive number"),
+    ("--log-std-init", "nan", "--log-std-init must be a number"),
+    ("--weights", "0.2,0.3,0.5", "weights of shape (1, 3) do not fit"),
+    ("--run", "nosuch", "has no extra training run 'nosuch'"),
+])
+def test_train_behavior_cli_checks_flags_before_any_work(flag, value, msg, capsys, tmp_path):
+    """A bad flag is one line, exit 2, and no work or output directory is created."""
+    from peda.cli import main
+
+    work, out = tmp_path / "work", tmp_path / "out"
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", f"{flag}={value}", "--work-dir",
+                 str(work), "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert msg in err and len(err.strip().splitlines()) == 1, err
+    assert not work.exists() and not out.exists()
 
 
 def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):

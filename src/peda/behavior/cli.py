@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 
 
 def add_cli(sub: argparse._SubParsersAction) -> None:
@@ -29,7 +30,7 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--norm-reward", action=argparse.BooleanOptionalAction, default=None,
                    help="scale rewards by the running return std (default: on, except where "
                         "the env's settings say otherwise)")
-    p.add_argument("--weights", nargs="+", type=_weight, default=None, metavar="W1,W2[,W3]",
+    p.add_argument("--weights", nargs="+", default=None, metavar="W1,W2[,W3]",
                    help="train these preference weights instead of the env's PGMORL grid")
     p.add_argument("--max-policies", type=int, default=None)
     p.add_argument("--eval-episodes", type=int, default=None)
@@ -57,10 +58,40 @@ def _weight(text: str) -> list[float]:
     try:
         w = [float(x) for x in text.split(",")]
     except ValueError:
-        raise argparse.ArgumentTypeError(f"bad weight {text!r}: expected numbers like 0.8,0.2")
-    if min(w) < 0 or abs(sum(w) - 1.0) > 1e-6:
-        raise argparse.ArgumentTypeError(f"bad weight {text!r}: entries must be >= 0 and sum to 1")
+        raise ValueError(f"bad weight {text!r}: expected numbers like 0.8,0.2") from None
+    if not all(math.isfinite(x) for x in w) or min(w) < 0 or abs(sum(w) - 1.0) > 1e-6:
+        raise ValueError(f"bad weight {text!r}: entries must be finite, >= 0 and sum to 1")
     return w
+
+
+#: Flag -> (test, what it must be); checked before any work starts, so a bad value is one
+#: line and leaves no work directory behind (docs/faults.md).
+_POSITIVE_INT = (lambda v: v > 0, "a positive integer")
+_FLAG_RULES = {
+    "steps_per_weight": _POSITIVE_INT, "snapshot_every": _POSITIVE_INT,
+    "round_steps": _POSITIVE_INT, "n_envs": _POSITIVE_INT, "n_steps": _POSITIVE_INT,
+    "batch_size": _POSITIVE_INT, "n_epochs": _POSITIVE_INT, "max_policies": _POSITIVE_INT,
+    "eval_episodes": _POSITIVE_INT,
+    "seed": (lambda v: v >= 0, "a non-negative integer"),
+    "gamma": (lambda v: 0 < v <= 1, "in (0, 1]"),
+    "learning_rate": (lambda v: v > 0, "a positive number"),
+    "clip_range": (lambda v: v > 0, "a positive number"),
+    "max_grad_norm": (lambda v: v > 0, "a positive number"),
+    "ent_coef": (lambda v: v >= 0, "a non-negative number"),
+    "vf_coef": (lambda v: v >= 0, "a non-negative number"),
+    "log_std_init": (lambda v: True, "a number"),
+}
+
+
+def check_flags(flags: dict) -> None:
+    """Raise ``ValueError`` naming the first flag whose value cannot train (NaN and
+    infinities included); ``None`` means "the env's default" and is not checked."""
+    for name, (ok, what) in _FLAG_RULES.items():
+        v = flags.get(name)
+        if v is None:
+            continue
+        if isinstance(v, float) and not math.isfinite(v) or not ok(v):
+            raise ValueError(f"--{name.replace('_', '-')} must be {what}, got {v!r}")
 
 
 def _train(args) -> int:
@@ -77,8 +108,12 @@ def _train(args) -> int:
         n_envs=args.n_envs, n_steps=args.n_steps, batch_size=args.batch_size, gamma=args.gamma,
         norm_reward=args.norm_reward, n_epochs=args.n_epochs, learning_rate=args.learning_rate,
         clip_range=args.clip_range, ent_coef=args.ent_coef, max_grad_norm=args.max_grad_norm,
-        vf_coef=args.vf_coef, log_std_init=args.log_std_init, weights=args.weights,
+        vf_coef=args.vf_coef, log_std_init=args.log_std_init,
+        weights=None if args.weights is None else [_weight(w) for w in args.weights],
         max_policies=args.max_policies, eval_episodes=args.eval_episodes, seed=args.seed)
+    check_flags(flags)
+    if not args.build_only:  # the env, --run and the weights' shape, before any work starts
+        BehaviorConfig.for_env(args.env, run=args.run, **flags).weight_grid()
     progress = not args.no_progress
     if args.build_only:
         main_trainer(args.env, args.work_dir, args.out,
@@ -114,17 +149,13 @@ def main(argv=None) -> int:
     Long training jobs use this entry point so they do not import (or depend on) any other
     stage's module.
     """
-    import sys
+    from peda.cli import run_stage
 
     parser = argparse.ArgumentParser(prog="python -m peda.behavior.cli")
     sub = parser.add_subparsers(dest="command", required=True)
     add_cli(sub)
     args = parser.parse_args(argv)
-    try:
-        return int(args.func(args) or 0)
-    except (ValueError, FileNotFoundError, KeyError) as e:
-        print(f"{args.command}: error: {e}", file=sys.stderr)
-        return 2
+    return run_stage(args, args.command)
 
 
 if __name__ == "__main__":
