@@ -32,7 +32,7 @@ def make(path, env_id, quality, dist, lengths, n_obj=2, seed=0, obs_dim=11, act_
                  starts, np.zeros(len(L), np.int64), np.arange(len(L)),
                  rng.normal(size=(len(L), obs_dim)).astype(np.float32),
                  {"env_id": env_id, "quality": quality, "dist": dist, "variant": variant,
-                  "name": path.stem, "content_hash": f"hash-{path.stem}"})
+                  "name": path.stem})
     save(ds, path)
     return ds
 

@@ -127,7 +127,8 @@ def test_cli_fit_rtg_writes_coefficients_r2_and_the_data_hash(tmp_path, capsys):
     out = tmp_path / "rtg" / "r.json"
     assert main(["fit-rtg", "--dataset", str(path), "--out", str(out)]) == 0
     d = json.loads(out.read_text())
-    assert d["data_hash"] == sha256_file(path)  # synthetic data carry no content_hash
+    # the recorded content hash of the arrays (datasets.save records it), not the file's bytes
+    assert d["data_hash"] == datasets.content_hash(ds) != sha256_file(path)
     assert d["n_used"] == 40 and len(d["r2"]) == 2 and len(d["coef"]) == 2
     assert "provenance" in d
     reg = RTGRegressor.load(out)

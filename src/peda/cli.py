@@ -30,6 +30,85 @@ class CLIError(Exception):
     """A user error: printed as one line, exit status 2."""
 
 
+class Interrupted(KeyboardInterrupt):
+    """SIGTERM or SIGINT during a stage. A ``KeyboardInterrupt``, so ``except Exception``
+    does not swallow it and every ``finally`` / atomic writer on the way out cleans up."""
+
+    def __init__(self, signum: int):
+        import signal
+
+        super().__init__(f"signal {signum}")
+        self.signum = signum
+        self.signame = signal.Signals(signum).name
+
+
+def _on_signal(signum, frame):
+    import signal
+
+    # A second signal while the first one unwinds ends the process at once (the default
+    # action), instead of a traceback from inside the cleanup.
+    for s in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(s, signal.SIG_DFL)
+    raise Interrupted(signum)
+
+
+def import_failure(e: BaseException, file: str) -> str:
+    """One line for a module that failed to import: the file at fault, the error, the line.
+
+    A syntax error names the file that holds it (which may be a helper the module
+    imports); any other error names the module's file and the deepest frame's line.
+    """
+    if isinstance(e, SyntaxError):
+        return (f"{e.filename or file}, line {e.lineno}: {type(e).__name__}: "
+                f"{e.msg}")
+    import traceback
+
+    frames = traceback.extract_tb(e.__traceback__)
+    where = file
+    if frames:
+        last = frames[-1]
+        where = (f"{file}, line {last.lineno}" if last.filename == file
+                 else f"{file} (via {last.filename}, line {last.lineno})")
+    return f"{where}: {type(e).__name__}: {e}".replace("\n", " ")
+
+
+def run_stage(args, prog: str) -> int:
+    """Run ``args.func(args)`` as a stage: user errors and signals end it in one line.
+
+    User errors (:class:`CLIError`, ``FileNotFoundError``, ``ValueError``, ``KeyError``)
+    exit with status 2. SIGTERM (how Snakemake, DVC and SLURM stop a job) and SIGINT
+    (Ctrl-C) unwind the stage, so its temporary files are removed, then exit with
+    ``128 + signal`` (docs/faults.md).
+    """
+    import signal
+    import threading
+
+    previous = {}
+    if threading.current_thread() is threading.main_thread():  # signal.signal's requirement
+        previous = {s: signal.signal(s, _on_signal) for s in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        return int(args.func(args) or 0)
+    except (CLIError, FileNotFoundError, ValueError, KeyError) as e:
+        # Expected user errors: one clear line, no traceback.
+        msg = e.args[0] if isinstance(e, KeyError) and e.args else e
+        print(f"{prog}: error: {msg}", file=sys.stderr)
+        return 2
+    except (SyntaxError, ImportError) as e:
+        # Broken or missing code, not bad input: one line naming the file, status 1.
+        print(f"{prog}: error: cannot import {import_failure(e, getattr(e, 'name', None) or '?')}",
+              file=sys.stderr)
+        return 1
+    except KeyboardInterrupt as e:
+        signum = getattr(e, "signum", signal.SIGINT)
+        name = getattr(e, "signame", "SIGINT")
+        print(f"{prog}: interrupted by {name}; stopped before finishing, no unfinished output "
+              f"left", file=sys.stderr)
+        return 128 + int(signum)
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
 def build_parser() -> argparse.ArgumentParser:
     from peda import __version__
 
@@ -45,13 +124,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    try:
-        return int(args.func(args) or 0)
-    except (CLIError, FileNotFoundError, ValueError, KeyError) as e:
-        # Expected user errors: one clear line, no traceback.
-        msg = e.args[0] if isinstance(e, KeyError) and e.args else e
-        print(f"peda {args.command}: error: {msg}", file=sys.stderr)
-        return 2
+    return run_stage(args, f"peda {args.command}")
 
 
 if __name__ == "__main__":

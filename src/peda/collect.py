@@ -318,8 +318,7 @@ def collect(cfg: CollectConfig, out: str | Path, progress: bool = True,
                 bar.set_postfix(steps_per_s=f"{total_steps / (time.perf_counter() - t0):.0f}",
                                 refresh=False)
         _flush(writer, pending, prefs, policy_ids, reset_seeds)
-        elapsed = time.perf_counter() - t0
-        meta = _meta(cfg, ens, writer, stats, elapsed, command)
+        meta = _meta(cfg, ens, writer, stats, command)
         path = writer.close(meta)
     return path
 
@@ -339,8 +338,7 @@ def _flush(writer: DatasetWriter, trajs: list[dict], prefs, policy_ids, reset_se
     writer.append(batch)
 
 
-def _meta(cfg: CollectConfig, ens, writer: DatasetWriter, stats: dict, elapsed: float,
-          command) -> dict:
+def _meta(cfg: CollectConfig, ens, writer: DatasetWriter, stats: dict, command) -> dict:
     from peda.provenance import provenance
 
     config = dataclasses.asdict(cfg)
@@ -361,8 +359,9 @@ def _meta(cfg: CollectConfig, ens, writer: DatasetWriter, stats: dict, elapsed: 
         "behavior": {"policies_sha256": ens.meta.get("policies_sha256"),
                      "n_policies": ens.n_policies, "region_lo": lo.tolist(),
                      "region_hi": hi.tolist()},
-        "collection_seconds": round(elapsed, 3),
-        "provenance": provenance(command, config=config),
+        # No time or host: a re-collection gives the same bytes, so nothing downstream
+        # reruns (the time goes to the log, see _collect_cmd).
+        "provenance": provenance(command, config=config, run_specific=False),
     }
 
 
@@ -387,22 +386,23 @@ def add_cli(sub) -> None:
 
 
 def _collect_cmd(args) -> int:
-    import signal
+    import socket
     import sys
 
     from peda.behavior.ensemble import EnsembleError
     from peda.cli import CLIError
 
-    def _term(signum, frame):  # Snakemake/DVC stop a job with SIGTERM: clean up the temp file
-        raise KeyboardInterrupt(f"signal {signum}")
-
-    signal.signal(signal.SIGTERM, _term)
     cfg = CollectConfig(args.env, args.quality, args.dist, args.n_traj, args.seed,
                         batch_size=args.batch_size, alpha_max=args.alpha_max,
                         behavior_dir=args.behavior_dir)
+    t0 = time.perf_counter()
     try:
         path = collect(cfg, args.out, progress=not args.no_progress, command=sys.argv)
     except EnsembleError as e:
         raise CLIError(str(e)) from None
+    # The run's time and host are kept out of the file (byte-stable re-collection); the
+    # log records them.
+    print(f"collected in {time.perf_counter() - t0:.1f} s on {socket.gethostname()} at "
+          f"{time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())}", file=sys.stderr)
     print(path)
     return 0

@@ -5,7 +5,10 @@ One HDF5 file per dataset, named like D4MORL: ``{env}_{n_traj}_{quality}_{dist}.
 back to back; per-trajectory arrays give each trajectory's ``start`` offset and ``length``.
 
 ``load(path)`` validates shapes, dtypes, finiteness and the consistency of offsets,
-returns and preferences, and names the trajectory and field of any violation.
+returns and preferences, names the trajectory and field of any violation, and checks the
+arrays against the ``content_hash`` their writer recorded (a file edited after it was
+written is refused, naming the file). :func:`verify_file` does the same checks reading the
+file in bounded pieces, for readers that otherwise need only a few small fields.
 """
 
 from __future__ import annotations
@@ -208,29 +211,40 @@ def validate_arrays(a: dict[str, np.ndarray], source: str) -> None:
 
 
 def save(ds: Dataset, path: str | os.PathLike, compression: str | None = "gzip") -> Path:
-    """Write ``ds`` to an HDF5 file atomically (temporary file, then rename)."""
+    """Write ``ds`` to an HDF5 file atomically (temporary file, then rename).
+
+    ``meta["content_hash"]`` is set to the hash of the arrays written (whatever ``ds.meta``
+    said), so :func:`load` can check the file later.
+    """
     import h5py
 
     ds.validate(str(path))
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
+    meta = {**ds.meta, "content_hash": content_hash(ds)}
     try:
         with h5py.File(tmp, "w") as f:
-            f.attrs["format"] = "peda-d4morl"
-            f.attrs["format_version"] = FORMAT_VERSION
-            f.attrs["env_id"] = ds.env_id
-            f.attrs["meta"] = json.dumps(ds.meta, sort_keys=True, default=_json_default)
+            _write_attrs(f, ds.env_id, meta)
             for name, arr in ds.arrays().items():
                 kw = {}
                 if compression and arr.size > 1024:
                     kw = {"compression": compression, "compression_opts": 4, "shuffle": True}
-                f.create_dataset(name, data=arr, **kw)
+                f.create_dataset(name, data=arr, track_times=False, **kw)
         os.replace(tmp, path)
     finally:
         if tmp.exists():
             tmp.unlink()
     return path
+
+
+def _write_attrs(f, env_id: str, meta: dict) -> None:
+    # Only deterministic content: no HDF5 object timestamps (``track_times=False`` on every
+    # dataset), so the same arrays and metadata give the same bytes.
+    f.attrs["format"] = "peda-d4morl"
+    f.attrs["format_version"] = FORMAT_VERSION
+    f.attrs["env_id"] = env_id
+    f.attrs["meta"] = json.dumps(meta, sort_keys=True, default=_json_default)
 
 
 def _json_default(o):
@@ -241,11 +255,14 @@ def _json_default(o):
     raise TypeError(type(o).__name__)
 
 
-def read_fields(path: str | os.PathLike, fields) -> tuple[str, dict, dict[str, np.ndarray]]:
-    """``(env_id, meta, {field: array})`` for some fields of a dataset file, unvalidated.
+def read_fields(path: str | os.PathLike, fields,
+                check_finite: bool = True) -> tuple[str, dict, dict[str, np.ndarray]]:
+    """``(env_id, meta, {field: array})`` for some fields of a dataset file.
 
     For readers that need only the small per-trajectory arrays (``returns``, ``lengths``,
-    ...) of a file whose step arrays may be gigabytes; errors name the file and field.
+    ...) of a file whose step arrays may be gigabytes; errors name the file and field. Only
+    finiteness of the fields read is checked (``check_finite``); :func:`load` and
+    :func:`verify_file` check the whole file.
     """
     import h5py
 
@@ -263,6 +280,11 @@ def read_fields(path: str | os.PathLike, fields) -> tuple[str, dict, dict[str, n
                 if name not in f:
                     raise DatasetError(f"{path}: field {name!r} is missing")
                 arrays[name] = f[name][()]
+                if check_finite and arrays[name].dtype.kind == "f" and arrays[name].size \
+                        and not np.isfinite(arrays[name]).all():
+                    bad = ~np.isfinite(arrays[name]).reshape(arrays[name].shape[0], -1).all(axis=1)
+                    raise DatasetError(f"{path}: field {name!r} is not finite (row "
+                                       f"{int(np.flatnonzero(bad)[0])})")
     except DatasetError:
         raise
     except (OSError, KeyError, ValueError) as e:
@@ -271,11 +293,73 @@ def read_fields(path: str | os.PathLike, fields) -> tuple[str, dict, dict[str, n
 
 
 def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
-    """Load and (by default) validate a dataset file; errors name the file and field."""
-    env_id, meta, arrays = read_fields(path, (*STEP_FIELDS, *TRAJ_FIELDS))
+    """Load and (by default) validate a dataset file; errors name the file and field.
+
+    Validation includes the content hash: arrays that do not hash to the recorded
+    ``meta["content_hash"]`` (a file changed after it was written) are refused.
+    """
+    # validate_arrays checks finiteness itself, naming the trajectory and step.
+    env_id, meta, arrays = read_fields(path, (*STEP_FIELDS, *TRAJ_FIELDS), check_finite=False)
     if validate:
         validate_arrays(arrays, str(path))
+        check_content_hash(path, meta, content_hash(arrays))
     return Dataset(env_id=env_id, meta=meta, **arrays)
+
+
+def check_content_hash(path, meta: dict, actual: str) -> None:
+    """Refuse a file whose arrays do not hash to the ``content_hash`` its writer recorded."""
+    recorded = meta.get("content_hash")
+    if recorded is None:
+        raise DatasetError(f"{path}: no content_hash in the file's metadata; it was not written "
+                           f"by peda (re-create it with peda collect / import-d4morl)")
+    if recorded != actual:
+        raise DatasetError(f"{path}: content hash mismatch (recorded {str(recorded)[:12]}..., "
+                           f"arrays hash to {actual[:12]}...): the file was changed after it "
+                           f"was written")
+
+
+def verify_file(path: str | os.PathLike, rows_per_read: int = 1 << 20) -> dict:
+    """Check a whole dataset file without holding its step arrays in memory.
+
+    Reads every field in pieces of ``rows_per_read`` rows, checks each float field is finite
+    and the arrays hash to the recorded ``content_hash``; returns the file's metadata. For
+    readers such as ``peda dataset-stats`` that use only small per-trajectory fields but must
+    not accept a file :func:`load` would refuse.
+    """
+    import h5py
+
+    env_id, meta, small = read_fields(path, ("lengths", "starts"))
+    hasher = ContentHasher()
+    try:
+        with h5py.File(path, "r") as f:
+            for name in ALL_FIELDS:
+                if name not in f:
+                    raise DatasetError(f"{path}: field {name!r} is missing")
+                d = f[name]
+                if d.dtype != np.dtype({**STEP_FIELDS, **TRAJ_FIELDS}[name]):
+                    raise DatasetError(f"{path}: field {name!r} has dtype {d.dtype}")
+                for r0 in range(0, max(d.shape[0], 1), rows_per_read):
+                    piece = d[r0:r0 + rows_per_read]
+                    if piece.dtype.kind == "f":
+                        bad = ~np.isfinite(piece).reshape(piece.shape[0], -1).all(axis=1)
+                        if bad.any():
+                            raise DatasetError(f"{path}: {_where(name, r0 + int(np.flatnonzero(bad)[0]), small)}"
+                                               f"field {name!r} is not finite")
+                    hasher.update(name, piece)
+    except DatasetError:
+        raise
+    except (OSError, KeyError, ValueError) as e:
+        raise DatasetError(f"corrupt dataset file {path}: {e}") from None
+    check_content_hash(path, meta, hasher.hexdigest())
+    return meta
+
+
+def _where(name: str, row: int, small: dict) -> str:
+    """``trajectory i: `` (and the step) of a row of field ``name``."""
+    if name not in STEP_FIELDS:
+        return f"trajectory {row}: "
+    i = int(np.searchsorted(small["starts"], row, side="right")) - 1
+    return f"trajectory {i}: step {row - int(small['starts'][i])}: "
 
 
 # --- content hash and streaming writer (collection stage, issue 4) -------------------------
@@ -375,7 +459,7 @@ class DatasetWriter:
             self._f.create_dataset(name, shape=(0, *trailing[name]),
                                    maxshape=(None, *trailing[name]),
                                    dtype=np.dtype({**STEP_FIELDS, **TRAJ_FIELDS}[name]),
-                                   chunks=(rows, *trailing[name]), **kw)
+                                   chunks=(rows, *trailing[name]), track_times=False, **kw)
 
     def append(self, batch: dict[str, np.ndarray]) -> None:
         """Append complete trajectories (see the class docstring)."""
@@ -408,10 +492,7 @@ class DatasetWriter:
         meta = dict(meta or {})
         meta["content_hash"] = self.content_hash
         try:
-            self._f.attrs["format"] = "peda-d4morl"
-            self._f.attrs["format_version"] = FORMAT_VERSION
-            self._f.attrs["env_id"] = self.env_id
-            self._f.attrs["meta"] = json.dumps(meta, sort_keys=True, default=_json_default)
+            _write_attrs(self._f, self.env_id, meta)
             self._f.close()
             os.replace(self.tmp, self.path)
         except BaseException:

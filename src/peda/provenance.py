@@ -105,8 +105,13 @@ def code_version() -> dict:
 
 
 def provenance(command: list[str] | None = None, inputs: dict | None = None,
-               config: dict | None = None, **extra) -> dict:
-    """A provenance record: command line, input hashes, config slice, code, machine."""
+               config: dict | None = None, run_specific: bool = True, **extra) -> dict:
+    """A provenance record: command line, input hashes, config slice, code, machine.
+
+    ``run_specific=False`` leaves out the time and host name, for records stored inside an
+    artifact whose bytes must not change when it is made again from the same inputs (a
+    re-collected dataset, docs/faults.md).
+    """
     import numpy as np
 
     record = {
@@ -118,6 +123,8 @@ def provenance(command: list[str] | None = None, inputs: dict | None = None,
         "platform": platform.platform(),
         "host": socket.gethostname(),
     }
+    if not run_specific:
+        del record["created_utc"], record["host"]
     try:
         import torch
 

@@ -15,6 +15,9 @@ from dataclasses import dataclass, field
 
 #: name -> :class:`MethodSpec`; use :func:`get_method` (it discovers first).
 METHODS: dict[str, "MethodSpec"] = {}
+#: Modules of the package that failed to import: module name -> one-line reason naming the
+#: file. Their methods are missing; every other method still works (docs/faults.md).
+BROKEN: dict[str, str] = {}
 _discovered = False
 
 
@@ -62,15 +65,35 @@ def register(name: str, display: str, config_cls: type, learner_cls: type, polic
 
 def discover(refresh: bool = False) -> dict[str, MethodSpec]:
     """Import every module of the package (and of any directory added to its
-    ``__path__``) so their :func:`register` calls run."""
+    ``__path__``) so their :func:`register` calls run.
+
+    A module that fails to import (a syntax error, a missing dependency, an exception at
+    import time) is skipped with one warning line on stderr naming its file, and recorded
+    in :data:`BROKEN`; the other modules' methods stay usable.
+    """
     global _discovered
     if _discovered and not refresh:
         return METHODS
-    import peda.methods as pkg
+    import sys
 
+    import peda.methods as pkg
+    from peda.cli import import_failure
+
+    BROKEN.clear()
+    warned = set()  # one line per fault, also when several modules share it
     for info in pkgutil.iter_modules(pkg.__path__):
-        if not info.name.startswith("_"):
-            importlib.import_module(f"{pkg.__name__}.{info.name}")
+        if info.name.startswith("_"):
+            continue
+        module = f"{pkg.__name__}.{info.name}"
+        try:
+            importlib.import_module(module)
+        except Exception as e:  # noqa: BLE001 - any import failure is reported, not raised
+            origin = getattr(info.module_finder, "path", "")
+            reason = import_failure(e, f"{origin}/{info.name}.py" if origin else module)
+            if reason not in warned:
+                print(f"peda: warning: method module skipped: {reason}", file=sys.stderr)
+                warned.add(reason)
+            BROKEN[module] = reason
     _discovered = True
     return METHODS
 
@@ -80,5 +103,6 @@ def get_method(name: str) -> MethodSpec:
     try:
         return METHODS[name]
     except KeyError:
+        broken = "".join(f"; not importable: {r}" for r in dict.fromkeys(BROKEN.values()))
         raise ValueError(f"unknown method {name!r}; known methods: "
-                         f"{', '.join(sorted(METHODS))}") from None
+                         f"{', '.join(sorted(METHODS))}{broken}") from None

@@ -1,0 +1,256 @@
+"""Fault injection: tampered and non-finite datasets, signals, broken method modules and
+re-collection (docs/faults.md lists every fault tried and what the user sees)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from peda import datasets as D
+from peda.cli import main
+from tests.conftest import make_tiny_ensemble
+from tests.test_methods import synthetic_dataset, tiny
+
+HOPPER = "MO-Hopper-v2"
+SRC = Path(__file__).resolve().parents[1] / "src"
+
+
+def _one_line(err: str) -> str:
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    return lines[0]
+
+
+@pytest.fixture
+def dataset(tmp_path):
+    ds = synthetic_dataset(HOPPER, n_traj=20, T=30, seed=2)
+    return D.save(ds, tmp_path / "data" / f"{HOPPER}_20_expert_uniform.h5")
+
+
+def _edit(path, field, index, value, rehash=False):
+    """Change one value of ``field`` in place; ``rehash`` also records the new content hash,
+    so only the value itself (not the hash check) can catch it."""
+    with h5py.File(path, "r+") as f:
+        d = f[field]
+        a = d[()]
+        a[index] = value
+        d[...] = a
+    if rehash:
+        _, meta, arrays = D.read_fields(path, D.ALL_FIELDS, check_finite=False)
+        meta["content_hash"] = D.content_hash(arrays)
+        with h5py.File(path, "r+") as f:
+            f.attrs["meta"] = json.dumps(meta, sort_keys=True)
+
+
+def _stage_argv(stage: str, dataset: Path, out: Path) -> list[str]:
+    return {
+        "fit-rtg": ["fit-rtg", "--dataset", str(dataset), "--out", str(out / "rtg.json")],
+        "dataset-stats": ["dataset-stats", "--datasets", str(dataset), "--out-dir", str(out)],
+        "variant": ["variant", "--kind", "narrow", "--dataset", str(dataset), "--out",
+                    str(out / "v.h5")],
+        "export-d4morl": ["export-d4morl", str(dataset), "--out", str(out / "d.pkl")],
+        "train": ["train", "--method", "bc_p", "--dataset", str(dataset), "--out",
+                  str(out / "model"), "--device", "cpu", "--threads", "1", "--no-progress",
+                  *[a for k, v in tiny("bc_p", 2).items() for a in ("--set", f"{k}={v}")]],
+    }[stage]
+
+
+STAGES = ["fit-rtg", "dataset-stats", "variant", "export-d4morl", "train"]
+
+
+# --- content hash and non-finite values --------------------------------------------------
+
+def test_save_records_the_hash_of_what_it_writes(tmp_path):
+    ds = synthetic_dataset(HOPPER, n_traj=5, T=10)
+    ds.meta["content_hash"] = "stale"
+    path = D.save(ds, tmp_path / "d.h5")
+    assert D.load(path).meta["content_hash"] == D.content_hash(ds)
+    assert D.verify_file(path)["content_hash"] == D.content_hash(ds)
+
+
+def test_load_refuses_a_file_changed_after_it_was_written(dataset):
+    _edit(dataset, "actions", (3, 1), 0.123)  # a valid, finite value: only the hash sees it
+    with pytest.raises(D.DatasetError, match="content hash mismatch") as e:
+        D.load(dataset)
+    assert str(dataset) in str(e.value) and "\n" not in str(e.value)
+    with pytest.raises(D.DatasetError, match="content hash mismatch"):
+        D.verify_file(dataset, rows_per_read=7)  # streamed in pieces: same hash, same refusal
+
+
+def test_load_refuses_a_file_without_a_content_hash(dataset):
+    with h5py.File(dataset, "r+") as f:
+        meta = json.loads(f.attrs["meta"])
+        del meta["content_hash"]
+        f.attrs["meta"] = json.dumps(meta)
+    with pytest.raises(D.DatasetError, match="no content_hash"):
+        D.load(dataset)
+
+
+@pytest.mark.parametrize("stage", STAGES)
+def test_every_stage_refuses_a_tampered_dataset(stage, dataset, tmp_path, capsys):
+    _edit(dataset, "actions", (3, 1), 0.123)
+    out = tmp_path / "out"
+    assert main(_stage_argv(stage, dataset, out)) == 2
+    line = _one_line(capsys.readouterr().err)
+    assert "content hash mismatch" in line and str(dataset) in line
+    assert not out.exists() or not any(out.rglob("*"))
+
+
+@pytest.mark.parametrize("stage", STAGES)
+@pytest.mark.parametrize("field,index,value", [
+    ("observations", (4, 2), np.nan), ("actions", (7, 0), np.inf),
+    ("final_observations", (1, 0), -np.inf)])
+def test_every_stage_refuses_non_finite_values(stage, field, index, value, dataset, tmp_path,
+                                               capsys):
+    """Even with a matching content hash (a file written by other software)."""
+    _edit(dataset, field, index, value, rehash=True)
+    out = tmp_path / "out"
+    assert main(_stage_argv(stage, dataset, out)) == 2
+    line = _one_line(capsys.readouterr().err)
+    assert f"field {field!r} is not finite" in line and str(dataset) in line
+    assert not out.exists() or not any(out.rglob("*"))
+
+
+def test_partial_readers_refuse_non_finite_fields(dataset):
+    _edit(dataset, "returns", (2, 1), np.nan, rehash=True)
+    with pytest.raises(D.DatasetError, match="field 'returns' is not finite"):
+        D.read_fields(dataset, ("returns", "preferences"))
+
+
+# --- signals -----------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def behavior_root(tmp_path_factory):
+    root = tmp_path_factory.mktemp("behavior")
+    make_tiny_ensemble(HOPPER, 3, seed=0, episodes=1).save(root / HOPPER)
+    return root
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_signal_ends_collect_in_one_line_and_leaves_no_file(signum, behavior_root, tmp_path):
+    root = behavior_root
+    out_dir = tmp_path / "d4morl"
+    out = out_dir / f"{HOPPER}_100000_amateur_uniform.h5"
+    env = {**os.environ, "PYTHONPATH": str(SRC), "OMP_NUM_THREADS": "1"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "peda", "collect", "--env", HOPPER, "--quality", "amateur",
+         "--dist", "uniform", "--n-traj", "100000", "--seed", "0", "--out", str(out),
+         "--behavior-dir", str(root), "--no-progress"],
+        env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        # The writer's temporary file exists from before the first step until the rename:
+        # once it is there, the stage is provably mid-collection (100,000 trajectories
+        # take minutes).
+        deadline = time.monotonic() + 120
+        while not (out_dir.is_dir() and any(out_dir.glob(".*.tmp"))):
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "collect never started writing"
+            time.sleep(0.05)
+        proc.send_signal(signum)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 128 + signum
+    line = _one_line(err)
+    assert line == (f"peda collect: interrupted by {signal.Signals(signum).name}; stopped "
+                    f"before finishing, no unfinished output left")
+    assert list(out_dir.iterdir()) == []
+
+
+# --- broken method modules ---------------------------------------------------------------
+
+@pytest.fixture
+def broken_methods(tmp_path, monkeypatch):
+    """An extra directory on ``peda.methods.__path__`` holding a module with a syntax error
+    and one with a failing import."""
+    import peda.methods as pkg
+    from peda.methods import registry
+
+    extra = tmp_path / "more_methods"
+    extra.mkdir()
+    (extra / "zz_syntax.py").write_text("def broken(:\n    pass\n")
+    (extra / "zz_import.py").write_text("import peda_no_such_module_xyz\n")
+    monkeypatch.setattr(pkg, "__path__", [*pkg.__path__, str(extra)])
+    yield extra
+    monkeypatch.undo()
+    registry.discover(refresh=True)
+
+
+def test_a_broken_method_module_is_one_line_and_the_others_still_work(broken_methods, capsys):
+    from peda.methods import registry
+
+    registry.discover(refresh=True)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        f"peda: warning: method module skipped: {broken_methods / 'zz_import.py'}, line 1: "
+        f"ModuleNotFoundError: No module named 'peda_no_such_module_xyz'",
+        f"peda: warning: method module skipped: {broken_methods / 'zz_syntax.py'}, line 1: "
+        f"SyntaxError: invalid syntax"]
+    assert {"modt_p", "morvs_p", "bc_p", "cql_p"} <= set(registry.METHODS)
+    assert registry.get_method("bc_p").name == "bc_p"
+    with pytest.raises(ValueError) as e:
+        registry.get_method("zz")
+    assert "zz_syntax.py" in str(e.value) and "zz_import.py" in str(e.value)
+
+
+def test_train_still_runs_with_a_broken_method_module(broken_methods, dataset, tmp_path,
+                                                     capsys):
+    from peda.methods import registry
+
+    registry.discover(refresh=True)
+    capsys.readouterr()
+    out = tmp_path / "model"
+    assert main(_stage_argv("train", dataset, tmp_path)) == 0
+    assert (out / "policy.json").is_file()
+    capsys.readouterr()
+    argv = _stage_argv("train", dataset, tmp_path / "nope")
+    argv[argv.index("bc_p")] = "zz"
+    assert main(argv) == 2
+    line = _one_line(capsys.readouterr().err)
+    assert "unknown method 'zz'" in line and "zz_syntax.py, line 1: SyntaxError" in line
+
+
+def test_a_syntax_error_in_a_package_method_file_names_it(tmp_path):
+    """The real package (a copy of src/peda) with a broken file: one warning line, and a
+    method of another file trains."""
+    pkg = tmp_path / "src"
+    shutil.copytree(SRC / "peda", pkg / "peda",
+                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    broken = pkg / "peda" / "methods" / "cql.py"
+    broken.write_text(broken.read_text() + "\ndef oops(:\n")
+    env = {**os.environ, "PYTHONPATH": str(pkg), "OMP_NUM_THREADS": "1"}
+    code = "from peda.methods import get_method; print(get_method('bc_p').name)"
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0 and r.stdout.strip() == "bc_p", r.stderr
+    line = _one_line(r.stderr)
+    assert line.startswith(f"peda: warning: method module skipped: {broken}, line ")
+    assert "SyntaxError" in line
+
+
+# --- re-collection -----------------------------------------------------------------------
+
+def test_recollection_gives_identical_bytes(behavior_root, tmp_path, capsys):
+    root = behavior_root
+    out = tmp_path / "d4morl" / f"{HOPPER}_6_amateur_wide.h5"
+    argv = ["collect", "--env", HOPPER, "--quality", "amateur", "--dist", "wide", "--n-traj",
+            "6", "--seed", "1", "--out", str(out), "--behavior-dir", str(root), "--no-progress"]
+    assert main(argv) == 0
+    first = out.read_bytes()
+    out.unlink()
+    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
+    assert main(argv) == 0
+    assert out.read_bytes() == first
+    assert "collected in" in capsys.readouterr().err  # the run's time goes to the log
