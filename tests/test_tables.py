@@ -218,7 +218,14 @@ def test_display_name_of_a_registered_new_method(monkeypatch):
 
 def test_bad_selection_and_inconsistent_results(tmp_path, results):
     with pytest.raises(FileNotFoundError, match="no evaluation results under"):
-        tb.write_tables(_selection(tmp_path / "nothing"), tmp_path / "t")
+        tb.write_tables(_selection(tmp_path / "nothing", methods=["bc_p", "modt_p"]),
+                        tmp_path / "t")
+    # A name neither registered nor with results of its own (a typo) is refused; a user's
+    # unregistered method with results (my_method) is not.
+    with pytest.raises(ValueError, match="unknown method 'nope': not a registered method"):
+        _selection(results, methods=["modt_p", "nope"])
+    with pytest.raises(ValueError, match="unknown method 'my_method'"):
+        _selection(tmp_path / "nothing")
     with pytest.raises(ValueError, match="'behavior' is the B column"):
         _selection(results, methods=["behavior", "modt_p"])
     with pytest.raises(ValueError, match="unknown preference distribution 'flat'"):
@@ -261,6 +268,37 @@ def test_cli_tables(results, tmp_path, capsys):
                        "--methods", "modt_p", "--out-dir", str(out)])
         err = capsys.readouterr().err
         assert rc == 2 and "no evaluation results under" in err
+    finally:
+        cli.STAGE_MODULES = saved
+
+
+def test_missing_seeds_are_named_truthfully(results, tmp_path, capsys):
+    """Seed 2 removed everywhere: captions name seeds 0, 1 only, and the command says how
+    many files are missing, in one line."""
+    for p in results.rglob("seed2.json"):
+        p.unlink()
+    saved = cli.STAGE_MODULES
+    cli.STAGE_MODULES = ["peda.report.cli"]
+    try:
+        out = tmp_path / "t"
+        rc = cli.main(["tables", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
+                       *ENVS, "--methods", *METHODS, "--qualities", "expert", "--dists",
+                       "uniform", "--n-traj", str(N_TRAJ), "--seeds", "0", "1", "2"])
+        assert rc == 0
+        err = capsys.readouterr().err.strip().splitlines()
+        n_missing = 2 * 4  # seed 2 of 4 methods x 2 envs (bc_p's absent one among them)
+        assert err == [f"peda tables: warning: {n_missing} of {2 * (1 + 4 * 3)} result files "
+                       f"missing, shown as notes (first: "
+                       f"{results / 'modt_p' / f'MO-Hopper-v2_{N_TRAJ}_expert_uniform' / 'seed2.json'})"]
+        md = (out / "hv_expert_uniform.md").read_text()
+        assert "over seeds 0, 1 (no results for seed 2)," in md
+        assert "seeds 0, 1, 2" not in md
+        rc = cli.main(["tables", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
+                       *ENVS, "--methods", "modt_p", "nope"])
+        assert rc == 2
+        assert capsys.readouterr().err.strip().splitlines() == [
+            f"peda tables: error: unknown method 'nope': not a registered method and no "
+            f"results under {results / 'nope'}"]
     finally:
         cli.STAGE_MODULES = saved
 

@@ -31,20 +31,33 @@ def _selection(args):
                      args.n_traj, args.seeds)
 
 
+def _report_missing(sel, prog: str) -> None:
+    """One stderr line when result files are missing (the tables' notes name each one)."""
+    import sys
+
+    missing = sel.missing_files()
+    if missing:
+        print(f"{prog}: warning: {len(missing)} of {len(sel.expected_files())} result files "
+              f"missing, shown as notes (first: {missing[0]})", file=sys.stderr)
+
+
 def _cmd_tables(args) -> int:
     from peda.report.tables import write_tables
 
-    for p in write_tables(_selection(args), args.out_dir):
+    sel = _selection(args)
+    for p in write_tables(sel, args.out_dir):
         print(p)
+    _report_missing(sel, "peda tables")
     return 0
 
 
 def _cmd_plots(args) -> int:
     from peda.report.plots import write_plots
 
-    for p in write_plots(_selection(args), args.out_dir, args.tolerance,
-                         progress=not args.no_progress):
+    sel = _selection(args)
+    for p in write_plots(sel, args.out_dir, args.tolerance, progress=not args.no_progress):
         print(p)
+    _report_missing(sel, "peda plots")
     return 0
 
 

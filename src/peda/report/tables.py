@@ -127,6 +127,10 @@ class Selection:
                              f"{', '.join(DIST_ORDER)}")
         self.envs = env_order(self.envs)
         self.methods = method_order(self.methods)
+        for m in self.methods:
+            if not _is_known_method(m, self.eval_dir):
+                raise ValueError(f"unknown method {m!r}: not a registered method and no results "
+                                 f"under {self.eval_dir / m}")
         self.dists = [d for d in DIST_ORDER if d in self.dists]
         self.qualities = [q for q in ("expert", "amateur") if q in self.qualities]
         self.seeds = list(dict.fromkeys(int(s) for s in self.seeds))
@@ -139,6 +143,9 @@ class Selection:
             return self.eval_dir / BEHAVIOR / f"{dataset}.json"
         return self.eval_dir / method / dataset / f"seed{seed}.json"
 
+    def missing_files(self) -> list[Path]:
+        return [p for p in self.expected_files() if not p.is_file()]
+
     def expected_files(self) -> list[Path]:
         out = []
         for env in self.envs:
@@ -150,6 +157,19 @@ class Selection:
         return out
 
 
+def _is_known_method(method: str, eval_dir: Path) -> bool:
+    """Registered in ``peda.methods``, or a user's method with results of its own."""
+    if method in PAPER_METHODS or (eval_dir / method).is_dir():
+        return True
+    try:
+        from peda.methods import get_method
+
+        get_method(method)
+    except ValueError:
+        return False
+    return True
+
+
 @dataclass
 class Cell:
     """One table cell: the per-seed values found and what is missing."""
@@ -157,6 +177,7 @@ class Cell:
     values: list[float]
     expected: int
     missing: list[str] = field(default_factory=list)  # what is missing, human-readable
+    seeds: list[int] = field(default_factory=list)  # the training seeds of ``values``
 
     @property
     def n(self) -> int:
@@ -200,10 +221,14 @@ def _seed_list(seeds) -> str:
 def method_cell(sel: Selection, method: str, env_id: str, quality: str, dist: str,
                 metric: str) -> Cell:
     ds = sel.dataset(env_id, quality, dist)
-    values, absent = [], []
+    values, absent, present = [], [], []
     for s in sel.seeds:
         v = _read_metric(sel.result_path(method, ds, s), metric, env_id)
-        (absent if v is None else values).append(s if v is None else v)
+        if v is None:
+            absent.append(s)
+        else:
+            values.append(v)
+            present.append(s)
     missing = []
     if absent:
         pattern = sel.result_path(method, ds, "{S}")
@@ -211,7 +236,7 @@ def method_cell(sel: Selection, method: str, env_id: str, quality: str, dist: st
         plural = "s" if len(absent) > 1 else ""
         missing.append(f"{display_name(method)}, {where}: no result for seed{plural} "
                        f"{_seed_list(absent)} ({pattern})")
-    return Cell(values, len(sel.seeds), missing)
+    return Cell(values, len(sel.seeds), missing, present)
 
 
 def behavior_cell(sel: Selection, env_id: str, quality: str, dist: str, metric: str) -> Cell:
@@ -227,8 +252,9 @@ def share_cell(method: Cell, b: Cell) -> Cell:
     """Per-seed ``100 * HV / HV_B``: missing when either side is."""
     if b.status == "missing" or b.mean == 0:
         why = b.missing or ["B hypervolume is 0: no share"]
-        return Cell([], method.expected, method.missing + why)
-    return Cell([100.0 * v / b.mean for v in method.values], method.expected, list(method.missing))
+        return Cell([], method.expected, method.missing + why)  # no seeds: nothing shown
+    return Cell([100.0 * v / b.mean for v in method.values], method.expected, list(method.missing),
+                list(method.seeds))
 
 
 # --- the table model -----------------------------------------------------------------------
@@ -253,6 +279,18 @@ class Table:
     has_b: bool = True
     #: Fixed decimals (the share table's percentages); None: three significant figures.
     decimals: int | None = None
+
+
+def _seeds_shown(sel: Selection, rows: list[Row]) -> str:
+    """The seeds whose results the table shows (only those really found), for captions."""
+    found = {s for r in rows for c in r.cells.values() for s in c.seeds}
+    shown = [s for s in sel.seeds if s in found]
+    if not shown:
+        return "seeds (none found)"
+    absent = [s for s in sel.seeds if s not in found]
+    text = f"seed{'s' if len(shown) > 1 else ''} {_seed_list(shown)}"
+    return text + (f" (no results for seed{'s' if len(absent) > 1 else ''} "
+                   f"{_seed_list(absent)})" if absent else "")
 
 
 def _scale_labels(scale: float) -> tuple[str, str]:
@@ -285,8 +323,8 @@ def metric_table(sel: Selection, metric: str, quality: str, dist: str) -> Table:
         rows.append(Row(env_label(env), scale, *_scale_labels(scale), cells))
     label = dataset_label(quality, dist)
     what = "Hypervolume" if metric == "hypervolume" else "Sparsity (lower is better)"
-    caption = (f"{what} on the {label} datasets: mean $\\pm$ standard error over seeds "
-               f"{_seed_list(sel.seeds)}, each row divided by its scale; best method in bold. "
+    caption = (f"{what} on the {label} datasets: mean $\\pm$ standard error over "
+               f"{_seeds_shown(sel, rows)}, each row divided by its scale; best method in bold. "
                f"(B: behaviour policy, one evaluation.)")
     return Table(f"{key}_{quality}_{dist}", f"{what}, {label}", caption, "Environment", cols, rows,
                  "max" if metric == "hypervolume" else "min")
@@ -303,7 +341,7 @@ def share_table(sel: Selection, quality: str, dist: str) -> Table:
         rows.append(Row(env_label(env), 1.0, r"\%", "%", cells))
     label = dataset_label(quality, dist)
     caption = (f"Hypervolume as a share of the behaviour policy's (B) on the {label} datasets, "
-               f"in percent: mean $\\pm$ standard error over seeds {_seed_list(sel.seeds)}; "
+               f"in percent: mean $\\pm$ standard error over {_seeds_shown(sel, rows)}; "
                f"best method in bold.")
     return Table(f"hv_share_{quality}_{dist}", f"Hypervolume, % of B, {label}", caption,
                  "Environment", cols, rows, "max", has_b=False, decimals=1)
@@ -324,7 +362,7 @@ def dists_table(sel: Selection) -> Table:
                                 *_scale_labels(scale), cells))
     dists = ", ".join(DIST_LABELS[d] for d in sel.dists)
     caption = (f"Hypervolume by preference distribution ({dists}): mean $\\pm$ "
-               f"standard error over seeds {_seed_list(sel.seeds)}, each row divided by its "
+               f"standard error over {_seeds_shown(sel, rows)}, each row divided by its "
                "scale; best method in bold. (B: behaviour policy.)")
     return Table("hv_dists", "Hypervolume by preference distribution", caption, "Dataset", cols,
                  rows, "max")
