@@ -100,7 +100,8 @@ def test_round_trip_export_then_import(tmp_path):
     assert isinstance(raw, list) and len(raw) == 4
     t = raw[1]
     assert set(t) == {"observations", "next_observations", "actions", "raw_rewards",
-                      "preference", "terminals"}
+                      "preference", "terminals", "timeouts"}
+    assert t["timeouts"][-1] and not raw[0]["timeouts"].any()
     for k in ("observations", "next_observations", "actions", "raw_rewards", "preference"):
         assert t[k].dtype == np.float64 and t[k].shape[0] == 500
     assert np.array_equal(t["next_observations"][:-1], t["observations"][1:])
@@ -118,6 +119,75 @@ def test_export_of_imported_file_reproduces_the_original(tmp_path):
     for a, b in zip(trajs, again):
         for k in a:
             assert np.array_equal(a[k], b[k]), k
+
+
+def test_a_termination_at_step_500_survives_the_round_trip(tmp_path):
+    """The exported ``timeouts`` carry the recorded flag; length alone would call a real
+    termination on step 500 a timeout."""
+    ds = _our_dataset([500, 500, 9])
+    last = ds.starts + ds.lengths - 1
+    ds.timeouts[last[0]], ds.terminals[last[0]] = False, True  # terminated on step 500
+    save(ds, tmp_path / "ours.h5")
+    pkl = export_d4morl(tmp_path / "ours.h5", tmp_path / "MO-Hopper-v2_3_expert_uniform.pkl")
+    back = load(import_d4morl(pkl, tmp_path / "back.h5"))
+    assert back.terminals[last].tolist() == [True, False, True]
+    assert back.timeouts[last].tolist() == [False, True, False]
+    assert back.meta["terminal_rule"] == "recorded 'timeouts' flags"
+    # The authors' own files have no timeouts key: the length rule, said so in the meta.
+    trajs = [{k: v for k, v in t.items() if k != "timeouts"} for t in read_pickle(pkl)]
+    orig = load(import_d4morl(write_pickle(tmp_path / "MO-Hopper-v2_3_expert_wide.pkl", trajs),
+                              tmp_path / "orig.h5"))
+    assert orig.timeouts[last].tolist() == [True, True, False]
+    assert orig.meta["terminal_rule"].startswith("length >= 500")
+
+
+def test_bad_timeouts_key_is_a_format_error(tmp_path):
+    trajs = original_layout([5, 7], seed=1)
+    trajs[1]["timeouts"] = np.array([False, True, False, False, False, False, False])
+    with pytest.raises(D4MORLFormatError, match="trajectory 1: 'timeouts' must have shape"):
+        import_d4morl(write_pickle(tmp_path / "MO-Hopper-v2_2_expert_uniform.pkl", trajs),
+                      tmp_path / "x.h5")
+    assert not (tmp_path / "x.h5").exists()
+
+
+class _RecordingUnpickler(pickle.Unpickler):
+    """Resolves globals as numpy 1.x could: ``numpy.ndarray``, ``numpy.dtype`` and the
+    ``numpy.core`` reconstructors; never ``numpy._core`` (absent before numpy 2)."""
+
+    NUMPY1 = {("numpy", "ndarray"), ("numpy", "dtype"), ("numpy.core.multiarray", "_reconstruct"),
+              ("numpy.core.multiarray", "scalar")}
+
+    def __init__(self, f):
+        super().__init__(f)
+        self.seen = set()
+
+    def find_class(self, module, name):
+        self.seen.add((module, name))
+        if (module, name) not in self.NUMPY1:
+            raise ModuleNotFoundError(f"No module named {module!r} (or no {name!r} in it)")
+        return super().find_class(module, name)
+
+
+def test_export_loads_under_numpy_1_and_2(tmp_path):
+    import pickletools
+
+    ds = _our_dataset([12, 500, 3])
+    save(ds, tmp_path / "ours.h5")
+    pkl = export_d4morl(tmp_path / "ours.h5", tmp_path / "MO-Hopper-v2_3_expert_uniform.pkl")
+    data = pkl.read_bytes()
+    u = _RecordingUnpickler(io.BytesIO(data))
+    trajs = u.load()
+    assert u.seen == {("numpy", "ndarray"), ("numpy", "dtype")}
+    assert b"_core" not in data and b"numpy.core" not in data
+    protocol = max(op.proto for op, _, _ in pickletools.genops(data))
+    assert protocol <= 4  # Python >= 3.4
+    want = to_original(load(tmp_path / "ours.h5"))
+    for a, b in zip(want, trajs):
+        assert a.keys() == b.keys()
+        for k in a:
+            assert np.array_equal(a[k], b[k]) and a[k].dtype == b[k].dtype, k
+            assert b[k].flags.writeable, k  # like arrays from numpy's own pickles
+    assert len(read_pickle(pkl)) == 3  # and the restricted reader takes it
 
 
 class _Evil:

@@ -15,7 +15,13 @@ Mapping onto our format (``docs/datasets.md``): the original layout has no separ
 timeout flag, so on import a trajectory of ``max_episode_steps`` (500) rows ends with a
 timeout and a shorter one with a termination (only a termination ends an episode early);
 ``final_observations`` is the last ``next_observations`` row; ``policy_ids`` and
-``reset_seeds`` are unknown and set to -1.
+``reset_seeds`` are unknown and set to -1. Our export adds a ``timeouts`` key (the
+recorded flags; the authors' loader ignores keys it does not read), and the import uses it
+where present, so a real termination at step 500 survives the round trip.
+
+The export pickles arrays as ``numpy.ndarray`` + ``numpy.dtype`` + their raw state, not
+through numpy's private ``numpy.core`` / ``numpy._core`` reconstructors (numpy 2 writes
+``numpy._core``, which numpy 1 cannot import), so numpy 1.x and 2.x both load it.
 """
 
 from __future__ import annotations
@@ -154,11 +160,16 @@ def convert_trajectory(tr, i: int, obs_dim: int, act_dim: int, n_obj: int, sourc
                                 f"last row (row {int(np.flatnonzero(term_in[:-1])[0])})")
     terminals = np.zeros(T, bool)
     timeouts = np.zeros(T, bool)
-    # The original marks the 500-step cut as a terminal too; only length tells them apart.
-    if T >= max_steps:
-        timeouts[-1] = True
+    if "timeouts" in tr:  # written by our export: the recorded flags
+        cut = np.asarray(_numeric(tr["timeouts"], source, "timeouts", i)).astype(bool)
+        if cut.shape != (T,) or cut[:-1].any():
+            raise D4MORLFormatError(f"{source}: trajectory {i}: 'timeouts' must have shape "
+                                    f"({T},) and be True at most on the last row")
+        timeouts[-1] = cut[-1]
     else:
-        terminals[-1] = True
+        # The original marks the 500-step cut as a terminal too; only length tells them apart.
+        timeouts[-1] = T >= max_steps
+    terminals[-1] = not timeouts[-1]
     rew = a["raw_rewards"].astype(np.float64)
     return {"observations": a["observations"].astype(np.float32),
             "actions": a["actions"].astype(np.float32), "raw_rewards": rew,
@@ -201,6 +212,7 @@ def import_d4morl(path: str | os.PathLike, out: str | os.PathLike, env_id: str |
     if not data:
         raise D4MORLFormatError(f"{path}: the file holds no trajectories")
     n_consistent = 0
+    n_recorded = sum(isinstance(tr, dict) and "timeouts" in tr for tr in data)
     with DatasetWriter(out, info["env_id"], task.obs_dim, act_dim, task.n_obj) as writer:
         pending, steps = [], 0
         for i, tr in enumerate(tqdm(data, desc=f"import {path.name}", unit="traj",
@@ -222,11 +234,20 @@ def import_d4morl(path: str | os.PathLike, out: str | os.PathLike, env_id: str |
             "generator": GENERATOR_IMPORT, "generator_version": GENERATOR_VERSION,
             "source": {"file": path.name, "sha256": sha256_file(path),
                        "n_traj_in_name": info["n_traj"]},
-            "terminal_rule": f"length >= {MAX_EPISODE_STEPS}: timeout, shorter: termination",
+            "terminal_rule": _terminal_rule(n_recorded, len(data)),
             "next_observations_consistent": n_consistent,
             "provenance": provenance(command, inputs={"pickle": path}),
         }
         return writer.close(meta)
+
+
+def _terminal_rule(n_recorded: int, n: int) -> str:
+    length_rule = f"length >= {MAX_EPISODE_STEPS}: timeout, shorter: termination"
+    if n_recorded == n:
+        return "recorded 'timeouts' flags"
+    if n_recorded == 0:
+        return length_rule
+    return f"recorded 'timeouts' flags in {n_recorded} of {n} trajectories, else {length_rule}"
 
 
 def _stack(trajs: list[dict]) -> dict:
@@ -256,12 +277,33 @@ def to_original(ds) -> list[dict]:
             "raw_rewards": t["raw_rewards"].astype(np.float64),
             "preference": np.repeat(t["preference"][None].astype(np.float64), T, axis=0),
             "terminals": term,
+            # Not in the original layout: which ends were the step cut, as recorded.
+            "timeouts": t["timeouts"].astype(bool),
         })
     return trajs
 
 
+class PortablePickler(pickle.Pickler):
+    """Pickles numpy arrays through public names only: ``numpy.ndarray((0,), dtype)`` then
+    ``__setstate__`` with the array's own state, the same steps numpy's reconstructor takes.
+    Both numpy 1.x and 2.x resolve ``numpy.ndarray`` and ``numpy.dtype``."""
+
+    def reducer_override(self, obj):
+        if type(obj) is np.ndarray:
+            if obj.dtype.hasobject:
+                raise ValueError("object arrays cannot be exported")
+            return np.ndarray, ((0,), obj.dtype), obj.__reduce__()[2]
+        return NotImplemented
+
+
+def dump_portable(obj, f) -> None:
+    """Write ``obj`` with :class:`PortablePickler` (protocol 4, Python 3.4+)."""
+    PortablePickler(f, protocol=4).dump(obj)
+
+
 def export_d4morl(path: str | os.PathLike, out: str | os.PathLike) -> Path:
-    """Write a dataset file in the original layout (pickle protocol 4), atomically."""
+    """Write a dataset file in the original layout (pickle protocol 4, loadable under numpy
+    1.x and 2.x; :class:`PortablePickler`), atomically."""
     from peda.datasets import load
 
     ds = load(path)
@@ -277,7 +319,7 @@ def export_d4morl(path: str | os.PathLike, out: str | os.PathLike) -> Path:
         raise ValueError(f"cannot write output {out}: {e.strerror or e}") from None
     try:
         with f:
-            pickle.dump(trajs, f, protocol=4)
+            dump_portable(trajs, f)
         os.replace(tmp, out)
     finally:
         if tmp.exists():
