@@ -165,7 +165,7 @@ def test_a_signal_ends_collect_in_one_line_and_leaves_no_file(signum, behavior_r
     assert proc.returncode == 128 + signum
     line = _one_line(err)
     assert line == (f"peda collect: interrupted by {signal.Signals(signum).name}; stopped "
-                    f"before finishing, no unfinished output left")
+                    f"before finishing, temporary files removed")
     assert list(out_dir.iterdir()) == []
 
 

@@ -101,8 +101,8 @@ def run_stage(args, prog: str) -> int:
     except KeyboardInterrupt as e:
         signum = getattr(e, "signum", signal.SIGINT)
         name = getattr(e, "signame", "SIGINT")
-        print(f"{prog}: interrupted by {name}; stopped before finishing, no unfinished output "
-              f"left", file=sys.stderr)
+        print(f"{prog}: interrupted by {name}; stopped before finishing, temporary files "
+              f"removed", file=sys.stderr)
         return 128 + int(signum)
     finally:
         for s, handler in previous.items():
