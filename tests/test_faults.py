@@ -169,6 +169,17 @@ def test_a_signal_ends_collect_in_one_line_and_leaves_no_file(signum, behavior_r
     assert list(out_dir.iterdir()) == []
 
 
+def test_an_interrupt_while_the_writer_sets_up_leaves_no_file(tmp_path, monkeypatch):
+    """The window the signal test can hit: the temporary file exists, the fields do not."""
+    def interrupted(self, *args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(D.DatasetWriter, "_create_fields", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        D.DatasetWriter(tmp_path / "out" / "d.h5", HOPPER, 11, 3, 2)
+    assert list((tmp_path / "out").iterdir()) == []
+
+
 # --- broken method modules ---------------------------------------------------------------
 
 @pytest.fixture

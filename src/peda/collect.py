@@ -258,11 +258,11 @@ def collect(cfg: CollectConfig, out: str | Path, progress: bool = True,
 
     from tqdm import tqdm
 
-    writer = DatasetWriter(out, cfg.env_id, env.obs_dim, env.act_dim, env.reward_dim)
     t0 = time.perf_counter()
     total_steps = 0
-    with writer, tqdm(total=cfg.n_traj, desc=f"collect {cfg.env_id} {cfg.quality} {cfg.dist}",
-                      unit="traj", disable=not progress) as bar:
+    with DatasetWriter(out, cfg.env_id, env.obs_dim, env.act_dim, env.reward_dim) as writer, \
+            tqdm(total=cfg.n_traj, desc=f"collect {cfg.env_id} {cfg.quality} {cfg.dist}",
+                 unit="traj", disable=not progress) as bar:
         next_traj = n_slots
         start(np.arange(n_slots), np.arange(n_slots))
         while True:

@@ -438,12 +438,20 @@ class DatasetWriter:
         if self.path.is_dir():
             raise ValueError(f"output path {self.path} is a directory")
         self.env_id = env_id
+        self.tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
+        self._f = None
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self.tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
             self._f = h5py.File(self.tmp, "w")
-        except OSError as e:
-            raise ValueError(f"cannot write output {self.path}: {e.strerror or e}") from None
+            self._create_fields(obs_dim, act_dim, n_obj, compression, chunk_rows)
+        except BaseException as e:
+            # Also a signal arriving while the file is being set up: no temporary file stays.
+            self.abort()
+            if isinstance(e, OSError):
+                raise ValueError(f"cannot write output {self.path}: {e.strerror or e}") from None
+            raise
+
+    def _create_fields(self, obs_dim, act_dim, n_obj, compression, chunk_rows) -> None:
         self._hasher = ContentHasher()
         self.n_steps = 0
         self.n_traj = 0
@@ -503,7 +511,7 @@ class DatasetWriter:
     def abort(self) -> None:
         """Discard the temporary file (nothing appears at the final path)."""
         try:
-            if self._f.id.valid:
+            if self._f is not None and self._f.id.valid:
                 self._f.close()
         finally:
             if self.tmp.exists():
