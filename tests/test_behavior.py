@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -290,6 +291,18 @@ def test_train_behavior_cli_rejects_bad_weights(bad, capsys, tmp_path):
     err = capsys.readouterr().err
     assert f"bad weight {bad!r}" in err and len(err.strip().splitlines()) == 1
     assert not work.exists() and not (tmp_path / "out").exists()
+
+
+def test_check_flags_refuses_any_non_finite_setting():
+    """Also a setting without a rule of its own (a field added later) may not be NaN/Inf."""
+    from peda.behavior.cli import check_flags
+
+    check_flags({"gamma": 0.99, "n_envs": 4, "norm_reward": False, "weights": None})
+    for flags, msg in [({"gae_lambda": 1.5}, "--gae-lambda must be in [0, 1]"),
+                       ({"some_new_setting": float("inf")}, "--some-new-setting must be a number"),
+                       ({"torch_threads": 0}, "--torch-threads must be a positive integer")]:
+        with pytest.raises(ValueError, match=re.escape(msg)):
+            check_flags(flags)
 
 
 @pytest.mark.parametrize("flag,value,msg", [

@@ -80,17 +80,21 @@ _FLAG_RULES = {
     "ent_coef": (lambda v: v >= 0, "a non-negative number"),
     "vf_coef": (lambda v: v >= 0, "a non-negative number"),
     "log_std_init": (lambda v: True, "a number"),
+    "gae_lambda": (lambda v: 0 <= v <= 1, "in [0, 1]"),
+    "torch_threads": _POSITIVE_INT,
 }
 
 
 def check_flags(flags: dict) -> None:
-    """Raise ``ValueError`` naming the first flag whose value cannot train (NaN and
-    infinities included); ``None`` means "the env's default" and is not checked."""
-    for name, (ok, what) in _FLAG_RULES.items():
-        v = flags.get(name)
-        if v is None:
+    """Raise ``ValueError`` naming the first flag whose value cannot train: any NaN or
+    infinity, and any value outside its rule in :data:`_FLAG_RULES`. ``None`` means "the
+    env's default" and is not checked."""
+    for name, v in flags.items():
+        if v is None or isinstance(v, bool):
             continue
-        if isinstance(v, float) and not math.isfinite(v) or not ok(v):
+        ok, what = _FLAG_RULES.get(name, (lambda v: True, "a number"))
+        if isinstance(v, float) and not math.isfinite(v) or \
+                isinstance(v, (int, float)) and not ok(v):
             raise ValueError(f"--{name.replace('_', '-')} must be {what}, got {v!r}")
 
 
