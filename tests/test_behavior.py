@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -300,7 +301,10 @@ def test_every_behavior_setting_is_a_train_behavior_flag(monkeypatch, tmp_path):
               "hidden": (["--hidden", "32", "16"], (32, 16)),
               "weights": (["--weights", "1,0", "0.5,0.5"], [[1.0, 0.0], [0.5, 0.5]]),
               "start_weight": (["--start-weight", "0,1"], [0.0, 1.0]),
-              "init_from": (["--init-from", "MO-Hopper-v2"], "MO-Hopper-v2")}
+              "init_from": (["--init-from", "MO-Hopper-v2"], "MO-Hopper-v2"),
+              # settings bounded above by 1 (checked before any work starts)
+              "gamma": (["--gamma", "0.9"], 0.9),
+              "gae_lambda": (["--gae-lambda", "0.8"], 0.8)}
     argv = ["train-behavior", "--env", "MO-Swimmer-v2", "--no-progress", "--work-dir",
             str(tmp_path)]
     expected = {}
@@ -323,13 +327,54 @@ def test_every_behavior_setting_is_a_train_behavior_flag(monkeypatch, tmp_path):
     assert {k: getattr(seen["cfg"], k) for k in expected} == expected
 
 
-@pytest.mark.parametrize("bad", ["0.7,0.2", "a,b", "1.5,-0.5"])
-def test_train_behavior_cli_rejects_bad_weights(bad, capsys):
+@pytest.mark.parametrize("bad", ["0.7,0.2", "a,b", "1.5,-0.5", "nan,0.5", "inf,-inf", "0.5,nan"])
+def test_train_behavior_cli_rejects_bad_weights(bad, capsys, tmp_path):
     from peda.cli import main
 
-    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad]) == 2
+    work = tmp_path / "work"
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--weights", bad,
+                 "--work-dir", str(work), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert f"bad weight {bad!r}" in err and len(err.strip().splitlines()) == 1
+    assert not work.exists() and not (tmp_path / "out").exists()
+
+
+def test_check_flags_refuses_any_non_finite_setting():
+    """Also a setting without a rule of its own (a field added later) may not be NaN/Inf."""
+    from peda.behavior.cli import check_flags
+
+    check_flags({"gamma": 0.99, "n_envs": 4, "norm_reward": False, "weights": None})
+    for flags, msg in [({"gae_lambda": 1.5}, "--gae-lambda must be in [0, 1]"),
+                       ({"some_new_setting": float("inf")}, "--some-new-setting must be a number"),
+                       ({"torch_threads": 0}, "--torch-threads must be a positive integer")]:
+        with pytest.raises(ValueError, match=re.escape(msg)):
+            check_flags(flags)
+
+
+@pytest.mark.parametrize("flag,value,msg", [
+    ("--steps-per-weight", "-5", "--steps-per-weight must be a positive integer"),
+    ("--steps-per-weight", "0", "--steps-per-weight must be a positive integer"),
+    ("--n-envs", "0", "--n-envs must be a positive integer"),
+    ("--batch-size", "-1", "--batch-size must be a positive integer"),
+    ("--seed", "-1", "--seed must be a non-negative integer"),
+    ("--gamma", "nan", "--gamma must be in (0, 1]"),
+    ("--gamma", "1.5", "--gamma must be in (0, 1]"),
+    ("--learning-rate", "inf", "--learning-rate must be a positive number"),
+    ("--learning-rate", "-1e-3", "--learning-rate must be a positive number"),
+    ("--log-std-init", "nan", "--log-std-init must be a number"),
+    ("--weights", "0.2,0.3,0.5", "weights of shape (1, 3) do not fit"),
+    ("--run", "nosuch", "has no extra training run 'nosuch'"),
+])
+def test_train_behavior_cli_checks_flags_before_any_work(flag, value, msg, capsys, tmp_path):
+    """A bad flag is one line, exit 2, and no work or output directory is created."""
+    from peda.cli import main
+
+    work, out = tmp_path / "work", tmp_path / "out"
+    assert main(["train-behavior", "--env", "MO-Walker2d-v2", f"{flag}={value}", "--work-dir",
+                 str(work), "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert msg in err and len(err.strip().splitlines()) == 1, err
+    assert not work.exists() and not out.exists()
 
 
 def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):

@@ -35,11 +35,20 @@ def _repo_paths(text: str):
             yield path
 
 
+def _exists(path: str) -> bool:
+    """A repository path, or ``tests/x.py::test_name``: the file and a function of that name."""
+    path, _, test = path.partition("::")
+    if not (REPO / path).exists():
+        return False
+    return not test or re.search(rf"^def {re.escape(test)}\(", (REPO / path).read_text(),
+                                 re.M) is not None
+
+
 @pytest.mark.parametrize("doc", DOCS, ids=lambda p: p.relative_to(REPO).as_posix())
 def test_links_and_paths_in_the_docs_exist(doc):
     text = doc.read_text()
     missing = [t for t in _relative_links(text) if not (doc.parent / t).exists()]
-    missing += [p for p in _repo_paths(text) if not (REPO / p).exists()]
+    missing += [p for p in _repo_paths(text) if not _exists(p)]
     if doc.name == "README.md":
         assert len(list(_relative_links(text))) >= 8  # the docs table: the check has work
     assert not missing, f"{doc.relative_to(REPO)} names missing files: {missing}"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 import types
 
 from peda.vocab import ENV_IDS
@@ -41,8 +42,9 @@ def _weight(text: str) -> list[float]:
         w = [float(x) for x in text.split(",")]
     except ValueError:
         raise argparse.ArgumentTypeError(f"bad weight {text!r}: expected numbers like 0.8,0.2")
-    if min(w) < 0 or abs(sum(w) - 1.0) > 1e-6:
-        raise argparse.ArgumentTypeError(f"bad weight {text!r}: entries must be >= 0 and sum to 1")
+    if not all(math.isfinite(x) for x in w) or min(w) < 0 or abs(sum(w) - 1.0) > 1e-6:
+        raise argparse.ArgumentTypeError(f"bad weight {text!r}: entries must be finite, >= 0 "
+                                          "and sum to 1")
     return w
 
 
@@ -78,6 +80,40 @@ def _config_flags(p: argparse.ArgumentParser) -> None:
         p.add_argument(flag, **kw)
 
 
+#: Flag -> (test, what it must be); checked before any work starts, so a bad value is one
+#: line and leaves no work directory behind (docs/faults.md).
+_POSITIVE_INT = (lambda v: v > 0, "a positive integer")
+_FLAG_RULES = {
+    "steps_per_weight": _POSITIVE_INT, "snapshot_every": _POSITIVE_INT,
+    "round_steps": _POSITIVE_INT, "n_envs": _POSITIVE_INT, "n_steps": _POSITIVE_INT,
+    "batch_size": _POSITIVE_INT, "n_epochs": _POSITIVE_INT, "max_policies": _POSITIVE_INT,
+    "eval_episodes": _POSITIVE_INT,
+    "seed": (lambda v: v >= 0, "a non-negative integer"),
+    "gamma": (lambda v: 0 < v <= 1, "in (0, 1]"),
+    "learning_rate": (lambda v: v > 0, "a positive number"),
+    "clip_range": (lambda v: v > 0, "a positive number"),
+    "max_grad_norm": (lambda v: v > 0, "a positive number"),
+    "ent_coef": (lambda v: v >= 0, "a non-negative number"),
+    "vf_coef": (lambda v: v >= 0, "a non-negative number"),
+    "log_std_init": (lambda v: True, "a number"),
+    "gae_lambda": (lambda v: 0 <= v <= 1, "in [0, 1]"),
+    "torch_threads": _POSITIVE_INT,
+}
+
+
+def check_flags(flags: dict) -> None:
+    """Raise ``ValueError`` naming the first flag whose value cannot train: any NaN or
+    infinity, and any value outside its rule in :data:`_FLAG_RULES`. ``None`` means "the
+    env's default" and is not checked."""
+    for name, v in flags.items():
+        if v is None or isinstance(v, bool):
+            continue
+        ok, what = _FLAG_RULES.get(name, (lambda v: True, "a number"))
+        if isinstance(v, float) and not math.isfinite(v) or \
+                isinstance(v, (int, float)) and not ok(v):
+            raise ValueError(f"--{name.replace('_', '-')} must be {what}, got {v!r}")
+
+
 def _train(args) -> int:
     """Train the run(s), then build the ensemble from the main run and its extra runs.
 
@@ -92,6 +128,9 @@ def _train(args) -> int:
         # argparse gives a list for nargs="+"; a tuple-typed field keeps its type.
         flags[f.name] = tuple(value) if isinstance(f.default, tuple) and value else value
     flags.pop("env_id")
+    check_flags(flags)
+    if not args.build_only:  # the env, --run and the weights' shape, before any work starts
+        BehaviorConfig.for_env(args.env, run=args.run, **flags).weight_grid()
     progress = not args.no_progress
     if args.build_only:
         main_trainer(args.env, args.work_dir, args.out,
@@ -127,17 +166,13 @@ def main(argv=None) -> int:
     Long training jobs use this entry point so they do not import (or depend on) any other
     stage's module.
     """
-    import sys
+    from peda.cli import OneLineErrorParser, run_stage
 
-    parser = argparse.ArgumentParser(prog="python -m peda.behavior.cli")
+    parser = OneLineErrorParser(prog="python -m peda.behavior.cli")
     sub = parser.add_subparsers(dest="command", required=True)
     add_cli(sub)
     args = parser.parse_args(argv)
-    try:
-        return int(args.func(args) or 0)
-    except (ValueError, FileNotFoundError, KeyError) as e:
-        print(f"{args.command}: error: {e}", file=sys.stderr)
-        return 2
+    return run_stage(args, args.command)
 
 
 if __name__ == "__main__":
