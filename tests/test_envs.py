@@ -1,4 +1,5 @@
-"""The six environments against spec/environments.md, recomputed from MuJoCo state."""
+"""The six environments against PGMORL's definitions (docs/datasets.md), recomputed from
+MuJoCo state."""
 
 from __future__ import annotations
 
@@ -18,21 +19,29 @@ ACTION_HIGH = {"MO-Ant-v2": [1] * 8, "MO-HalfCheetah-v2": [1] * 6, "MO-Hopper-v2
                "MO-Hopper-v3": [2, 2, 4], "MO-Swimmer-v2": [1, 1], "MO-Walker2d-v2": [1] * 6}
 
 
-def expected_objectives(env_id, qpos0, qpos1, a, dt):
-    """The spec's objective table, written out independently of peda.envs.tasks."""
-    vx = (qpos1[0] - qpos0[0]) / dt
+def original_position(env_id, data):
+    """What the original env read for its velocities: Ant ``get_body_com("torso")``, i.e. the
+    torso's ``data.xpos`` as MuJoCo leaves it; the others ``qpos``."""
+    if env_id == "MO-Ant-v2":
+        return data.body("torso").xpos.copy()
+    return data.qpos.copy()
+
+
+def expected_objectives(env_id, pos0, pos1, a, dt):
+    """The objective table, written out independently of peda.envs.tasks."""
+    vx = (pos1[0] - pos0[0]) / dt
     sq = float(np.sum(a * a))
     if env_id == "MO-Ant-v2":
-        vy = (qpos1[1] - qpos0[1]) / dt
+        vy = (pos1[1] - pos0[1]) / dt
         o = 1 - 0.5 * sq
         return [vx + o, vy + o]
     if env_id == "MO-HalfCheetah-v2":
         return [min(4.0, vx) + 1, 4 - sq + 1]
     if env_id == "MO-Hopper-v2":
         o = 1 - 2e-4 * sq
-        return [1.5 * vx + o, 12 * (qpos1[1] - 1.25) + o]
+        return [1.5 * vx + o, 12 * (pos1[1] - 1.25) + o]
     if env_id == "MO-Hopper-v3":
-        return [1.5 * vx + 1, 12 * (qpos1[1] - 1.25) + 1, 4 - sq + 1]
+        return [1.5 * vx + 1, 12 * (pos1[1] - 1.25) + 1, 4 - sq + 1]
     if env_id == "MO-Swimmer-v2":
         return [vx, 0.3 - 0.15 * sq]
     if env_id == "MO-Walker2d-v2":
@@ -67,12 +76,12 @@ def test_objectives_recomputed_from_mujoco_state(env_id):
     for t in range(40):
         # 1.5x the range so clipping is exercised on most steps
         a = rng.uniform(-1.5 * high, 1.5 * high)
-        qpos0 = u.data.qpos.copy()
+        pos0 = original_position(env_id, u.data)
         obs, r, term, trunc, info = env.step(a)
         clipped = np.clip(a, -high, high)
         np.testing.assert_array_equal(u.data.ctrl, clipped)
-        exp = expected_objectives(env_id, qpos0, u.data.qpos.copy(), clipped, u.dt)
-        np.testing.assert_allclose(r, exp, rtol=0, atol=1e-9)
+        exp = expected_objectives(env_id, pos0, original_position(env_id, u.data), clipped, u.dt)
+        np.testing.assert_allclose(r, exp, rtol=0, atol=1e-6)
         np.testing.assert_array_equal(info["obj"], r)
         # observation from state
         qpos, qvel = u.data.qpos, u.data.qvel
@@ -85,6 +94,37 @@ def test_objectives_recomputed_from_mujoco_state(env_id):
         np.testing.assert_array_equal(obs, exp_obs)
         if term:
             break
+
+
+def test_ant_objectives_recomputed_the_original_way_in_a_separate_simulation():
+    """A bare MjData stepped in lockstep with the env (frame_skip x mj_step, as mujoco-py's
+    do_simulation), the velocities from the torso's xpos read before and after each step (the
+    original's get_body_com): the env's objectives agree to 1e-6 on every step, and they are
+    NOT the qpos differences (the test could not pass with qpos)."""
+    env = E.make("MO-Ant-v2")
+    u = env.unwrapped
+    env.reset(seed=4)
+    m = build_model("MO-Ant-v2")
+    d = mujoco.MjData(m)
+    d.qpos[:], d.qvel[:] = u.data.qpos, u.data.qvel
+    mujoco.mj_forward(m, d)
+    torso = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "torso")
+    rng = np.random.default_rng(1)
+    dt = m.opt.timestep * 5
+    max_qpos_gap = 0.0
+    for t in range(120):
+        a = rng.uniform(-1.2, 1.2, 8)
+        x0, q0 = d.xpos[torso, :2].copy(), d.qpos[:2].copy()
+        d.ctrl[:] = np.clip(a, -1, 1)
+        for _ in range(5):
+            mujoco.mj_step(m, d)
+        o = 1 - 0.5 * np.sum(d.ctrl**2)
+        exp = (d.xpos[torso, :2] - x0) / dt + o
+        _, r, term, _, _ = env.step(a)
+        np.testing.assert_allclose(r, exp, rtol=0, atol=1e-6, err_msg=f"step {t}")
+        max_qpos_gap = max(max_qpos_gap, np.abs((d.qpos[:2] - q0) / dt + o - r).max())
+        assert not term
+    assert max_qpos_gap > 1e-3
 
 
 def _step_from(env_id, qpos_edit):

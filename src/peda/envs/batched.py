@@ -13,7 +13,8 @@ import mujoco
 import numpy as np
 
 from peda.envs.models import build_model
-from peda.envs.tasks import MAX_EPISODE_STEPS, RESET_NOISE, get_task, reset_noise
+from peda.envs.tasks import (MAX_EPISODE_STEPS, RESET_NOISE, PositionReader, get_task,
+                             reset_noise)
 
 
 class BatchedEnv:
@@ -48,6 +49,9 @@ class BatchedEnv:
         self._init_qvel = ref.qvel.copy()
         self.qpos = np.zeros((self.num_envs, self.model.nq))
         self.qvel = np.zeros((self.num_envs, self.model.nv))
+        self._read_position = PositionReader(self.task, self.model)
+        #: What the objectives' velocities difference, per env (qpos, or Ant's torso xpos).
+        self.position = np.stack([self._read_position(d) for d in self.datas])
         self.obs = np.zeros((self.num_envs, self.obs_dim))
         self.steps = np.zeros(self.num_envs, dtype=np.int64)
         self.terminated = np.zeros(self.num_envs, dtype=bool)
@@ -82,6 +86,7 @@ class BatchedEnv:
             mujoco.mj_forward(self.model, d)
             self.qpos[i] = d.qpos
             self.qvel[i] = d.qvel
+            self.position[i] = self._read_position(d)
         self.steps[indices] = 0
         self.terminated[indices] = False
         self.truncated[indices] = False
@@ -102,7 +107,7 @@ class BatchedEnv:
         active = ~self.done
         idx = np.flatnonzero(active)
         clipped = np.clip(actions, self.action_low, self.action_high)
-        qpos_before = self.qpos[idx].copy()
+        pos_before = self.position[idx].copy()
         m, fs = self.model, self.frame_skip
         for i in idx.tolist():
             d = self.datas[i]
@@ -110,10 +115,12 @@ class BatchedEnv:
             mujoco.mj_step(m, d, nstep=fs)
             self.qpos[i] = d.qpos
             self.qvel[i] = d.qvel
+            self.position[i] = self._read_position(d)
         rewards = np.zeros((self.num_envs, self.reward_dim))
         if idx.size:
             qpos, qvel = self.qpos[idx], self.qvel[idx]
-            rewards[idx] = self.task.objectives(qpos_before, qpos, clipped[idx], self.dt)
+            rewards[idx] = self.task.objectives(pos_before, self.position[idx], clipped[idx],
+                                                self.dt)
             self.obs[idx] = self.task.observe(qpos, qvel)
             self.terminated[idx] = self.task.terminated(qpos, qvel)
             self.steps[idx] += 1

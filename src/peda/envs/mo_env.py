@@ -8,7 +8,7 @@ from gymnasium import spaces
 from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
 from peda.envs.models import BASE_ASSETS, build_model, gymnasium_asset_path
-from peda.envs.tasks import RESET_NOISE, get_task, reset_noise
+from peda.envs.tasks import RESET_NOISE, PositionReader, get_task, reset_noise
 
 
 class MOMujocoEnv(MujocoEnv):
@@ -38,6 +38,7 @@ class MOMujocoEnv(MujocoEnv):
                                        shape=(self.task.n_obj,), dtype=np.float64)
         self._action_low = self.action_space.low.astype(np.float64)
         self._action_high = self.action_space.high.astype(np.float64)
+        self._read_position = PositionReader(self.task, self.model)
 
     def _initialize_simulation(self):
         model = build_model(self.env_id)
@@ -47,10 +48,11 @@ class MOMujocoEnv(MujocoEnv):
 
     def step(self, action):
         action = np.clip(np.asarray(action, dtype=np.float64), self._action_low, self._action_high)
-        qpos_before = self.data.qpos.copy()
+        pos_before = self._read_position(self.data)
         self.do_simulation(action, self.frame_skip)
+        pos_after = self._read_position(self.data)
         qpos, qvel = self.data.qpos[None], self.data.qvel[None]
-        obj = self.task.objectives(qpos_before[None], qpos, action[None], self.dt)[0]
+        obj = self.task.objectives(pos_before[None], pos_after[None], action[None], self.dt)[0]
         terminated = bool(self.task.terminated(qpos, qvel)[0])
         obs = self.task.observe(qpos, qvel)[0]
         if self.render_mode == "human":

@@ -4,9 +4,16 @@ Every function here works on a *batch* of states (arrays with a leading batch ax
 single gymnasium environment and the batched stepper share one implementation: a reward
 computed for a batch of 1 is by construction the reward computed for a batch of 512.
 
-Facts from spec/environments.md (PGMORL's code, which decided the paper's numbers):
+Facts from PGMORL's code, which decided the paper's numbers (docs/datasets.md):
 velocities are finite differences over one env step, ``(x_after - x_before) / dt``; the action
 cost uses the clipped action; episodes are cut at 500 steps.
+
+The positions ``x`` are what the original read: the root joint's ``qpos`` for five
+environments, and for Ant the torso body's world position ``data.xpos`` read after
+``mj_step`` (:attr:`Task.velocity_body`). MuJoCo computes ``xpos`` during the step's
+position stage, before the final integration, so after ``mj_step`` it describes the state
+one integration substep earlier than ``qpos`` (with RK4 the last Runge-Kutta stage's
+state): Ant's per-step velocities differ from ``qpos`` differences by up to ~0.1.
 """
 
 from __future__ import annotations
@@ -27,7 +34,9 @@ Array = np.ndarray
 class Task:
     """What turns MuJoCo state into an MO-RL environment.
 
-    ``objectives(qpos_before, qpos_after, action, dt)`` returns ``(B, n_obj)``;
+    ``objectives(pos_before, pos_after, action, dt)`` returns ``(B, n_obj)``, where ``pos`` is
+    ``qpos``, or with ``velocity_body`` set the world position ``xpos`` of that body as MuJoCo
+    leaves it after ``mj_step`` (read before and after the env step; see the module docstring);
     ``observe(qpos, qvel)`` returns ``(B, obs_dim)``; ``terminated(qpos, qvel)`` returns
     ``(B,)`` booleans. ``reset_qvel`` is ``"uniform"`` (qvel += U(-c, c)) or ``"normal"``
     (qvel += c N(0, 1)); ``keep_height`` pins qpos[1] to its initial value (Hopper).
@@ -43,6 +52,8 @@ class Task:
     terminated: Callable[[Array, Array], Array]
     reset_qvel: str = "uniform"
     keep_height: bool = False
+    #: Body whose ``data.xpos`` gives the velocities (Ant: "torso"); None: the root ``qpos``.
+    velocity_body: str | None = None
     #: Per-episode bounds of the objectives, documentation for ``reward_space`` only.
     reward_low: float = -np.inf
     reward_high: float = np.inf
@@ -57,11 +68,12 @@ def _ant_obs(qpos, qvel):
     return np.concatenate([qpos[:, 2:], qvel], axis=1)
 
 
-def _ant_obj(qpos0, qpos1, action, dt):
-    # The torso is the root body of a free joint, so its position is qpos[0:3] exactly.
+def _ant_obj(xpos0, xpos1, action, dt):
+    # xpos of the torso as MuJoCo leaves it after mj_step (Task.velocity_body), not qpos[0:2]:
+    # this is what PGMORL's Ant read, and so what the paper's data hold.
     alive_minus_ctrl = 1.0 - 0.5 * np.sum(action**2, axis=1)
-    vx = (qpos1[:, 0] - qpos0[:, 0]) / dt
-    vy = (qpos1[:, 1] - qpos0[:, 1]) / dt
+    vx = (xpos1[:, 0] - xpos0[:, 0]) / dt
+    vy = (xpos1[:, 1] - xpos0[:, 1]) / dt
     return np.stack([vx + alive_minus_ctrl, vy + alive_minus_ctrl], axis=1)
 
 
@@ -150,7 +162,7 @@ TASKS: dict[str, Task] = {
     t.env_id: t
     for t in (
         Task("MO-Ant-v2", 5, 27, 2, ("x_velocity", "y_velocity"), _ant_obs, _ant_obj, _ant_done,
-             reset_qvel="normal"),
+             reset_qvel="normal", velocity_body="torso"),
         Task("MO-HalfCheetah-v2", 5, 17, 2, ("speed", "energy"), _cheetah_obs, _cheetah_obj,
              _cheetah_done, reset_qvel="normal"),
         Task("MO-Hopper-v2", 5, 11, 2, ("speed", "jump"), _hopper_obs, _hopper_obj2, _hopper_done,
@@ -204,3 +216,25 @@ def reset_noise(task: Task, init_qpos: Array, init_qvel: Array, rng: np.random.G
     else:
         qvel = init_qvel + rng.uniform(-scale, scale, size=init_qvel.shape)
     return qpos, qvel
+
+
+class PositionReader:
+    """Reads the positions a :class:`Task`'s objectives take from an ``MjData``.
+
+    Built once per model (the body id is looked up once); call it on a data right after
+    ``mj_forward`` (reset) or ``mj_step`` and keep the copy it returns for the next step.
+    """
+
+    def __init__(self, task: Task, model) -> None:
+        import mujoco
+
+        self._body = None
+        if task.velocity_body is not None:
+            self._body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, task.velocity_body)
+            if self._body < 0:
+                raise ValueError(f"{task.env_id}: model has no body {task.velocity_body!r}")
+
+    def __call__(self, data) -> Array:
+        if self._body is None:
+            return data.qpos.copy()
+        return data.xpos[self._body].copy()
