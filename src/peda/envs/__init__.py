@@ -1,4 +1,4 @@
-"""The six D4MORL environments (spec/environments.md), registered with gymnasium.
+"""The six D4MORL environments (PGMORL's, paper Appendix A), registered with gymnasium.
 
 >>> import peda.envs
 >>> env = peda.envs.make("MO-Hopper-v2")

@@ -2,7 +2,7 @@
 
 Gymnasium ships the same bodies as PGMORL (Xu et al. 2020) in local coordinates; PGMORL's
 models differ in a handful of physical parameters only. We start from gymnasium's bundled
-MJCF and apply exactly those changes (spec: environments.md, "The models"), by editing the
+MJCF and apply exactly those changes (the functions below, one per model), by editing the
 XML tree before compiling it, so the differences are explicit, reviewable and tested.
 """
 
@@ -14,7 +14,8 @@ import xml.etree.ElementTree as ET
 
 import mujoco
 
-#: The gymnasium asset each environment starts from (spec: walker2d.xml, NOT walker2d_v5.xml).
+#: The gymnasium asset each environment starts from (PGMORL's Walker2d is walker2d.xml, NOT
+#: walker2d_v5.xml).
 BASE_ASSETS = {
     "MO-Ant-v2": "ant.xml",
     "MO-HalfCheetah-v2": "half_cheetah.xml",

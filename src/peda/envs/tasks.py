@@ -4,7 +4,7 @@ Every function here works on a *batch* of states (arrays with a leading batch ax
 single gymnasium environment and the batched stepper share one implementation: a reward
 computed for a batch of 1 is by construction the reward computed for a batch of 512.
 
-Facts from PGMORL's code, which decided the paper's numbers (docs/datasets.md):
+Facts from PGMORL's code, which decided the paper's numbers (paper Appendix A):
 velocities are finite differences over one env step, ``(x_after - x_before) / dt``; the action
 cost uses the clipped action; episodes are cut at 500 steps.
 
@@ -202,7 +202,7 @@ def get_task(env_id: str) -> Task:
 
 def reset_noise(task: Task, init_qpos: Array, init_qvel: Array, rng: np.random.Generator,
                 scale: float = RESET_NOISE) -> tuple[Array, Array]:
-    """One initial state with the paper's reset noise (spec: "Reset noise").
+    """One initial state with the paper's reset noise (``RESET_NOISE``, paper Appendix A).
 
     The draw order (qpos first, then qvel) is part of the contract: the single and the
     batched environments call this with the same per-episode generator and so start from
