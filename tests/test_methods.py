@@ -1,5 +1,5 @@
 """The eight PEDA methods behind one interface: shapes, learning, round trips, conditioning,
-auto-discovery of a new method (spec/peda.md "Methods"; docs/methods.md)."""
+auto-discovery of a new method (docs/methods.md)."""
 
 from __future__ import annotations
 
@@ -142,6 +142,125 @@ def test_overrides_are_typed_and_unknown_or_fixed_keys_are_errors():
         spec.make_config("MO-Hopper-v2", "default", ["eval_context=50"])
     with pytest.raises(ValueError, match="key=value"):
         spec.make_config("MO-Hopper-v2", "default", ["steps"])
+
+
+@pytest.mark.parametrize("profile", ["paper", "default"])
+def test_modt_activation_is_relu_by_default_and_a_validated_field(profile, ds):
+    from peda.methods.dt import DecisionTransformer, DTConfig
+
+    spec = get_method("modt_p")
+
+    def block_activations(cfg):
+        net = DecisionTransformer(cfg, ds.obs_dim, ds.act_dim, ds.n_obj)
+        return {type(m) for blk in net.blocks for m in blk.mlp if not isinstance(
+            m, (torch.nn.Linear, torch.nn.Dropout))}
+
+    cfg = spec.make_config("MO-Hopper-v2", profile)
+    assert cfg.activation == "relu"
+    assert block_activations(cfg) == {torch.nn.ReLU}
+    gelu = spec.make_config("MO-Hopper-v2", profile, ["activation=gelu"])
+    assert block_activations(gelu) == {torch.nn.GELU}
+    with pytest.raises(ValueError, match="config activation must be one of relu, gelu; got 'tanh'"):
+        spec.make_config("MO-Hopper-v2", profile, ["activation=tanh"])
+    # An artifact written before the field existed was trained with GELU, and reads so.
+    old = {k: v for k, v in cfg.to_dict().items() if k != "activation"}
+    assert DTConfig.from_dict(old).activation == "gelu"
+    assert DTConfig.from_dict(cfg.to_dict()).activation == "relu"
+
+
+def test_rvs_orthogonal_init_is_the_authors_and_default_is_torchs():
+    spec = get_method("morvs_p")
+    from peda.methods.rvs import rvs_net
+
+    cfg = spec.make_config("MO-Hopper-v2", "default", ["init=orthogonal"])
+    net = rvs_net(cfg, 11, 3, 2)
+    linears = [m for m in net if isinstance(m, torch.nn.Linear)]
+    for lin in linears[:-1]:  # hidden layers: orthogonal with gain sqrt 2, zero bias
+        W = lin.weight.detach().double()
+        rows, cols = W.shape
+        gram = W @ W.T if rows <= cols else W.T @ W
+        torch.testing.assert_close(gram, 2 * torch.eye(min(rows, cols), dtype=torch.float64),
+                                   atol=1e-5, rtol=0)
+        assert (lin.bias == 0).all()
+    assert (linears[-1].bias != 0).any()  # the output layer keeps PyTorch's default
+    default = rvs_net(spec.make_config("MO-Hopper-v2", "default"), 11, 3, 2)
+    assert all((m.bias != 0).any() for m in default if isinstance(m, torch.nn.Linear))
+    with pytest.raises(ValueError, match="config init must be one of default, orthogonal"):
+        spec.make_config("MO-Hopper-v2", "default", ["init=xavier"])
+    with pytest.raises(ValueError, match="config avg_rtg_steps must be one of horizon, remaining"):
+        spec.make_config("MO-Hopper-v2", "default", ["avg_rtg_steps=500"])
+    for key in ("state_norm", "reward_norm"):
+        with pytest.raises(ValueError, match=f"config {key} must be one of"):
+            get_method("bc_p").make_config("MO-Hopper-v2", "default", [f"{key}=none"])
+
+
+def test_rvs_training_average_over_the_horizon_or_the_steps_left(ds, rtg, tmp_path):
+    """On a trajectory that terminated early the two averages differ by the ratio of the
+    steps left; the learner's input carries exactly that average, weighted by w."""
+    from peda.methods.data import HORIZON
+    from peda.train import Trainer
+
+    for choice in ("horizon", "remaining"):
+        t = Trainer("morvs_p", ds, rtg, 0, tmp_path / choice,
+                    tiny("morvs_p", 1, avg_rtg_steps=choice), progress=False, device="cpu")
+        learner = t.spec.learner_cls(t.cfg, t.data, "cpu")
+        d = t.data
+        gen = torch.Generator().manual_seed(0)
+        i = d.random_steps(t.cfg.batch_size, gen)
+        x = learner.sample(torch.Generator().manual_seed(0))["x"]
+        n = (d.end[i] - i) if choice == "remaining" else (HORIZON - d.t[i])
+        assert (d.end[i] - d.start[i] < HORIZON).any()  # some sampled trajectories ended early
+        torch.testing.assert_close(x[:, -ds.n_obj:], d.rtg[i] / n[:, None] * d.pref[i])
+
+
+def _shipped_sha(env_id):
+    import json
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1] / "data" / "behavior"
+    return root, json.loads((root / env_id / "ensemble.json").read_text())["policies_sha256"]
+
+
+def test_state_and_reward_normalisation_choices_reach_the_artifact(ds, rtg, tmp_path,
+                                                                   monkeypatch):
+    import dataclasses
+
+    from peda.behavior.ensemble import load_ensemble
+    from peda.methods.data import REWARD_SCALE
+
+    root, sha = _shipped_sha(ds.env_id)
+    monkeypatch.chdir(root.parents[1])  # the ensembles are read from data/behavior
+    ds_b = dataclasses.replace(ds, meta={"behavior": {"policies_sha256": sha}})
+    t = _train("morvs_p", ds_b, rtg, tmp_path / "b", steps=3, state_norm="behavior",
+               reward_norm="scale")
+    pol = load_policy(tmp_path / "b")
+    ens = load_ensemble(ds.env_id, root=root)
+    mean = ens.obs_mean.mean(axis=0)
+    std = np.sqrt((ens.obs_var + ens.obs_mean**2).mean(axis=0) - mean**2)
+    np.testing.assert_allclose(pol.norm.state_mean.numpy(), mean, rtol=1e-6)
+    np.testing.assert_allclose(pol.norm.state_std.numpy(), std, rtol=1e-5)
+    assert not np.allclose(mean, ds.observations.mean(axis=0), atol=0.1)
+    # raw / 1000: a raw return target G becomes G / 1000, the training RTG sums r / 1000
+    np.testing.assert_allclose(pol.norm.reward_min.numpy(), 0)
+    np.testing.assert_allclose(pol.norm.reward_max.numpy(), REWARD_SCALE)
+    G = torch.tensor([[300.0, 2000.0]])
+    torch.testing.assert_close(pol.norm.target(G), G / REWARD_SCALE)
+    s0 = int(ds.starts[0])
+    np.testing.assert_allclose(t.data.rtg[s0].numpy(), ds.returns[0] / REWARD_SCALE, rtol=1e-5)
+    # the training states were normalised with the same statistics the artifact records
+    np.testing.assert_allclose(t.data.obs[0].numpy(),
+                               np.clip((ds.observations[0] - mean) / std, -10, 10), rtol=1e-4,
+                               atol=1e-5)
+    # defaults: the data's statistics and per-objective min-max, as before
+    d = _train("morvs_p", ds, rtg, tmp_path / "d", steps=3)
+    np.testing.assert_allclose(d.norm.state_mean.numpy(), ds.observations.mean(axis=0),
+                               rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(d.norm.reward_min.numpy(), ds.raw_rewards.min(axis=0), rtol=1e-6)
+    # a dataset collected by another ensemble is refused, naming the choice
+    other = dataclasses.replace(ds, meta={"behavior": {"policies_sha256": "0" * 64}})
+    with pytest.raises(ValueError, match="state_norm=behavior: dataset MO-Hopper-v2 was "
+                                         "collected by another behaviour ensemble"):
+        _train("bc_p", other, rtg, tmp_path / "o", steps=1, state_norm="behavior")
 
 
 @pytest.mark.parametrize("method", ALL)

@@ -1,8 +1,8 @@
 """What every PEDA method shares: the config dataclass, typed ``--set`` overrides, the
 optimiser, and the :class:`Learner` / :class:`Policy` base classes.
 
-Shared hyperparameters are the paper's Appendix E table (spec/peda.md "Shared
-hyperparameters"): batch 64, hidden 512, 3 layers, dropout 0.1, ReLU, AdamW lr 1e-4,
+Shared hyperparameters are the paper's Appendix E table (docs/methods.md "Architectures
+and settings"): batch 64, hidden 512, 3 layers, dropout 0.1, ReLU, AdamW lr 1e-4,
 weight decay 1e-3, MSE on actions (tanh output scaled to the action range). A family's
 config subclass adds its own fields; the ``paper`` profile is the class defaults plus the
 paper's step table, the ``default`` profile is sized for this project's 2-core CPU budget
@@ -19,6 +19,8 @@ from typing import ClassVar
 import numpy as np
 import torch
 from torch import nn
+
+from peda.methods.data import REWARD_NORMS, STATE_NORMS
 
 PROFILES = ("default", "paper")
 
@@ -46,6 +48,12 @@ class BaseConfig:
     use_pref: bool = True
     #: bf16 autocast for the forward pass (weights and optimiser stay float32).
     bf16: bool = False
+    #: State statistics: the training data's ("data") or the behaviour ensemble's
+    #: ("behavior", as the authors' code); peda.methods.data.STATE_NORMS.
+    state_norm: str = STATE_NORMS[0]
+    #: Rewards: per-objective min-max ("minmax") or raw / 1000 ("scale", the authors'
+    #: released runs); peda.methods.data.REWARD_NORMS.
+    reward_norm: str = REWARD_NORMS[0]
     log_every: int = 50
     #: Checkpoint every this many steps; 0 = five times per run.
     checkpoint_every: int = 0
@@ -54,6 +62,9 @@ class BaseConfig:
     PAPER_STEPS: ClassVar[dict] = {}
     #: Overrides of the ``default`` (CPU) profile.
     CPU: ClassVar[dict] = {}
+    #: Values of fields added after artifacts were first written, for reading an artifact
+    #: whose config lacks them (what it was trained with); absent here: the field default.
+    BEFORE_FIELD_EXISTED: ClassVar[dict] = {}
 
     @classmethod
     def for_profile(cls, profile: str, env_id: str) -> "BaseConfig":
@@ -73,7 +84,7 @@ class BaseConfig:
     @classmethod
     def from_dict(cls, d: dict) -> "BaseConfig":
         names = {f.name for f in fields(cls)}
-        return cls(**{k: v for k, v in d.items() if k in names})
+        return cls(**{**cls.BEFORE_FIELD_EXISTED, **{k: v for k, v in d.items() if k in names}})
 
     def weights_dict(self) -> dict:
         """The fields that determine the weights (what a resumed run must match)."""
@@ -93,6 +104,15 @@ class BaseConfig:
                 raise ValueError(f"config {name} must be >= 0, got {getattr(self, name)}")
         if self.log_every < 1:
             raise ValueError(f"config log_every must be >= 1, got {self.log_every}")
+        check_choice("state_norm", self.state_norm, STATE_NORMS)
+        check_choice("reward_norm", self.reward_norm, REWARD_NORMS)
+
+
+def check_choice(name: str, value, allowed) -> None:
+    """A config field that must be one of ``allowed``: a one-line error naming both."""
+    if value not in allowed:
+        raise ValueError(f"config {name} must be one of {', '.join(map(str, allowed))}; "
+                         f"got {value!r}")
 
 
 # --- typed overrides -------------------------------------------------------------------
@@ -111,7 +131,7 @@ def _parse_value(key: str, text, typ):
         typ = args[0]
     try:
         if typ is bool:
-            # Strict: the authors' parser read "False" as True (spec/peda.md, last section).
+            # Strict: the authors' parser read "False" as True (docs/methods.md).
             low = text.lower()
             if low in _TRUE:
                 return True
@@ -178,6 +198,7 @@ class Learner:
 
     def __init__(self, cfg: BaseConfig, data, device: torch.device):
         self.cfg, self.data, self.device = cfg, data, torch.device(device)
+        data.use_normalisation(cfg.state_norm, cfg.reward_norm)
         self.nets = self.build().to(self.device)
         self.opts = {}
         #: Updates done so far (drives the warm-up; part of the checkpoint).
@@ -245,8 +266,8 @@ class Policy:
     ``reset(prefs (B, n_obj), targets (B, n_obj))`` starts B episodes with raw-unit initial
     targets; ``act(obs (B, obs_dim), last_rewards (B, n_obj)) -> actions (B, act_dim)``.
     The target ``g`` is kept normalised (per-objective min-max of the training rewards)
-    and decreased by the normalised reward received at every step (paper section 5,
-    spec/peda.md "Returns-to-go"). Subclasses implement :meth:`build_net`,
+    and decreased by the normalised reward received at every step (paper section 5;
+    docs/methods.md "Normalisation"). Subclasses implement :meth:`build_net`,
     :meth:`_reset_context` and :meth:`_act` (tensors in, normalised actions out).
     """
 

@@ -1,5 +1,5 @@
 """BC(P) and BC: behaviour cloning from the last K states (paper section 6 baselines,
-Appendix E: K = 20, warm-up 4,000 steps, 200K steps; spec/peda.md "Methods").
+Appendix E: K = 20, warm-up 4,000 steps, 200K steps; docs/methods.md).
 
 The MLP sees the last ``K`` normalised states, flattened, zero-padded on the left at the
 start of an episode; BC(P) appends the preference ``w`` to every state, BC sees states

@@ -1,5 +1,5 @@
 """CQL(P) and CQL: conservative Q-learning (Kumar et al. 2020, CQL(H)) on a SAC-style
-actor with twin Q networks (paper section 6 baselines; spec/peda.md "Methods": not in the
+actor with twin Q networks (paper section 6 baselines; not in the
 authors' code, so implemented here and its settings documented in docs/methods.md).
 
 The MDP: states with ``w`` appended (CQL(P)) or states only (CQL), scalar reward

@@ -1,18 +1,20 @@
 """Training arrays of a dataset, precomputed once: normalised states, actions, rewards,
 full-episode vector returns-to-go, and per-step trajectory bounds for vectorised sampling.
 
-Paper section 5 ("Multi-objective returns-to-go", normalisation) and spec/peda.md
-"Returns-to-go and normalisation":
+Paper section 5 ("Multi-objective returns-to-go", normalisation); docs/methods.md
+"Normalisation", where the choices that differ from the authors' code are listed:
 
 * vector RTG ``g_t = sum_{t' >= t} r_t'`` to the end of the episode (not of the
   20-step window, as the authors' code did);
-* per-objective min-max normalisation from the training data. We normalise the per-step
-  reward, ``r~ = (r - r_min) / (r_max - r_min)`` (min/max over all steps), so that
-  decreasing the target by the normalised reward at test time is exact; the RTG is the
-  sum of normalised rewards. A raw-unit return target ``G`` for an episode of the
-  horizon ``T_max = 500`` becomes ``(G - T_max r_min) / (r_max - r_min)``;
-* states: ``clip((s - mean) / std, -10, 10)`` with the data's mean and std (as the
-  authors' code; the paper does not say);
+* rewards (``reward_norm``): per-objective min-max over all training steps (default; the
+  paper's "normalised" returns), ``r~ = (r - r_min) / (r_max - r_min)``, or the authors'
+  released setting, raw rewards / 1000 (``"scale"``). Either way the RTG is the sum of
+  normalised rewards, so decreasing the target by the normalised reward at test time is
+  exact, and a raw-unit return target ``G`` for an episode of the horizon ``T_max = 500``
+  becomes ``(G - T_max r_min) / (r_max - r_min)``;
+* states (``state_norm``): ``clip((s - mean) / std, -10, 10)`` with the training data's
+  mean and std (default; the paper does not say), or with fixed behaviour-policy statistics
+  as the authors' code (``"behavior"``: pooled over the shipped ensemble's policies);
 * actions: mapped linearly from the environment's action range to ``[-1, 1]`` (the
   tanh output of every network is mapped back).
 """
@@ -26,6 +28,12 @@ import torch
 
 #: Episode horizon of every D4MORL environment (TimeLimit 500).
 HORIZON = 500
+#: Where the state statistics come from (``BaseConfig.state_norm``); the first is the default.
+STATE_NORMS = ("data", "behavior")
+#: How rewards are normalised (``BaseConfig.reward_norm``); the first is the default.
+REWARD_NORMS = ("minmax", "scale")
+#: The authors' divisor of raw rewards and returns when reward normalisation is off.
+REWARD_SCALE = 1000.0
 _STD_EPS = 1e-6
 _RANGE_EPS = 1e-8
 
@@ -77,12 +85,43 @@ class Normaliser:
         return cls(**t, horizon=int(d.get("horizon", HORIZON)))
 
     @classmethod
-    def from_dataset(cls, ds, act_low, act_high) -> "Normaliser":
-        obs = ds.observations.astype(np.float64)
+    def from_dataset(cls, ds, act_low, act_high, state_norm: str = STATE_NORMS[0],
+                     reward_norm: str = REWARD_NORMS[0]) -> "Normaliser":
+        """The normalisation of ``ds`` under the choices of :data:`STATE_NORMS` and
+        :data:`REWARD_NORMS` (module docstring)."""
+        if state_norm == "data":
+            obs = ds.observations.astype(np.float64)
+            mean, std = obs.mean(axis=0), obs.std(axis=0) + _STD_EPS
+        elif state_norm == "behavior":
+            mean, std = behavior_state_stats(ds)
+        else:
+            raise ValueError(f"unknown state_norm {state_norm!r}; expected one of "
+                             f"{', '.join(STATE_NORMS)}")
+        if reward_norm == "minmax":
+            rmin, rmax = ds.raw_rewards.min(axis=0), ds.raw_rewards.max(axis=0)
+        elif reward_norm == "scale":
+            rmin, rmax = np.zeros(ds.n_obj), np.full(ds.n_obj, REWARD_SCALE)
+        else:
+            raise ValueError(f"unknown reward_norm {reward_norm!r}; expected one of "
+                             f"{', '.join(REWARD_NORMS)}")
         f = lambda a: torch.tensor(np.asarray(a), dtype=torch.float32)  # noqa: E731
-        return cls(f(obs.mean(axis=0)), f(obs.std(axis=0) + _STD_EPS),
-                   f(ds.raw_rewards.min(axis=0)), f(ds.raw_rewards.max(axis=0)),
-                   f(act_low), f(act_high))
+        return cls(f(mean), f(std), f(rmin), f(rmax), f(act_low), f(act_high))
+
+
+def behavior_state_stats(ds, root=None) -> tuple[np.ndarray, np.ndarray]:
+    """State mean and std of the behaviour ensemble that collected ``ds``: the equal-weight
+    mixture of its policies' running observation statistics (the analogue of the authors'
+    fixed behaviour-policy statistics). The ensemble must be the one the dataset records."""
+    from peda.behavior.ensemble import load_ensemble
+
+    ens = load_ensemble(ds.env_id, root=root)
+    recorded = (ds.meta.get("behavior") or {}).get("policies_sha256")
+    if recorded is not None and recorded != ens.meta.get("policies_sha256"):
+        raise ValueError(f"state_norm=behavior: dataset {ds.env_id} was collected by another "
+                         f"behaviour ensemble than the one in data/behavior/{ds.env_id}")
+    mean = ens.obs_mean.mean(axis=0)
+    var = (ens.obs_var + ens.obs_mean**2).mean(axis=0) - mean**2
+    return mean, np.sqrt(np.maximum(var, 0.0)) + _STD_EPS
 
 
 def env_action_bounds(env_id: str) -> tuple[np.ndarray, np.ndarray]:
@@ -118,7 +157,33 @@ class TrainData:
     the 500-step cut is not a terminal for bootstrapping).
     """
 
+    #: The choices a trainer-made normaliser stands for (``Normaliser.from_dataset``'s).
+    DEFAULT_CHOICE = (STATE_NORMS[0], REWARD_NORMS[0])
+
     def __init__(self, ds, norm: Normaliser, device="cpu"):
+        self._ds, self._device = ds, device
+        self.norm_choice = self.DEFAULT_CHOICE
+        self._fill(ds, norm, device)
+
+    def use_normalisation(self, state_norm: str, reward_norm: str) -> None:
+        """Renormalise for these choices (``BaseConfig.state_norm``, ``reward_norm``).
+
+        The trainer builds the data's default normalisation; a method config that asks for
+        another one has it applied here, *in place* on the same :class:`Normaliser`, so the
+        artifact the trainer writes records the statistics the networks were trained on.
+        Idempotent; the defaults change nothing.
+        """
+        choice = (state_norm, reward_norm)
+        if choice == self.norm_choice:
+            return
+        new = Normaliser.from_dataset(self._ds, self.norm.act_low, self.norm.act_high,
+                                      state_norm, reward_norm)
+        for name in ("state_mean", "state_std", "reward_min", "reward_max"):
+            setattr(self.norm, name, getattr(new, name))
+        self._fill(self._ds, self.norm, self._device)
+        self.norm_choice = choice
+
+    def _fill(self, ds, norm: Normaliser, device) -> None:
         self.norm = norm
         self.n_steps, self.n_traj = ds.n_steps, ds.n_traj
         self.obs_dim, self.act_dim, self.n_obj = ds.obs_dim, ds.act_dim, ds.n_obj

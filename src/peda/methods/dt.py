@@ -1,9 +1,10 @@
 """MODT(P) and MODT: the Decision Transformer with vector returns (paper section 5;
-Appendix E and spec/peda.md "Shared hyperparameters").
+Appendix E; docs/methods.md "Architectures and settings").
 
 Tokens per step, in order ``(g*, s*, a*)``, each embedded by one linear layer plus a learned
 timestep embedding (500 entries; no positional embedding), LayerNorm after embedding,
-GPT-2 blocks (1 head, ``n_inner`` 2048 at width 512), the action predicted from the state
+GPT-2 blocks (1 head, ``n_inner`` 2048 at width 512, ReLU as the authors' configuration,
+``activation``), the action predicted from the state
 token by a linear layer and tanh. ``g = w * g_t`` is the preference-weighted full-episode
 vector RTG. MODT(P) concatenates ``w`` to every token's input before embedding (the
 paper's "Case 4", Appendix E): ``s* = s + w``, ``a* = a + w``, ``g* = g + w``; MODT sees
@@ -13,7 +14,7 @@ Training windows are K = 20 consecutive steps starting at a uniformly drawn step
 the episode end and padded on the right; with a causal mask and no positional embedding,
 right padding never reaches a real token, so only the loss is masked. At test time the
 context is the last ``eval_context`` steps (a parameter: the authors' code used 5 while
-training on 20; spec/peda.md, last section).
+training on 20; docs/methods.md "Where we differ from the authors' code").
 """
 
 from __future__ import annotations
@@ -24,9 +25,9 @@ from typing import ClassVar
 import torch
 from torch import nn
 
-from peda.methods.base import BaseConfig, Learner, Policy
+from peda.methods.base import BaseConfig, Learner, Policy, check_choice
 from peda.methods.data import HORIZON
-from peda.methods.nets import Block
+from peda.methods.nets import ACTIVATIONS, Block
 from peda.methods.registry import register
 
 
@@ -42,6 +43,9 @@ class DTConfig(BaseConfig):
     n_inner: int = 2048
     #: Entries of the learned timestep embedding.
     max_timestep: int = HORIZON
+    #: The blocks' MLP activation (peda.methods.nets.ACTIVATIONS): ReLU, the authors'
+    #: setting (their GPT-2 config), or GPT-2's GELU.
+    activation: str = "relu"
 
     PAPER_STEPS: ClassVar[dict] = {
         "MO-Ant-v2": 20_000, "MO-HalfCheetah-v2": 80_000, "MO-Hopper-v2": 400_000,
@@ -51,6 +55,8 @@ class DTConfig(BaseConfig):
     # warm-up, a larger lr, no dropout (short runs underfit; dropout is ~20 % of a step).
     CPU: ClassVar[dict] = {"steps": 200, "hidden": 64, "n_inner": 256, "context": 10,
                            "eval_context": 10, "dropout": 0.0, "lr": 1e-3, "warmup_steps": 20}
+    # Artifacts written before ``activation`` existed were trained with GELU.
+    BEFORE_FIELD_EXISTED: ClassVar[dict] = {"activation": "gelu"}
 
     def check(self) -> None:
         super().check()
@@ -64,6 +70,7 @@ class DTConfig(BaseConfig):
                              f"{self.n_head}")
         if self.max_timestep < 1:
             raise ValueError(f"config max_timestep must be >= 1, got {self.max_timestep}")
+        check_choice("activation", self.activation, tuple(ACTIVATIONS))
 
 
 class DecisionTransformer(nn.Module):
@@ -77,7 +84,7 @@ class DecisionTransformer(nn.Module):
         self.embed_a = nn.Linear(act_dim + p, h)
         self.embed_ln = nn.LayerNorm(h)
         self.drop = nn.Dropout(cfg.dropout)
-        self.blocks = nn.ModuleList(Block(h, cfg.n_head, cfg.n_inner, cfg.dropout)
+        self.blocks = nn.ModuleList(Block(h, cfg.n_head, cfg.n_inner, cfg.dropout, cfg.activation)
                                     for _ in range(cfg.n_layer))
         self.ln_f = nn.LayerNorm(h)
         self.head = nn.Sequential(nn.Linear(h, act_dim), nn.Tanh())

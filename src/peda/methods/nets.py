@@ -1,20 +1,36 @@
 """Network building blocks: the ReLU MLP of the BC / RvS / CQL families and the GPT-2 style
-causal transformer block of MODT (paper Appendix E; spec/peda.md "Shared hyperparameters")."""
+causal transformer block of MODT (paper Appendix E; docs/methods.md "Architectures")."""
 
 from __future__ import annotations
+
+import math
 
 import torch
 import torch.nn.functional as F
 from torch import nn
 
+#: Activations of the transformer block's MLP (``DTConfig.activation``): ReLU as the
+#: authors' GPT-2 configuration, or GPT-2's own GELU.
+ACTIVATIONS = {"relu": nn.ReLU, "gelu": nn.GELU}
+#: Weight initialisations of :func:`mlp`: PyTorch's default, or the authors' RvS scheme
+#: (orthogonal hidden layers, gain sqrt 2, zero biases; output layer PyTorch's default).
+INITS = ("default", "orthogonal")
+
 
 def mlp(in_dim: int, out_dim: int, hidden: int, n_layer: int, dropout: float = 0.0,
-        tanh_out: bool = False) -> nn.Sequential:
+        tanh_out: bool = False, init: str = "default") -> nn.Sequential:
     """``n_layer`` hidden layers of ``hidden`` ReLU units (dropout after each), a linear
-    output, optionally ``tanh`` (deterministic policies: actions in [-1, 1])."""
+    output, optionally ``tanh`` (deterministic policies: actions in [-1, 1]). ``init`` is
+    one of :data:`INITS`."""
+    if init not in INITS:
+        raise ValueError(f"unknown init {init!r}; expected one of {', '.join(INITS)}")
     layers, d = [], in_dim
     for _ in range(n_layer):
-        layers += [nn.Linear(d, hidden), nn.ReLU()]
+        linear = nn.Linear(d, hidden)
+        if init == "orthogonal":
+            nn.init.orthogonal_(linear.weight, gain=math.sqrt(2))
+            nn.init.zeros_(linear.bias)
+        layers += [linear, nn.ReLU()]
         if dropout > 0:
             layers.append(nn.Dropout(dropout))
         d = hidden
@@ -47,15 +63,20 @@ class CausalSelfAttention(nn.Module):
 
 
 class Block(nn.Module):
-    """GPT-2 block: pre-LayerNorm attention and MLP (GELU, ``n_inner`` units), residuals."""
+    """GPT-2 block: pre-LayerNorm attention and MLP (``n_inner`` units, ``activation`` one of
+    :data:`ACTIVATIONS`), residuals."""
 
-    def __init__(self, hidden: int, n_head: int, n_inner: int, dropout: float):
+    def __init__(self, hidden: int, n_head: int, n_inner: int, dropout: float,
+                 activation: str = "relu"):
         super().__init__()
+        if activation not in ACTIVATIONS:
+            raise ValueError(f"unknown activation {activation!r}; expected one of "
+                             f"{', '.join(ACTIVATIONS)}")
         self.ln1 = nn.LayerNorm(hidden)
         self.attn = CausalSelfAttention(hidden, n_head, dropout)
         self.ln2 = nn.LayerNorm(hidden)
-        self.mlp = nn.Sequential(nn.Linear(hidden, n_inner), nn.GELU(), nn.Linear(n_inner, hidden),
-                                 nn.Dropout(dropout))
+        self.mlp = nn.Sequential(nn.Linear(hidden, n_inner), ACTIVATIONS[activation](),
+                                 nn.Linear(n_inner, hidden), nn.Dropout(dropout))
 
     def forward(self, x: torch.Tensor, last_only: bool = False) -> torch.Tensor:
         if last_only:

@@ -2,7 +2,7 @@
 
 Appendix E: AdamW (lr 1e-4, weight decay 1e-3). The fused kernel (``aten::_fused_adamw_``,
 on CPU since torch 2.4) is what ``torch.optim.AdamW(fused=True)`` calls; a 3 x 512 MLP
-step takes ~5 ms with it against ~13 ms with the default implementation (spec/peda.md).
+step takes ~5 ms with it against ~13 ms with the default implementation (measured here).
 We call it directly because constructing any ``torch.optim`` optimiser imports
 ``torch._dynamo``, 1-2 s per process on this machine, paid by each of the default
 workflow's 288 short training runs. The update is the same kernel with the same

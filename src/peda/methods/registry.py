@@ -4,7 +4,7 @@ Every module of the ``peda.methods`` package is imported once (``pkgutil``) and 
 its methods with :func:`register`, so a new method is one new module here plus its rule
 file and config line (docs/methods.md, "Adding a method"); nothing else is edited. The
 (P) and unconditioned twins are two registrations of one family differing only in
-``fixed`` config values (spec/peda.md "Methods").
+``fixed`` config values (docs/methods.md).
 """
 
 from __future__ import annotations

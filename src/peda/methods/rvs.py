@@ -2,9 +2,13 @@
 "Multi-objective RvS"; Appendix E: context 1, no warm-up, 200K steps).
 
 One MLP on the current step only: the normalised state, the preference ``w`` (MORvS(P)
-only) and the preference-weighted *average* vector RTG ``w * g_t / (T_max - t)`` (spec
-/peda.md "Returns-to-go": MORvS uses the average over the remaining steps; the model is
-fed the w-weighted RTG), concatenated into one input.
+only) and the preference-weighted *average* vector RTG ``w * g_t / (T_max - t)`` (MORvS
+uses the average over the remaining steps; the model is fed the w-weighted RTG),
+concatenated into one input. At test time the remaining steps are ``T_max - t``; in
+training they are the same by default (``avg_rtg_steps="horizon"``), or the steps the
+trajectory actually has left (``"remaining"``, the authors' training; the two differ only
+on trajectories that terminated early). ``init="orthogonal"`` gives the authors' RvS
+initialisation (docs/methods.md "Where we differ from the authors' code").
 """
 
 from __future__ import annotations
@@ -15,29 +19,48 @@ from typing import ClassVar
 import torch
 from torch import nn
 
-from peda.methods.base import BaseConfig, Learner, Policy
+from peda.methods.base import BaseConfig, Learner, Policy, check_choice
 from peda.methods.data import HORIZON
-from peda.methods.nets import mlp
+from peda.methods.nets import INITS, mlp
 from peda.methods.registry import register
+
+
+#: Steps the training RTG is averaged over (``RvSConfig.avg_rtg_steps``).
+AVG_RTG_STEPS = ("horizon", "remaining")
 
 
 @dataclass
 class RvSConfig(BaseConfig):
     warmup_steps: int = 0
+    #: Hidden-layer initialisation (peda.methods.nets.INITS): PyTorch's default, or the
+    #: authors' orthogonal (gain sqrt 2, zero bias).
+    init: str = INITS[0]
+    #: Training average ``g_t / n``: n = ``T_max - t`` as at test time ("horizon") or the
+    #: trajectory's steps left ("remaining", the authors' training).
+    avg_rtg_steps: str = AVG_RTG_STEPS[0]
 
     PAPER_STEPS: ClassVar[dict] = {}  # 200K for every environment (the class default)
     # CPU profile (docs/methods.md "Budgets"), as BC's.
     CPU: ClassVar[dict] = {"steps": 1000, "hidden": 256, "dropout": 0.0, "lr": 1e-3}
 
+    def check(self) -> None:
+        super().check()
+        check_choice("init", self.init, INITS)
+        check_choice("avg_rtg_steps", self.avg_rtg_steps, AVG_RTG_STEPS)
+
 
 def rvs_net(cfg: RvSConfig, obs_dim: int, act_dim: int, n_obj: int) -> nn.Module:
     d = obs_dim + n_obj + (n_obj if cfg.use_pref else 0)
-    return mlp(d, act_dim, cfg.hidden, cfg.n_layer, cfg.dropout, tanh_out=True)
+    return mlp(d, act_dim, cfg.hidden, cfg.n_layer, cfg.dropout, tanh_out=True, init=cfg.init)
 
 
-def rvs_input(s, w, g, t, use_pref: bool, horizon: int = HORIZON) -> torch.Tensor:
-    """``[s, (w), w * g / (T_max - t)]``; ``t`` is the step within the episode."""
-    avg = g / (horizon - t.clamp(max=horizon - 1)).to(g.dtype)[:, None]
+def rvs_input(s, w, g, t, use_pref: bool, horizon: int = HORIZON,
+              steps_left: torch.Tensor | None = None) -> torch.Tensor:
+    """``[s, (w), w * g / n]``; ``t`` is the step within the episode and ``n`` the steps
+    left, ``T_max - t`` unless ``steps_left`` gives them."""
+    if steps_left is None:
+        steps_left = horizon - t.clamp(max=horizon - 1)
+    avg = g / steps_left.to(g.dtype)[:, None]
     parts = [s, w, avg * w] if use_pref else [s, avg * w]
     return torch.cat(parts, dim=-1)
 
@@ -50,7 +73,9 @@ class RvSLearner(Learner):
     def sample(self, gen: torch.Generator) -> dict:
         d = self.data
         i = d.random_steps(self.cfg.batch_size, gen)
-        x = rvs_input(d.obs[i], d.pref[i], d.rtg[i], d.t[i], self.cfg.use_pref, d.norm.horizon)
+        left = d.end[i] - i if self.cfg.avg_rtg_steps == "remaining" else None
+        x = rvs_input(d.obs[i], d.pref[i], d.rtg[i], d.t[i], self.cfg.use_pref, d.norm.horizon,
+                      left)
         return {"x": x, "a": d.act[i]}
 
     def loss(self, batch: dict) -> torch.Tensor:
