@@ -1,5 +1,5 @@
-"""The six environments against PGMORL's definitions (docs/datasets.md), recomputed from
-MuJoCo state."""
+"""The six environments against PGMORL's definitions (paper Appendix A), recomputed from
+MuJoCo state independently of peda.envs.tasks."""
 
 from __future__ import annotations
 
