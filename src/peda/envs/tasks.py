@@ -13,7 +13,8 @@ environments, and for Ant the torso body's world position ``data.xpos`` read aft
 ``mj_step`` (:attr:`Task.velocity_body`). MuJoCo computes ``xpos`` during the step's
 position stage, before the final integration, so after ``mj_step`` it describes the state
 one integration substep earlier than ``qpos`` (with RK4 the last Runge-Kutta stage's
-state): Ant's per-step velocities differ from ``qpos`` differences by up to ~0.1.
+state): Ant's per-step objectives differ from those of ``qpos`` differences by up to 0.06
+over 120 random steps (docs/methods.md, "Where we differ from the authors' code").
 """
 
 from __future__ import annotations
