@@ -112,9 +112,12 @@ def behavior_state_stats(ds, root=None) -> tuple[np.ndarray, np.ndarray]:
     """State mean and std of the behaviour ensemble that collected ``ds``: the equal-weight
     mixture of its policies' running observation statistics (the analogue of the authors'
     fixed behaviour-policy statistics). The ensemble must be the one the dataset records."""
-    from peda.behavior.ensemble import load_ensemble
+    from peda.behavior.ensemble import EnsembleError, load_ensemble
 
-    ens = load_ensemble(ds.env_id, root=root)
+    try:
+        ens = load_ensemble(ds.env_id, root=root)
+    except EnsembleError as e:
+        raise ValueError(f"state_norm=behavior: {e}") from None
     recorded = (ds.meta.get("behavior") or {}).get("policies_sha256")
     if recorded is not None and recorded != ens.meta.get("policies_sha256"):
         raise ValueError(f"state_norm=behavior: dataset {ds.env_id} was collected by another "
