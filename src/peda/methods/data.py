@@ -158,3 +158,17 @@ class TrainData:
         """``n`` step indices, uniform over all steps (trajectories weighted by length)."""
         # The generator lives on the CPU so the stream is the same whatever the device.
         return torch.randint(0, self.n_steps, (n,), generator=gen).to(self.obs.device)
+
+
+def rtg_width(n_obj: int, scalar_rtg: bool) -> int:
+    """Columns of the return condition a network is fed (see :func:`weighted_rtg`)."""
+    return 1 if scalar_rtg else n_obj
+
+
+def weighted_rtg(g: torch.Tensor, w: torch.Tensor, scalar_rtg: bool) -> torch.Tensor:
+    """The return condition: the preference-weighted vector RTG ``w * g`` (paper section 5),
+    or, for the 1-dim RTG ablation (paper appendix "Training with 1-dim RTG"), its sum
+    ``w . g`` as one column. Acting decreases ``g`` by the normalised reward vector, so the
+    1-dim target is decreased by the weighted reward ``w . r``."""
+    wg = g * w
+    return wg.sum(dim=-1, keepdim=True) if scalar_rtg else wg

@@ -7,7 +7,8 @@ GPT-2 blocks (1 head, ``n_inner`` 2048 at width 512), the action predicted from 
 token by a linear layer and tanh. ``g = w * g_t`` is the preference-weighted full-episode
 vector RTG. MODT(P) concatenates ``w`` to every token's input before embedding (the
 paper's "Case 4", Appendix E): ``s* = s + w``, ``a* = a + w``, ``g* = g + w``; MODT sees
-no ``w`` except through ``g``.
+no ``w`` except through ``g``. ``modt_p_1d`` and ``modt_1d`` feed the 1-dim ``g = w . g_t``
+instead (``scalar_rtg``; paper appendix "Training with 1-dim RTG").
 
 Training windows are K = 20 consecutive steps starting at a uniformly drawn step, cut at
 the episode end and padded on the right; with a causal mask and no positional embedding,
@@ -25,7 +26,7 @@ import torch
 from torch import nn
 
 from peda.methods.base import BaseConfig, Learner, Policy
-from peda.methods.data import HORIZON
+from peda.methods.data import HORIZON, rtg_width, weighted_rtg
 from peda.methods.nets import Block
 from peda.methods.registry import register
 
@@ -42,6 +43,8 @@ class DTConfig(BaseConfig):
     n_inner: int = 2048
     #: Entries of the learned timestep embedding.
     max_timestep: int = HORIZON
+    #: Feed the 1-dim RTG ``w . g`` instead of the vector ``w * g`` (the ablation).
+    scalar_rtg: bool = False
 
     PAPER_STEPS: ClassVar[dict] = {
         "MO-Ant-v2": 20_000, "MO-HalfCheetah-v2": 80_000, "MO-Hopper-v2": 400_000,
@@ -72,7 +75,7 @@ class DecisionTransformer(nn.Module):
         p = n_obj if cfg.use_pref else 0
         h = cfg.hidden
         self.embed_t = nn.Embedding(cfg.max_timestep, h)
-        self.embed_g = nn.Linear(n_obj + p, h)
+        self.embed_g = nn.Linear(rtg_width(n_obj, cfg.scalar_rtg) + p, h)
         self.embed_s = nn.Linear(obs_dim + p, h)
         self.embed_a = nn.Linear(act_dim + p, h)
         self.embed_ln = nn.LayerNorm(h)
@@ -109,9 +112,10 @@ class DecisionTransformer(nn.Module):
         return self.head(self.ln_f(x[:, 0]))
 
 
-def tokens(s, a, g, w, use_pref: bool):
-    """Token inputs: ``g = w * rtg``; with ``use_pref`` w is appended to all three."""
-    g = g * w
+def tokens(s, a, g, w, use_pref: bool, scalar_rtg: bool = False):
+    """Token inputs: ``g = w * rtg`` (``w . rtg`` with ``scalar_rtg``); with ``use_pref`` w
+    is appended to all three."""
+    g = weighted_rtg(g, w, scalar_rtg)
     if use_pref:
         s, a, g = (torch.cat([x, w], dim=-1) for x in (s, a, g))
     return g, s, a
@@ -132,7 +136,8 @@ class DTLearner(Learner):
         mask = idx < end
         idx = torch.minimum(idx, end - 1)
         w = d.pref[first][:, None].expand(-1, idx.shape[1], -1)
-        g, s, a = tokens(d.obs[idx], d.act[idx], d.rtg[idx], w, self.cfg.use_pref)
+        g, s, a = tokens(d.obs[idx], d.act[idx], d.rtg[idx], w, self.cfg.use_pref,
+                         self.cfg.scalar_rtg)
         t = d.t[idx].clamp(max=self.cfg.max_timestep - 1)
         return {"g": g, "s": s, "a_in": a, "t": t, "a": d.act[idx], "mask": mask}
 
@@ -154,7 +159,7 @@ class DTPolicy(Policy):
         K, dev = self.eval_context, self.device
         self.S = torch.zeros(B, K, self.obs_dim + p, device=dev)
         self.A = torch.zeros(B, K, self.act_dim + p, device=dev)
-        self.G = torch.zeros(B, K, self.n_obj + p, device=dev)
+        self.G = torch.zeros(B, K, rtg_width(self.n_obj, self.cfg.scalar_rtg) + p, device=dev)
         self.T = torch.zeros(B, K, dtype=torch.int64, device=dev)
 
     def _act(self, obs: torch.Tensor) -> torch.Tensor:
@@ -162,7 +167,7 @@ class DTPolicy(Policy):
         # The current step's action token is a placeholder: the state token that predicts
         # it cannot attend to it (causal mask).
         g, s, a = tokens(obs, torch.zeros(B, self.act_dim, device=self.device), self.g, self.w,
-                         self.cfg.use_pref)
+                         self.cfg.use_pref, self.cfg.scalar_rtg)
         roll = lambda buf, x: torch.cat([buf[:, 1:], x[:, None]], dim=1)  # noqa: E731
         self.S, self.A, self.G = roll(self.S, s), roll(self.A, a), roll(self.G, g)
         t = torch.full((B,), min(self.t, self.cfg.max_timestep - 1), dtype=torch.int64,
@@ -180,3 +185,7 @@ register("modt_p", "MODT(P)", DTConfig, DTLearner, DTPolicy,
          "decision transformer, w concatenated to every token", use_pref=True)
 register("modt", "MODT", DTConfig, DTLearner, DTPolicy,
          "decision transformer, w only through the weighted RTG", use_pref=False)
+register("modt_p_1d", "MODT(P) 1-dim", DTConfig, DTLearner, DTPolicy,
+         "MODT(P) fed the 1-dim RTG w . g", use_pref=True, scalar_rtg=True)
+register("modt_1d", "MODT 1-dim", DTConfig, DTLearner, DTPolicy,
+         "MODT fed the 1-dim RTG w . g", use_pref=False, scalar_rtg=True)

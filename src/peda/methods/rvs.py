@@ -4,7 +4,8 @@
 One MLP on the current step only: the normalised state, the preference ``w`` (MORvS(P)
 only) and the preference-weighted *average* vector RTG ``w * g_t / (T_max - t)`` (docs/methods.md
 "Normalisation": MORvS uses the average over the remaining steps; the model is fed the
-w-weighted RTG), concatenated into one input.
+w-weighted RTG), concatenated into one input. ``morvs_p_1d`` and ``morvs_1d`` feed the 1-dim
+``w . g_t / (T_max - t)`` instead (``scalar_rtg``; paper appendix "Training with 1-dim RTG").
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import torch
 from torch import nn
 
 from peda.methods.base import BaseConfig, Learner, Policy
-from peda.methods.data import HORIZON
+from peda.methods.data import HORIZON, rtg_width, weighted_rtg
 from peda.methods.nets import mlp
 from peda.methods.registry import register
 
@@ -24,6 +25,8 @@ from peda.methods.registry import register
 @dataclass
 class RvSConfig(BaseConfig):
     warmup_steps: int = 0
+    #: Feed the 1-dim RTG ``w . g`` instead of the vector ``w * g`` (the ablation).
+    scalar_rtg: bool = False
 
     PAPER_STEPS: ClassVar[dict] = {}  # 200K for every environment (the class default)
     # CPU profile (docs/methods.md "Budgets"), as BC's.
@@ -31,14 +34,17 @@ class RvSConfig(BaseConfig):
 
 
 def rvs_net(cfg: RvSConfig, obs_dim: int, act_dim: int, n_obj: int) -> nn.Module:
-    d = obs_dim + n_obj + (n_obj if cfg.use_pref else 0)
+    d = obs_dim + rtg_width(n_obj, cfg.scalar_rtg) + (n_obj if cfg.use_pref else 0)
     return mlp(d, act_dim, cfg.hidden, cfg.n_layer, cfg.dropout, tanh_out=True)
 
 
-def rvs_input(s, w, g, t, use_pref: bool, horizon: int = HORIZON) -> torch.Tensor:
-    """``[s, (w), w * g / (T_max - t)]``; ``t`` is the step within the episode."""
+def rvs_input(s, w, g, t, use_pref: bool, horizon: int = HORIZON,
+              scalar_rtg: bool = False) -> torch.Tensor:
+    """``[s, (w), w * g / (T_max - t)]`` (``w . g / (T_max - t)`` with ``scalar_rtg``);
+    ``t`` is the step within the episode."""
     avg = g / (horizon - t.clamp(max=horizon - 1)).to(g.dtype)[:, None]
-    parts = [s, w, avg * w] if use_pref else [s, avg * w]
+    cond = weighted_rtg(avg, w, scalar_rtg)
+    parts = [s, w, cond] if use_pref else [s, cond]
     return torch.cat(parts, dim=-1)
 
 
@@ -50,7 +56,8 @@ class RvSLearner(Learner):
     def sample(self, gen: torch.Generator) -> dict:
         d = self.data
         i = d.random_steps(self.cfg.batch_size, gen)
-        x = rvs_input(d.obs[i], d.pref[i], d.rtg[i], d.t[i], self.cfg.use_pref, d.norm.horizon)
+        x = rvs_input(d.obs[i], d.pref[i], d.rtg[i], d.t[i], self.cfg.use_pref, d.norm.horizon,
+                      self.cfg.scalar_rtg)
         return {"x": x, "a": d.act[i]}
 
     def loss(self, batch: dict) -> torch.Tensor:
@@ -65,10 +72,15 @@ class RvSPolicy(Policy):
 
     def _act(self, obs: torch.Tensor) -> torch.Tensor:
         t = torch.full((obs.shape[0],), self.t, dtype=torch.int64, device=self.device)
-        return self.net(rvs_input(obs, self.w, self.g, t, self.cfg.use_pref, self.norm.horizon))
+        return self.net(rvs_input(obs, self.w, self.g, t, self.cfg.use_pref, self.norm.horizon,
+                                  self.cfg.scalar_rtg))
 
 
 register("morvs_p", "MORvS(P)", RvSConfig, RvSLearner, RvSPolicy,
          "MLP on [s, w, w * average RTG]", use_pref=True)
 register("morvs", "MORvS", RvSConfig, RvSLearner, RvSPolicy,
          "MLP on [s, w * average RTG], no separate preference input", use_pref=False)
+register("morvs_p_1d", "MORvS(P) 1-dim", RvSConfig, RvSLearner, RvSPolicy,
+         "MORvS(P) fed the 1-dim RTG w . (average RTG)", use_pref=True, scalar_rtg=True)
+register("morvs_1d", "MORvS 1-dim", RvSConfig, RvSLearner, RvSPolicy,
+         "MORvS fed the 1-dim RTG w . (average RTG)", use_pref=False, scalar_rtg=True)
