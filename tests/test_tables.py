@@ -267,3 +267,87 @@ def test_cli_tables(results, tmp_path, capsys):
 
 def test_stage_modules_registered():
     assert "peda.evaluate" in cli.STAGE_MODULES and "peda.report.cli" in cli.STAGE_MODULES
+
+
+# --- the ablation tables: Med-H / Low-H and 1-dim RTG (paper appendices) -------------------
+CHEETAH = "MO-HalfCheetah-v2"
+
+
+def _write_hv(eval_dir: Path, env: str, quality: str, dist: str, method: str, hv: float,
+              seeds=SEEDS, n_points: int = 21, episodes: int = 2) -> None:
+    """Hand-made result records of one (method, dataset): seed s has ``hv * (1 + s / 100)``."""
+    ds = f"{env}_{N_TRAJ}_{quality}_{dist}"
+    for seed in [None] if method == "behavior" else seeds:
+        path = (eval_dir / "behavior" / f"{ds}.json" if method == "behavior"
+                else eval_dir / method / ds / f"seed{seed}.json")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps({
+            "env_id": env, "method": method, "dataset": ds, "seed": seed, "n_points": n_points,
+            "episodes": episodes, "aggregate": "median",
+            "metrics": {"hypervolume": hv * (1 + (seed or 0) / 100), "sparsity": 1.0}}))
+
+
+#: HalfCheetah High-H expert hypervolumes of the 1-dim RTG table (x 10^6 scale).
+RTG_HV = {"behavior": 5.79e6, "modt_p": 5.73e6, "morvs_p": 5.78e6, "modt": 5.59e6,
+          "morvs": 4.19e6, "modt_p_1d": 5.70e6, "morvs_p_1d": 5.77e6, "modt_1d": 4.43e6,
+          "morvs_1d": 2.89e6}
+
+
+def test_rtg_dim_table(tmp_path):
+    ev = tmp_path / "eval"
+    for m, hv in RTG_HV.items():
+        if m != "morvs_1d":
+            _write_hv(ev, CHEETAH, "expert", "uniform", m, hv)
+    _write_hv(ev, CHEETAH, "expert", "uniform", "morvs_1d", RTG_HV["morvs_1d"], seeds=[0, 1])
+    methods = [m for m in RTG_HV if m != "behavior"]
+    sel = tb.Selection(ev, [CHEETAH], methods, ["expert"], ["uniform"], N_TRAJ, SEEDS)
+    out = tmp_path / "tables"
+    tb.write_tables(sel, out)
+    md = (out / "hv_rtg_dim.md").read_text()
+    header = next(line for line in md.splitlines() if line.startswith("| Dataset"))
+    assert [c.strip() for c in header.strip("|").split("|")] == [
+        "Dataset", "B", "MODT(P)", "MORvS(P)", "MODT", "MORvS"]
+    vec = next(line for line in md.splitlines() if "vector RTG (" in line)
+    one = next(line for line in md.splitlines() if "1-dim RTG (" in line)
+    assert vec.startswith("| HalfCheetah High-H-Expert, vector RTG (×10^6) | 5.79 | 5.79 ± 0.03 |")
+    # The 1-dim row reads the twins: modt_p_1d 5.70 * (1, 1.01, 1.02) -> 5.76 +- 0.03;
+    # morvs_1d has seeds 0 and 1 only, and says so.
+    assert one.startswith("| HalfCheetah High-H-Expert, 1-dim RTG (×10^6) | 5.79 | 5.76 ± 0.03 |")
+    assert "**5.83 ± 0.03**" in one and one.rstrip().endswith("2.90 ± 0.01 (a) |")
+    assert "(a) MORvS 1-dim, HalfCheetah High-H-Expert: no result for seed 2" in md
+    assert "seeds 0, 1, 2" in md and "Evaluated on 21 preferences x 2 episodes." in md
+    r = _csv_rows(out / "hv_rtg_dim.csv")
+    row = r["HalfCheetah High-H-Expert, 1-dim RTG"]
+    assert float(row["MODT mean"]) == pytest.approx(4.43e6 * 1.01)
+    assert row["MORvS n"] == "2"
+    assert r"1-dim RTG ($\times 10^{6}$)" in (out / "hv_rtg_dim.tex").read_text()
+    # The twins are columns of the ordinary tables too, by their display names.
+    assert "MORvS(P) 1-dim" in (out / "hv_expert_uniform.md").read_text()
+
+
+def test_rtg_dim_table_needs_a_method_and_its_twin():
+    assert tb.rtg_dim_pairs(["morvs_p", "morvs_1d", "bc_p", "my_method"]) == []
+    assert tb.rtg_dim_pairs(["morvs_1d", "modt_p_1d", "morvs", "modt_p", "bc"]) == [
+        ("modt_p", "modt_p_1d"), ("morvs", "morvs_1d")]
+
+
+def test_dists_table_of_the_paper(tmp_path):
+    """HalfCheetah, expert and amateur, High-H / Med-H / Low-H (paper Appendix F)."""
+    ev = tmp_path / "eval"
+    methods = ["modt_p", "morvs_p", "bc_p", "modt", "morvs", "bc"]
+    for q in ("expert", "amateur"):
+        for k, d in enumerate(("uniform", "wide", "narrow")):
+            for i, m in enumerate(["behavior", *methods]):
+                _write_hv(ev, CHEETAH, q, d, m, (5.0 - 0.1 * i - 0.5 * k) * 1e6)
+    sel = tb.Selection(ev, [CHEETAH], methods, ["expert", "amateur"],
+                       ["narrow", "uniform", "wide"], N_TRAJ, SEEDS)
+    out = tmp_path / "tables"
+    tb.write_tables(sel, out)
+    r = _csv_rows(out / "hv_dists.csv")
+    assert list(r) == [f"HalfCheetah {d}-{q}" for q in ("Expert", "Amateur")
+                       for d in ("High-H", "Med-H", "Low-H")]
+    assert float(r["HalfCheetah Low-H-Amateur"]["B mean"]) == pytest.approx(4.0e6)
+    assert float(r["HalfCheetah Med-H-Expert"]["BC mean"]) == pytest.approx(3.9e6 * 1.01)
+    md = (out / "hv_dists.md").read_text()
+    assert "(High-H, Med-H, Low-H)" in md and "Evaluated on 21 preferences x 2 episodes." in md
+    assert "hv_rtg_dim.md" not in {p.name for p in out.iterdir()}

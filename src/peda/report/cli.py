@@ -17,7 +17,8 @@ def _selection_args(p: argparse.ArgumentParser, out_default: str) -> None:
     p.add_argument("--out-dir", default=out_default)
     p.add_argument("--envs", nargs="+", required=True, help="environment ids (table rows)")
     p.add_argument("--methods", nargs="+", required=True,
-                   help="method path names (columns; paper order first, then the others)")
+                   help="method path names (columns; paper order first, then the others; "
+                        "a method with its *_1d twin adds the 1-dim RTG table)")
     p.add_argument("--qualities", nargs="+", default=list(QUALITIES), choices=QUALITIES)
     p.add_argument("--dists", nargs="+", default=[MAIN_DISTRIBUTION], choices=DISTRIBUTIONS,
                    help="preference distributions ("
@@ -53,8 +54,10 @@ def _cmd_plots(args) -> int:
 
 def add_cli(sub: argparse._SubParsersAction) -> None:
     t = sub.add_parser("tables", help="the paper's result tables (LaTeX, Markdown, CSV)",
-                       description="Hypervolume, sparsity, share-of-B and (with wide/narrow) "
-                                   "distribution-ablation tables from the evaluation results.")
+                       description="Hypervolume, sparsity, share-of-B, (with wide/narrow) "
+                                   "distribution-ablation and (with a method and its 1-dim "
+                                   "RTG twin, e.g. morvs_p morvs_p_1d) 1-dim RTG tables from "
+                                   "the evaluation results.")
     _selection_args(t, "results/tables")
     t.set_defaults(func=_cmd_tables)
 

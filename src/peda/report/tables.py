@@ -12,6 +12,10 @@ Tables (``{q}`` quality, ``{d}`` preference distribution), each as ``.tex`` (boo
 * ``hv_dists`` -- the Med-H / Low-H ablation (paper Table "wide_narrow"), when the
   selection includes ``wide`` or ``narrow``: one row per environment, quality and
   distribution.
+* ``hv_rtg_dim`` -- the 1-dim RTG ablation (paper Table "final_rtg_exp"), when the
+  selection includes a method's 1-dim RTG twin (``modt_p_1d`` ...) and the method itself:
+  per environment, quality and distribution a "vector RTG" and a "1-dim RTG" row, columns
+  B and the base methods, the 1-dim row's cells from the twins.
 
 A cell is the mean +- standard error (``std(ddof=1) / sqrt(n)``) over the training seeds,
 divided by the row's scale (``x 10^6`` ...); B is one evaluation (no +-). The best method
@@ -191,6 +195,31 @@ def _read_metric(path: Path, metric: str, env_id: str) -> float | None:
     return float(rec["metrics"][metric])
 
 
+def lattice_note(sel: Selection, qualities, dists) -> str:
+    """"Evaluated on N points x E episodes (envs); ..." from the result records the table
+    reads (``n_points`` and ``episodes``), so a caption says what its numbers used."""
+    from peda.results import load_result
+
+    used: dict[tuple, list[str]] = {}
+    for env in sel.envs:
+        for quality, d in ((q, d) for q in qualities for d in dists):
+            ds = sel.dataset(env, quality, d)
+            paths = [sel.result_path(BEHAVIOR, ds)] + [sel.result_path(m, ds, s)
+                                                       for m in sel.methods for s in sel.seeds]
+            for path in paths:
+                if path.is_file():
+                    rec, _ = load_result(path, arrays=False)
+                    key = (int(rec["n_points"]), int(rec["episodes"]))
+                    if env_label(env) not in used.setdefault(key, []):
+                        used[key].append(env_label(env))
+    if not used:
+        return ""
+    parts = [f"{n} preferences x {e} episode{'s' if e > 1 else ''}"
+             + (f" ({', '.join(envs)})" if len(used) > 1 else "")
+             for (n, e), envs in sorted(used.items())]
+    return f" Evaluated on {'; '.join(parts)}."
+
+
 def _seed_list(seeds) -> str:
     return ", ".join(str(s) for s in seeds)
 
@@ -323,8 +352,63 @@ def dists_table(sel: Selection) -> Table:
     dists = ", ".join(DIST_LABELS[d] for d in sel.dists)
     caption = (f"Hypervolume by preference distribution ({dists}): mean $\\pm$ "
                f"standard error over seeds {_seed_list(sel.seeds)}, each row divided by its "
-               "scale; best method in bold. (B: behaviour policy.)")
+               "scale; best method in bold. (B: behaviour policy.)"
+               + lattice_note(sel, sel.qualities, sel.dists))
     return Table("hv_dists", "Hypervolume by preference distribution", caption, "Dataset", cols,
+                 rows, "max")
+
+
+#: The row labels of the 1-dim RTG table, by the value of the methods' ``scalar_rtg``.
+RTG_SETTING_LABELS = {False: "vector RTG", True: "1-dim RTG"}
+
+
+def rtg_dim_pairs(methods) -> list[tuple[str, str]]:
+    """``(method, twin)`` for every 1-dim RTG twin in ``methods`` whose vector-RTG method is
+    there too, in the base methods' table order. The twin of a method is the registration
+    with the same classes and fixed values plus ``scalar_rtg`` fixed true (docs/methods.md),
+    so the pairing comes from the registry, not from the names."""
+    from peda.methods import METHODS
+
+    pairs = []
+    for twin in methods:
+        spec = METHODS.get(twin)
+        if spec is None or spec.fixed.get("scalar_rtg") is not True:
+            continue
+        base_fixed = {k: v for k, v in spec.fixed.items() if k != "scalar_rtg"}
+        for base in methods:
+            b = METHODS.get(base)
+            if (b is not None and not b.fixed.get("scalar_rtg") and b.fixed == base_fixed
+                    and (b.config_cls, b.learner_cls, b.policy_cls)
+                    == (spec.config_cls, spec.learner_cls, spec.policy_cls)):
+                pairs.append((base, twin))
+    order = method_order([b for b, _ in pairs])
+    return sorted(pairs, key=lambda p: order.index(p[0]))
+
+
+def rtg_dim_table(sel: Selection, pairs: list[tuple[str, str]]) -> Table:
+    """The 1-dim RTG ablation: hypervolume with the vector RTG ``w * g`` and with the 1-dim
+    ``w . g`` (paper appendix "Training with 1-dim RTG")."""
+    cols = [B_COLUMN] + [display_name(base) for base, _ in pairs]
+    rows = []
+    for env in sel.envs:
+        scale = row_scale("hypervolume", env)
+        for q in sel.qualities:
+            for d in sel.dists:
+                b = behavior_cell(sel, env, q, d, "hypervolume")
+                for scalar, label in RTG_SETTING_LABELS.items():
+                    cells = {B_COLUMN: b}
+                    for base, twin in pairs:
+                        cells[display_name(base)] = method_cell(sel, twin if scalar else base,
+                                                                env, q, d, "hypervolume")
+                    rows.append(Row(f"{env_label(env)} {dataset_label(q, d)}, {label}", scale,
+                                    *_scale_labels(scale), cells))
+    twins = ", ".join(display_name(t) for _, t in pairs)
+    caption = (f"Hypervolume with the vector RTG w * g and the 1-dim RTG w . g "
+               f"(the {RTG_SETTING_LABELS[True]} rows: {twins}): mean $\\pm$ standard error "
+               f"over seeds {_seed_list(sel.seeds)}, each row divided by its scale; best "
+               f"method in bold. (B: behaviour policy.)"
+               + lattice_note(sel, sel.qualities, sel.dists))
+    return Table("hv_rtg_dim", "Hypervolume, vector vs 1-dim RTG", caption, "Dataset", cols,
                  rows, "max")
 
 
@@ -337,6 +421,9 @@ def build_tables(sel: Selection) -> list[Table]:
                        share_table(sel, q, d)]
     if set(sel.dists) - {MAIN_DISTRIBUTION}:
         tables.append(dists_table(sel))
+    pairs = rtg_dim_pairs(sel.methods)
+    if pairs:
+        tables.append(rtg_dim_table(sel, pairs))
     return tables
 
 
