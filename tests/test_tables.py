@@ -309,10 +309,11 @@ def test_rtg_dim_table(tmp_path):
         "Dataset", "B", "MODT(P)", "MORvS(P)", "MODT", "MORvS"]
     vec = next(line for line in md.splitlines() if "vector RTG (" in line)
     one = next(line for line in md.splitlines() if "1-dim RTG (" in line)
-    assert vec.startswith("| HalfCheetah High-H-Expert, vector RTG (×10^6) | 5.79 | 5.79 ± 0.03 |")
+    row = "| HalfCheetah High-H-Expert, {} RTG (×10^6) | 5.79 | {} ± 0.03 |"
+    assert vec.startswith(row.format("vector", "5.79"))
     # The 1-dim row reads the twins: modt_p_1d 5.70 * (1, 1.01, 1.02) -> 5.76 +- 0.03;
     # morvs_1d has seeds 0 and 1 only, and says so.
-    assert one.startswith("| HalfCheetah High-H-Expert, 1-dim RTG (×10^6) | 5.79 | 5.76 ± 0.03 |")
+    assert one.startswith(row.format("1-dim", "5.76"))
     assert "**5.83 ± 0.03**" in one and one.rstrip().endswith("2.90 ± 0.01 (a) |")
     assert "(a) MORvS 1-dim, HalfCheetah High-H-Expert: no result for seed 2" in md
     assert "seeds 0, 1, 2" in md and "Evaluated on 21 preferences x 2 episodes." in md
@@ -326,6 +327,8 @@ def test_rtg_dim_table(tmp_path):
 
 
 def test_rtg_dim_table_needs_a_method_and_its_twin():
+    assert tb.vector_rtg_method("modt_1d") == "modt" and tb.vector_rtg_method("modt") is None
+    assert tb.vector_rtg_method("my_method") is None
     assert tb.rtg_dim_pairs(["morvs_p", "morvs_1d", "bc_p", "my_method"]) == []
     assert tb.rtg_dim_pairs(["morvs_1d", "modt_p_1d", "morvs", "modt_p", "bc"]) == [
         ("modt_p", "modt_p_1d"), ("morvs", "morvs_1d")]
