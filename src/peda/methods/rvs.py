@@ -8,7 +8,9 @@ concatenated into one input. At test time the remaining steps are ``T_max - t``;
 training they are the same by default (``avg_rtg_steps="horizon"``), or the steps the
 trajectory actually has left (``"remaining"``, the authors' training; the two differ only
 on trajectories that terminated early). ``init="orthogonal"`` gives the authors' RvS
-initialisation (docs/methods.md "Where we differ from the authors' code").
+initialisation (docs/methods.md "Where we differ from the authors' code"). ``morvs_p_1d`` and
+``morvs_1d`` feed the 1-dim ``w . g_t / n`` instead (``scalar_rtg``; paper appendix "Training
+with 1-dim RTG").
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import torch
 from torch import nn
 
 from peda.methods.base import BaseConfig, Learner, Policy, check_choice
-from peda.methods.data import HORIZON
+from peda.methods.data import HORIZON, rtg_width, weighted_rtg
 from peda.methods.nets import INITS, mlp
 from peda.methods.registry import register
 
@@ -38,6 +40,8 @@ class RvSConfig(BaseConfig):
     #: Training average ``g_t / n``: n = ``T_max - t`` as at test time ("horizon") or the
     #: trajectory's steps left ("remaining", the authors' training).
     avg_rtg_steps: str = AVG_RTG_STEPS[0]
+    #: Feed the 1-dim RTG ``w . g`` instead of the vector ``w * g`` (the ablation).
+    scalar_rtg: bool = False
 
     PAPER_STEPS: ClassVar[dict] = {}  # 200K for every environment (the class default)
     # CPU profile (docs/methods.md "Budgets"), as BC's.
@@ -50,18 +54,19 @@ class RvSConfig(BaseConfig):
 
 
 def rvs_net(cfg: RvSConfig, obs_dim: int, act_dim: int, n_obj: int) -> nn.Module:
-    d = obs_dim + n_obj + (n_obj if cfg.use_pref else 0)
+    d = obs_dim + rtg_width(n_obj, cfg.scalar_rtg) + (n_obj if cfg.use_pref else 0)
     return mlp(d, act_dim, cfg.hidden, cfg.n_layer, cfg.dropout, tanh_out=True, init=cfg.init)
 
 
 def rvs_input(s, w, g, t, use_pref: bool, horizon: int = HORIZON,
-              steps_left: torch.Tensor | None = None) -> torch.Tensor:
-    """``[s, (w), w * g / n]``; ``t`` is the step within the episode and ``n`` the steps
-    left, ``T_max - t`` unless ``steps_left`` gives them."""
+              steps_left: torch.Tensor | None = None, scalar_rtg: bool = False) -> torch.Tensor:
+    """``[s, (w), w * g / n]`` (``w . g / n`` with ``scalar_rtg``); ``t`` is the step within
+    the episode and ``n`` the steps left, ``T_max - t`` unless ``steps_left`` gives them."""
     if steps_left is None:
         steps_left = horizon - t.clamp(max=horizon - 1)
     avg = g / steps_left.to(g.dtype)[:, None]
-    parts = [s, w, avg * w] if use_pref else [s, avg * w]
+    cond = weighted_rtg(avg, w, scalar_rtg)
+    parts = [s, w, cond] if use_pref else [s, cond]
     return torch.cat(parts, dim=-1)
 
 
@@ -75,7 +80,7 @@ class RvSLearner(Learner):
         i = d.random_steps(self.cfg.batch_size, gen)
         left = d.end[i] - i if self.cfg.avg_rtg_steps == "remaining" else None
         x = rvs_input(d.obs[i], d.pref[i], d.rtg[i], d.t[i], self.cfg.use_pref, d.norm.horizon,
-                      left)
+                      left, self.cfg.scalar_rtg)
         return {"x": x, "a": d.act[i]}
 
     def loss(self, batch: dict) -> torch.Tensor:
@@ -90,10 +95,15 @@ class RvSPolicy(Policy):
 
     def _act(self, obs: torch.Tensor) -> torch.Tensor:
         t = torch.full((obs.shape[0],), self.t, dtype=torch.int64, device=self.device)
-        return self.net(rvs_input(obs, self.w, self.g, t, self.cfg.use_pref, self.norm.horizon))
+        return self.net(rvs_input(obs, self.w, self.g, t, self.cfg.use_pref, self.norm.horizon,
+                                  scalar_rtg=self.cfg.scalar_rtg))
 
 
 register("morvs_p", "MORvS(P)", RvSConfig, RvSLearner, RvSPolicy,
          "MLP on [s, w, w * average RTG]", use_pref=True)
 register("morvs", "MORvS", RvSConfig, RvSLearner, RvSPolicy,
          "MLP on [s, w * average RTG], no separate preference input", use_pref=False)
+register("morvs_p_1d", "MORvS(P) 1-dim", RvSConfig, RvSLearner, RvSPolicy,
+         "MORvS(P) fed the 1-dim RTG w . (average RTG)", use_pref=True, scalar_rtg=True)
+register("morvs_1d", "MORvS 1-dim", RvSConfig, RvSLearner, RvSPolicy,
+         "MORvS fed the 1-dim RTG w . (average RTG)", use_pref=False, scalar_rtg=True)
