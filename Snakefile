@@ -6,11 +6,13 @@ trained and evaluated, the paper's tables and plots; one DAG (docs/workflow.md).
     snakemake --profile profiles/slurm              # config/paper.yaml on a SLURM cluster
     snakemake --profile profiles/default train_behavior   # retrain the ensembles (hours)
 
-Targets, paths and command lines come from src/peda/workflow.py, which also generates
-dvc.yaml, so both tools run the same jobs.
+Targets, paths and resolved flags come from src/peda/workflow/, which also generates
+dvc.yaml, so both tools run the same jobs with the same `peda STAGE --config ...` commands.
+
+    snakemake --cores 2 --report report.html      # tables, plots and dataset statistics
 """
 
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 
@@ -22,12 +24,12 @@ if not workflow.overwrite_configfiles:
     configfile: "config/config.yaml"
 
 
-# common.smk checks the config first, so that a bad key is reported on one line naming it.
+report: "workflow/report/workflow.rst"
+
+
+# common.smk validates the config (once: schema, methods, their hyperparameters), so that a
+# bad key is reported on one line naming it before the DAG is built.
 include: "workflow/rules/common.smk"
-
-
-validate(config, "workflow/schemas/config.schema.yaml")
-
 
 include: "workflow/rules/behavior.smk"
 include: "workflow/rules/collect.smk"
@@ -35,12 +37,6 @@ include: "workflow/rules/rtg.smk"
 include: "workflow/rules/train.smk"
 include: "workflow/rules/evaluate.smk"
 include: "workflow/rules/report.smk"
-
-
-# One file per method; a new method is a new file here plus its module and config line.
-for _method_rule_file in method_rule_files():
-
-    include: _method_rule_file
 
 
 rule all:

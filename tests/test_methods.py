@@ -3,7 +3,6 @@ auto-discovery of a new method (spec/peda.md "Methods"; docs/methods.md)."""
 
 from __future__ import annotations
 
-import textwrap
 
 import numpy as np
 import pytest
@@ -14,7 +13,9 @@ from peda.methods import METHODS, get_method, load_policy
 
 torch.set_num_threads(1)
 
-ALL = ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
+#: Every registered method (the registry is the one list of methods).
+ALL = list(METHODS)
+PAPER_EIGHT = ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
 #: Tiny sizes so every method trains in well under a second per hundred steps.
 TINY = {
     "dt": {"hidden": "32", "n_inner": "64", "context": "5", "eval_context": "5", "n_layer": "2",
@@ -27,7 +28,8 @@ TINY = {
 
 
 def tiny(method: str, steps: int, **extra) -> dict:
-    fam = "dt" if method.startswith("modt") else "cql" if method.startswith("cql") else "mlp"
+    module = get_method(method).module.rsplit(".", 1)[-1]
+    fam = module if module in ("dt", "cql") else "mlp"
     o = dict(TINY[fam], steps=str(steps), log_every="10")
     if method.startswith("morvs"):
         o.pop("warmup_steps")
@@ -101,8 +103,8 @@ def _log(out):
 
 
 def test_registry_has_the_papers_eight_methods():
-    assert set(ALL) <= set(METHODS)
-    names = {m: get_method(m).display for m in ALL}
+    assert set(PAPER_EIGHT) <= set(METHODS)
+    names = {m: get_method(m).display for m in PAPER_EIGHT}
     assert names["modt_p"] == "MODT(P)" and names["cql"] == "CQL"
     # Twins are one family in two configurations, not copies.
     for p, u in (("modt_p", "modt"), ("morvs_p", "morvs"), ("bc_p", "bc"), ("cql_p", "cql")):
@@ -298,48 +300,13 @@ def test_three_objective_environment(tmp_path):
         assert pol.act(ds3.observations[:4], np.zeros((4, 3))).shape == (4, ds3.act_dim)
 
 
-NEW_METHOD = '''
-"""A tiny example method: a linear policy on [s, w] (the docs/methods.md recipe)."""
-from dataclasses import dataclass
-from typing import ClassVar
+def docs_example_method() -> str:
+    """The worked example of docs/methods.md "Adding a method", as a user would save it."""
+    from pathlib import Path
 
-import torch
-from torch import nn
-
-from peda.methods.base import BaseConfig, Learner, Policy
-from peda.methods.registry import register
-
-
-@dataclass
-class LinearConfig(BaseConfig):
-    CPU: ClassVar[dict] = {"steps": 50, "lr": 1e-2}
-
-
-class LinearLearner(Learner):
-    def build(self):
-        d = self.data
-        return nn.ModuleDict({"actor": nn.Linear(d.obs_dim + d.n_obj, d.act_dim)})
-
-    def sample(self, gen):
-        i = self.data.random_steps(self.cfg.batch_size, gen)
-        return {"x": torch.cat([self.data.obs[i], self.data.pref[i]], -1), "a": self.data.act[i]}
-
-    def loss(self, batch):
-        return ((torch.tanh(self.nets["actor"](batch["x"])) - batch["a"]) ** 2).mean()
-
-
-class LinearPolicy(Policy):
-    config_cls = LinearConfig
-
-    def build_net(self):
-        return nn.Linear(self.obs_dim + self.n_obj, self.act_dim)
-
-    def _act(self, obs):
-        return torch.tanh(self.net(torch.cat([obs, self.w], -1)))
-
-
-register("linear_p", "Linear(P)", LinearConfig, LinearLearner, LinearPolicy, use_pref=True)
-'''
+    text = (Path(__file__).resolve().parents[1] / "docs/methods.md").read_text()
+    section = text[text.index("### Worked example"):]
+    return section.split("```python\n", 1)[1].split("```", 1)[0]
 
 
 def test_a_new_module_in_the_package_is_discovered_and_trainable(ds, rtg, tmp_path):
@@ -351,16 +318,18 @@ def test_a_new_module_in_the_package_is_discovered_and_trainable(ds, rtg, tmp_pa
 
     extra = tmp_path / "extra_methods"
     extra.mkdir()
-    (extra / "linear_example.py").write_text(textwrap.dedent(NEW_METHOD))
+    (extra / "linear_example.py").write_text(docs_example_method())
     pkg.__path__.append(str(extra))  # as if the file were dropped into src/peda/methods/
     try:
         registry.discover(refresh=True)
         assert get_method("linear_p").display == "Linear(P)"
-        t = Trainer("linear_p", ds, rtg, 0, tmp_path / "lin", ["log_every=10"], progress=False)
+        t = Trainer("linear_p", ds, rtg, 0, tmp_path / "lin", ["log_every=10", "scale=2"],
+                    progress=False)
         t.run()
         log = _log(tmp_path / "lin")
         assert float(log[-1]["loss"]) < float(log[0]["loss"])
         pol = load_policy(tmp_path / "lin")
+        assert pol.cfg.scale == 2.0     # the policy reads the method's own config fields
         pol.reset(ds.preferences[:3], rtg.predict(ds.preferences[:3]))
         assert pol.act(ds.observations[:3], np.zeros((3, 2))).shape == (3, ds.act_dim)
     finally:

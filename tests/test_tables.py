@@ -8,8 +8,6 @@ import math
 import os
 import shutil
 import subprocess
-import sys
-import types
 from pathlib import Path
 
 import numpy as np
@@ -201,18 +199,15 @@ def test_dists_table_only_with_wide_or_narrow(results, tmp_path):
 
 
 def test_display_name_of_a_registered_new_method(monkeypatch):
-    mod = types.ModuleType("peda.methods")
+    from peda.methods import registry
+    from peda.methods.bc import BCConfig, BCLearner, BCPolicy
 
-    def get_method(name):
-        if name == "newm_p":
-            return types.SimpleNamespace(display="NewM(P)")
-        raise ValueError(f"unknown method {name!r}")
-
-    mod.get_method = get_method
-    monkeypatch.setitem(sys.modules, "peda.methods", mod)
+    monkeypatch.setitem(registry.METHODS, "newm_p", registry.MethodSpec(
+        "newm_p", "NewM(P)", BCConfig, BCLearner, BCPolicy))
     assert tb.display_name("newm_p") == "NewM(P)"
-    assert tb.display_name("other") == "other"
+    assert tb.display_name("other") == "other"      # a result of an unregistered method
     assert tb.display_name("morvs_p") == "MORvS(P)"
+    assert tb.display_name("behavior") == "B"
     assert tb.method_order(["newm_p", "cql", "modt_p"]) == ["modt_p", "cql", "newm_p"]
 
 

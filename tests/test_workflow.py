@@ -1,6 +1,6 @@
 """The workflow (Snakemake + DVC): config validation, the DAG's shape, and on the smoke
 config the end-to-end behaviour users rely on (nothing reruns after a run; only stale
-jobs rerun; a new method is one rule file + module + config line).
+jobs rerun; a new method is a module + a config line).
 
 Everything runs in a temporary copy of the workflow files and src/peda (on PYTHONPATH, so
 edits made by a test are the code the jobs run); the checkout's results/ is never touched.
@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import re
+import shlex
 import shutil
 import signal
 import subprocess
@@ -117,17 +118,24 @@ needs_stages = pytest.mark.slow
 
 
 def throwaway_method(ws: Path) -> None:
-    """A new method the way users add one: a module, a rule file (the config line is the
-    caller's). It is MORvS(P) under another name, so it trains like a real method."""
+    """A new method the way users add one: a module (the config line is the caller's).
+    It is MORvS(P) under another name, so it trains like a real method."""
     (ws / "src/peda/methods/throwaway.py").write_text(
         '"""A throw-away method for tests/test_workflow.py."""\n'
         "from peda.methods.registry import register\n"
         "from peda.methods.rvs import RvSConfig, RvSLearner, RvSPolicy\n\n"
         'register("throwaway", "Throwaway(P)", RvSConfig, RvSLearner, RvSPolicy,\n'
         '         "MORvS(P) under another name", use_pref=True)\n')
-    (ws / "workflow/rules/methods/throwaway.smk").write_text(
-        "# Throwaway(P): a test method.\n"
-        'method_rules("throwaway", sources=["methods/throwaway.py"])\n')
+
+
+def source_snapshot(ws: Path) -> dict[str, bytes]:
+    """What a user edits: the workflow, configs and code (not results, logs, caches)."""
+    out = {}
+    for top in ("Snakefile", "workflow", "config", "profiles", "src"):
+        for f in [ws / top] if (ws / top).is_file() else (ws / top).rglob("*"):
+            if f.is_file() and "__pycache__" not in f.parts:
+                out[f.relative_to(ws).as_posix()] = f.read_bytes()
+    return out
 
 
 # --- config -----------------------------------------------------------------------------
@@ -150,8 +158,10 @@ def test_default_smoke_and_paper_sizes():
          "MO-Walker2d-v2"])
     assert {d.quality for d in default.train_datasets()} == {"expert", "amateur"}
     assert {d.dist for d in default.train_datasets()} == {"uniform"}
-    assert len(default.method_names) == 8 and default.seeds == [0, 1, 2]
-    assert default.summary()["train"] == 6 * 2 * 8 * 3
+    from peda.methods import METHODS
+
+    assert set(default.method_names) == set(METHODS) and default.seeds == [0, 1, 2]
+    assert default.summary()["train"] == 6 * 2 * len(METHODS)   # a job trains every seed
 
     smoke = Plan.from_file(REPO / "config/smoke.yaml", REPO)
     assert set(smoke.envs) == set(SMOKE_ENVS) and len(smoke.seeds) == 1
@@ -163,7 +173,7 @@ def test_default_smoke_and_paper_sizes():
     assert len(paper.train_datasets()) == 36
     assert paper.divisions("MO-Hopper-v2") == 500 and paper.divisions("MO-Hopper-v3") == 24
     assert paper.config["eval"]["episodes"] == 5
-    assert "--profile paper" in paper.train_args("modt_p", paper.train_datasets()[0], 0)
+    assert "--profile paper" in paper.train_args("modt_p", paper.train_datasets()[0])
     assert paper.resources("train", "modt_p").get("gpu") == 1
     assert "gpu" not in paper.resources("train", "bc_p")
     assert "gpu" not in default.resources("train", "modt_p")
@@ -180,7 +190,14 @@ def _smoke_cfg():
     (lambda c: c.update(envs=["MO-Hoper-v2"]), "envs[0]"),
     (lambda c: c["datasets"].update(dists=["high"]), "datasets.dists[0]"),
     (lambda c: c["train"].update(device="tpu"), "train.device"),
-    (lambda c: c.update(methods=["morvs_p", "nosuch"]), "'nosuch' has no rule file"),
+    (lambda c: c.update(methods=["morvs_p", "nosuch"]), "'nosuch' is not a registered method"),
+    (lambda c: c["method_params"].update(default={"stepz": 3}),
+     "config key method_params.default.stepz (bc_p on MO-Swimmer-v2): unknown config key"),
+    (lambda c: c["method_params"]["bc_p"].update(steps="lots"), "method_params.bc_p.steps"),
+    (lambda c: c["method_params"]["bc_p"].update(steps=2.5), "must be int"),
+    (lambda c: c["method_params"]["bc_p"].update(dropout=1.5), "dropout must be in [0, 1)"),
+    (lambda c: c.update(method_env_params={"bc_p": {"MO-Hopper-v3": {"context": 0}}}),
+     "method_env_params.bc_p.MO-Hopper-v3.context"),
     (lambda c: c["method_params"].update(bcp={"steps": 1}), "method_params.bcp"),
     (lambda c: c["method_params"]["bc_p"].update(hidden=[64]), "method_params.bc_p.hidden"),
     (lambda c: c.update(methods=["behavior"]), "methods[0]"),
@@ -249,7 +266,7 @@ def _plan(edit=None) -> Plan:
     cfg = _smoke_cfg()
     if edit:
         edit(cfg)
-    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), pw.read_method_rules(REPO), REPO)
+    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO)
 
 
 def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
@@ -276,12 +293,52 @@ def test_set_params_layering_and_divisions():
     assert plan.set_params("bc_p", "MO-Swimmer-v2") == {"lr": 0.1, "steps": 7}
     assert plan.set_params("bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
-    args = plan.train_args("bc_p", hop, 3)
+    args = plan.train_args("bc_p", hop, [3])
     assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in args
-    assert "--seed 3" in args and f"--out results/models/bc_p/{hop.name}/seed3" in args
+    words = shlex.split(args)
+    assert "--seeds 3 " in args
+    assert words[words.index("--out") + 1] == f"results/models/bc_p/{hop.name}/seed{{seed}}"
+    assert "--seeds 0 " in plan.train_args("bc_p", hop)     # the config's seeds
     assert "--no-resume" in args
     assert plan.divisions("MO-Hopper-v3") == 2 and plan.divisions("MO-Swimmer-v2") == 4
-    assert "--divisions 2 " in plan.evaluate_args("bc_p", hop, 0)
+    assert "--divisions 2 " in plan.evaluate_args("bc_p", hop)
+
+
+def test_short_commands_resolve_to_the_plans_flags():
+    from peda.workflow.commands import expand
+
+    plan = Plan.from_file(REPO / "config/smoke.yaml", REPO)
+    ds = plan.train_datasets()[0]
+    cfg = str(REPO / "config/smoke.yaml")
+    assert expand(["train", "--config", cfg, "--method", "bc_p", "--dataset", ds.name]) == \
+        ["train", *shlex.split(plan.train_args("bc_p", ds))]
+    assert expand(["evaluate", "--config", cfg, "--method", "bc_p", "--dataset", ds.name,
+                   "--seeds", "4", "5"])[1:] == shlex.split(plan.evaluate_args("bc_p", ds, [4, 5]))
+    assert expand(["tables", "--config", cfg])[1:] == shlex.split(plan.tables_args())
+    assert expand(["collect", "--dataset", "x"]) == ["collect", "--dataset", "x"]  # no config
+    with pytest.raises(ConfigError, match="not in the methods"):
+        expand(["train", "--config", cfg, "--method", "cql", "--dataset", ds.name])
+    with pytest.raises(ConfigError, match="is not made by"):
+        expand(["fit-rtg", "--config", cfg, "--dataset", "MO-Ant-v2_10_expert_uniform"])
+
+
+def test_train_cli_trains_every_seed(tmp_path):
+    """`--seeds` trains each seed into its own directory, as `--seed` alone would."""
+    from peda import datasets
+    from peda.cli import main
+    from tests.test_methods import synthetic_dataset
+
+    path = datasets.save(synthetic_dataset(n_traj=4, T=20), tmp_path / "d.h5")
+    common = ["--method", "bc_p", "--dataset", str(path), "--set", "steps=3",
+              "--set", "hidden=8", "--threads", "1", "--no-progress"]
+    assert main(["train", *common, "--seeds", "0", "1",
+                 "--out", str(tmp_path / "both/seed{seed}")]) == 0
+    assert main(["train", *common, "--seed", "1", "--out", str(tmp_path / "one")]) == 0
+    assert (tmp_path / "both/seed1/model.safetensors").read_bytes() == \
+        (tmp_path / "one/model.safetensors").read_bytes()
+    assert (tmp_path / "both/seed0/model.safetensors").read_bytes() != \
+        (tmp_path / "one/model.safetensors").read_bytes()
+    assert main(["train", *common, "--seeds", "0", "1", "--out", str(tmp_path / "x")]) == 2
 
 
 def test_sources_follow_the_code_each_stage_runs():
@@ -299,33 +356,43 @@ def test_sources_follow_the_code_each_stage_runs():
 
 def test_missing_source_is_a_clear_error(tmp_path):
     (tmp_path / "src/peda").mkdir(parents=True)
-    plan = Plan(pw.validate_config(_smoke_cfg(), pw.load_schema(REPO)),
-                pw.read_method_rules(REPO), tmp_path)
+    plan = Plan(pw.validate_config(_smoke_cfg(), pw.load_schema(REPO)), tmp_path)
     with pytest.raises(ConfigError, match="src/peda/collect.py does not exist"):
         plan.sources("collect")
 
 
-def test_method_rule_files_declare_existing_sources():
-    rules = pw.read_method_rules(REPO)
-    assert set(rules) == {"modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"}
-    assert rules["modt_p"].gpu and not rules["bc_p"].gpu
-    for r in rules.values():
-        assert r.sources and all((REPO / "src/peda" / s).is_file() for s in r.sources)
+def test_registry_declares_gpu_and_sources():
+    from peda.methods import METHODS
+
+    plan = _plan()
+    assert METHODS["modt_p"].gpu and not METHODS["bc_p"].gpu
+    for m in METHODS:
+        files = plan.method_sources(m)
+        assert f"src/peda/{METHODS[m].module.split('.')[-1]}.py".replace("src/peda/",
+                                                                         "src/peda/methods/") \
+            in files and all((REPO / f).is_file() for f in files)
+    assert "src/peda/methods/dt.py" in plan.method_sources("modt")
+    assert "src/peda/methods/dt.py" not in plan.method_sources("bc")
 
 
-@pytest.mark.parametrize("text, msg", [
-    ('method_rules("bc_p")\nmethod_rules("bc")\n', "exactly one method_rules"),
-    ('x = 1\nmethod_rules("foo")\n', "exactly one method_rules"),
-    ('method_rules("foo", sources=SRC)\n', "literals"),
-    ('method_rules("bar")\n', "must be named bar.smk"),
-    ('rule train_foo:\n    shell: "true"\n', "one method_rules"),
-    ('method_rules("foo", sources=["../x.py"])\n', "under src/peda"),
-])
-def test_bad_method_rule_file(tmp_path, text, msg):
-    p = tmp_path / "foo.smk"
-    p.write_text(text)
-    with pytest.raises(ConfigError, match=re.escape(msg)):
-        pw.parse_method_rule(p)
+def test_policy_config_class_comes_from_the_registration():
+    from peda.methods import base, register
+    from peda.methods.bc import BCConfig, BCLearner
+
+    class Plain(base.Policy):      # no config_cls: the registration supplies it
+        pass
+
+    register("plain_test", "Plain", BCConfig, BCLearner, Plain)
+    assert Plain.config_cls is BCConfig
+
+    class Wrong(base.Policy):
+        config_cls = base.BaseConfig
+
+    with pytest.raises(TypeError, match="config_cls"):
+        register("wrong_test", "Wrong", BCConfig, BCLearner, Wrong)
+    from peda.methods.registry import METHODS
+
+    METHODS.pop("plain_test")
 
 
 def test_conda_env_pins_follow_environment_txt():
@@ -344,21 +411,70 @@ def test_committed_dvc_yaml_is_the_generated_one():
         "dvc.yaml is stale: run `peda dvc-yaml --config config/config.yaml --out dvc.yaml`"
 
 
+def test_a_value_edit_changes_no_line_of_dvc_yaml():
+    def plan_with(edit):
+        cfg = yaml.safe_load((REPO / "config/config.yaml").read_text())
+        edit(cfg)
+        return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO, "config/config.yaml")
+
+    base = pw.dvc_yaml(plan_with(lambda c: None))
+    assert len(base.splitlines()) <= 600
+    for edit in (lambda c: c["method_params"]["bc_p"].update(steps=7),
+                 lambda c: c["datasets"].update(n_traj=300, seed=4),
+                 lambda c: c.update(seeds=[0, 1, 2, 3, 4]),
+                 lambda c: c["eval"].update(episodes=5, divisions_2obj=500),
+                 lambda c: c["train"].update(profile="paper")):
+        assert pw.dvc_yaml(plan_with(edit)) == base
+
+
+def dvc_jobs(plan: Plan) -> dict[str, str]:
+    """The command of every DVC job (stage@item), the matrices expanded from the config."""
+    import itertools
+
+    cfg = plan.config
+
+    def value(text):
+        if isinstance(text, list):
+            return text
+        keys = text[2:-1].split(".")
+        v = cfg
+        for k in keys:
+            v = v[k]
+        return v
+
+    def fill(text, item):
+        text = text.replace("${datasets.n_traj}", str(cfg["datasets"]["n_traj"]))
+        for k, v in item.items():
+            text = text.replace("${item.%s}" % k, str(v))
+        return text
+
+    jobs = {}
+    for name, st in pw.dvc_stages(plan).items():
+        if "matrix" not in st:
+            jobs[name] = st["cmd"]
+            continue
+        axes = {k: value(v) for k, v in st["matrix"].items()}
+        for combo in itertools.product(*axes.values()):
+            item = dict(zip(axes, combo))
+            jobs[f"{name}@{'-'.join(map(str, combo))}"] = fill(st["cmd"], item)
+    return jobs
+
+
 def test_dvc_stages_mirror_the_plan():
     plan = _plan()
     stages = pw.dvc_stages(plan)
+    jobs = dvc_jobs(plan)
     n = plan.summary()
-    assert len(stages["collect"]["foreach"]) == n["collect"]
-    assert len(stages["variant"]["foreach"]) == n["variant"]
-    assert sum(len(stages[f"train_{m}"]["foreach"]) for m in plan.method_names) == n["train"]
-    do = stages["train_bc_p"]["do"]
-    assert do["cmd"] == "peda train ${item.args}"
-    assert "src/peda/methods/bc.py" in do["deps"]
-    assert do["plots"] == ["${item.dir}/train_log.csv"]
-    assert stages["evaluate_bc_p"]["do"]["metrics"] == ["${item.out}.json"]
+    for stage in ("collect", "variant", "fit_rtg", "evaluate_behavior"):
+        assert sum(j.split("@")[0] == stage for j in jobs) == n[stage], stage
+    assert sum(j.startswith("train_") for j in jobs) == n["train"]
+    do = stages["train_bc_p"]
+    assert do["cmd"].startswith("peda train --config config/config.yaml --method bc_p --dataset ")
+    assert "src/peda/methods/bc.py" in do["deps"] and "src/peda/methods/rvs.py" not in do["deps"]
     params = do["params"][0][plan.config_path]
     assert "method_params.bc_p" in params and "method_params.morvs_p" not in params
-    assert set(stages["tables"]["deps"]) >= set(plan.eval_results())
+    assert stages["evaluate_bc_p"]["metrics"] == [
+        "results/eval/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}"]
 
 
 # --- Snakemake, without running jobs ----------------------------------------------------
@@ -402,16 +518,8 @@ def test_snakemake_and_dvc_run_the_same_commands(dry_ws):
         if line.startswith("Shell command: peda "):
             shell.add(line[len("Shell command: "):].split(" > logs/")[0])
     plan = Plan.from_file(dry_ws / "config/smoke.yaml", dry_ws)
-    expected = set()
-    for name, st in pw.dvc_stages(plan).items():
-        if name == pw.DVC_CHECK_STAGE:
-            continue
-        cmd = st.get("do", st)["cmd"]
-        if "foreach" in st:
-            expected |= {cmd.replace("${item.args}", it["args"]) for it in st["foreach"].values()}
-        else:
-            expected.add(cmd)
-    assert shell == expected
+    assert "peda tables --config config/smoke.yaml" in shell
+    assert shell == set(dvc_jobs(plan).values())
 
 
 def test_train_behavior_is_an_explicit_target(dry_ws):
@@ -420,25 +528,26 @@ def test_train_behavior_is_an_explicit_target(dry_ws):
     assert jobs == {"train_behavior": 1, "train_behavior_env": 3}
     p = smk(dry_ws, "-n", "-p", "train_behavior")
     for env in ("MO-Hopper-v3", "MO-Hopper-v2"):
-        assert f"peda train-behavior --env {env} --work-dir data/behavior_train " \
-               "--out data/behavior_retrained --no-progress" in p.stdout
+        assert f"peda train-behavior --config config/smoke.yaml --env {env} " in p.stdout
 
 
-def test_new_method_is_a_rule_file_a_module_and_a_config_line(tmp_path):
+def test_new_method_is_a_module_and_a_config_line(tmp_path):
     ws = make_workspace(tmp_path / "ws")
+    before_files = source_snapshot(ws)
     throwaway_method(ws)
     before = scheduled(ws)
     path = write_config(ws, "new.yaml", lambda c: c["methods"].append("throwaway"))
+    changed = {f for f, b in source_snapshot(ws).items() if before_files.get(f) != b}
+    assert changed == {"src/peda/methods/throwaway.py", path}
     after = scheduled(ws, "--configfile", path)
     assert after.pop("train_throwaway") == after.pop("evaluate_throwaway") == 4
     assert after == before
-    p = smk(ws, "-n", "-p", "--configfile", path)
-    assert "--methods morvs_p bc_p throwaway" in p.stdout
-    stages = pw.dvc_stages(Plan.from_file(ws / path, ws))
-    assert len(stages["train_throwaway"]["foreach"]) == 4
-    assert "src/peda/methods/throwaway.py" in stages["train_throwaway"]["do"]["deps"]
+    # The workspace's registry (its src/peda) is the one `peda dvc-yaml` sees there.
+    stages = yaml.safe_load(run(ws, "peda", "dvc-yaml", "--config", path, "--out", "-").stdout)
+    stages = stages["stages"]
+    assert "src/peda/methods/throwaway.py" in stages["train_throwaway"]["deps"]
     # the new module is the throw-away method's code alone: the others do not depend on it
-    assert "src/peda/methods/throwaway.py" not in stages["train_bc_p"]["do"]["deps"]
+    assert "src/peda/methods/throwaway.py" not in stages["train_bc_p"]["deps"]
 
 
 # --- end to end on the smoke config -------------------------------------------------------
@@ -459,8 +568,8 @@ def test_smoke_run_then_nothing_to_do(smoke_ws):
     plan = Plan.from_file(smoke_ws / "config/smoke.yaml", smoke_ws)
     for f in plan.eval_results((".json", ".npz")):
         assert (smoke_ws / f).is_file(), f
-    for m, ds, s in plan.train_jobs():
-        for f in plan.model_files(m, ds, s):
+    for m, ds in plan.train_jobs():
+        for f in plan.model_files(m, ds):
             assert (smoke_ws / f).is_file(), f
     for d in (pw.TABLES, pw.PLOTS, pw.DATASET_STATS):
         assert any((smoke_ws / d).iterdir()), d
@@ -541,8 +650,8 @@ BCLearner.sample = _gated_sample
 @needs_stages
 def test_killed_job_is_not_taken_as_complete(smoke_ws, tmp_path):
     plan = Plan.from_file(smoke_ws / "config/smoke.yaml", smoke_ws)
-    _, ds, s = plan.train_jobs("bc_p")[0]
-    outputs = [smoke_ws / f for f in plan.model_files("bc_p", ds, s)]
+    _, ds = plan.train_jobs("bc_p")[0]
+    outputs = [smoke_ws / f for f in plan.model_files("bc_p", ds)]
     saved = {f: f.read_bytes() for f in outputs}
     # The job blocks in its first training step until the gate is removed, so it is
     # provably running when it is killed, however fast the machine (no sleeps to tune).
@@ -586,6 +695,22 @@ def test_killed_job_is_not_taken_as_complete(smoke_ws, tmp_path):
 
 @pytest.mark.slow
 @needs_stages
+def test_report_lists_every_table_and_plot(smoke_ws, tmp_path):
+    html = tmp_path / "report.html"
+    smk(smoke_ws, "--report", str(html))
+    text = html.read_text()
+    expected = [f for d, ext in ((pw.TABLES, ".csv"), (pw.PLOTS, ".png"),
+                                 (pw.DATASET_STATS, ".csv"), (pw.DATASET_STATS, ".png"))
+                for f in sorted((smoke_ws / d).glob("*" + ext))]
+    assert len(expected) >= 4
+    missing = [f.name for f in expected if f.name not in text]
+    assert not missing, missing
+    for category in ("Tables", "Plots", "Datasets"):
+        assert category in text
+
+
+@pytest.mark.slow
+@needs_stages
 def test_throwaway_method_appears_in_the_tables(smoke_ws):
     throwaway_method(smoke_ws)
     path = write_config(smoke_ws, "new.yaml", lambda c: c["methods"].append("throwaway"))
@@ -605,14 +730,21 @@ def test_dvc_repro_end_to_end(tmp_path):
     path = write_config(ws, "tiny.yaml", lambda c: (c.update(envs=["MO-Swimmer-v2"],
                                                              methods=["bc_p"])))
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
-    dvc(ws, "init", "--no-scm", "-q")
+    dvc_yaml = (ws / "dvc.yaml").read_text()
+    run(ws, "git", "init", "-q")
+    dvc(ws, "init", "-q")
     dvc(ws, "config", "core.analytics", "false")
+    # A fresh clone: the preview works before anything was made.
+    dry = dvc(ws, "repro", "--dry").stdout
+    assert "Running stage 'tables'" in dry and "peda train --config" in dry
     dvc(ws, "repro")
     plan = Plan.from_file(ws / path, ws)
     for f in plan.eval_results((".json", ".npz")):
         assert (ws / f).is_file(), f
     assert "BC(P)" in (ws / pw.TABLES / "tables.md").read_text()
     assert (ws / "dvc.lock").is_file()
+    run(ws, "git", "add", "-A")
+    run(ws, "git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "run")
 
     def changed():
         out = dvc(ws, "status").stdout
@@ -628,13 +760,12 @@ def test_dvc_repro_end_to_end(tmp_path):
     cfg = yaml.safe_load((ws / path).read_text())
     cfg["method_params"]["bc_p"]["hidden"] = 48
     (ws / path).write_text(yaml.safe_dump(cfg, sort_keys=False))
-    # dvc.yaml holds the command lines: with the config edited but dvc.yaml not regenerated
-    # the pipeline refuses to run instead of training with the old hyperparameters.
-    p = dvc(ws, "repro", check=False)
-    assert p.returncode != 0 and "dvc.yaml is stale" in p.stdout + p.stderr
+    # The value lives in the config only: dvc.yaml is unchanged, DVC sees the edit.
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
-    assert changed() == sorted([pw.DVC_CHECK_STAGE] + [f"train_bc_p@{ds.name}-seed0"
-                                                       for ds in plan.train_datasets()])
+    assert (ws / "dvc.yaml").read_text() == dvc_yaml
+    assert "method_params.bc_p.hidden" in dvc(ws, "params", "diff").stdout
+    assert changed() == sorted(f"train_bc_p@{ds.env}-{ds.quality}-{ds.dist}"
+                               for ds in plan.train_datasets())
     dvc(ws, "repro")
     assert changed() == []
     tables = ws / "src/peda/report/tables.py"

@@ -20,7 +20,7 @@ default-resources:
   mem_mb: 4000
   runtime: 120
 
-# Per-rule resources. The transformers get a GPU (their rule files say gpu=True, and
+# Per-rule resources. The transformers get a GPU (registered with gpu=True, and
 # paper.yaml's train.gpu asks for it); the MLP methods train well on CPUs.
 set-resources:
   train_modt_p:

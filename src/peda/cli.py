@@ -39,11 +39,24 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     for name in STAGE_MODULES:
         importlib.import_module(name).add_cli(sub)
+    from peda.workflow.commands import EPILOG, SHORT_FORMS, flags_help
+
+    for stage in SHORT_FORMS.keys() & sub.choices.keys():
+        sub.choices[stage].epilog = EPILOG.format(stage=stage, flags=flags_help(stage))
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
+    from peda.workflow.commands import expand
+
+    argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
+    try:
+        # The workflow form `peda STAGE --config C ...` becomes the stage's full flags.
+        argv = expand(argv)
+    except (FileNotFoundError, ValueError) as e:
+        print(f"peda {argv[0]}: error: {e}", file=sys.stderr)
+        return 2
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)

@@ -459,6 +459,27 @@ def _policy_identity(meta: dict, policy_dir: Path) -> tuple[str | None, int | No
 
 
 def _cmd_evaluate(args) -> int:
+    from peda.train import seed_paths
+
+    seeds = args.seeds if args.seeds is not None else [None]
+    if args.seeds is None:
+        policies, outs = [args.policy], [args.out]
+    else:
+        policies = seed_paths(args.policy, seeds, "--policy")
+        outs = seed_paths(args.out, seeds)
+    for out in evaluate_seeds(policies, outs, args):
+        print(out)
+    return 0
+
+
+def evaluate_seeds(policy_dirs, outs, args) -> list[Path]:
+    """Evaluate each policy artifact in turn with one protocol (``args``: divisions,
+    episodes, aggregate, seed, device, rtg, no_progress), in this process (one workflow
+    job per method and dataset)."""
+    return [_evaluate_artifact(Path(d), out, args) for d, out in zip(policy_dirs, outs)]
+
+
+def _evaluate_artifact(policy_dir: Path, out_path, args) -> Path:
     import torch
 
     from peda.methods import load_policy
@@ -466,7 +487,6 @@ def _cmd_evaluate(args) -> int:
     # One thread unless asked: evaluation jobs run side by side on few cores.
     torch.set_num_threads(max(1, int(os.environ.get("PEDA_THREADS")
                                      or os.environ.get("OMP_NUM_THREADS") or 1)))
-    policy_dir = Path(args.policy)
     meta = read_json(policy_dir / "policy.json", "policy artifact")
     policy = load_policy(policy_dir, device=args.device)
     prefs = lattice(int(policy.n_obj), args.divisions)
@@ -480,11 +500,9 @@ def _cmd_evaluate(args) -> int:
         inputs["rtg"] = rtg_path
     config = {"divisions": args.divisions, "episodes": args.episodes,
               "aggregate": args.aggregate, "eval_seed": args.seed, "device": args.device}
-    out = write_result(args.out, result, method=str(policy.method), dataset=dataset,
-                       seed=train_seed, extra={"policy": str(policy_dir), "rtg": rtg_path},
-                       prov=provenance(inputs=inputs, config=config))
-    print(out)
-    return 0
+    return write_result(out_path, result, method=str(policy.method), dataset=dataset,
+                        seed=train_seed, extra={"policy": str(policy_dir), "rtg": rtg_path},
+                        prov=provenance(inputs=inputs, config=config))
 
 
 def _cmd_evaluate_behavior(args) -> int:
@@ -538,7 +556,11 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("evaluate", help="evaluate a policy artifact on the preference lattice",
                        description="Roll a trained policy out on the preference lattice and "
                                    "write per-point returns and summary metrics.")
-    p.add_argument("--policy", required=True, help="policy artifact directory (policy.json)")
+    p.add_argument("--policy", required=True,
+                   help="policy artifact directory (policy.json); {seed} with --seeds")
+    p.add_argument("--seeds", type=int, nargs="+", default=None,
+                   help="evaluate the artifacts of these training seeds one after another "
+                        "(POLICY and OUT contain {seed})")
     p.add_argument("--rtg", default=None,
                    help="RTG regressor JSON (default: the one recorded in policy.json)")
     p.add_argument("--device", default="cpu", choices=["cpu", "cuda", "auto"],

@@ -275,6 +275,25 @@ def train(method: str, dataset, rtg, seed: int, out_dir, **kwargs) -> Path:
     return Trainer(method, dataset, rtg, seed, out_dir, **kwargs).run(stop_at=stop_at)
 
 
+def train_seeds(method: str, dataset, rtg, seeds, out_dirs, **kwargs) -> list[Path]:
+    """Train ``method`` once per seed, ``out_dirs[i]`` for ``seeds[i]``, in this process
+    (one workflow job per method and dataset). Each seed's artifact is the one
+    ``train(method, dataset, rtg, seed, out_dir)`` writes."""
+    seeds, out_dirs = list(seeds), list(out_dirs)
+    if len(seeds) != len(out_dirs) or not seeds:
+        raise ValueError(f"one output directory per seed: {len(seeds)} seeds, "
+                         f"{len(out_dirs)} directories")
+    return [train(method, dataset, rtg, s, d, **kwargs) for s, d in zip(seeds, out_dirs)]
+
+
+def seed_paths(pattern: str, seeds, flag: str = "--out") -> list[str]:
+    """``pattern`` with ``{seed}`` filled in for each seed (several seeds need the field)."""
+    seeds = list(seeds)
+    if len(seeds) > 1 and "{seed}" not in pattern:
+        raise ValueError(f"{flag} must contain {{seed}} when several seeds are given")
+    return [pattern.replace("{seed}", str(s)) for s in seeds]
+
+
 # --- CLI -------------------------------------------------------------------------------
 def add_cli(sub) -> None:
     from peda.rtg import add_cli as add_rtg
@@ -288,7 +307,10 @@ def add_cli(sub) -> None:
     p.add_argument("--dataset", required=True, help="dataset .h5")
     p.add_argument("--rtg", default=None, help="RTG regressor JSON (peda fit-rtg)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--seeds", type=int, nargs="+", default=None,
+                   help="train these seeds one after another (instead of --seed); OUT then "
+                        "contains {seed}")
+    p.add_argument("--out", required=True, help="output directory ({seed} is the seed)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a config field (repeatable), e.g. --set steps=500")
     p.add_argument("--profile", choices=("default", "paper"), default="default",
@@ -301,9 +323,11 @@ def add_cli(sub) -> None:
 
 
 def _cli_train(args) -> int:
-    t = Trainer(args.method, args.dataset, args.rtg, args.seed, args.out, args.overrides,
-                args.profile, args.device, args.threads, not args.no_progress,
-                resume=not args.no_resume)
-    out = t.run()
-    print(f"{out}: {t.spec.display} trained {t.cfg.steps} steps on {t.ds.env_id}", file=sys.stderr)
+    seeds = args.seeds if args.seeds is not None else [args.seed]
+    outs = train_seeds(args.method, args.dataset, args.rtg, seeds, seed_paths(args.out, seeds),
+                       overrides=args.overrides, profile=args.profile, device=args.device,
+                       threads=args.threads, progress=not args.no_progress,
+                       resume=not args.no_resume)
+    for seed, out in zip(seeds, outs):
+        print(f"{out}: {args.method} seed {seed} trained on {args.dataset}", file=sys.stderr)
     return 0

@@ -13,7 +13,7 @@ rule train_behavior:
     input:
         expand(
             "{out}/{env}/ensemble.json",
-            out=config["behavior"]["retrain"]["out"],
+            out=PLAN.config["behavior"]["retrain"]["out"],
             env=PLAN.envs,
         ),
 
@@ -25,10 +25,11 @@ rule train_behavior_env:
         # Hopper-3obj starts from the trained MO-Hopper-v2 policies (init_from).
         sources=lambda wc: PLAN.train_behavior_sources(wc.env),
     output:
-        ensemble=f"{config['behavior']['retrain']['out']}/{{env}}/ensemble.json",
-        policies=f"{config['behavior']['retrain']['out']}/{{env}}/policies.npz",
+        ensemble=f"{PLAN.config['behavior']['retrain']['out']}/{{env}}/ensemble.json",
+        policies=f"{PLAN.config['behavior']['retrain']['out']}/{{env}}/policies.npz",
     params:
-        args=lambda wc: PLAN.train_behavior_args(wc.env),
+        config=CONFIG,
+        resolved=resolved("train-behavior"),
     log:
         log_path("train_behavior", "{env}"),
     benchmark:
@@ -39,7 +40,7 @@ rule train_behavior_env:
     conda:
         PEDA_ENV
     shell:
-        "peda train-behavior {params.args} > {log} 2>&1"
+        "peda train-behavior --config {params.config} --env {wildcards.env} > {log} 2>&1"
 
 
 rule evaluate_behavior:
@@ -52,7 +53,8 @@ rule evaluate_behavior:
         json="results/eval/behavior/{dataset}.json",
         npz="results/eval/behavior/{dataset}.npz",
     params:
-        args=lambda wc: PLAN.evaluate_behavior_args(dataset_id(wc)),
+        config=CONFIG,
+        resolved=resolved("evaluate-behavior"),
     log:
         log_path("evaluate_behavior", "{dataset}"),
     benchmark:
@@ -63,4 +65,4 @@ rule evaluate_behavior:
     conda:
         PEDA_ENV
     shell:
-        "peda evaluate-behavior {params.args} > {log} 2>&1"
+        "peda evaluate-behavior --config {params.config} --dataset {wildcards.dataset} > {log} 2>&1"

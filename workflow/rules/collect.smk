@@ -9,9 +9,9 @@ rule collect:
     output:
         "data/d4morl/{env}/{env}_{n_traj}_{quality}_{dist}.h5",
     params:
-        args=lambda wc: PLAN.collect_args(
-            DatasetId(wc.env, int(wc.n_traj), wc.quality, wc.dist)
-        ),
+        config=CONFIG,
+        resolved=lambda wc: resolved_args("collect", PLAN, dataset=collect_name(wc)),
+        name=collect_name,
     log:
         log_path("collect", "{env}_{n_traj}_{quality}_{dist}"),
     benchmark:
@@ -22,7 +22,7 @@ rule collect:
     conda:
         PEDA_ENV
     shell:
-        "peda collect {params.args} > {log} 2>&1"
+        "peda collect --config {params.config} --dataset {params.name} > {log} 2>&1"
 
 
 rule variant:
@@ -35,7 +35,8 @@ rule variant:
     wildcard_constraints:
         base=r"MO-[A-Za-z0-9]+-v\d+_\d+_(expert|amateur)_(uniform|wide|narrow)",
     params:
-        args=lambda wc: PLAN.variant_args(DatasetId.parse(f"{wc.base}_{wc.kind}")),
+        config=CONFIG,
+        resolved=lambda wc: resolved_args("variant", PLAN, dataset=f"{wc.base}_{wc.kind}"),
     log:
         log_path("variant", "{env}/{base}_{kind}"),
     benchmark:
@@ -46,4 +47,4 @@ rule variant:
     conda:
         PEDA_ENV
     shell:
-        "peda variant {params.args} > {log} 2>&1"
+        "peda variant --config {params.config} --dataset {wildcards.base}_{wildcards.kind} > {log} 2>&1"

@@ -1,29 +1,52 @@
-# Shared by every rule file. The plan (targets, paths, command lines) for this config and
-# small helpers. The plan lives in src/peda/workflow.py so that `peda dvc-yaml` builds the
-# DVC pipeline from exactly the same jobs and command lines.
+# Shared by every rule file. The plan for this config (targets, paths, resolved flags; it
+# lives in src/peda/workflow/ so that `peda dvc-yaml` builds the DVC pipeline from the same
+# jobs) and small helpers. Every job runs the short `peda STAGE --config CONFIG ...` form;
+# its resolved flags are the rule's `params`, so a changed value reruns exactly the jobs
+# that read it.
 
-import glob as _glob
 from pathlib import Path as _Path
 
 import peda.workflow as pw
+from peda.workflow.commands import resolved_args
 
 
 def _config_path():
+    # Relative to the working directory when it is below it: it is part of every command.
     files = list(workflow.overwrite_configfiles or [])
-    return str(files[-1]) if files else pw.DEFAULT_CONFIG
+    if not files:
+        return pw.DEFAULT_CONFIG
+    path = _Path(files[-1]).resolve()
+    try:
+        return path.relative_to(_Path.cwd().resolve()).as_posix()
+    except ValueError:
+        return str(path)
 
 
 def _make_plan():
-    # The workflow's own validation first: its message names the offending key on one line.
+    # The one validation of the config (schema, methods, their hyperparameters), before the
+    # DAG is built; its message names the offending key on one line.
     try:
         cfg = pw.validate_config(dict(config), pw.load_schema(workflow.basedir))
-        rules = pw.read_method_rules(workflow.basedir)
-        return pw.Plan(cfg, rules, _Path("."), _config_path())
+        return pw.Plan(cfg, _Path("."), _config_path())
     except pw.ConfigError as e:
         raise WorkflowError(f"{_config_path()}: {e}") from None
 
 
+class _Unrecorded:
+    """A param Snakemake does not record between runs (it records plain values only):
+    which file the config is read from is no reason to rerun a job; what the config
+    resolves to is (each rule's `params.resolved`)."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def __str__(self):
+        return self.value
+
+
 PLAN = _make_plan()
+#: The config file every job reads (`params.config` of every rule).
+CONFIG = _Unrecorded(PLAN.config_path)
 DatasetId = pw.DatasetId
 
 TABLES = pw.TABLES
@@ -45,10 +68,6 @@ wildcard_constraints:
     kind="shattered|narrow",
 
 
-def method_rule_files():
-    return sorted(_glob.glob(str(_Path(workflow.basedir) / pw.METHOD_RULES_DIR / "*.smk")))
-
-
 def dataset_id(wildcards):
     return DatasetId.parse(wildcards.dataset)
 
@@ -61,18 +80,14 @@ def benchmark_path(stage, pattern):
     return f"{pw.BENCHMARKS}/{stage}/{pattern}.tsv"
 
 
-def conda_env():
-    # Absolute, because method rules are created from files in other directories.
-    return str(_Path(workflow.basedir) / "workflow" / "envs" / "peda.yaml")
+def resolved(stage, **fixed):
+    """The job's fully resolved flags, as a param: Snakemake reruns a job whose value changed."""
+    return lambda wc: resolved_args(stage, PLAN, **fixed, **dict(wc.items()))
 
 
-def method_rules(name, sources=(), gpu=False):
-    """The train and evaluate rules of one method (called by its rule file in
-    workflow/rules/methods/; `peda dvc-yaml` reads the same call without Snakemake)."""
-    declared = pw.method_rule_from_args(name, sources, gpu)
-    parsed = PLAN.methods.get(name)
-    if parsed is None or (parsed.sources, parsed.gpu) != (declared.sources, declared.gpu):
-        raise WorkflowError(f"method_rules({name!r}, ...) must be the only statement of "
-                            f"{pw.METHOD_RULES_DIR}/{name}.smk")
-    train_rule(name)
-    evaluate_rule(name)
+def collect_name(wc):
+    return DatasetId(wc.env, int(wc.n_traj), wc.quality, wc.dist).name
+
+
+def caption(name):
+    return f"../report/{name}.rst"

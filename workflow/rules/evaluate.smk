@@ -1,5 +1,5 @@
-# Lattice evaluation of every trained policy: evaluate_{method}, made by evaluate_rule()
-# from the method's rule file. The behaviour ensemble's (the B column) is in behavior.smk.
+# Lattice evaluation of every trained policy: evaluate_{method}, one job per dataset that
+# evaluates every seed. The behaviour ensemble's (the B column) is in behavior.smk.
 
 
 def evaluate_rule(method):
@@ -7,22 +7,27 @@ def evaluate_rule(method):
         name:
             f"evaluate_{method}"
         input:
-            policy=f"results/models/{method}/{{dataset}}/seed{{seed}}/policy.json",
-            weights=f"results/models/{method}/{{dataset}}/seed{{seed}}/model.safetensors",
+            policy=[f for f in PLAN.model_files(method, "{dataset}")
+                    if not f.endswith("train_log.csv")],
             code=PLAN.sources("evaluate", method),
         output:
-            json=f"results/eval/{method}/{{dataset}}/seed{{seed}}.json",
-            npz=f"results/eval/{method}/{{dataset}}/seed{{seed}}.npz",
+            PLAN.eval_files(method, "{dataset}"),
         params:
-            args=lambda wc: PLAN.evaluate_args(method, dataset_id(wc), wc.seed),
+            config=CONFIG,
+            resolved=resolved("evaluate", method=method),
         log:
-            log_path(f"evaluate/{method}", "{dataset}/seed{seed}"),
+            log_path(f"evaluate/{method}", "{dataset}"),
         benchmark:
-            benchmark_path(f"evaluate/{method}", "{dataset}/seed{seed}")
+            benchmark_path(f"evaluate/{method}", "{dataset}")
         threads: PLAN.threads("evaluate")
         resources:
             **PLAN.resources("evaluate"),
         conda:
-            conda_env()
+            PEDA_ENV
         shell:
-            "peda evaluate {params.args} > {log} 2>&1"
+            f"peda evaluate --config {{params.config}} --method {method} "
+            "--dataset {wildcards.dataset} > {log} 2>&1"
+
+
+for _method in PLAN.method_names:
+    evaluate_rule(_method)

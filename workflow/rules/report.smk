@@ -1,5 +1,12 @@
 # The report: the paper's tables and plots from every evaluation, and the dataset table.
-# Each writes one directory; the `all` target asks for the three.
+# Each writes one directory; the `all` target asks for the three. Their files go into
+# `snakemake --report report.html` (captions in workflow/report/). They are light: they run
+# on the machine Snakemake runs on, also under a cluster profile.
+
+localrules:
+    dataset_stats,
+    tables,
+    plots,
 
 
 rule dataset_stats:
@@ -8,9 +15,15 @@ rule dataset_stats:
         datasets=[ds.path for ds in PLAN.all_datasets()],
         code=PLAN.sources("dataset_stats"),
     output:
-        directory(DATASET_STATS),
+        report(
+            directory(DATASET_STATS),
+            patterns=["{name}.csv", "{name}.png"],
+            caption=caption("dataset_stats"),
+            category="Datasets",
+        ),
     params:
-        args=PLAN.dataset_stats_args(),
+        config=CONFIG,
+        resolved=resolved_args("dataset-stats", PLAN),
     log:
         log_path("report", "dataset_stats"),
     benchmark:
@@ -21,7 +34,7 @@ rule dataset_stats:
     conda:
         PEDA_ENV
     shell:
-        "peda dataset-stats {params.args} > {log} 2>&1"
+        "peda dataset-stats --config {params.config} > {log} 2>&1"
 
 
 rule tables:
@@ -30,9 +43,15 @@ rule tables:
         results=PLAN.eval_results((".json",)),
         code=PLAN.sources("tables"),
     output:
-        directory(TABLES),
+        report(
+            directory(TABLES),
+            patterns=["{name}.csv"],
+            caption=caption("tables"),
+            category="Tables",
+        ),
     params:
-        args=PLAN.tables_args(),
+        config=CONFIG,
+        resolved=resolved_args("tables", PLAN),
     log:
         log_path("report", "tables"),
     benchmark:
@@ -43,7 +62,7 @@ rule tables:
     conda:
         PEDA_ENV
     shell:
-        "peda tables {params.args} > {log} 2>&1"
+        "peda tables --config {params.config} > {log} 2>&1"
 
 
 rule plots:
@@ -52,9 +71,15 @@ rule plots:
         results=PLAN.eval_results((".json", ".npz")),
         code=PLAN.sources("plots"),
     output:
-        directory(PLOTS),
+        report(
+            directory(PLOTS),
+            patterns=["{name}.png"],
+            caption=caption("plots"),
+            category="Plots",
+        ),
     params:
-        args=PLAN.plots_args(),
+        config=CONFIG,
+        resolved=resolved_args("plots", PLAN),
     log:
         log_path("report", "plots"),
     benchmark:
@@ -65,4 +90,4 @@ rule plots:
     conda:
         PEDA_ENV
     shell:
-        "peda plots {params.args} > {log} 2>&1"
+        "peda plots --config {params.config} > {log} 2>&1"

@@ -10,7 +10,8 @@ rule fit_rtg:
     output:
         "results/rtg/{dataset}.json",
     params:
-        args=lambda wc: PLAN.fit_rtg_args(dataset_id(wc)),
+        config=CONFIG,
+        resolved=resolved("fit-rtg"),
     log:
         log_path("fit_rtg", "{dataset}"),
     benchmark:
@@ -21,4 +22,4 @@ rule fit_rtg:
     conda:
         PEDA_ENV
     shell:
-        "peda fit-rtg {params.args} > {log} 2>&1"
+        "peda fit-rtg --config {params.config} --dataset {wildcards.dataset} > {log} 2>&1"

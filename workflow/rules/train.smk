@@ -1,6 +1,6 @@
-# Training, one rule per method (train_{method}), made by train_rule() from the method's
-# rule file in workflow/rules/methods/. The command line comes from the plan, so a changed
-# hyperparameter (method_params) reruns exactly that method's jobs.
+# Training: one rule per configured method (train_{method}), one job per dataset that
+# trains every configured seed. The method's code files come from its registration
+# (peda.methods.register), so a method needs no rule file.
 
 
 def train_rule(method):
@@ -12,20 +12,23 @@ def train_rule(method):
             rtg="results/rtg/{dataset}.json",
             code=PLAN.sources("train", method),
         output:
-            **{
-                f.split(".")[0]: f"{pw.MODEL_DIR.format(method=method, dataset='{dataset}', seed='{seed}')}/{f}"
-                for f in pw.MODEL_FILES
-            },
+            PLAN.model_files(method, "{dataset}"),
         params:
-            args=lambda wc: PLAN.train_args(method, dataset_id(wc), wc.seed),
+            config=CONFIG,
+            resolved=resolved("train", method=method),
         log:
-            log_path(f"train/{method}", "{dataset}/seed{seed}"),
+            log_path(f"train/{method}", "{dataset}"),
         benchmark:
-            benchmark_path(f"train/{method}", "{dataset}/seed{seed}")
+            benchmark_path(f"train/{method}", "{dataset}")
         threads: PLAN.threads("train")
         resources:
             **PLAN.resources("train", method),
         conda:
-            conda_env()
+            PEDA_ENV
         shell:
-            "peda train {params.args} > {log} 2>&1"
+            f"peda train --config {{params.config}} --method {method} "
+            "--dataset {wildcards.dataset} > {log} 2>&1"
+
+
+for _method in PLAN.method_names:
+    train_rule(_method)

@@ -3,7 +3,7 @@ title: peda workflow configuration
 description: >-
   One file drives the whole DAG (config/config.yaml, config/smoke.yaml, config/paper.yaml).
   Snakemake validates it with snakemake.utils.validate; `peda check-config` and
-  `peda dvc-yaml` validate it with the same schema (src/peda/workflow.py). Every object is
+  `peda dvc-yaml` validate it with the same schema (src/peda/workflow/config.py). Every object is
   closed: a misspelt key is an error naming it.
 type: object
 additionalProperties: false
@@ -113,8 +113,8 @@ properties:
 
   methods:
     description: >-
-      the methods to train and report, by path name; each needs a rule file
-      workflow/rules/methods/{name}.smk
+      the methods to train and report, by path name: each is registered by a module in
+      src/peda/methods (peda.methods.register)
     type: array
     minItems: 1
     uniqueItems: true
@@ -162,7 +162,7 @@ properties:
         default: false
       gpu:
         description: >-
-          request a `gpu` resource for the methods whose rule file says gpu=True (the
+          request a `gpu` resource for the methods registered with gpu=True (the
           transformers); the slurm profile turns it into --gpus
         type: boolean
         default: false

@@ -102,7 +102,7 @@ _FALSE = {"0", "false", "no", "off"}
 
 def _parse_value(key: str, text, typ):
     if not isinstance(text, str):
-        return text
+        return _check_type(key, text, typ)
     origin = typing.get_origin(typ)
     if origin is typing.Union or str(origin) == "<class 'types.UnionType'>":
         args = [a for a in typing.get_args(typ) if a is not type(None)]
@@ -127,6 +127,21 @@ def _parse_value(key: str, text, typ):
     except ValueError:
         raise ValueError(f"config key {key!r}: cannot read {text!r} as {typ.__name__}") from None
     raise ValueError(f"config key {key!r} of type {typ} cannot be set from the command line")
+
+
+def _check_type(key: str, value, typ):
+    """A value that arrives typed (a YAML config) must have the field's type."""
+    origin = typing.get_origin(typ)
+    if origin is typing.Union or str(origin) == "<class 'types.UnionType'>":
+        if value is None:
+            return None
+        typ = next(a for a in typing.get_args(typ) if a is not type(None))
+    ok = {bool: lambda v: isinstance(v, bool),
+          int: lambda v: isinstance(v, int) and not isinstance(v, bool),
+          float: lambda v: isinstance(v, (int, float)) and not isinstance(v, bool)}.get(typ)
+    if ok is not None and not ok(value):
+        raise ValueError(f"config key {key!r} must be {typ.__name__}, got {value!r}")
+    return float(value) if typ is float else value
 
 
 def apply_overrides(cfg: BaseConfig, overrides, method: str = "", fixed: dict | None = None):

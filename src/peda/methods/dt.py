@@ -177,6 +177,8 @@ class DTPolicy(Policy):
 
 
 register("modt_p", "MODT(P)", DTConfig, DTLearner, DTPolicy,
-         "decision transformer, w concatenated to every token", use_pref=True)
+         "decision transformer, w concatenated to every token", use_pref=True,
+         gpu=True)
 register("modt", "MODT", DTConfig, DTLearner, DTPolicy,
-         "decision transformer, w only through the weighted RTG", use_pref=False)
+         "decision transformer, w only through the weighted RTG", use_pref=False,
+         gpu=True)

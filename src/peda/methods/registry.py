@@ -1,17 +1,24 @@
-"""Method names -> implementations, filled by auto-discovery.
+"""Method names -> implementations, filled by auto-discovery: the only declaration of a method.
 
 Every module of the ``peda.methods`` package is imported once (``pkgutil``) and registers
-its methods with :func:`register`, so a new method is one new module here plus its rule
-file and config line (docs/methods.md, "Adding a method"); nothing else is edited. The
-(P) and unconditioned twins are two registrations of one family differing only in
-``fixed`` config values (spec/peda.md "Methods").
+its methods with :func:`register`, so a new method is one new module here plus its config
+line (docs/methods.md, "Adding a method"); nothing else is edited. What the workflow needs
+to know about a method comes from its registration: its display name (the tables), its
+config class and profiles, whether it wants a GPU, and its source files (the module and
+the ``peda.methods`` modules it imports, :meth:`MethodSpec.source_modules`), whose edits
+rerun its jobs. The (P) and unconditioned twins are two registrations of one family
+differing only in ``fixed`` config values (docs/methods.md).
 """
 
 from __future__ import annotations
 
+import ast
+import dataclasses
 import importlib
+import importlib.util
 import pkgutil
 from dataclasses import dataclass, field
+from pathlib import Path
 
 #: name -> :class:`MethodSpec`; use :func:`get_method` (it discovers first).
 METHODS: dict[str, "MethodSpec"] = {}
@@ -20,7 +27,10 @@ _discovered = False
 
 @dataclass(eq=False)
 class MethodSpec:
-    """One row of the paper's tables: a path name, a display name and the family classes."""
+    """One row of the paper's tables: a path name, a display name and the family classes.
+
+    ``gpu``: the method asks for a GPU when the workflow config's ``train.gpu`` is on.
+    """
 
     name: str
     display: str
@@ -30,6 +40,7 @@ class MethodSpec:
     fixed: dict = field(default_factory=dict)
     description: str = ""
     module: str = ""
+    gpu: bool = False
 
     def make_config(self, env_id: str, profile: str = "default", overrides=None):
         """The config for ``env_id`` under ``profile`` with the variant's fixed values and
@@ -44,18 +55,71 @@ class MethodSpec:
         cfg.check()
         return cfg
 
+    def source_modules(self) -> list[str]:
+        """The ``peda.methods`` modules this method's code is made of: its own module and,
+        transitively, every module of the package it imports (at any depth of the file,
+        so imports inside functions count). Edits to these rerun its jobs; another
+        family's module is not among them."""
+        package = __name__.rsplit(".", 1)[0]
+        seen: list[str] = []
+        todo = [self.module]
+        while todo:
+            mod = todo.pop()
+            if mod in seen or not mod.startswith(package + "."):
+                continue
+            seen.append(mod)
+            todo += _package_imports(mod, package)
+        return sorted(seen)
+
+
+def _package_imports(module: str, package: str) -> list[str]:
+    """Modules of ``package`` that ``module``'s source imports (read, not executed)."""
+    spec = importlib.util.find_spec(module)
+    if spec is None or not spec.origin or not spec.origin.endswith(".py"):
+        return []
+    tree = ast.parse(Path(spec.origin).read_text(), filename=spec.origin)
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out.append(node.module)
+            out += [f"{node.module}.{a.name}" for a in node.names]
+        elif isinstance(node, ast.Import):
+            out += [a.name for a in node.names]
+    here = Path(spec.origin).parent
+    return [m for m in out if m.startswith(package + ".")
+            and (here / f"{m[len(package) + 1:]}.py").is_file()]
+
 
 def register(name: str, display: str, config_cls: type, learner_cls: type, policy_cls: type,
-             description: str = "", **fixed) -> MethodSpec:
-    """Register a method; ``fixed`` are the config values that define this variant."""
+             description: str = "", *, gpu: bool = False, **fixed) -> MethodSpec:
+    """Register a method; ``fixed`` are the config values that define this variant.
+
+    The policy class loads its artifact's config with ``config_cls``: it is set here
+    when the policy class leaves it out, so the two cannot disagree (a policy built on
+    the base config would silently drop the method's own fields)."""
     import sys
+
+    from peda.methods.base import BaseConfig
 
     module = sys._getframe(1).f_globals.get("__name__", "")
     old = METHODS.get(name)
     if old is not None and old.module != module:
         raise ValueError(f"method name {name!r} is registered twice ({old.module} and {module})")
+    if not (isinstance(config_cls, type) and issubclass(config_cls, BaseConfig)):
+        raise TypeError(f"method {name!r}: config_cls must be a dataclass derived from "
+                        f"peda.methods.base.BaseConfig")
+    own = policy_cls.__dict__.get("config_cls")
+    if own is None:
+        policy_cls.config_cls = config_cls
+    elif own is not config_cls:
+        raise TypeError(f"method {name!r}: {policy_cls.__name__}.config_cls is "
+                        f"{own.__name__}, but the method is registered with {config_cls.__name__}")
+    unknown = set(fixed) - {f.name for f in dataclasses.fields(config_cls)}
+    if unknown:
+        raise TypeError(f"method {name!r}: fixed values {sorted(unknown)} are not fields of "
+                        f"{config_cls.__name__}")
     spec = MethodSpec(name, display, config_cls, learner_cls, policy_cls, dict(fixed),
-                      description, module)
+                      description, module, bool(gpu))
     METHODS[name] = spec
     return spec
 

@@ -33,10 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-#: The paper's column order (path names), then display names.
+#: The paper's column order (path names); display names come from the registry.
 PAPER_METHODS = ("modt_p", "morvs_p", "bc_p", "cql_p", "modt", "morvs", "bc", "cql")
-DISPLAY_NAMES = {"modt_p": "MODT(P)", "morvs_p": "MORvS(P)", "bc_p": "BC(P)", "cql_p": "CQL(P)",
-                 "modt": "MODT", "morvs": "MORvS", "bc": "BC", "cql": "CQL", "behavior": "B"}
 #: The paper's row order and names.
 ENV_ORDER = ("MO-Ant-v2", "MO-HalfCheetah-v2", "MO-Hopper-v2", "MO-Hopper-v3", "MO-Swimmer-v2",
              "MO-Walker2d-v2")
@@ -52,17 +50,15 @@ B_COLUMN = "B"
 
 # --- names and scales ----------------------------------------------------------------------
 def display_name(method: str) -> str:
-    """The table name of a method: the paper's for its eight, else the registered
-    ``display`` / ``display_name`` of ``peda.methods.get_method(method)``, else the name."""
-    if method in DISPLAY_NAMES:
-        return DISPLAY_NAMES[method]
-    try:
-        from peda.methods import get_method
+    """The table name of a method: ``B`` for the behaviour row, else the ``display`` it is
+    registered with (``peda.methods.register``); a result of a method no longer registered
+    keeps its path name."""
+    if method == BEHAVIOR:
+        return B_COLUMN
+    from peda.methods import METHODS
 
-        spec = get_method(method)
-    except Exception:  # unknown or unimportable method: its own name is the best label
-        return method
-    return str(getattr(spec, "display_name", None) or getattr(spec, "display", None) or method)
+    spec = METHODS.get(method)
+    return spec.display if spec is not None else method
 
 
 def method_order(methods) -> list[str]:

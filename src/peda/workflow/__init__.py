@@ -1,0 +1,22 @@
+"""The workflow's single source of truth, along the stage contracts (docs/workflow.md):
+
+* :mod:`peda.workflow.config`: the config file, schema and hyperparameter validation;
+* :mod:`peda.workflow.layout`: artifact paths and dataset names;
+* :mod:`peda.workflow.plan`: every job's inputs, outputs, resources and resolved flags;
+* :mod:`peda.workflow.commands`: the short ``peda STAGE --config C ...`` form the jobs run;
+* :mod:`peda.workflow.dvc`: ``dvc.yaml``; :mod:`peda.workflow.cli`: ``peda dvc-yaml``,
+  ``peda check-config``.
+"""
+
+from peda.workflow.cli import add_cli
+from peda.workflow.config import (DEFAULT_CONFIG, SCHEMA_PATH, ConfigError, load_config,
+                                  load_schema, repo_root, validate_config)
+from peda.workflow.dvc import dvc_stages, dvc_yaml
+from peda.workflow.layout import (BENCHMARKS, DATASET_STATS, LOGS, MODEL_DIR, MODEL_FILES, PLOTS,
+                                  TABLES, DatasetId)
+from peda.workflow.plan import METHOD_STAGES, STAGE_SOURCES, Plan
+
+__all__ = ["BENCHMARKS", "DATASET_STATS", "DEFAULT_CONFIG", "LOGS", "METHOD_STAGES",
+           "MODEL_DIR", "MODEL_FILES", "PLOTS", "SCHEMA_PATH", "STAGE_SOURCES", "TABLES",
+           "ConfigError", "DatasetId", "Plan", "add_cli", "dvc_stages", "dvc_yaml",
+           "load_config", "load_schema", "repo_root", "validate_config"]

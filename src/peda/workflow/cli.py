@@ -1,0 +1,66 @@
+"""``peda dvc-yaml`` and ``peda check-config``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from peda.workflow.config import DEFAULT_CONFIG
+
+
+def add_cli(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("dvc-yaml", help="generate dvc.yaml from a workflow config",
+                       description="Write the DVC pipeline equivalent to the Snakemake "
+                                   "workflow for CONFIG (same stages and commands).")
+    p.add_argument("--config", default=DEFAULT_CONFIG, help="workflow config (YAML)")
+    p.add_argument("--out", default="dvc.yaml", help="output file ('-' for stdout)")
+    p.add_argument("--check", action="store_true",
+                   help="write nothing; exit 1 if OUT differs from what would be generated")
+    p.set_defaults(func=_dvc_yaml_cmd)
+
+    c = sub.add_parser("check-config", help="validate a workflow config and count its jobs",
+                       description="Validate CONFIG against workflow/schemas/config.schema.yaml, "
+                                   "the registered methods and their hyperparameters; print "
+                                   "the jobs per stage.")
+    c.add_argument("--config", default=DEFAULT_CONFIG, help="workflow config (YAML)")
+    c.set_defaults(func=_check_config_cmd)
+
+
+def _dvc_yaml_cmd(args) -> int:
+    from peda.provenance import write_text_atomic
+    from peda.workflow.dvc import dvc_yaml
+    from peda.workflow.plan import Plan
+
+    text = dvc_yaml(Plan.from_file(args.config))
+    if args.check:
+        current = Path(args.out).read_text() if Path(args.out).is_file() else None
+        if current != text:
+            print(f"peda dvc-yaml: {args.out} does not match the shape of {args.config}; "
+                  f"regenerate it with `peda dvc-yaml --config {args.config} --out {args.out}`",
+                  file=sys.stderr)
+            return 1
+        return 0
+    if args.out == "-":
+        sys.stdout.write(text)
+    else:
+        write_text_atomic(args.out, text)
+        print(args.out)
+    return 0
+
+
+def _check_config_cmd(args) -> int:
+    from peda.workflow.plan import METHOD_STAGES, STAGE_SOURCES, Plan
+
+    plan = Plan.from_file(args.config)
+    for stage in STAGE_SOURCES:
+        if stage in METHOD_STAGES:
+            for m in plan.method_names:
+                plan.sources(stage, m)
+        elif stage != "train_behavior":
+            plan.sources(stage)
+    counts = plan.summary()
+    total = sum(counts.values())
+    print(f"{args.config}: valid; {total} jobs: "
+          + ", ".join(f"{k} {v}" for k, v in counts.items()))
+    return 0

@@ -1,0 +1,175 @@
+"""The workflow config: read, checked against the schema (defaults filled in), and every
+method hyperparameter a run will use checked against the method's config class, so that a
+misspelt key, a wrong type or an out-of-range value is one line naming it before any job
+runs (``peda check-config``, and Snakemake's DAG build; docs/workflow.md).
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+SCHEMA_PATH = "workflow/schemas/config.schema.yaml"
+DEFAULT_CONFIG = "config/config.yaml"
+
+
+class ConfigError(ValueError):
+    """A config or schema problem, as one line naming the key or file."""
+
+
+def repo_root(start: str | Path | None = None) -> Path:
+    """The directory holding the workflow schema: ``start`` or a parent of it (default the
+    working directory), else the checkout this package was installed from."""
+    here = Path(start or Path.cwd()).resolve()
+    for d in (here, *here.parents):
+        if (d / SCHEMA_PATH).is_file():
+            return d
+    src_checkout = Path(__file__).resolve().parents[3]
+    if (src_checkout / SCHEMA_PATH).is_file():
+        return src_checkout
+    raise ConfigError(f"cannot find {SCHEMA_PATH} above {here}; run from the repository root")
+
+
+def load_schema(root: str | Path | None = None) -> dict:
+    import yaml
+
+    path = Path(root or repo_root()) / SCHEMA_PATH
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+def _key_path(path) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out or "(top level)"
+
+
+def _error_line(err) -> str:
+    """One line naming the offending key, for the most specific of the schema's errors."""
+    where = _key_path(err.absolute_path)
+    if err.validator == "additionalProperties" and isinstance(err.instance, dict):
+        allowed = sorted(err.schema.get("properties", {}))
+        extra = sorted(set(err.instance) - set(allowed))
+        keys = ", ".join(f"{where + '.' if err.absolute_path else ''}{k}" for k in extra)
+        hint = f" (allowed here: {', '.join(allowed)})" if allowed else ""
+        return f"unknown config key {keys}{hint}"
+    if err.validator == "required":
+        return f"config {where}: {err.message}"
+    if err.validator == "propertyNames":
+        return f"config {where}: key {err.instance!r} is not allowed here ({err.message})"
+    return f"config key {where}: {err.message}"
+
+
+def validate_config(cfg, schema: dict | None = None) -> dict:
+    """``cfg`` checked against the schema with its defaults filled in (as
+    ``snakemake.utils.validate`` does); raises :class:`ConfigError` naming the key."""
+    import jsonschema
+    from jsonschema import validators
+
+    if not isinstance(cfg, dict):
+        raise ConfigError(f"config must be a mapping, got {type(cfg).__name__}")
+    schema = schema if schema is not None else load_schema()
+    cfg = copy.deepcopy(cfg)
+    base = validators.validator_for(schema, default=jsonschema.Draft202012Validator)
+
+    def set_defaults(validator, properties, instance, sub):
+        if isinstance(instance, dict):
+            for prop, subschema in properties.items():
+                if "default" in subschema:
+                    instance.setdefault(prop, copy.deepcopy(subschema["default"]))
+        yield from base.VALIDATORS["properties"](validator, properties, instance, sub)
+
+    cls = validators.extend(base, {"properties": set_defaults})
+    errors = list(cls(schema).iter_errors(cfg))
+    if errors:
+        # A misspelt key also makes its correct spelling "missing": name the misspelling.
+        def rank(e):
+            return (e.validator != "additionalProperties", e.validator == "required",
+                    [str(p) for p in e.absolute_path], e.message)
+
+        raise ConfigError(_error_line(min(errors, key=rank)))
+    return cfg
+
+
+def check_semantics(cfg: dict) -> None:
+    """What the schema cannot say: methods are registered, every hyperparameter a training
+    job will get is a field of its method's config with a value of the field's type that
+    the method's ``check()`` accepts, and retraining does not overwrite the shipped data."""
+    from peda.methods import METHODS, get_method
+
+    known = ", ".join(sorted(METHODS))
+    for i, m in enumerate(cfg["methods"]):
+        if m not in METHODS:
+            raise ConfigError(f"config key methods[{i}]: {m!r} is not a registered method "
+                              f"(known: {known}; a method is a module in src/peda/methods)")
+    for key in ("method_params", "method_env_params"):
+        for m in cfg.get(key, {}):
+            if m != "default" and m not in METHODS:
+                raise ConfigError(f"config key {key}.{m}: no such method (known: {known})")
+    checked = set(cfg["methods"]) | {m for key in ("method_params", "method_env_params")
+                                     for m in cfg.get(key, {}) if m != "default"}
+    for m in sorted(checked):
+        spec = get_method(m)
+        for env in cfg["envs"]:
+            layers = hyperparameter_layers(cfg, m, env)
+            try:
+                spec.make_config(env, cfg["train"]["profile"], resolve_layers(layers))
+            except ValueError as e:
+                where = _culprit(layers, e) or f"method_params.{m}"
+                raise ConfigError(f"config key {where} ({m} on {env}): {e}") from None
+    beh = cfg["behavior"]
+    retrain_out = beh.get("retrain", {}).get("out", "data/behavior_retrained")
+    if Path(retrain_out) == Path(beh["dir"]):
+        # The shipped ensembles are source files: a rule that writes them would make
+        # every code edit under src/peda/behavior look like a reason to retrain.
+        raise ConfigError("config key behavior.retrain.out must differ from behavior.dir "
+                          "(retrained ensembles are used by pointing behavior.dir at them)")
+
+
+def hyperparameter_layers(cfg: dict, method: str, env: str) -> list[tuple[str, dict]]:
+    """The config entries a training job's hyperparameters come from, weakest first:
+    ``method_params.default`` < ``method_params.M`` < ``method_env_params.default.ENV`` <
+    ``method_env_params.M.ENV``."""
+    mp, mep = cfg.get("method_params", {}), cfg.get("method_env_params", {})
+    return [("method_params.default", mp.get("default", {})),
+            (f"method_params.{method}", mp.get(method, {})),
+            (f"method_env_params.default.{env}", mep.get("default", {}).get(env, {})),
+            (f"method_env_params.{method}.{env}", mep.get(method, {}).get(env, {}))]
+
+
+def resolve_layers(layers) -> dict:
+    out: dict = {}
+    for _, layer in layers:
+        out.update(layer)
+    return dict(sorted(out.items()))
+
+
+def _culprit(layers, err: ValueError) -> str | None:
+    """The strongest config entry that sets the key the error names."""
+    text = str(err)
+    for where, layer in reversed(layers):
+        for k in layer:
+            if f"'{k}'" in text or f"config {k} " in text:
+                return f"{where}.{k}"
+    return None
+
+
+def load_config(path: str | Path, root: str | Path | None = None) -> dict:
+    """The config at ``path``, validated (schema and :func:`check_semantics`)."""
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"config file not found: {path}")
+    try:
+        with open(path) as f:
+            cfg = yaml.safe_load(f)
+    except yaml.YAMLError as e:
+        raise ConfigError(f"{path}: not valid YAML: {str(e).splitlines()[0]}") from None
+    try:
+        cfg = validate_config(cfg or {}, load_schema(root))
+        check_semantics(cfg)
+        return cfg
+    except ConfigError as e:
+        raise ConfigError(f"{path}: {e}") from None

@@ -1,0 +1,321 @@
+"""The plan: every job of the DAG for one config, its inputs, outputs, resources and fully
+resolved command line. The Snakefile and the DVC generator (``peda dvc-yaml``) both build
+on :class:`Plan`; the jobs themselves run the short ``peda STAGE --config ...`` form, which
+resolves to the same command line through this class (:mod:`peda.workflow.commands`).
+
+>>> from peda.workflow import Plan
+>>> plan = Plan.from_file("config/smoke.yaml")
+>>> [d.name for d in plan.train_datasets()]
+>>> plan.train_args("bc_p", plan.train_datasets()[0])
+"""
+
+from __future__ import annotations
+
+import glob
+import shlex
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from peda.workflow import layout
+from peda.workflow.config import (DEFAULT_CONFIG, ConfigError, check_semantics,
+                                  hyperparameter_layers, load_config, repo_root,
+                                  resolve_layers)
+from peda.workflow.layout import DATASET_STATS, PLOTS, TABLES, DatasetId
+
+#: The ``src/peda`` files whose code decides each stage's artifacts: they are inputs of
+#: that stage's jobs, so editing one reruns those jobs (and their dependents). cli.py,
+#: provenance.py and __init__.py are left out on purpose: registering a new stage, or the
+#: sidecar format, must not invalidate every artifact. Patterns with ``*`` may match nothing.
+#: The train and evaluate jobs also depend on their method's modules (:meth:`Plan.sources`).
+STAGE_SOURCES = {
+    "train_behavior": ["behavior/*.py", "envs/*.py", "preferences.py"],
+    "collect": ["collect.py", "datasets.py", "preferences.py", "behavior/ensemble.py",
+                "envs/*.py"],
+    "variant": ["variants.py", "datasets.py"],
+    "dataset_stats": ["report/dataset_stats.py", "datasets.py", "envs/tasks.py"],
+    "fit_rtg": ["rtg.py", "datasets.py"],
+    "train": ["train.py", "datasets.py", "rtg.py", "envs/*.py", "methods/__init__.py",
+              "methods/artifact.py"],
+    "evaluate": ["evaluate.py", "metrics.py", "preferences.py", "rtg.py", "envs/*.py",
+                 "methods/__init__.py", "methods/artifact.py"],
+    "evaluate_behavior": ["evaluate.py", "collect.py", "metrics.py", "preferences.py",
+                          "datasets.py", "behavior/ensemble.py", "envs/*.py"],
+    "tables": ["report/tables.py", "report/cli.py", "anchors.py", "evaluate.py"],
+    "plots": ["report/plots.py", "report/tables.py", "report/cli.py", "metrics.py",
+              "evaluate.py"],
+}
+#: Stages whose jobs also depend on the method's own code.
+METHOD_STAGES = ("train", "evaluate")
+
+
+def n_obj(env_id: str) -> int:
+    from peda.envs import get_task
+
+    return get_task(env_id).n_obj
+
+
+def _q(x) -> str:
+    return shlex.quote(str(x))
+
+
+def _set_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if v is None:
+        return "none"
+    return str(v)
+
+
+@dataclass
+class Plan:
+    """Every job of the DAG, its inputs, outputs and command line, for one validated config."""
+
+    config: dict
+    root: Path = field(default_factory=Path)
+    config_path: str = DEFAULT_CONFIG
+
+    def __post_init__(self):
+        self.root = Path(self.root)
+        check_semantics(self.config)
+
+    @classmethod
+    def from_file(cls, config_path: str | Path, root: str | Path | None = None) -> "Plan":
+        root = Path(root) if root is not None else repo_root(Path(config_path).resolve().parent)
+        cfg = load_config(config_path, root)
+        try:
+            rel = Path(config_path).resolve().relative_to(root.resolve()).as_posix()
+        except ValueError:
+            rel = str(config_path)
+        return cls(cfg, root, rel)
+
+    # -- selections ----------------------------------------------------------------------
+    @property
+    def envs(self) -> list[str]:
+        return list(self.config["envs"])
+
+    @property
+    def method_names(self) -> list[str]:
+        return list(self.config["methods"])
+
+    @property
+    def seeds(self) -> list[int]:
+        return list(self.config["seeds"])
+
+    def train_datasets(self) -> list[DatasetId]:
+        """The datasets every method is trained on (env x quality x dist)."""
+        d = self.config["datasets"]
+        return [DatasetId(env, d["n_traj"], q, dist)
+                for env in self.envs for q in d["qualities"] for dist in d["dists"]]
+
+    def rtg_source(self, ds: DatasetId) -> DatasetId:
+        """The dataset the RTG regressor of ``ds`` is fitted on (paper: the expert one)."""
+        return ds.with_quality("expert") if self.config["rtg"]["fit_on"] == "expert" else ds
+
+    def collect_datasets(self) -> list[DatasetId]:
+        out = {ds: None for ds in self.train_datasets()}
+        for ds in self.train_datasets():
+            out.setdefault(self.rtg_source(ds).base, None)
+        return list(out)
+
+    def variant_datasets(self) -> list[DatasetId]:
+        return [DatasetId(ds.env, ds.n_traj, ds.quality, ds.dist, v)
+                for ds in self.collect_datasets() for v in self.config["datasets"]["variants"]]
+
+    def all_datasets(self) -> list[DatasetId]:
+        return self.collect_datasets() + self.variant_datasets()
+
+    def train_jobs(self, method: str | None = None) -> list[tuple[str, DatasetId]]:
+        """One training (and one evaluation) job per method and dataset; it covers every
+        configured seed."""
+        methods = [method] if method else self.method_names
+        return [(m, ds) for m in methods for ds in self.train_datasets()]
+
+    def dataset(self, name: str, kinds=("train", "collect", "variant")) -> DatasetId:
+        """The dataset called ``name`` if the config makes it (a path's stem is accepted)."""
+        name = Path(str(name)).name.removesuffix(".h5")
+        ds = DatasetId.parse(name)
+        pools = {"train": self.train_datasets, "collect": self.collect_datasets,
+                 "variant": self.variant_datasets}
+        if not any(ds in pools[k]() for k in kinds):
+            raise ConfigError(f"dataset {name} is not made by {self.config_path} "
+                              f"(as a {' or '.join(kinds)} dataset)")
+        return ds
+
+    # -- paths ---------------------------------------------------------------------------
+    def behavior_files(self, env: str, directory: str | None = None) -> list[str]:
+        d = directory or self.config["behavior"]["dir"]
+        return [f"{d}/{env}/ensemble.json", f"{d}/{env}/policies.npz"]
+
+    model_dir = staticmethod(layout.model_dir)
+    eval_stem = staticmethod(layout.eval_stem)
+    behavior_eval_stem = staticmethod(layout.behavior_eval_stem)
+    rtg_path = staticmethod(layout.rtg_path)
+
+    def model_files(self, method, ds, seeds=None) -> list[str]:
+        return [f"{self.model_dir(method, ds, s)}/{f}" for s in (seeds or self.seeds)
+                for f in layout.MODEL_FILES]
+
+    def eval_files(self, method, ds, suffixes=(".json", ".npz")) -> list[str]:
+        return [self.eval_stem(method, ds, s) + x for s in self.seeds for x in suffixes]
+
+    def eval_results(self, suffixes=(".json",)) -> list[str]:
+        """Everything the report reads: each method's runs and the behaviour rows."""
+        out = [f for m, ds in self.train_jobs() for f in self.eval_files(m, ds, suffixes)]
+        out += [self.behavior_eval_stem(ds) + x for ds in self.train_datasets() for x in suffixes]
+        return out
+
+    # -- code dependencies ---------------------------------------------------------------
+    def _expand(self, patterns) -> list[str]:
+        out = []
+        for pat in patterns:
+            rel = f"src/peda/{pat}"
+            if any(c in pat for c in "*?["):
+                out += sorted(Path(p).relative_to(self.root).as_posix()
+                              for p in glob.glob(str(self.root / rel)))
+            elif (self.root / rel).is_file():
+                out.append(rel)
+            else:
+                raise ConfigError(f"workflow source {rel} does not exist (listed for a stage in "
+                                  f"peda.workflow.plan.STAGE_SOURCES or imported by a method)")
+        return list(dict.fromkeys(out))
+
+    def sources(self, stage: str, method: str | None = None) -> list[str]:
+        """The ``src/peda`` files whose edits rerun ``stage``'s jobs (for ``method``)."""
+        files = self._expand(STAGE_SOURCES[stage])
+        if stage in METHOD_STAGES:
+            if method is None:
+                raise ValueError(f"stage {stage} needs a method")
+            files += [f for f in self.method_sources(method) if f not in files]
+        return files
+
+    def method_sources(self, method: str) -> list[str]:
+        """The method's module and the ``peda.methods`` modules it imports (its
+        registration says which module; :meth:`MethodSpec.source_modules`)."""
+        from peda.methods import get_method
+
+        mods = get_method(method).source_modules()
+        return self._expand([m.split(".", 1)[1].replace(".", "/") + ".py" for m in mods])
+
+    # -- resources -----------------------------------------------------------------------
+    def threads(self, stage: str) -> int:
+        return int(self.config.get("threads", {}).get(stage, 1))
+
+    def resources(self, stage: str, method: str | None = None) -> dict:
+        """Snakemake resources of one job of ``stage``: the config's ``resources`` (default,
+        then the stage's) and a GPU for a method registered with ``gpu=True`` when
+        ``train.gpu`` is on."""
+        from peda.methods import get_method
+
+        res = self.config.get("resources", {})
+        out = {"mem_mb": 2000, "runtime": 60}
+        out.update(res.get("default", {}))
+        out.update(res.get(stage, {}))
+        if method is not None and stage == "train" and self.config["train"]["gpu"] \
+                and get_method(method).gpu:
+            out["gpu"] = 1
+        return out
+
+    # -- resolved command lines ------------------------------------------------------------
+    def collect_args(self, ds: DatasetId) -> str:
+        d = self.config["datasets"]
+        return (f"--env {ds.env} --quality {ds.quality} --dist {ds.dist} --n-traj {ds.n_traj} "
+                f"--seed {d['seed']} --batch-size {d['batch_size']} "
+                f"--behavior-dir {_q(self.config['behavior']['dir'])} --out {_q(ds.path)} "
+                f"--no-progress")
+
+    def variant_args(self, ds: DatasetId) -> str:
+        return f"--kind {ds.variant} --dataset {_q(ds.base.path)} --out {_q(ds.path)}"
+
+    def fit_rtg_args(self, ds: DatasetId) -> str:
+        bf = self.config["rtg"]["best_fraction"]
+        extra = f" --best-fraction {bf}" if bf is not None else ""
+        return f"--dataset {_q(self.rtg_source(ds).path)} --out {_q(self.rtg_path(ds))}{extra}"
+
+    def set_params(self, method: str, env: str) -> dict:
+        """The hyperparameters of one training job: default < method < per-env entries
+        (:func:`peda.workflow.config.hyperparameter_layers`)."""
+        return resolve_layers(hyperparameter_layers(self.config, method, env))
+
+    def train_args(self, method: str, ds: DatasetId, seeds=None) -> str:
+        t = self.config["train"]
+        seeds = list(seeds) if seeds is not None else self.seeds
+        sets = "".join(f" --set {_q(f'{k}={_set_value(v)}')}"
+                       for k, v in self.set_params(method, ds.env).items())
+        # Without resume a rerun always trains afresh: the trainer's checkpoint of a finished
+        # run would otherwise be taken as the result of changed code (docs/workflow.md).
+        resume = "" if t["resume"] else " --no-resume"
+        return (f"--method {method} --dataset {_q(ds.path)} --rtg {_q(self.rtg_path(ds))} "
+                f"--seeds {' '.join(map(str, seeds))} "
+                f"--out {_q(self.model_dir(method, ds, '{seed}'))} "
+                f"--profile {t['profile']}{sets} --device {t['device']} "
+                f"--threads {self.threads('train')}{resume} --no-progress")
+
+    def divisions(self, env: str) -> int:
+        e = self.config["eval"]
+        return e["divisions_3obj"] if n_obj(env) == 3 else e["divisions_2obj"]
+
+    def _protocol(self, env: str) -> str:
+        e = self.config["eval"]
+        return (f"--divisions {self.divisions(env)} --episodes {e['episodes']} "
+                f"--aggregate {e['aggregate']} --seed {e['seed']} --no-progress")
+
+    def evaluate_args(self, method: str, ds: DatasetId, seeds=None) -> str:
+        seeds = list(seeds) if seeds is not None else self.seeds
+        return (f"--policy {_q(self.model_dir(method, ds, '{seed}'))} "
+                f"--seeds {' '.join(map(str, seeds))} "
+                f"--out {_q(self.eval_stem(method, ds, '{seed}') + '.json')} "
+                f"{self._protocol(ds.env)}")
+
+    def evaluate_behavior_args(self, ds: DatasetId) -> str:
+        return (f"--env {ds.env} --quality {ds.quality} --dataset {_q(ds.path)} "
+                f"--behavior-dir {_q(self.config['behavior']['dir'])} "
+                f"--out {_q(self.behavior_eval_stem(ds) + '.json')} {self._protocol(ds.env)}")
+
+    def dataset_stats_args(self) -> str:
+        paths = " ".join(_q(ds.path) for ds in self.all_datasets())
+        return f"--datasets {paths} --out-dir {DATASET_STATS} --plots-dir {DATASET_STATS}"
+
+    def _selection(self) -> str:
+        d = self.config["datasets"]
+        return (f"--envs {' '.join(self.envs)} --methods {' '.join(self.method_names)} "
+                f"--qualities {' '.join(d['qualities'])} --dists {' '.join(d['dists'])} "
+                f"--n-traj {d['n_traj']} --seeds {' '.join(map(str, self.seeds))}")
+
+    def tables_args(self) -> str:
+        return f"--eval-dir results/eval --out-dir {TABLES} {self._selection()}"
+
+    def plots_args(self) -> str:
+        return f"--eval-dir results/eval --out-dir {PLOTS} {self._selection()}"
+
+    def train_behavior_args(self, env: str) -> str:
+        r = self.config["behavior"].get("retrain", {})
+        args = f"--env {env}"
+        for key in ("steps_per_weight", "round_steps", "snapshot_every", "seed"):
+            if r.get(key) is not None:
+                args += f" --{key.replace('_', '-')} {r[key]}"
+        return (f"{args} --work-dir {_q(r.get('work_dir', 'data/behavior_train'))} "
+                f"--out {_q(r.get('out', 'data/behavior_retrained'))} --no-progress")
+
+    def train_behavior_sources(self, env: str) -> list[str]:
+        """Ensembles another environment's retraining must finish first (``init_from``)."""
+        from peda.behavior.train import ENV_OVERRIDES
+
+        source = ENV_OVERRIDES.get(env, {}).get("init_from")
+        if source is None:
+            return []
+        out = self.config["behavior"].get("retrain", {}).get("out", "data/behavior_retrained")
+        return [f"{out}/{source}/ensemble.json"]
+
+    def summary(self) -> dict:
+        """Jobs per stage (what ``peda check-config`` prints)."""
+        return {
+            "collect": len(self.collect_datasets()),
+            "variant": len(self.variant_datasets()),
+            "dataset_stats": 1,
+            "fit_rtg": len(self.train_datasets()),
+            "train": len(self.train_jobs()),
+            "evaluate": len(self.train_jobs()),
+            "evaluate_behavior": len(self.train_datasets()),
+            "tables": 1,
+            "plots": 1,
+        }
