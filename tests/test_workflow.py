@@ -734,9 +734,12 @@ def test_dvc_repro_end_to_end(tmp_path):
     run(ws, "git", "init", "-q")
     dvc(ws, "init", "-q")
     dvc(ws, "config", "core.analytics", "false")
-    # A fresh clone: the preview works before anything was made.
-    dry = dvc(ws, "repro", "--dry").stdout
+    # A fresh clone: the preview works before anything was made. (A plain `--dry` stops at
+    # the first stage whose input is not made yet, DVC 3.67's run-cache lookup:
+    # treeverse/dvc#9818; `--force` lists every stage, which is what a fresh clone runs.)
+    dry = dvc(ws, "repro", "--dry", "--force").stdout
     assert "Running stage 'tables'" in dry and "peda train --config" in dry
+    assert "train_bc_p@MO-Swimmer-v2-expert-uniform" in dvc(ws, "status").stdout
     dvc(ws, "repro")
     plan = Plan.from_file(ws / path, ws)
     for f in plan.eval_results((".json", ".npz")):

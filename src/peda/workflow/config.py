@@ -156,7 +156,8 @@ def _culprit(layers, err: ValueError) -> str | None:
 
 
 def load_config(path: str | Path, root: str | Path | None = None) -> dict:
-    """The config at ``path``, validated (schema and :func:`check_semantics`)."""
+    """The config at ``path``, checked against the schema with its defaults filled in
+    (:class:`peda.workflow.Plan` adds :func:`check_semantics`)."""
     import yaml
 
     path = Path(path)
@@ -168,8 +169,6 @@ def load_config(path: str | Path, root: str | Path | None = None) -> dict:
     except yaml.YAMLError as e:
         raise ConfigError(f"{path}: not valid YAML: {str(e).splitlines()[0]}") from None
     try:
-        cfg = validate_config(cfg or {}, load_schema(root))
-        check_semantics(cfg)
-        return cfg
+        return validate_config(cfg or {}, load_schema(root))
     except ConfigError as e:
         raise ConfigError(f"{path}: {e}") from None

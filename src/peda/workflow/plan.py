@@ -86,7 +86,10 @@ class Plan:
             rel = Path(config_path).resolve().relative_to(root.resolve()).as_posix()
         except ValueError:
             rel = str(config_path)
-        return cls(cfg, root, rel)
+        try:
+            return cls(cfg, root, rel)
+        except ConfigError as e:
+            raise ConfigError(f"{config_path}: {e}") from None
 
     # -- selections ----------------------------------------------------------------------
     @property
