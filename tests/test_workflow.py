@@ -366,11 +366,10 @@ def test_registry_declares_gpu_and_sources():
 
     plan = _plan()
     assert METHODS["modt_p"].gpu and not METHODS["bc_p"].gpu
-    for m in METHODS:
+    for m, spec in METHODS.items():
         files = plan.method_sources(m)
-        assert f"src/peda/{METHODS[m].module.split('.')[-1]}.py".replace("src/peda/",
-                                                                         "src/peda/methods/") \
-            in files and all((REPO / f).is_file() for f in files)
+        assert f"src/peda/methods/{spec.module.rsplit('.', 1)[1]}.py" in files
+        assert all((REPO / f).is_file() for f in files)
     assert "src/peda/methods/dt.py" in plan.method_sources("modt")
     assert "src/peda/methods/dt.py" not in plan.method_sources("bc")
 
@@ -382,17 +381,19 @@ def test_policy_config_class_comes_from_the_registration():
     class Plain(base.Policy):      # no config_cls: the registration supplies it
         pass
 
-    register("plain_test", "Plain", BCConfig, BCLearner, Plain)
-    assert Plain.config_cls is BCConfig
+    from peda.methods.registry import METHODS
 
     class Wrong(base.Policy):
         config_cls = base.BaseConfig
 
-    with pytest.raises(TypeError, match="config_cls"):
-        register("wrong_test", "Wrong", BCConfig, BCLearner, Wrong)
-    from peda.methods.registry import METHODS
-
-    METHODS.pop("plain_test")
+    try:
+        register("plain_test", "Plain", BCConfig, BCLearner, Plain)
+        assert Plain.config_cls is BCConfig
+        with pytest.raises(TypeError, match="config_cls"):
+            register("wrong_test", "Wrong", BCConfig, BCLearner, Wrong)
+        assert "wrong_test" not in METHODS
+    finally:
+        METHODS.pop("plain_test", None)
 
 
 def test_conda_env_pins_follow_environment_txt():

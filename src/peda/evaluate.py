@@ -461,12 +461,11 @@ def _policy_identity(meta: dict, policy_dir: Path) -> tuple[str | None, int | No
 def _cmd_evaluate(args) -> int:
     from peda.train import seed_paths
 
-    seeds = args.seeds if args.seeds is not None else [None]
     if args.seeds is None:
         policies, outs = [args.policy], [args.out]
     else:
-        policies = seed_paths(args.policy, seeds, "--policy")
-        outs = seed_paths(args.out, seeds)
+        policies = seed_paths(args.policy, args.seeds, "--policy")
+        outs = seed_paths(args.out, args.seeds)
     for out in evaluate_seeds(policies, outs, args):
         print(out)
     return 0
