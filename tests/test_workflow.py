@@ -322,14 +322,16 @@ def test_short_commands_resolve_to_the_plans_flags():
         expand(["fit-rtg", "--config", cfg, "--dataset", "MO-Ant-v2_10_expert_uniform"])
 
 
-def test_train_cli_trains_every_seed(tmp_path):
-    """`--seeds` trains each seed into its own directory, as `--seed` alone would."""
+def test_train_and_evaluate_cli_do_every_seed(tmp_path):
+    """`--seeds` trains (evaluates) each seed into its own file, as one seed alone would."""
     from peda import datasets
     from peda.cli import main
     from tests.test_methods import synthetic_dataset
 
     path = datasets.save(synthetic_dataset(n_traj=4, T=20), tmp_path / "d.h5")
-    common = ["--method", "bc_p", "--dataset", str(path), "--set", "steps=3",
+    rtg = tmp_path / "rtg.json"
+    assert main(["fit-rtg", "--dataset", str(path), "--out", str(rtg)]) == 0
+    common = ["--method", "bc_p", "--dataset", str(path), "--rtg", str(rtg), "--set", "steps=3",
               "--set", "hidden=8", "--threads", "1", "--no-progress"]
     assert main(["train", *common, "--seeds", "0", "1",
                  "--out", str(tmp_path / "both/seed{seed}")]) == 0
@@ -339,6 +341,13 @@ def test_train_cli_trains_every_seed(tmp_path):
     assert (tmp_path / "both/seed0/model.safetensors").read_bytes() != \
         (tmp_path / "one/model.safetensors").read_bytes()
     assert main(["train", *common, "--seeds", "0", "1", "--out", str(tmp_path / "x")]) == 2
+    protocol = ["--divisions", "2", "--episodes", "1", "--no-progress"]
+    assert main(["evaluate", "--policy", str(tmp_path / "both/seed{seed}"), "--seeds", "0", "1",
+                 "--out", str(tmp_path / "ev/seed{seed}.json"), *protocol]) == 0
+    assert main(["evaluate", "--policy", str(tmp_path / "one"),
+                 "--out", str(tmp_path / "one.json"), *protocol]) == 0
+    assert (tmp_path / "ev/seed1.npz").read_bytes() == (tmp_path / "one.npz").read_bytes()
+    assert (tmp_path / "ev/seed0.npz").is_file()
 
 
 def test_sources_follow_the_code_each_stage_runs():
