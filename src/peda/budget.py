@@ -38,7 +38,7 @@ def load_study(path: str | os.PathLike) -> dict:
     """The study config, validated against its schema (one-line errors naming the key)."""
     import yaml
 
-    from peda.workflow import ConfigError, _error_line, repo_root
+    from peda.workflow.config import ConfigError, _error_line, repo_root
 
     path = Path(path)
     if not path.is_file():
@@ -96,7 +96,7 @@ def run_path(out: Path, env, quality, method, arch, seed) -> Path:
 def dataset(cfg: dict, env: str, quality: str, progress: bool) -> Path:
     """The default run's dataset file, collected with the same command when missing."""
     from peda.collect import CollectConfig, collect
-    from peda.workflow import DatasetId
+    from peda.workflow.layout import DatasetId
 
     d = cfg["data"]
     ds = DatasetId(env, d["n_traj"], quality, d["dist"])

@@ -189,10 +189,12 @@ class DTPolicy(Policy):
 
 
 register("modt_p", "MODT(P)", DTConfig, DTLearner, DTPolicy,
-         "decision transformer, w concatenated to every token", use_pref=True)
+         "decision transformer, w concatenated to every token", use_pref=True,
+         gpu=True)
 register("modt", "MODT", DTConfig, DTLearner, DTPolicy,
-         "decision transformer, w only through the weighted RTG", use_pref=False)
+         "decision transformer, w only through the weighted RTG", use_pref=False,
+         gpu=True)
 register("modt_p_1d", "MODT(P) 1-dim", DTConfig, DTLearner, DTPolicy,
-         "MODT(P) fed the 1-dim RTG w . g", use_pref=True, scalar_rtg=True)
+         "MODT(P) fed the 1-dim RTG w . g", use_pref=True, scalar_rtg=True, gpu=True)
 register("modt_1d", "MODT 1-dim", DTConfig, DTLearner, DTPolicy,
-         "MODT fed the 1-dim RTG w . g", use_pref=False, scalar_rtg=True)
+         "MODT fed the 1-dim RTG w . g", use_pref=False, scalar_rtg=True, gpu=True)

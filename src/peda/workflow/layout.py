@@ -1,0 +1,71 @@
+"""Where every artifact of the DAG lives, and the D4MORL dataset names
+(docs/architecture.md "Data flow"). Paths are relative to the repository root, the working
+directory of every job."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from peda import vocab
+
+DATASET = "data/d4morl/{env}/{dataset}.h5"
+RTG = "results/rtg/{dataset}.json"
+MODEL_DIR = "results/models/{method}/{dataset}/seed{seed}"
+MODEL_FILES = ("policy.json", "model.safetensors", "train_log.csv")
+EVAL = "results/eval/{method}/{dataset}/seed{seed}"        # + .json / .npz
+BEHAVIOR_EVAL = "results/eval/behavior/{dataset}"          # + .json / .npz
+TABLES = "results/tables"
+PLOTS = "results/plots"
+DATASET_STATS = "results/dataset_stats"
+LOGS = "logs"
+BENCHMARKS = "logs/benchmarks"
+
+@dataclass(frozen=True, order=True)
+class DatasetId:
+    """One D4MORL dataset, ``{env}_{n_traj}_{quality}_{dist}[_{variant}]``."""
+
+    env: str
+    n_traj: int
+    quality: str
+    dist: str
+    variant: str | None = None
+
+    @property
+    def name(self) -> str:
+        return vocab.dataset_name(self.env, self.n_traj, self.quality, self.dist, self.variant)
+
+    @property
+    def path(self) -> str:
+        return DATASET.format(env=self.env, dataset=self.name)
+
+    @property
+    def base(self) -> "DatasetId":
+        return DatasetId(self.env, self.n_traj, self.quality, self.dist)
+
+    def with_quality(self, quality: str) -> "DatasetId":
+        return DatasetId(self.env, self.n_traj, quality, self.dist, self.variant)
+
+    @classmethod
+    def parse(cls, name: str) -> "DatasetId":
+        n = vocab.parse_dataset_name(name)
+        return cls(n.env, n.n_traj, n.quality, n.dist, n.variant)
+
+
+def _name(ds) -> str:
+    return ds.name if isinstance(ds, DatasetId) else str(ds)
+
+
+def model_dir(method: str, ds, seed) -> str:
+    return MODEL_DIR.format(method=method, dataset=_name(ds), seed=seed)
+
+
+def eval_stem(method: str, ds, seed) -> str:
+    return EVAL.format(method=method, dataset=_name(ds), seed=seed)
+
+
+def behavior_eval_stem(ds) -> str:
+    return BEHAVIOR_EVAL.format(dataset=_name(ds))
+
+
+def rtg_path(ds) -> str:
+    return RTG.format(dataset=_name(ds))
