@@ -16,12 +16,17 @@ _LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 _BACKTICKED = re.compile(r"`([^`\s]+)`")
 #: A path with a placeholder or a pattern in it names a family of files, not one file.
 _PLACEHOLDER = re.compile(r"[{}*<>\[\]|]|\.\.\.|/[A-Z][A-Z_]*(/|\.|$)")
-#: The docs' name for a method the reader adds (docs/methods.md, "Adding a method").
-_EXAMPLE = re.compile(r"/mymethod[a-z_]*\.")
+#: The docs' names for a method the reader adds (docs/methods.md, "Adding a method", and
+#: its worked example).
+_EXAMPLE = re.compile(r"/(mymethod[a-z_]*|linear)\.")
+
+
+_CODE = re.compile(r"```.*?```|`[^`]*`", re.S)
 
 
 def _relative_links(text: str):
-    for target in _LINK.findall(text):
+    # Code (fenced blocks, inline spans) may look like a link: `nets["actor"](x)`.
+    for target in _LINK.findall(_CODE.sub("", text)):
         if re.match(r"^[a-z]+:", target) or target.startswith("#"):
             continue  # a URL or an anchor in the same page
         yield target.split("#", 1)[0]

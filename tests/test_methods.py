@@ -321,7 +321,7 @@ def test_p_variants_use_w_and_unconditioned_ones_do_not_see_it(method, ds, rtg, 
     G2 = _same_weighted_target(pol, w1, G1, w2)
     a1 = _first_actions(pol, w1, G1, obs)
     a2 = _first_actions(pol, w2, G2, obs)
-    if method.endswith("_p"):
+    if get_method(method).fixed["use_pref"]:
         assert np.abs(a1 - a2).max() > 1e-4
     else:
         np.testing.assert_allclose(a1, a2, atol=1e-5)

@@ -158,10 +158,10 @@ def test_default_smoke_and_paper_sizes():
          "MO-Walker2d-v2"])
     assert {d.quality for d in default.train_datasets()} == {"expert", "amateur"}
     assert {d.dist for d in default.train_datasets()} == {"uniform"}
-    from peda.methods import METHODS
+    from peda.report.tables import PAPER_METHODS
 
-    assert set(default.method_names) == set(METHODS) and default.seeds == [0, 1, 2]
-    assert default.summary()["train"] == 6 * 2 * len(METHODS)   # a job trains every seed
+    assert set(default.method_names) == set(PAPER_METHODS) and default.seeds == [0, 1, 2]
+    assert default.summary()["train"] == 6 * 2 * len(PAPER_METHODS)   # a job trains every seed
 
     smoke = Plan.from_file(REPO / "config/smoke.yaml", REPO)
     assert set(smoke.envs) == set(SMOKE_ENVS) and len(smoke.seeds) == 1
