@@ -223,13 +223,24 @@ class Trainer:
                         for k, v in row.items()})
         write_text_atomic(self.out / LOG, buf.getvalue())
 
-    def _export(self, learner, step: int, log: list) -> None:
+    def for_seed(self, seed: int, out_dir) -> "Trainer":
+        """A trainer of another seed sharing this one's loaded dataset, regressor and config."""
+        import copy
+
+        other = copy.copy(self)
+        other.seed, other.out = int(seed), Path(out_dir)
+        return other
+
+    def _export(self, learner, step: int, log: list, tensors: dict | None = None,
+                extra: dict | None = None) -> None:
         import torch
 
         from peda.methods import save_policy
         from peda.provenance import provenance
 
-        learner.train(False)
+        if tensors is None:
+            learner.train(False)
+            tensors = learner.export()
         ds = self.ds
         meta = {
             "method": self.spec.name, "display": self.spec.display, "env_id": ds.env_id,
@@ -248,8 +259,9 @@ class Trainer:
                         if v is not None},
                 config=self.cfg.to_dict(), device=str(self.device),
                 torch_threads=torch.get_num_threads()),
+            **(extra or {}),
         }
-        save_policy(self.out, meta, learner.export())
+        save_policy(self.out, meta, tensors)
 
 
 def _jsonable(d: dict) -> dict:
@@ -273,6 +285,217 @@ def train(method: str, dataset, rtg, seed: int, out_dir, **kwargs) -> Path:
     """Function form of :class:`Trainer`: ``train(...)`` == ``Trainer(...).run()``."""
     stop_at = kwargs.pop("stop_at", None)
     return Trainer(method, dataset, rtg, seed, out_dir, **kwargs).run(stop_at=stop_at)
+
+
+# --- several seeds in one process ------------------------------------------------------
+STACKED_CHECKPOINT = f"{CHECKPOINT_DIR}/stacked.pt"
+
+
+def seed_out_dirs(seeds, out) -> list[Path]:
+    """One output directory per seed: ``out`` is a list (one per seed) or a pattern with
+    ``{seed}`` (e.g. ``results/models/M/D/seed{seed}``)."""
+    if isinstance(out, (str, os.PathLike)):
+        pattern = str(out)
+        if "{seed}" not in pattern:
+            raise ValueError(f"output pattern {pattern!r} has no {{seed}} placeholder")
+        return [Path(pattern.format(seed=s)) for s in seeds]
+    dirs = [Path(o) for o in out]
+    if len(dirs) != len(seeds):
+        raise ValueError(f"{len(seeds)} seeds but {len(dirs)} output directories")
+    return dirs
+
+
+def train_seeds(method: str, dataset, rtg, seeds, out, *, stack: bool = True,
+                stop_at: int | None = None, **kwargs) -> list[Path]:
+    """Train ``method`` on ``dataset`` for every seed of ``seeds`` in this one process and
+    write each seed's artifact to its own directory (``out``: see :func:`seed_out_dirs`),
+    the same files :class:`Trainer` writes.
+
+    The dataset, regressor and environment checks are loaded once. With ``stack`` (the
+    default) a method whose learner is ``stackable`` (MORvS(P), MORvS, BC(P), BC) trains
+    all seeds as one seed-stacked network (:class:`peda.methods.nets.StackedMLP`): each
+    seed keeps its own initialisation (``torch.manual_seed(seed)``, as alone) and its own
+    batch stream; dropout masks come from one stream seeded by the seed list. Same
+    inputs and seeds -> same bytes on CPU; an interrupted run resumes from
+    ``OUT(first seed)/checkpoint/stacked.pt`` to the same weights. The weights are not
+    bit-identical to training each seed alone (a batched matmul rounds differently);
+    docs/methods.md "Trainer" says by how much. Other methods (MODT, CQL) train one seed
+    after another, each exactly as :class:`Trainer` alone.
+    """
+    seeds = [int(s) for s in seeds]
+    if not seeds:
+        raise ValueError("no seeds given")
+    if len(set(seeds)) != len(seeds):
+        raise ValueError(f"seeds repeat: {seeds}")
+    dirs = seed_out_dirs(seeds, out)
+    first = Trainer(method, dataset, rtg, seeds[0], dirs[0], **kwargs)
+    trainers = [first] + [first.for_seed(s, d) for s, d in zip(seeds[1:], dirs[1:])]
+    if stack and len(trainers) > 1 and getattr(first.spec.learner_cls, "stackable", False):
+        if _run_stacked(trainers, stop_at):
+            return dirs
+    for t in trainers:
+        t.run(stop_at=stop_at)
+    return dirs
+
+
+class StackedLearner:
+    """The learners of several seeds as one: a :class:`~peda.methods.nets.StackedMLP`
+    actor, one fused AdamW over its stacked tensors (elementwise, so each seed's update is
+    its own), the supervised step of :meth:`peda.methods.base.Learner.update` with one
+    loss per seed and a per-seed gradient-norm clip."""
+
+    def __init__(self, learners: list):
+        from torch import nn
+
+        from peda.methods.optim import make_adamw
+        from peda.methods.nets import StackedMLP
+
+        host = learners[0]
+        self.cfg, self.device, self.n = host.cfg, host.device, len(learners)
+        self.actor = StackedMLP([lr.nets["actor"] for lr in learners]).to(self.device)
+        # The first learner hosts the stacked actor: its sample() and loss() are the method's.
+        host.nets = nn.ModuleDict({"actor": self.actor})
+        self.host = host
+        self.opt, self.optimizer_kind = make_adamw(self.actor.parameters(), self.cfg.lr,
+                                                   self.cfg.weight_decay, self.device)
+        self.step = 0
+
+    def sample(self, gens: list) -> dict:
+        import torch
+
+        batches = [self.host.sample(g) for g in gens]
+        return {k: torch.stack([b[k] for b in batches]) for k in batches[0]}
+
+    def update(self, batch: dict) -> dict:
+        import torch
+
+        from peda.methods.base import warmup_factor
+
+        cfg = self.cfg
+        self.opt.lr = lr = cfg.lr * warmup_factor(self.step, cfg.warmup_steps)
+        with self.host.autocast():
+            losses = self.host.loss(batch)
+        self.opt.zero_grad(set_to_none=True)
+        losses.sum().backward()
+        if cfg.grad_clip > 0:
+            grads = [p.grad for p in self.actor.parameters()]
+            norm = torch.stack([g.pow(2).reshape(self.n, -1).sum(1) for g in grads]).sum(0).sqrt()
+            coef = (cfg.grad_clip / (norm + 1e-6)).clamp(max=1.0)
+            for g in grads:
+                g.mul_(coef.view(-1, *([1] * (g.dim() - 1))))
+        self.opt.step()
+        self.step += 1
+        return {"loss": losses.detach(), "lr": lr}
+
+    def train(self, mode: bool = True) -> None:
+        self.actor.train(mode)
+
+    def state_dict(self) -> dict:
+        return {"actor": self.actor.state_dict(), "opt": self.opt.state_dict(), "step": self.step}
+
+    def load_state_dict(self, sd: dict) -> None:
+        self.actor.load_state_dict(sd["actor"])
+        self.opt.load_state_dict(sd["opt"])
+        self.step = int(sd["step"])
+
+
+def _stack_seed(seeds: list[int]) -> int:
+    """Seed of the shared dropout stream of a seed-stacked run (depends on all its seeds)."""
+    return int(np.random.SeedSequence([0xD809, *seeds]).generate_state(1)[0])
+
+
+def _run_stacked(trainers: list, stop_at: int | None) -> bool:
+    """Train ``trainers`` (one per seed, same method, data and config) as one stacked run;
+    False (nothing written) if the method's actor cannot be stacked."""
+    import torch
+    from tqdm.auto import tqdm
+
+    from peda.methods.nets import StackedMLP
+
+    first = trainers[0]
+    cfg, spec, seeds = first.cfg, first.spec, [t.seed for t in trainers]
+    learners = []
+    for t in trainers:
+        # As Trainer.run: the seed, then the sampler, then the networks.
+        torch.manual_seed(t.seed)
+        learners.append(spec.learner_cls(cfg, t.data, t.device))
+    if not StackedMLP.supports(learners[0].nets["actor"]) or set(learners[0].nets) != {"actor"}:
+        return False
+    gens = [torch.Generator().manual_seed(s + 1_000_003) for s in seeds]
+    torch.manual_seed(_stack_seed(seeds))
+    sl = StackedLearner(learners)
+    S = len(trainers)
+    identity = _jsonable({"method": spec.name, "seeds": seeds, "data_hash": first.data_hash,
+                          "config": cfg.weights_dict()})
+    ckpt = first.out / STACKED_CHECKPOINT
+    step, logs, acc, n_acc = 0, [[] for _ in seeds], {}, 0
+    if first.resume and ckpt.is_file():
+        try:
+            state = torch.load(ckpt, map_location=first.device, weights_only=True)
+        except Exception as e:
+            raise ValueError(f"checkpoint {ckpt} is unreadable ({type(e).__name__}); delete it "
+                             "to start afresh") from None
+        if state.get("identity") != identity:
+            raise ValueError(f"checkpoint {ckpt} was made with another method, seeds, dataset "
+                             "or config; delete it (or pass --no-resume) to start afresh")
+        sl.load_state_dict(state["learner"])
+        torch.set_rng_state(state["torch_rng"].cpu())
+        for g, st in zip(gens, state["sampler_rng"]):
+            g.set_state(st.cpu())
+        step, logs, n_acc = int(state["step"]), [list(x) for x in state["logs"]], int(state["n_acc"])
+        acc = {k: v.to(first.device) for k, v in state["acc"].items()}
+
+    def save() -> None:
+        from peda.provenance import write_bytes_atomic
+
+        state = {"step": step, "identity": identity, "learner": sl.state_dict(),
+                 "torch_rng": torch.get_rng_state(), "sampler_rng": [g.get_state() for g in gens],
+                 "logs": logs, "acc": {k: v.detach().cpu() for k, v in acc.items()},
+                 "n_acc": n_acc}
+        buf = io.BytesIO()
+        torch.save(state, buf)
+        write_bytes_atomic(ckpt, buf.getvalue())
+
+    every = cfg.checkpoint_every or max(1, cfg.steps // 5)
+    end = cfg.steps if stop_at is None else min(cfg.steps, int(stop_at))
+    sl.train(True)
+    t0 = time.perf_counter()
+    elapsed0 = logs[0][-1]["time_s"] if logs[0] else 0.0
+    bar = tqdm(total=cfg.steps, initial=step, disable=not first.progress,
+               desc=f"{spec.name} {first.ds.env_id} x{S} seeds", unit="step", leave=False,
+               dynamic_ncols=True)
+    try:
+        while step < end:
+            out = sl.update(sl.sample(gens))
+            step += 1
+            for k, v in out.items():
+                v = (v.detach().float() if isinstance(v, torch.Tensor)
+                     else torch.full((S,), float(v)))
+                acc[k] = acc[k] + v if k in acc else v
+            n_acc += 1
+            if step % cfg.log_every == 0 or step == cfg.steps:
+                t = round(elapsed0 + time.perf_counter() - t0, 3)
+                means = {k: (v / n_acc).tolist() for k, v in acc.items()}
+                for s in range(S):
+                    logs[s].append({"step": step, **{k: m[s] for k, m in means.items()},
+                                    "time_s": t})
+                acc, n_acc = {}, 0
+                bar.set_postfix(loss=f"{logs[0][-1]['loss']:.4g}")
+            bar.update(1)
+            if step % every == 0 or step == end:
+                save()
+    finally:
+        bar.close()
+    for t, log in zip(trainers, logs):
+        t._write_log(log)
+    if step >= cfg.steps:
+        sl.train(False)
+        for s, (t, log) in enumerate(zip(trainers, logs)):
+            t._export(sl, step, log, tensors=sl.actor.seed_state(s),
+                      extra={"trained_with_seeds": seeds})
+        for t in trainers:
+            shutil.rmtree(t.out / CHECKPOINT_DIR, ignore_errors=True)
+    return True
 
 
 # --- CLI -------------------------------------------------------------------------------

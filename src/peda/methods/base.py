@@ -176,6 +176,12 @@ class Learner:
     vectorised) and either :meth:`loss` (supervised methods) or :meth:`update`.
     """
 
+    #: Whether the trainer may train several seeds as one (peda.train.train_seeds): the
+    #: supervised :meth:`update`, an ``"actor"`` that :class:`peda.methods.nets.StackedMLP`
+    #: can stack, and a :meth:`loss` that reduces only the last two dims of the actor's
+    #: output (so a seed-stacked batch gives one loss per seed).
+    stackable: bool = False
+
     def __init__(self, cfg: BaseConfig, data, device: torch.device):
         self.cfg, self.data, self.device = cfg, data, torch.device(device)
         self.nets = self.build().to(self.device)

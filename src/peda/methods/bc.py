@@ -15,7 +15,7 @@ import torch
 from torch import nn
 
 from peda.methods.base import BaseConfig, Learner, Policy
-from peda.methods.nets import mlp
+from peda.methods.nets import action_mse, mlp
 from peda.methods.registry import register
 
 
@@ -47,6 +47,9 @@ def bc_net(cfg: BCConfig, obs_dim: int, act_dim: int, n_obj: int) -> nn.Module:
 
 
 class BCLearner(Learner):
+    #: The loss reduces the last two dims only, so the trainer may stack seeds.
+    stackable = True
+
     def build(self) -> nn.ModuleDict:
         d = self.data
         self.offsets = torch.arange(self.cfg.context, device=self.device) - (self.cfg.context - 1)
@@ -65,7 +68,7 @@ class BCLearner(Learner):
         return {"x": s.flatten(1), "a": d.act[last]}
 
     def loss(self, batch: dict) -> torch.Tensor:
-        return torch.mean((self.nets["actor"](batch["x"]).float() - batch["a"]) ** 2)
+        return action_mse(self.nets["actor"](batch["x"]), batch["a"])
 
 
 class BCPolicy(Policy):

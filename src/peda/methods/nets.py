@@ -63,3 +63,60 @@ class Block(nn.Module):
         else:
             x = x + self.attn(self.ln1(x))
         return x + self.mlp(self.ln2(x))
+
+
+def action_mse(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Mean squared action error over the batch and action dims (the last two): a scalar
+    for ``(B, act)``, one loss per seed for seed-stacked ``(S, B, act)`` (peda.train)."""
+    return ((pred.float() - target) ** 2).mean(dim=(-2, -1))
+
+
+class StackedMLP(nn.Module):
+    """``S`` copies of one :func:`mlp` (each with its own weights) run as one: inputs
+    ``(S, B, in)``, every linear layer one batched matmul (``baddbmm``). It lets the trainer
+    train the seeds of a job together (docs/methods.md "Trainer"); dropout masks are drawn
+    for all seeds at once from torch's global generator."""
+
+    def __init__(self, nets: list[nn.Sequential]):
+        super().__init__()
+        self.kinds: list = []
+        self.weight, self.bias = nn.ParameterList(), nn.ParameterList()
+        for i, m in enumerate(nets[0]):
+            if isinstance(m, nn.Linear):
+                self.weight.append(nn.Parameter(torch.stack(
+                    [n[i].weight.detach().t() for n in nets]).contiguous()))
+                self.bias.append(nn.Parameter(torch.stack(
+                    [n[i].bias.detach()[None] for n in nets]).contiguous()))
+                self.kinds.append(("linear", i, len(self.weight) - 1))
+            elif isinstance(m, (nn.ReLU, nn.Tanh)):
+                self.kinds.append((type(m).__name__.lower(), i, None))
+            elif isinstance(m, nn.Dropout):
+                self.kinds.append(("dropout", i, m.p))
+            else:
+                raise TypeError(f"cannot stack layer {type(m).__name__}")
+
+    @staticmethod
+    def supports(net: nn.Module) -> bool:
+        return isinstance(net, nn.Sequential) and all(
+            isinstance(m, (nn.Linear, nn.ReLU, nn.Tanh, nn.Dropout)) for m in net)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        for kind, _, arg in self.kinds:
+            if kind == "linear":
+                x = torch.baddbmm(self.bias[arg], x, self.weight[arg])
+            elif kind == "relu":
+                x = torch.relu(x)
+            elif kind == "tanh":
+                x = torch.tanh(x)
+            else:
+                x = F.dropout(x, arg, self.training)
+        return x
+
+    def seed_state(self, s: int) -> dict:
+        """Seed ``s``'s weights as the state dict of the :func:`mlp` they came from."""
+        out = {}
+        for kind, i, arg in self.kinds:
+            if kind == "linear":
+                out[f"{i}.weight"] = self.weight[arg][s].detach().t().contiguous().clone()
+                out[f"{i}.bias"] = self.bias[arg][s, 0].detach().clone()
+        return out

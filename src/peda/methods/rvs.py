@@ -17,7 +17,7 @@ from torch import nn
 
 from peda.methods.base import BaseConfig, Learner, Policy
 from peda.methods.data import HORIZON
-from peda.methods.nets import mlp
+from peda.methods.nets import action_mse, mlp
 from peda.methods.registry import register
 
 
@@ -43,6 +43,9 @@ def rvs_input(s, w, g, t, use_pref: bool, horizon: int = HORIZON) -> torch.Tenso
 
 
 class RvSLearner(Learner):
+    #: The loss reduces the last two dims only, so the trainer may stack seeds.
+    stackable = True
+
     def build(self) -> nn.ModuleDict:
         d = self.data
         return nn.ModuleDict({"actor": rvs_net(self.cfg, d.obs_dim, d.act_dim, d.n_obj)})
@@ -54,7 +57,7 @@ class RvSLearner(Learner):
         return {"x": x, "a": d.act[i]}
 
     def loss(self, batch: dict) -> torch.Tensor:
-        return torch.mean((self.nets["actor"](batch["x"]).float() - batch["a"]) ** 2)
+        return action_mse(self.nets["actor"](batch["x"]), batch["a"])
 
 
 class RvSPolicy(Policy):
