@@ -190,3 +190,95 @@ def test_policy_drives_the_real_environment(tmp_path):
         a = pol.act(obs, last)
         assert a.shape == (B, 2) and np.isfinite(a).all() and np.abs(a).max() <= 1
         obs, last, *_ = env.step(a)
+
+
+# --- several seeds in one process (train_seeds) ---------------------------------------------
+def _tensors(out):
+    from safetensors.torch import load_file
+
+    return load_file(out / "model.safetensors")
+
+
+@pytest.mark.parametrize("method", ["morvs_p", "bc"])
+def test_stacked_seeds_train_like_each_seed_alone(method, ds, rtg, tmp_path):
+    """Seed-stacked training keeps each seed's own initialisation and batch stream: seed k of
+    the stack ends where seed k trained alone ends (up to matmul rounding), not elsewhere."""
+    from peda.train import train_seeds
+
+    o = tiny(method, 20, dropout="0")
+    dirs = train_seeds(method, ds, rtg, [4, 5, 6], str(tmp_path / "st" / "seed{seed}"),
+                       overrides=o, progress=False, device="cpu")
+    assert [d.name for d in dirs] == ["seed4", "seed5", "seed6"]
+    for s in (4, 6):
+        Trainer(method, ds, rtg, s, tmp_path / f"solo{s}", o, progress=False).run()
+    for s, other in ((4, 6), (6, 4)):
+        st, solo, wrong = (_tensors(tmp_path / "st" / f"seed{s}"), _tensors(tmp_path / f"solo{s}"),
+                           _tensors(tmp_path / f"solo{other}"))
+        assert st.keys() == solo.keys()
+        for k in st:
+            torch.testing.assert_close(st[k], solo[k], rtol=1e-4, atol=1e-5)
+        assert any(not torch.allclose(st[k], wrong[k], atol=1e-3) for k in st)
+        meta = json.loads((tmp_path / "st" / f"seed{s}" / "policy.json").read_text())
+        assert meta["seed"] == s and meta["trained_with_seeds"] == [4, 5, 6]
+        with open(tmp_path / "st" / f"seed{s}" / "train_log.csv") as f:
+            assert [int(r["step"]) for r in csv.DictReader(f)] == [10, 20]
+        assert not (tmp_path / "st" / f"seed{s}" / "checkpoint").exists()
+        load_policy(tmp_path / "st" / f"seed{s}")  # a loadable artifact
+
+
+@pytest.mark.parametrize("method", ["morvs_p", "bc_p", "modt"])
+def test_train_seeds_is_deterministic_and_resumes_to_the_same_bytes(method, ds, rtg, tmp_path):
+    from peda.train import train_seeds
+
+    N = 24
+    o = tiny(method, N, checkpoint_every=5, log_every=4, dropout="0.1")
+    kw = dict(overrides=o, progress=False, device="cpu")
+    train_seeds(method, ds, rtg, [0, 1], str(tmp_path / "a" / "s{seed}"), **kw)
+    train_seeds(method, ds, rtg, [0, 1], str(tmp_path / "b" / "s{seed}"), **kw)
+    train_seeds(method, ds, rtg, [0, 1], str(tmp_path / "cut" / "s{seed}"), stop_at=12, **kw)
+    assert not (tmp_path / "cut" / "s0" / "model.safetensors").exists()
+    train_seeds(method, ds, rtg, [0, 1], str(tmp_path / "cut" / "s{seed}"), **kw)
+
+    def rows(d):
+        with open(d / "train_log.csv") as f:
+            return [{k: v for k, v in r.items() if k != "time_s"} for r in csv.DictReader(f)]
+
+    for s in ("s0", "s1"):
+        assert _weights(tmp_path / "a" / s) == _weights(tmp_path / "b" / s)
+        assert _weights(tmp_path / "a" / s) == _weights(tmp_path / "cut" / s)
+        assert rows(tmp_path / "a" / s) == rows(tmp_path / "cut" / s)
+    assert _weights(tmp_path / "a" / "s0") != _weights(tmp_path / "a" / "s1")
+
+
+def test_stacked_checkpoint_of_other_seeds_is_refused(ds, rtg, tmp_path):
+    from peda.train import train_seeds
+
+    o = tiny("morvs_p", 10, checkpoint_every=2)
+    kw = dict(overrides=o, progress=False, device="cpu")
+    train_seeds("morvs_p", ds, rtg, [0, 1], str(tmp_path / "s{seed}"), stop_at=4, **kw)
+    with pytest.raises(ValueError, match="another method, seeds, dataset or config"):
+        train_seeds("morvs_p", ds, rtg, [0, 2], str(tmp_path / "s{seed}"), **kw)
+    with pytest.raises(ValueError, match="no {seed} placeholder"):
+        train_seeds("morvs_p", ds, rtg, [0, 1], str(tmp_path / "flat"), **kw)
+    with pytest.raises(ValueError, match="seeds repeat"):
+        train_seeds("morvs_p", ds, rtg, [1, 1], str(tmp_path / "s{seed}"), **kw)
+
+
+def test_cli_train_seeds(ds, rtg, tmp_path, capsys):
+    from peda import datasets
+    from peda.cli import main
+
+    data = datasets.save(ds, tmp_path / "MO-Hopper-v2_10_expert_uniform.h5")
+    rtg_path = rtg.save(tmp_path / "rtg.json")
+    sets = [a for k, v in tiny("morvs_p", 6).items() for a in ("--set", f"{k}={v}")]
+    argv = ["train", "--method", "morvs_p", "--dataset", str(data), "--rtg", str(rtg_path),
+            "--seeds", "0", "1", "2", "--out", str(tmp_path / "m" / "seed{seed}"),
+            "--device", "cpu", "--threads", "1", "--no-progress", *sets]
+    assert main(argv) == 0
+    for s in range(3):
+        assert json.loads((tmp_path / "m" / f"seed{s}" / "policy.json").read_text())["seed"] == s
+    argv[argv.index("--out") + 1] = str(tmp_path / "m" / "flat")
+    capsys.readouterr()
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert "no {seed} placeholder" in err and len(err.splitlines()) == 1

@@ -458,32 +458,88 @@ def _policy_identity(meta: dict, policy_dir: Path) -> tuple[str | None, int | No
     return (str(dataset) if dataset else None), (int(seed) if seed is not None else None)
 
 
+class StackedPolicies:
+    """Several policies behind one method contract: row block ``k`` (``rows`` rows each) is
+    policy ``k``'s. Each policy sees exactly the rows it would see evaluated alone, so
+    evaluating the seeds of a job together gives each seed its solo result."""
+
+    def __init__(self, policies: list, rows: int):
+        first = policies[0]
+        for p in policies[1:]:
+            if p.env_id != first.env_id or int(p.n_obj) != int(first.n_obj):
+                raise EvaluationError(f"policies of one evaluation must share the environment; "
+                                      f"got {first.env_id} and {p.env_id}")
+        self.policies, self.rows = policies, int(rows)
+        self.env_id, self.n_obj, self.method = first.env_id, first.n_obj, first.method
+
+    def _blocks(self, a):
+        return [a[k * self.rows:(k + 1) * self.rows] for k in range(len(self.policies))]
+
+    def reset(self, prefs, targets) -> None:
+        for pol, w, g in zip(self.policies, self._blocks(prefs), self._blocks(targets)):
+            pol.reset(w, g)
+
+    def act(self, obs, last_rewards) -> np.ndarray:
+        return np.concatenate([pol.act(o, r) for pol, o, r in
+                               zip(self.policies, self._blocks(obs), self._blocks(last_rewards))])
+
+
+def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
+                   episodes: int = DEFAULT_EPISODES, seed: int = 0, aggregate: str = "median",
+                   rtg: str | None = None, device: str = "cpu", progress: bool = True,
+                   config: dict | None = None) -> list[Path]:
+    """Evaluate several policy artifacts (the seeds of one method and dataset) in ONE
+    lock-step roll-out of ``len(policy_dirs) x points x episodes`` environments and write
+    one result per policy (``outs[k]``: ``.json`` and ``.npz``), each the same bytes as
+    evaluating that policy alone (:class:`StackedPolicies`)."""
+    from peda.methods import load_policy
+
+    dirs, outs = [Path(d) for d in policy_dirs], [Path(o) for o in outs]
+    if not dirs or len(dirs) != len(outs):
+        raise EvaluationError(f"{len(dirs)} policies but {len(outs)} output paths")
+    metas = [read_json(d / "policy.json", "policy artifact") for d in dirs]
+    policies = [load_policy(d, device=device) for d in dirs]
+    prefs = lattice(int(policies[0].n_obj), divisions)
+    tgt = [policy_targets(p, d, m, prefs, rtg) for p, d, m in zip(policies, dirs, metas)]
+    K, P = len(dirs), prefs.shape[0]
+    both = StackedPolicies(policies, P * episodes)
+    res = evaluate_policy(both, both.env_id, np.tile(prefs, (K, 1)),
+                          np.concatenate([t for t, _ in tgt]), episodes, seed, aggregate,
+                          progress=progress,
+                          desc=f"evaluate {K} x {P} points x {episodes} on {both.env_id}")
+    written = []
+    for k, (d, m, pol, (targets, rtg_path), out) in enumerate(zip(dirs, metas, policies, tgt,
+                                                                  outs)):
+        block = slice(k * P, (k + 1) * P)
+        result = EvalResult(res.env_id, res.prefs[block], res.targets[block],
+                            res.returns[block], res.lengths[block], aggregate, int(seed))
+        dataset, train_seed = _policy_identity(m, d)
+        inputs = {name: d / name for name in ("policy.json", "model.safetensors")
+                  if (d / name).is_file()}
+        if rtg_path:
+            inputs["rtg"] = rtg_path
+        cfg = config or {"divisions": divisions, "episodes": episodes, "aggregate": aggregate,
+                         "eval_seed": seed, "device": device}
+        written.append(write_result(out, result, method=str(pol.method), dataset=dataset,
+                                    seed=train_seed, extra={"policy": str(d), "rtg": rtg_path},
+                                    prov=provenance(inputs=inputs, config=cfg)))
+    return written
+
+
 def _cmd_evaluate(args) -> int:
     import torch
-
-    from peda.methods import load_policy
 
     # One thread unless asked: evaluation jobs run side by side on few cores.
     torch.set_num_threads(max(1, int(os.environ.get("PEDA_THREADS")
                                      or os.environ.get("OMP_NUM_THREADS") or 1)))
-    policy_dir = Path(args.policy)
-    meta = read_json(policy_dir / "policy.json", "policy artifact")
-    policy = load_policy(policy_dir, device=args.device)
-    prefs = lattice(int(policy.n_obj), args.divisions)
-    targets, rtg_path = policy_targets(policy, policy_dir, meta, prefs, args.rtg)
-    result = evaluate_policy(policy, policy.env_id, prefs, targets, args.episodes, args.seed,
-                             args.aggregate, progress=not args.no_progress)
-    dataset, train_seed = _policy_identity(meta, policy_dir)
-    inputs = {name: policy_dir / name for name in ("policy.json", "model.safetensors")
-              if (policy_dir / name).is_file()}
-    if rtg_path:
-        inputs["rtg"] = rtg_path
+    if len(args.policy) != len(args.out):
+        raise EvaluationError(f"{len(args.policy)} --policy but {len(args.out)} --out")
     config = {"divisions": args.divisions, "episodes": args.episodes,
               "aggregate": args.aggregate, "eval_seed": args.seed, "device": args.device}
-    out = write_result(args.out, result, method=str(policy.method), dataset=dataset,
-                       seed=train_seed, extra={"policy": str(policy_dir), "rtg": rtg_path},
-                       prov=provenance(inputs=inputs, config=config))
-    print(out)
+    for out in evaluate_seeds(args.policy, args.out, args.divisions, args.episodes, args.seed,
+                              args.aggregate, args.rtg, args.device, not args.no_progress,
+                              config):
+        print(out)
     return 0
 
 
@@ -522,8 +578,10 @@ def _cmd_evaluate_behavior(args) -> int:
     return 0
 
 
-def _add_protocol_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--out", required=True, help="result JSON (the .npz goes next to it)")
+def _add_protocol_args(p: argparse.ArgumentParser, several: bool = False) -> None:
+    p.add_argument("--out", required=True, nargs="+" if several else None,
+                   help="result JSON (the .npz goes next to it)"
+                        + ("; one per --policy" if several else ""))
     p.add_argument("--divisions", type=int, default=None,
                    help="lattice step 1/N (default 500 for 2 objectives, 24 for 3)")
     p.add_argument("--episodes", type=int, default=DEFAULT_EPISODES, help="episodes per point")
@@ -538,12 +596,14 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("evaluate", help="evaluate a policy artifact on the preference lattice",
                        description="Roll a trained policy out on the preference lattice and "
                                    "write per-point returns and summary metrics.")
-    p.add_argument("--policy", required=True, help="policy artifact directory (policy.json)")
+    p.add_argument("--policy", required=True, nargs="+",
+                   help="policy artifact directory (policy.json); several (e.g. the seeds of "
+                        "one method and dataset) are rolled out together, one --out each")
     p.add_argument("--rtg", default=None,
                    help="RTG regressor JSON (default: the one recorded in policy.json)")
     p.add_argument("--device", default="cpu", choices=["cpu", "cuda", "auto"],
                    help="torch device of the policy (results are bit-reproducible on cpu)")
-    _add_protocol_args(p)
+    _add_protocol_args(p, several=True)
     p.set_defaults(func=_cmd_evaluate)
 
     b = sub.add_parser("evaluate-behavior", help="evaluate the behaviour ensemble (the B row)",

@@ -511,7 +511,11 @@ def add_cli(sub) -> None:
     p.add_argument("--dataset", required=True, help="dataset .h5")
     p.add_argument("--rtg", default=None, help="RTG regressor JSON (peda fit-rtg)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--seeds", type=int, nargs="+", default=None,
+                   help="train these seeds in one process (stacked where the method allows; "
+                        "--out then needs a {seed} placeholder)")
+    p.add_argument("--out", required=True,
+                   help="output directory (with --seeds: a pattern such as DIR/seed{seed})")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a config field (repeatable), e.g. --set steps=500")
     p.add_argument("--profile", choices=("default", "paper"), default="default",
@@ -524,6 +528,14 @@ def add_cli(sub) -> None:
 
 
 def _cli_train(args) -> int:
+    if args.seeds is not None:
+        dirs = train_seeds(args.method, args.dataset, args.rtg, args.seeds, args.out,
+                           overrides=args.overrides, profile=args.profile, device=args.device,
+                           threads=args.threads, progress=not args.no_progress,
+                           resume=not args.no_resume)
+        print(f"{', '.join(map(str, dirs))}: {args.method} trained, seeds "
+              f"{' '.join(map(str, args.seeds))}", file=sys.stderr)
+        return 0
     t = Trainer(args.method, args.dataset, args.rtg, args.seed, args.out, args.overrides,
                 args.profile, args.device, args.threads, not args.no_progress,
                 resume=not args.no_resume)
