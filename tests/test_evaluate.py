@@ -446,3 +446,34 @@ def test_cli_evaluate_real_artifact(tmp_path):
         ("morvs_p", "MO-Swimmer-v2", 0, h5.stem)
     np.testing.assert_allclose(arr["targets"], reg.predict(arr["prefs"]))
     assert arr["lengths"].min() == 500  # Swimmer never terminates
+
+
+def test_seeds_evaluated_together_give_each_seed_its_solo_result(tmp_path, capsys):
+    """One roll-out of three seeds' policies writes, per seed, the bytes a solo evaluation
+    writes (each policy sees exactly its own rows)."""
+    from peda.datasets import load
+    from peda.rtg import RTGRegressor
+    from peda.train import train_seeds
+
+    h5 = tmp_path / "MO-Swimmer-v2_4_expert_uniform.h5"
+    _tiny_dataset(h5)
+    ds = load(h5)
+    reg = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Swimmer-v2")
+    dirs = train_seeds("morvs_p", ds, reg, [0, 1, 2], str(tmp_path / "m" / "seed{seed}"),
+                       overrides=["steps=3"], device="cpu", threads=1, progress=False)
+    common = ["--divisions", "1", "--episodes", "2", "--no-progress"]
+    together = [tmp_path / "together" / f"seed{s}.json" for s in range(3)]
+    assert main(["evaluate", "--policy", *map(str, dirs), "--out", *map(str, together),
+                 *common]) == 0
+    for s, d in enumerate(dirs):
+        alone = tmp_path / "alone" / f"seed{s}.json"
+        assert main(["evaluate", "--policy", str(d), "--out", str(alone), *common]) == 0
+        assert ev.npz_path(alone).read_bytes() == ev.npz_path(together[s]).read_bytes()
+        rec = ev.load_result(together[s], arrays=False)[0]
+        assert rec["seed"] == s and rec["n_points"] == 2 and rec["episodes"] == 2
+    r0, r1 = (ev.load_result(together[s])[1]["returns"] for s in (0, 1))
+    assert not np.array_equal(r0, r1)  # each block is its own seed's policy
+    capsys.readouterr()
+    assert main(["evaluate", "--policy", *map(str, dirs), "--out", str(together[0]),
+                 *common]) == 2
+    assert "3 --policy but 1 --out" in capsys.readouterr().err
