@@ -4,12 +4,21 @@
     python benchmarks/train_speed.py --profile paper       # the paper's sizes (batch 64)
     python benchmarks/train_speed.py --methods morvs_p --set bf16=true --threads 1
     python benchmarks/train_speed.py --dataset data/d4morl/ENV/NAME.h5
+    python benchmarks/train_speed.py --jobs --dataset data/d4morl/ENV/NAME.h5   # whole jobs
 
 Times ``learner.update(learner.sample(gen))`` (sampling included, as the trainer runs it)
 after a few warm-up steps, on a synthetic dataset of the environment's shapes (or a real
 dataset with ``--dataset``); also reports the share of each step spent sampling and the
 time of one batched ``policy.act`` over ``--act-rows`` episodes (the evaluator's call).
 Prints a markdown table (for docs/benchmarks.md) and, with ``--json``, writes the numbers.
+
+``--jobs`` instead times whole ``peda`` processes as the workflow runs them, per seed of
+``--seeds``: training each seed in its own process (``peda train --seed S``, one job per
+seed) against all seeds in one (``peda train --seeds ...``), and evaluating each seed in
+its own process against all seeds in one roll-out (``peda evaluate --policy D0 D1 ...``),
+at the default budget (``--set`` as the workflow's ``method_params``). Figures are
+per seed: CPU-seconds of the child processes (robust on a shared machine) and wall
+seconds, process start, imports, data loading and artifact writing included.
 """
 
 from __future__ import annotations
@@ -108,6 +117,74 @@ def measure_act(tr, learner, rows: int, calls: int = 5) -> float:
     return 1000 * (time.perf_counter() - t0) / calls
 
 
+def _timed(cmd: list) -> tuple[float, float]:
+    """(CPU-seconds of the child, wall seconds) of one command."""
+    import os
+    import resource
+    import subprocess
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                   env={**os.environ, "OMP_NUM_THREADS": "1"})
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime), wall
+
+
+def jobs(args) -> int:
+    """Per-seed cost of whole train and evaluate jobs, one process per seed against one
+    process for all seeds (see the module docstring)."""
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    if not args.dataset:
+        raise SystemExit("--jobs needs --dataset (a real dataset .h5)")
+    methods = args.methods or ["morvs_p", "bc_p", "modt_p", "cql_p"]
+    steps = {"modt_p": 200, "modt": 200, "cql_p": 500, "cql": 500}
+    py = [sys.executable, "-m", "peda"]
+    seeds = [str(s) for s in args.seeds]
+    lattices = [(int(d), int(e)) for d, e in (x.split("x") for x in args.lattices)]
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        rtg = tmp / "rtg.json"
+        _timed(py + ["fit-rtg", "--dataset", args.dataset, "--out", str(rtg)])
+        print(f"# {Path(args.dataset).name}, seeds {' '.join(seeds)}; per seed: CPU-s / wall-s")
+        print("| method | steps | train, a process per seed | train, one process | "
+              "speed-up (CPU) | " + " | ".join(
+                  f"evaluate {d}div x {e}ep, per seed / one" for d, e in lattices) + " |")
+        print("|---|---:|---|---|---:|" + "---|" * len(lattices))
+        for m in methods:
+            base = py + ["train", "--method", m, "--dataset", args.dataset, "--rtg", str(rtg),
+                         "--threads", "1", "--no-progress", "--set",
+                         f"steps={steps.get(m, 1000)}", *sum((["--set", o] for o in
+                                                              args.overrides), [])]
+            solo = [_timed(base + ["--seed", s, "--out", str(tmp / "solo" / m / f"seed{s}")])
+                    for s in seeds]
+            solo_cpu, solo_wall = (sum(x[i] for x in solo) / len(seeds) for i in (0, 1))
+            cpu, wall = _timed(base + ["--seeds", *seeds, "--out",
+                                       str(tmp / "one" / m / "seed{seed}")])
+            cpu, wall = cpu / len(seeds), wall / len(seeds)
+            dirs = [str(tmp / "one" / m / f"seed{s}") for s in seeds]
+            cells = []
+            for d, e in lattices:
+                ev = py + ["evaluate", "--divisions", str(d), "--episodes", str(e),
+                           "--no-progress"]
+                es = [_timed(ev + ["--policy", p, "--out", str(tmp / "ev" / f"{m}_{d}_{e}_{i}.json")])
+                      for i, p in enumerate(dirs)]
+                e_cpu = sum(x[0] for x in es) / len(seeds)
+                e_wall = sum(x[1] for x in es) / len(seeds)
+                o_cpu, o_wall = _timed(ev + ["--policy", *dirs, "--out", *[
+                    str(tmp / "ev1" / f"{m}_{d}_{e}_{i}.json") for i in range(len(dirs))]])
+                cells.append(f"{e_cpu:.1f} / {e_wall:.1f} -> {o_cpu / len(seeds):.1f} / "
+                             f"{o_wall / len(seeds):.1f}")
+            print(f"| {m} | {steps.get(m, 1000)} | {solo_cpu:.1f} / {solo_wall:.1f} | "
+                  f"{cpu:.1f} / {wall:.1f} | {solo_cpu / cpu:.2f}x | " + " | ".join(cells)
+                  + " |", flush=True)
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--env", default="MO-Hopper-v2")
@@ -122,7 +199,14 @@ def main(argv=None) -> int:
     ap.add_argument("--act-rows", type=int, default=2505,
                     help="also time policy.act on this many rows (0: skip; 2505 = 501 x 5)")
     ap.add_argument("--json", default=None, help="write the rows to this JSON file")
+    ap.add_argument("--jobs", action="store_true",
+                    help="time whole peda train / evaluate processes per seed (needs --dataset)")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    ap.add_argument("--lattices", nargs="*", default=["20x2", "50x3"],
+                    help="--jobs: evaluation lattices as DIVISIONSxEPISODES")
     args = ap.parse_args(argv)
+    if args.jobs:
+        return jobs(args)
 
     import torch
 
