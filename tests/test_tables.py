@@ -267,3 +267,21 @@ def test_cli_tables(results, tmp_path, capsys):
 
 def test_stage_modules_registered():
     assert "peda.evaluate" in cli.STAGE_MODULES and "peda.report.cli" in cli.STAGE_MODULES
+
+
+def test_captions_say_which_lattice_the_numbers_used(results):
+    """The caption names the points x episodes of the results it reads, per environment
+    when they differ (e.g. a 3-objective lattice)."""
+    sel = _selection(results, dists=("uniform",))
+    share = tb.share_table(sel, "expert", "uniform")
+    assert share.caption.endswith("Evaluated on 5 preferences x 1 episode.")
+    env = ENVS[-1]
+    for path in results.rglob("*.json"):
+        rec = json.loads(path.read_text())
+        if rec["env_id"] == env and rec["dataset"].endswith("_expert_uniform"):
+            rec.update(n_points=28, episodes=3)
+            path.write_text(json.dumps(rec))
+    share = tb.share_table(sel, "expert", "uniform")
+    others = ", ".join(tb.env_label(e) for e in ENVS[:-1])
+    assert (f"Evaluated on 5 preferences x 1 episode ({others}); 28 preferences x 3 episodes "
+            f"({tb.env_label(env)}).") in share.caption

@@ -193,6 +193,31 @@ def _read_metric(path: Path, metric: str, env_id: str) -> float | None:
     return float(rec["metrics"][metric])
 
 
+def lattice_note(sel: Selection, qualities, dists) -> str:
+    """"Evaluated on N points x E episodes (envs); ..." from the result records the table
+    reads (``n_points`` and ``episodes``), so a caption says what its numbers used."""
+    from peda.evaluate import load_result
+
+    used: dict[tuple, list[str]] = {}
+    for env in sel.envs:
+        for quality, d in ((q, d) for q in qualities for d in dists):
+            ds = sel.dataset(env, quality, d)
+            paths = [sel.result_path(BEHAVIOR, ds)] + [sel.result_path(m, ds, s)
+                                                       for m in sel.methods for s in sel.seeds]
+            for path in paths:
+                if path.is_file():
+                    rec, _ = load_result(path, arrays=False)
+                    key = (int(rec["n_points"]), int(rec["episodes"]))
+                    if env_label(env) not in used.setdefault(key, []):
+                        used[key].append(env_label(env))
+    if not used:
+        return ""
+    parts = [f"{n} preferences x {e} episode{'s' if e > 1 else ''}"
+             + (f" ({', '.join(envs)})" if len(used) > 1 else "")
+             for (n, e), envs in sorted(used.items())]
+    return f" Evaluated on {'; '.join(parts)}."
+
+
 def _seed_list(seeds) -> str:
     return ", ".join(str(s) for s in seeds)
 
@@ -287,7 +312,7 @@ def metric_table(sel: Selection, metric: str, quality: str, dist: str) -> Table:
     what = "Hypervolume" if metric == "hypervolume" else "Sparsity (lower is better)"
     caption = (f"{what} on the {label} datasets: mean $\\pm$ standard error over seeds "
                f"{_seed_list(sel.seeds)}, each row divided by its scale; best method in bold. "
-               f"(B: behaviour policy, one evaluation.)")
+               f"(B: behaviour policy, one evaluation.)" + lattice_note(sel, [quality], [dist]))
     return Table(f"{key}_{quality}_{dist}", f"{what}, {label}", caption, "Environment", cols, rows,
                  "max" if metric == "hypervolume" else "min")
 
@@ -304,7 +329,7 @@ def share_table(sel: Selection, quality: str, dist: str) -> Table:
     label = dataset_label(quality, dist)
     caption = (f"Hypervolume as a share of the behaviour policy's (B) on the {label} datasets, "
                f"in percent: mean $\\pm$ standard error over seeds {_seed_list(sel.seeds)}; "
-               f"best method in bold.")
+               f"best method in bold." + lattice_note(sel, [quality], [dist]))
     return Table(f"hv_share_{quality}_{dist}", f"Hypervolume, % of B, {label}", caption,
                  "Environment", cols, rows, "max", has_b=False, decimals=1)
 
@@ -325,7 +350,8 @@ def dists_table(sel: Selection) -> Table:
     dists = ", ".join(DIST_LABELS[d] for d in sel.dists)
     caption = (f"Hypervolume by preference distribution ({dists}): mean $\\pm$ "
                f"standard error over seeds {_seed_list(sel.seeds)}, each row divided by its "
-               "scale; best method in bold. (B: behaviour policy.)")
+               "scale; best method in bold. (B: behaviour policy.)"
+               + lattice_note(sel, sel.qualities, sel.dists))
     return Table("hv_dists", "Hypervolume by preference distribution", caption, "Dataset", cols,
                  rows, "max")
 
