@@ -51,9 +51,12 @@ train:
   gpu: false
 
 eval:
-  divisions_2obj: 20            # BUDGET: 21 points (paper 500: 501 points)
-  divisions_3obj: 5             # BUDGET: 21 points (paper 24: 325 points)
-  episodes: 2                   # BUDGET (paper 5)
+  # BUDGET (paper 500 / 24: 501 / 325 points, 5 episodes). B's HV on 26 x 3 / 28 x 3 is
+  # within 1.4 % / 2.4 % of the dense 101 x 5 / 91 x 3 lattice, all six envs (docs/benchmarks.md
+  # "Evaluation lattice"); 3 episodes: one fall does not move a point's median.
+  divisions_2obj: 25            # 26 points
+  divisions_3obj: 6             # 28 points
+  episodes: 3
   aggregate: median
   seed: 0
 
