@@ -513,147 +513,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/modt_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/modt_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -901,147 +901,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/modt/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/modt/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/modt/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/modt/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/modt/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/modt/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/modt/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/modt/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/modt/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/modt/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/modt/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/modt/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/modt/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/modt/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/modt/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/modt/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/modt/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/modt/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/modt/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/modt/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/modt/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/modt/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/modt/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -1289,147 +1289,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/morvs_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/morvs_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -1677,147 +1677,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/morvs/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/morvs/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/morvs/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/morvs/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/morvs/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/morvs/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/morvs/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -2065,147 +2065,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/bc_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/bc_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -2453,147 +2453,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/bc/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/bc/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/bc/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/bc/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/bc/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/bc/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/bc/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/bc/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/bc/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/bc/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/bc/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/bc/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/bc/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/bc/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/bc/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/bc/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/bc/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/bc/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/bc/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/bc/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/bc/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/bc/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/bc/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -2841,147 +2841,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/cql_p/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/cql_p/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -3229,147 +3229,147 @@ stages:
       MO-Ant-v2_200_expert_uniform-seed0:
         dir: results/models/cql/MO-Ant-v2_200_expert_uniform/seed0
         out: results/eval/cql/MO-Ant-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Ant-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Ant-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed1:
         dir: results/models/cql/MO-Ant-v2_200_expert_uniform/seed1
         out: results/eval/cql/MO-Ant-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Ant-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Ant-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_expert_uniform-seed2:
         dir: results/models/cql/MO-Ant-v2_200_expert_uniform/seed2
         out: results/eval/cql/MO-Ant-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Ant-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Ant-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed0:
         dir: results/models/cql/MO-Ant-v2_200_amateur_uniform/seed0
         out: results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Ant-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed1:
         dir: results/models/cql/MO-Ant-v2_200_amateur_uniform/seed1
         out: results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Ant-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform-seed2:
         dir: results/models/cql/MO-Ant-v2_200_amateur_uniform/seed2
         out: results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Ant-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Ant-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed0:
         dir: results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed0
         out: results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed1:
         dir: results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed1
         out: results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform-seed2:
         dir: results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed2
         out: results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-HalfCheetah-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-HalfCheetah-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed0:
         dir: results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed0
         out: results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed1:
         dir: results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed1
         out: results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform-seed2:
         dir: results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed2
         out: results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-HalfCheetah-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed0:
         dir: results/models/cql/MO-Hopper-v2_200_expert_uniform/seed0
         out: results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed1:
         dir: results/models/cql/MO-Hopper-v2_200_expert_uniform/seed1
         out: results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform-seed2:
         dir: results/models/cql/MO-Hopper-v2_200_expert_uniform/seed2
         out: results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Hopper-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed0:
         dir: results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed0
         out: results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed1:
         dir: results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed1
         out: results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform-seed2:
         dir: results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed2
         out: results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Hopper-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed0:
         dir: results/models/cql/MO-Hopper-v3_200_expert_uniform/seed0
         out: results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed0
-        args: --policy results/models/cql/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v3_200_expert_uniform/seed0 --out results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed1:
         dir: results/models/cql/MO-Hopper-v3_200_expert_uniform/seed1
         out: results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed1
-        args: --policy results/models/cql/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v3_200_expert_uniform/seed1 --out results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform-seed2:
         dir: results/models/cql/MO-Hopper-v3_200_expert_uniform/seed2
         out: results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed2
-        args: --policy results/models/cql/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v3_200_expert_uniform/seed2 --out results/eval/cql/MO-Hopper-v3_200_expert_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed0:
         dir: results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed0
         out: results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed0
-        args: --policy results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed0 --out results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed0.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed1:
         dir: results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed1
         out: results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed1
-        args: --policy results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed1 --out results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed1.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform-seed2:
         dir: results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed2
         out: results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed2
-        args: --policy results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Hopper-v3_200_amateur_uniform/seed2 --out results/eval/cql/MO-Hopper-v3_200_amateur_uniform/seed2.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed0:
         dir: results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed0
         out: results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed1:
         dir: results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed1
         out: results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform-seed2:
         dir: results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed2
         out: results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Swimmer-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Swimmer-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed0:
         dir: results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed0
         out: results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed1:
         dir: results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed1
         out: results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform-seed2:
         dir: results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed2
         out: results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Swimmer-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Swimmer-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed0:
         dir: results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed0
         out: results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed0
-        args: --policy results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed0 --out results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed1:
         dir: results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed1
         out: results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed1
-        args: --policy results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed1 --out results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform-seed2:
         dir: results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed2
         out: results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed2
-        args: --policy results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Walker2d-v2_200_expert_uniform/seed2 --out results/eval/cql/MO-Walker2d-v2_200_expert_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed0:
         dir: results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed0
         out: results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed0
-        args: --policy results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed0 --out results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed0.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed1:
         dir: results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed1
         out: results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed1
-        args: --policy results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed1 --out results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed1.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform-seed2:
         dir: results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed2
         out: results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed2
-        args: --policy results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --policy results/models/cql/MO-Walker2d-v2_200_amateur_uniform/seed2 --out results/eval/cql/MO-Walker2d-v2_200_amateur_uniform/seed2.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate ${item.args}
       deps:
@@ -3405,62 +3405,62 @@ stages:
         env: MO-Ant-v2
         dataset: data/d4morl/MO-Ant-v2/MO-Ant-v2_200_expert_uniform.h5
         out: results/eval/behavior/MO-Ant-v2_200_expert_uniform
-        args: --env MO-Ant-v2 --quality expert --dataset data/d4morl/MO-Ant-v2/MO-Ant-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Ant-v2_200_expert_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Ant-v2 --quality expert --dataset data/d4morl/MO-Ant-v2/MO-Ant-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Ant-v2_200_expert_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Ant-v2_200_amateur_uniform:
         env: MO-Ant-v2
         dataset: data/d4morl/MO-Ant-v2/MO-Ant-v2_200_amateur_uniform.h5
         out: results/eval/behavior/MO-Ant-v2_200_amateur_uniform
-        args: --env MO-Ant-v2 --quality amateur --dataset data/d4morl/MO-Ant-v2/MO-Ant-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Ant-v2_200_amateur_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Ant-v2 --quality amateur --dataset data/d4morl/MO-Ant-v2/MO-Ant-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Ant-v2_200_amateur_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_expert_uniform:
         env: MO-HalfCheetah-v2
         dataset: data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_200_expert_uniform.h5
         out: results/eval/behavior/MO-HalfCheetah-v2_200_expert_uniform
-        args: --env MO-HalfCheetah-v2 --quality expert --dataset data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-HalfCheetah-v2_200_expert_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-HalfCheetah-v2 --quality expert --dataset data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-HalfCheetah-v2_200_expert_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-HalfCheetah-v2_200_amateur_uniform:
         env: MO-HalfCheetah-v2
         dataset: data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_200_amateur_uniform.h5
         out: results/eval/behavior/MO-HalfCheetah-v2_200_amateur_uniform
-        args: --env MO-HalfCheetah-v2 --quality amateur --dataset data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-HalfCheetah-v2_200_amateur_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-HalfCheetah-v2 --quality amateur --dataset data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-HalfCheetah-v2_200_amateur_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_expert_uniform:
         env: MO-Hopper-v2
         dataset: data/d4morl/MO-Hopper-v2/MO-Hopper-v2_200_expert_uniform.h5
         out: results/eval/behavior/MO-Hopper-v2_200_expert_uniform
-        args: --env MO-Hopper-v2 --quality expert --dataset data/d4morl/MO-Hopper-v2/MO-Hopper-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v2_200_expert_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Hopper-v2 --quality expert --dataset data/d4morl/MO-Hopper-v2/MO-Hopper-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v2_200_expert_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v2_200_amateur_uniform:
         env: MO-Hopper-v2
         dataset: data/d4morl/MO-Hopper-v2/MO-Hopper-v2_200_amateur_uniform.h5
         out: results/eval/behavior/MO-Hopper-v2_200_amateur_uniform
-        args: --env MO-Hopper-v2 --quality amateur --dataset data/d4morl/MO-Hopper-v2/MO-Hopper-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v2_200_amateur_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Hopper-v2 --quality amateur --dataset data/d4morl/MO-Hopper-v2/MO-Hopper-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v2_200_amateur_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_expert_uniform:
         env: MO-Hopper-v3
         dataset: data/d4morl/MO-Hopper-v3/MO-Hopper-v3_200_expert_uniform.h5
         out: results/eval/behavior/MO-Hopper-v3_200_expert_uniform
-        args: --env MO-Hopper-v3 --quality expert --dataset data/d4morl/MO-Hopper-v3/MO-Hopper-v3_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v3_200_expert_uniform.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Hopper-v3 --quality expert --dataset data/d4morl/MO-Hopper-v3/MO-Hopper-v3_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v3_200_expert_uniform.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Hopper-v3_200_amateur_uniform:
         env: MO-Hopper-v3
         dataset: data/d4morl/MO-Hopper-v3/MO-Hopper-v3_200_amateur_uniform.h5
         out: results/eval/behavior/MO-Hopper-v3_200_amateur_uniform
-        args: --env MO-Hopper-v3 --quality amateur --dataset data/d4morl/MO-Hopper-v3/MO-Hopper-v3_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v3_200_amateur_uniform.json --divisions 5 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Hopper-v3 --quality amateur --dataset data/d4morl/MO-Hopper-v3/MO-Hopper-v3_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Hopper-v3_200_amateur_uniform.json --divisions 6 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_expert_uniform:
         env: MO-Swimmer-v2
         dataset: data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_200_expert_uniform.h5
         out: results/eval/behavior/MO-Swimmer-v2_200_expert_uniform
-        args: --env MO-Swimmer-v2 --quality expert --dataset data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Swimmer-v2_200_expert_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Swimmer-v2 --quality expert --dataset data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Swimmer-v2_200_expert_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Swimmer-v2_200_amateur_uniform:
         env: MO-Swimmer-v2
         dataset: data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_200_amateur_uniform.h5
         out: results/eval/behavior/MO-Swimmer-v2_200_amateur_uniform
-        args: --env MO-Swimmer-v2 --quality amateur --dataset data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Swimmer-v2_200_amateur_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Swimmer-v2 --quality amateur --dataset data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Swimmer-v2_200_amateur_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_expert_uniform:
         env: MO-Walker2d-v2
         dataset: data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_200_expert_uniform.h5
         out: results/eval/behavior/MO-Walker2d-v2_200_expert_uniform
-        args: --env MO-Walker2d-v2 --quality expert --dataset data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Walker2d-v2_200_expert_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Walker2d-v2 --quality expert --dataset data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_200_expert_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Walker2d-v2_200_expert_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
       MO-Walker2d-v2_200_amateur_uniform:
         env: MO-Walker2d-v2
         dataset: data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_200_amateur_uniform.h5
         out: results/eval/behavior/MO-Walker2d-v2_200_amateur_uniform
-        args: --env MO-Walker2d-v2 --quality amateur --dataset data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Walker2d-v2_200_amateur_uniform.json --divisions 20 --episodes 2 --aggregate median --seed 0 --no-progress
+        args: --env MO-Walker2d-v2 --quality amateur --dataset data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_200_amateur_uniform.h5 --behavior-dir data/behavior --out results/eval/behavior/MO-Walker2d-v2_200_amateur_uniform.json --divisions 25 --episodes 3 --aggregate median --seed 0 --no-progress
     do:
       cmd: peda evaluate-behavior ${item.args}
       deps:

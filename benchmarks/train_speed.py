@@ -5,6 +5,7 @@
     python benchmarks/train_speed.py --methods morvs_p --set bf16=true --threads 1
     python benchmarks/train_speed.py --dataset data/d4morl/ENV/NAME.h5
     python benchmarks/train_speed.py --jobs --dataset data/d4morl/ENV/NAME.h5   # whole jobs
+    python benchmarks/train_speed.py --bf16-ab --methods modt_p morvs_p         # fp32 vs bf16
 
 Times ``learner.update(learner.sample(gen))`` (sampling included, as the trainer runs it)
 after a few warm-up steps, on a synthetic dataset of the environment's shapes (or a real
@@ -117,6 +118,37 @@ def measure_act(tr, learner, rows: int, calls: int = 5) -> float:
     return 1000 * (time.perf_counter() - t0) / calls
 
 
+def bf16_ab(args, ds) -> int:
+    """fp32 against bf16 autocast in one process, interleaved rounds, CPU time per step."""
+    import torch
+
+    from peda.train import Trainer
+
+    print("| method | overrides | fp32 ms/step | bf16 ms/step | bf16 speed-up |\n|---|---|---:|---:|---:|")
+    for m in args.methods or ["modt_p", "morvs_p", "bc_p", "cql_p"]:
+        runs = {}
+        for bf in ("false", "true"):
+            tr = Trainer(m, ds, None, 0, "/nonexistent", [*args.overrides, f"bf16={bf}"],
+                         args.profile, args.device, None, False, False)
+            torch.manual_seed(0)
+            learner = tr.spec.learner_cls(tr.cfg, tr.data, tr.device)
+            gen = torch.Generator().manual_seed(0)
+            for _ in range(args.warmup):
+                learner.update(learner.sample(gen))
+            runs[bf] = [learner, gen, 0.0]
+        n = args.steps or 10
+        for _ in range(3):
+            for r in runs.values():
+                t0 = time.process_time()
+                for _ in range(n):
+                    r[0].update(r[0].sample(r[1]))
+                r[2] += time.process_time() - t0
+        fp, bf = (1000 * runs[k][2] / (3 * n) for k in ("false", "true"))
+        print(f"| {m} | {' '.join(args.overrides) or '-'} | {fp:.1f} | {bf:.1f} | {fp / bf:.2f}x |",
+              flush=True)
+    return 0
+
+
 def _timed(cmd: list) -> tuple[float, float]:
     """(CPU-seconds of the child, wall seconds) of one command."""
     import os
@@ -202,9 +234,12 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", action="store_true",
                     help="time whole peda train / evaluate processes per seed (needs --dataset)")
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    ap.add_argument("--bf16-ab", action="store_true",
+                    help="time fp32 against bf16 autocast in one process, interleaved")
     ap.add_argument("--lattices", nargs="*", default=["20x2", "50x3"],
                     help="--jobs: evaluation lattices as DIVISIONSxEPISODES")
     args = ap.parse_args(argv)
+    ap_bf16 = args.bf16_ab
     if args.jobs:
         return jobs(args)
 
@@ -215,6 +250,8 @@ def main(argv=None) -> int:
 
     torch.set_num_threads(args.threads)
     ds = datasets.load(args.dataset) if args.dataset else synthetic_dataset(args.env)
+    if ap_bf16:
+        return bf16_ab(args, ds)
     methods = args.methods or ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
     rows = []
     print(f"# {ds.env_id}, profile {args.profile}, {args.threads} thread(s), {args.device}, "
