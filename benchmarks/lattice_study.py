@@ -71,7 +71,7 @@ def direct_run(env_id: str, div: int, eps: int, cache: Path, behavior_dir: str) 
         return z["prefs"], z["returns"]
 
 
-def subset(prefs: np.ndarray, dense_div: int, div: int) -> np.ndarray:
+def subset(prefs: np.ndarray, div: int) -> np.ndarray:
     """Rows of the dense lattice that lie on the lattice with step ``1/div``."""
     k = prefs * div
     return np.all(np.abs(k - np.round(k)) < 1e-9, axis=1)
@@ -96,7 +96,7 @@ def table(runs: dict, direct: dict) -> str:
     for env_id, r in runs.items():
         prefs, rets = r["prefs"], r["returns"]
         n_obj = prefs.shape[1]
-        dense_div, dense_eps = DENSE[n_obj]
+        dense_eps = DENSE[n_obj][1]
         rows = {}
         for name in ("B", "band"):
             dense_agg = aggregate_returns(rets, "median")
@@ -104,7 +104,7 @@ def table(runs: dict, direct: dict) -> str:
                 dense_agg = band_returns(prefs, dense_agg, r["lo"], r["hi"])
             rows[name] = hypervolume(dense_agg)
         for div in CANDIDATES[n_obj]:
-            m = subset(prefs, dense_div, div)
+            m = subset(prefs, div)
             for eps in range(1, dense_eps + 1):
                 agg = aggregate_returns(rets[:, :eps], "median")
                 # The band policy's return at a point is the method's, whatever the lattice.

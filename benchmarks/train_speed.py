@@ -239,7 +239,6 @@ def main(argv=None) -> int:
     ap.add_argument("--lattices", nargs="*", default=["20x2", "50x3"],
                     help="--jobs: evaluation lattices as DIVISIONSxEPISODES")
     args = ap.parse_args(argv)
-    ap_bf16 = args.bf16_ab
     if args.jobs:
         return jobs(args)
 
@@ -250,7 +249,7 @@ def main(argv=None) -> int:
 
     torch.set_num_threads(args.threads)
     ds = datasets.load(args.dataset) if args.dataset else synthetic_dataset(args.env)
-    if ap_bf16:
+    if args.bf16_ab:
         return bf16_ab(args, ds)
     methods = args.methods or ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
     rows = []

@@ -442,7 +442,8 @@ def _run_stacked(trainers: list, stop_at: int | None) -> bool:
         torch.set_rng_state(state["torch_rng"].cpu())
         for g, st in zip(gens, state["sampler_rng"]):
             g.set_state(st.cpu())
-        step, logs, n_acc = int(state["step"]), [list(x) for x in state["logs"]], int(state["n_acc"])
+        step, n_acc = int(state["step"]), int(state["n_acc"])
+        logs = [list(x) for x in state["logs"]]
         acc = {k: v.to(first.device) for k, v in state["acc"].items()}
 
     def save() -> None:
