@@ -6,6 +6,7 @@
     python benchmarks/train_speed.py --dataset data/d4morl/ENV/NAME.h5
     python benchmarks/train_speed.py --jobs --dataset data/d4morl/ENV/NAME.h5   # whole jobs
     python benchmarks/train_speed.py --bf16-ab --methods modt_p morvs_p         # fp32 vs bf16
+    python benchmarks/train_speed.py --stack-ab --methods morvs_p bc_p          # alone vs stacked
 
 Times ``learner.update(learner.sample(gen))`` (sampling included, as the trainer runs it)
 after a few warm-up steps, on a synthetic dataset of the environment's shapes (or a real
@@ -149,6 +150,51 @@ def bf16_ab(args, ds) -> int:
     return 0
 
 
+def stack_ab(args, ds) -> int:
+    """CPU time per seed-step: the seeds' learners one after another against one
+    seed-stacked learner (``peda.train.StackedLearner``), interleaved rounds."""
+    import torch
+
+    from peda.train import StackedLearner, Trainer
+
+    S = len(args.seeds)
+    print(f"| method | overrides | alone ms/seed-step | stacked ({S}) ms/seed-step | speed-up |\n"
+          "|---|---|---:|---:|---:|")
+    for m in args.methods or ["morvs_p", "bc_p"]:
+        tr = Trainer(m, ds, None, 0, "/nonexistent", args.overrides, args.profile, args.device,
+                     None, False, False)
+        if not getattr(tr.spec.learner_cls, "stackable", False):
+            print(f"| {m} | not stackable | | | |")
+            continue
+
+        def build():
+            out = []
+            for s in args.seeds:
+                torch.manual_seed(s)
+                out.append(tr.spec.learner_cls(tr.cfg, tr.data, tr.device))
+            return out
+
+        alone = build()
+        stacked = StackedLearner(build())
+        gens = [torch.Generator().manual_seed(s) for s in args.seeds]
+        n = args.steps or 100
+        t_alone = t_stacked = 0.0
+        for _ in range(3):
+            t0 = time.process_time()
+            for _ in range(n):
+                for lr, g in zip(alone, gens):
+                    lr.update(lr.sample(g))
+            t_alone += time.process_time() - t0
+            t0 = time.process_time()
+            for _ in range(n):
+                stacked.update(stacked.sample(gens))
+            t_stacked += time.process_time() - t0
+        a, b = (1000 * t / (3 * n * S) for t in (t_alone, t_stacked))
+        print(f"| {m} | {' '.join(args.overrides) or '-'} | {a:.2f} | {b:.2f} | {a / b:.2f}x |",
+              flush=True)
+    return 0
+
+
 def _timed(cmd: list) -> tuple[float, float]:
     """(CPU-seconds of the child, wall seconds) of one command."""
     import os
@@ -234,6 +280,8 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", action="store_true",
                     help="time whole peda train / evaluate processes per seed (needs --dataset)")
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    ap.add_argument("--stack-ab", action="store_true",
+                    help="time the seeds' learners alone against one seed-stacked learner")
     ap.add_argument("--bf16-ab", action="store_true",
                     help="time fp32 against bf16 autocast in one process, interleaved")
     ap.add_argument("--lattices", nargs="*", default=["20x2", "50x3"],
@@ -249,6 +297,8 @@ def main(argv=None) -> int:
 
     torch.set_num_threads(args.threads)
     ds = datasets.load(args.dataset) if args.dataset else synthetic_dataset(args.env)
+    if args.stack_ab:
+        return stack_ab(args, ds)
     if args.bf16_ab:
         return bf16_ab(args, ds)
     methods = args.methods or ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
