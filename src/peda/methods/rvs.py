@@ -23,7 +23,7 @@ from torch import nn
 
 from peda.methods.base import BaseConfig, Learner, Policy, check_choice
 from peda.methods.data import HORIZON, rtg_width, weighted_rtg
-from peda.methods.nets import INITS, mlp
+from peda.methods.nets import INITS, action_mse, mlp
 from peda.methods.registry import register
 
 
@@ -71,6 +71,9 @@ def rvs_input(s, w, g, t, use_pref: bool, horizon: int = HORIZON,
 
 
 class RvSLearner(Learner):
+    #: The loss reduces the last two dims only, so the trainer may stack seeds.
+    stackable = True
+
     def build(self) -> nn.ModuleDict:
         d = self.data
         return nn.ModuleDict({"actor": rvs_net(self.cfg, d.obs_dim, d.act_dim, d.n_obj)})
@@ -84,7 +87,7 @@ class RvSLearner(Learner):
         return {"x": x, "a": d.act[i]}
 
     def loss(self, batch: dict) -> torch.Tensor:
-        return torch.mean((self.nets["actor"](batch["x"]).float() - batch["a"]) ** 2)
+        return action_mse(self.nets["actor"](batch["x"]), batch["a"])
 
 
 class RvSPolicy(Policy):

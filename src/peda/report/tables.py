@@ -348,7 +348,7 @@ def metric_table(sel: Selection, metric: str, quality: str, dist: str) -> Table:
     what = "Hypervolume" if metric == "hypervolume" else "Sparsity (lower is better)"
     caption = (f"{what} on the {label} datasets: mean $\\pm$ standard error over "
                f"{_seeds_shown(sel, rows)}, each row divided by its scale; best method in bold. "
-               f"(B: behaviour policy, one evaluation.)")
+               f"(B: behaviour policy, one evaluation.)" + lattice_note(sel, [quality], [dist]))
     return Table(f"{key}_{quality}_{dist}", f"{what}, {label}", caption, "Environment", cols, rows,
                  "max" if metric == "hypervolume" else "min")
 
@@ -365,7 +365,7 @@ def share_table(sel: Selection, quality: str, dist: str) -> Table:
     label = dataset_label(quality, dist)
     caption = (f"Hypervolume as a share of the behaviour policy's (B) on the {label} datasets, "
                f"in percent: mean $\\pm$ standard error over {_seeds_shown(sel, rows)}; "
-               f"best method in bold.")
+               f"best method in bold." + lattice_note(sel, [quality], [dist]))
     return Table(f"hv_share_{quality}_{dist}", f"Hypervolume, % of B, {label}", caption,
                  "Environment", cols, rows, "max", has_b=False, decimals=1)
 
