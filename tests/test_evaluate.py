@@ -451,6 +451,7 @@ def test_cli_evaluate_real_artifact(tmp_path):
 def test_seeds_evaluated_together_give_each_seed_its_solo_result(tmp_path, capsys):
     """One roll-out of three seeds' policies writes, per seed, the bytes a solo evaluation
     writes (each policy sees exactly its own rows)."""
+    from peda import results
     from peda.datasets import load
     from peda.rtg import RTGRegressor
     from peda.train import train_seeds
@@ -468,10 +469,10 @@ def test_seeds_evaluated_together_give_each_seed_its_solo_result(tmp_path, capsy
     for s, d in enumerate(dirs):
         alone = tmp_path / "alone" / f"seed{s}.json"
         assert main(["evaluate", "--policy", str(d), "--out", str(alone), *common]) == 0
-        assert ev.npz_path(alone).read_bytes() == ev.npz_path(together[s]).read_bytes()
-        rec = ev.load_result(together[s], arrays=False)[0]
+        assert results.npz_path(alone).read_bytes() == results.npz_path(together[s]).read_bytes()
+        rec = results.load_result(together[s], arrays=False)[0]
         assert rec["seed"] == s and rec["n_points"] == 2 and rec["episodes"] == 2
-    r0, r1 = (ev.load_result(together[s])[1]["returns"] for s in (0, 1))
+    r0, r1 = (results.load_result(together[s])[1]["returns"] for s in (0, 1))
     assert not np.array_equal(r0, r1)  # each block is its own seed's policy
     capsys.readouterr()
     assert main(["evaluate", "--policy", *map(str, dirs), "--out", str(together[0]),

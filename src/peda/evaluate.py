@@ -408,7 +408,7 @@ def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
 def _cmd_evaluate(args) -> int:
     import torch
 
-    from peda.train import seed_paths
+    from peda.train import seed_out_dirs
 
     # One thread unless asked: evaluation jobs run side by side on few cores.
     torch.set_num_threads(max(1, int(os.environ.get("PEDA_THREADS")
@@ -418,8 +418,8 @@ def _cmd_evaluate(args) -> int:
         if len(policies) != 1 or len(outs) != 1:
             raise EvaluationError("with --seeds give one --policy and one --out, each a "
                                   "pattern with {seed}")
-        policies = seed_paths(policies[0], args.seeds, "--policy")
-        outs = seed_paths(outs[0], args.seeds)
+        policies = seed_out_dirs(args.seeds, policies[0], "--policy")
+        outs = seed_out_dirs(args.seeds, outs[0], "--out")
     if len(policies) != len(outs):
         raise EvaluationError(f"{len(policies)} --policy but {len(outs)} --out")
     config = {"divisions": args.divisions, "episodes": args.episodes,

@@ -301,17 +301,20 @@ def train(method: str, dataset, rtg, seed: int, out_dir, **kwargs) -> Path:
 STACKED_CHECKPOINT = f"{CHECKPOINT_DIR}/stacked.pt"
 
 
-def seed_out_dirs(seeds, out) -> list[Path]:
-    """One output directory per seed: ``out`` is a list (one per seed) or a pattern with
-    ``{seed}`` (e.g. ``results/models/M/D/seed{seed}``)."""
+def seed_out_dirs(seeds, out, what: str = "output") -> list[Path]:
+    """One directory (or file) per seed: ``out`` is a list (one per seed) or a pattern with
+    ``{seed}`` (e.g. ``results/models/M/D/seed{seed}``; a single seed needs no placeholder)."""
+    seeds = list(seeds)
     if isinstance(out, (str, os.PathLike)):
         pattern = str(out)
         if "{seed}" not in pattern:
-            raise ValueError(f"output pattern {pattern!r} has no {{seed}} placeholder")
-        return [Path(pattern.format(seed=s)) for s in seeds]
+            if len(seeds) == 1:
+                return [Path(pattern)]
+            raise ValueError(f"{what} pattern {pattern!r} has no {{seed}} placeholder")
+        return [Path(pattern.replace("{seed}", str(s))) for s in seeds]
     dirs = [Path(o) for o in out]
     if len(dirs) != len(seeds):
-        raise ValueError(f"{len(seeds)} seeds but {len(dirs)} output directories")
+        raise ValueError(f"{len(seeds)} seeds but {len(dirs)} {what} paths")
     return dirs
 
 
@@ -509,14 +512,6 @@ def _run_stacked(trainers: list, stop_at: int | None) -> bool:
     return True
 
 
-def seed_paths(pattern: str, seeds, flag: str = "--out") -> list[str]:
-    """``pattern`` with ``{seed}`` filled in for each seed (several seeds need the field)."""
-    seeds = list(seeds)
-    if len(seeds) > 1 and "{seed}" not in pattern:
-        raise ValueError(f"{flag} must contain {{seed}} when several seeds are given")
-    return [pattern.replace("{seed}", str(s)) for s in seeds]
-
-
 # --- CLI -------------------------------------------------------------------------------
 def add_cli(sub) -> None:
     from peda.rtg import add_cli as add_rtg
@@ -548,7 +543,7 @@ def add_cli(sub) -> None:
 
 def _cli_train(args) -> int:
     seeds = args.seeds if args.seeds is not None else [args.seed]
-    dirs = train_seeds(args.method, args.dataset, args.rtg, seeds, seed_paths(args.out, seeds),
+    dirs = train_seeds(args.method, args.dataset, args.rtg, seeds, args.out,
                        overrides=args.overrides, profile=args.profile, device=args.device,
                        threads=args.threads, progress=not args.no_progress,
                        resume=not args.no_resume)
