@@ -50,3 +50,12 @@ rule all:
         PLOTS,
         DATASET_STATS,
     default_target: True
+
+
+# Seconds of work each: under a cluster executor they run on the submitting machine rather
+# than wait in the queue (profiles/slurm).
+localrules:
+    all,
+    train_behavior,
+    tables,
+    plots,

@@ -60,12 +60,23 @@ threads:
   tables: 1
   plots: 1
 
+# Per job, first attempt; a retry asks for twice as much memory and time (then 3x), time
+# capped at slurm.max_runtime. Training resumes from its checkpoint after a time limit.
 resources:
   default: {mem_mb: 4000, runtime: 120}
+  train_behavior: {mem_mb: 4000, runtime: 1440}   # one PPO ensemble: hours; resumes from work_dir
   collect: {mem_mb: 16000, runtime: 720}
   variant: {mem_mb: 16000, runtime: 60}
   dataset_stats: {mem_mb: 32000, runtime: 240}
   fit_rtg: {mem_mb: 16000, runtime: 60}
-  train: {mem_mb: 32000, runtime: 2880}
+  train: {mem_mb: 32000, runtime: 1440}
   evaluate: {mem_mb: 8000, runtime: 720}
   evaluate_behavior: {mem_mb: 8000, runtime: 720}
+
+# Where profiles/slurm submits; null = the site's default (docs/workflow.md, "SLURM").
+slurm:
+  account: null                 # e.g. myproject, if the site requires one
+  partition: null               # every job; null = the site's default partition
+  gpu_partition: null           # the transformers' jobs (train.gpu); null = partition
+  # max_runtime: minutes any job may ask for, also on retries (default 24 h, which most
+  # sites accept)

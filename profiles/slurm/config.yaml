@@ -1,33 +1,26 @@
-# snakemake --profile profiles/slurm   (config/paper.yaml on a SLURM cluster)
+# snakemake --profile profiles/slurm   (config/paper.yaml on a SLURM cluster; docs/workflow.md)
 # Used together with the workflow profile profiles/default (checksums, rerun rules), which
 # Snakemake loads too. Leave `cores` unset: it would cap every cluster job's threads.
 # Needs snakemake-executor-plugin-slurm (environment.txt) and a shared filesystem; run it
 # from a login node inside `screen`/`tmux`: this process only submits and watches jobs.
-# Partition, account and GPU names are site-specific: edit them here, or override one on
-# the command line, e.g. --set-resources 'train_modt_p:slurm_partition="gpu-a100"'.
+#
+# Nothing here is site-specific and no rule's resources are set here: memory, wall time,
+# CPUs and GPUs come from the config (`resources:`, `threads:`, `train.gpu`), account and
+# partition from its `slurm:` block (unset: the site's defaults). A command-line
+# --set-resources RULE:... replaces what this file sets for RULE; since this file sets
+# none, it only adds to (or overrides) the config's values for that rule.
 executor: slurm
 configfile: config/paper.yaml
 jobs: 200                       # jobs queued or running at once
 keep-going: true                # one failed job does not stop the others
-retries: 1                      # e.g. a node failure
+# A failed job (node failure, out of memory, time limit, scancel) is resubmitted twice;
+# each attempt asks for more memory and time (src/peda/workflow.py, Plan.resources).
+retries: 2
 latency-wait: 60                # shared filesystems are slow to show new files
-
-# Fallbacks; each rule's mem_mb/runtime come from the config's `resources:` (config/paper.yaml)
-# and its cpus from the config's `threads:`.
-default-resources:
-  slurm_partition: "cpu"
-  # slurm_account: "myproject"  # if your site requires one
-  mem_mb: 4000
-  runtime: 120
-
-# Per-rule resources. The transformers get a GPU (their rule files say gpu=True, and
-# paper.yaml's train.gpu asks for it); the MLP methods train well on CPUs.
-set-resources:
-  train_modt_p:
-    slurm_partition: "gpu"
-    gpu: 1
-  train_modt:
-    slurm_partition: "gpu"
-    gpu: 1
-  dataset_stats:
-    mem_mb: 32000
+# Job states from squeue, which works with and without SLURM accounting (sacct fails
+# where accounting is off, and the run would wait forever). The plugin itself switches to
+# sacct where squeue forgets finished jobs too soon (MinJobAge under 2 minutes).
+slurm-status-command: squeue
+# Keep each job's SLURM output (.snakemake/slurm_logs/rule_RULE/WILDCARDS/JOBID.log) also
+# after success; the plugin deletes the ones older than 10 days.
+slurm-keep-successful-logs: true

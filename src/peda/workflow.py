@@ -450,15 +450,42 @@ class Plan:
     def threads(self, stage: str) -> int:
         return int(self.config.get("threads", {}).get(stage, 1))
 
-    def resources(self, stage: str, method: str | None = None) -> dict:
+    def base_resources(self, stage: str, method: str | None = None) -> dict:
+        """One job's first attempt (docs/workflow.md, "SLURM"): ``mem_mb`` and ``runtime``
+        from the config's ``resources:``, ``gpu`` only when ``train.gpu`` is on and the
+        method's rule file asks for one, and the ``slurm:`` account/partition the config
+        names (none: the site's default)."""
         res = self.config.get("resources", {})
         out = {"mem_mb": 2000, "runtime": 60}
         out.update(res.get("default", {}))
         out.update(res.get(stage, {}))
-        if method is not None and stage == "train" and self.config["train"]["gpu"] \
-                and self.methods[method].gpu:
+        slurm = self.config.get("slurm", {})
+        out["runtime"] = min(out["runtime"], self.max_runtime)
+        gpu = (method is not None and stage == "train" and self.config["train"]["gpu"]
+               and self.methods[method].gpu)
+        if gpu:
             out["gpu"] = 1
+        partition = (slurm.get("gpu_partition") if gpu else None) or slurm.get("partition")
+        if partition:
+            out["slurm_partition"] = partition
+        if slurm.get("account"):
+            out["slurm_account"] = slurm["account"]
         return out
+
+    def resources(self, stage: str, method: str | None = None) -> dict:
+        """Snakemake's ``resources:`` of a rule: :meth:`base_resources`, with memory and wall
+        time growing with the attempt (a retry after running out of either asks for twice,
+        then three times, as much; wall time at most ``slurm.max_runtime``)."""
+        out = self.base_resources(stage, method)
+        mem_mb, runtime, cap = out["mem_mb"], out["runtime"], self.max_runtime
+        out["mem_mb"] = lambda wildcards, attempt: mem_mb * attempt
+        out["runtime"] = lambda wildcards, attempt: min(runtime * attempt, cap)
+        return out
+
+    @property
+    def max_runtime(self) -> float:
+        """Minutes; the most wall time a job asks for (``slurm.max_runtime``)."""
+        return self.config.get("slurm", {}).get("max_runtime", float("inf"))
 
     # -- command lines (the same text for Snakemake and DVC) -------------------------------
     def collect_args(self, ds: DatasetId) -> str:

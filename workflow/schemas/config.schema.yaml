@@ -214,3 +214,25 @@ properties:
       evaluate_behavior: {$ref: "#/$defs/stage_resources"}
       tables: {$ref: "#/$defs/stage_resources"}
       plots: {$ref: "#/$defs/stage_resources"}
+
+  slurm:
+    description: >-
+      where profiles/slurm submits (docs/workflow.md, "SLURM"); null = the site's default.
+      Ignored by local runs.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      account: {description: sbatch --account, type: [string, "null"], minLength: 1, default: null}
+      partition: {description: sbatch --partition of every job, type: [string, "null"], minLength: 1, default: null}
+      gpu_partition:
+        description: the partition of the jobs that get a GPU (train.gpu); null = `partition`
+        type: [string, "null"]
+        minLength: 1
+        default: null
+      max_runtime:
+        description: >-
+          minutes; the most wall time any job asks for, also when a retry raises it (many
+          sites refuse jobs over 24 h; training resumes from its checkpoint, train.resume)
+        $ref: "#/$defs/count"
+        default: 1440
