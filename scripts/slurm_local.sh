@@ -57,7 +57,8 @@ pid_alive() { [ -f "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
 write_conf() {
   local host cpus mem_mb user
   host=$(hostname -s)
-  cpus=$(nproc)
+  # the cores this machine lets us use (nproc alone would follow $OMP_NUM_THREADS)
+  cpus=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)
   mem_mb=$(awk '/^MemTotal:/ {printf "%d", $2 / 1024 * 0.9}' /proc/meminfo)
   user=$(id -un)
   cat > "$STATE/slurm.conf.tmp" <<EOF

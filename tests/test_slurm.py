@@ -102,9 +102,10 @@ def _squeue(*args) -> list[list[str]]:
     return [line.split("|") for line in p.stdout.splitlines() if line.strip()]
 
 
-def _cancel_a_running_job(proc, deadline) -> str:
+def _cancel_a_running_job(proc, deadline) -> str | None:
     """scancel a job while it runs; the id of one that SLURM then reports CANCELLED (a job
-    that ended on its own before scancel reached it is passed over for the next)."""
+    that ended on its own before scancel reached it is passed over for the next). None if
+    Snakemake ended first."""
     tried = set()
     while time.time() < deadline and proc.poll() is None:
         for job_id, state in _squeue("--states=RUNNING", "-o", "%i|%T"):
@@ -121,7 +122,7 @@ def _cancel_a_running_job(proc, deadline) -> str:
             if final == "CANCELLED":
                 return job_id
         time.sleep(0.2)
-    raise AssertionError(f"no job could be cancelled while running (tried {sorted(tried)})")
+    return None
 
 
 def _jobcomp(path: Path) -> dict[str, dict[str, str]]:
@@ -185,6 +186,7 @@ def runs(cluster, tmp_path_factory):
     out = {name: (base / f"{name}.log").read_text() for name in logs}
     for name, rc in rcs.items():
         assert rc == 0, f"the {name} run failed ({rc}):\n{out[name][-6000:]}"
+    assert cancelled, "no job of the SLURM run could be cancelled while it ran"
     print(f"\nsmoke through SLURM and locally, side by side: {seconds:.0f} s")
     return dict(slurm_ws=slurm_ws, local_ws=local_ws, expected=expected, log=out["slurm"],
                 cancelled=cancelled, jobcomp=_jobcomp(cluster / "jobcomp.log"))
