@@ -16,7 +16,8 @@
 # ($PEDA_SLURM_DIR/jobcomp.log) records every job that ran, for the test to check.
 # The node has this machine's cores and 90% of its memory; the partition's time limit is 24 h,
 # a common site limit, so requests the profile makes are checked against one.
-# Installing needs root and Debian's package mirror; a clear error says which is missing.
+# Needs root, and Debian's package mirror when the packages are missing; a one-line error
+# (exit status 2) says which is missing.
 set -euo pipefail
 
 STATE=${PEDA_SLURM_DIR:-/tmp/peda-slurm}
@@ -36,7 +37,6 @@ have_binaries() {
 
 install_packages() {
   have_binaries && return 0
-  [ "$(id -u)" = 0 ] || die "SLURM is not installed and installing it needs root: run as root, or apt-get install ${PACKAGES[*]}"
   command -v apt-get >/dev/null 2>&1 || die "SLURM is not installed and there is no apt-get (Debian/Ubuntu) to install ${PACKAGES[*]}"
   # The packages' services would start their own munged/slurmd on install; this cluster runs
   # its own daemons, so forbid service starts for the duration of the install.
@@ -101,6 +101,7 @@ EOF
 }
 
 start() {
+  [ "$(id -u)" = 0 ] || die "needs root (it may install ${PACKAGES[*]} and links $ETC_CONF)"
   mkdir -p "$STATE"
   chmod 755 "$STATE"
   install_packages

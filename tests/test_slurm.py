@@ -49,7 +49,7 @@ def _plan(edit=None) -> Plan:
     return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), pw.read_method_rules(REPO), REPO)
 
 
-def _first_attempts(plan, stage, method=None, attempts=(1, 2, 3)):
+def _per_attempt(plan, stage, method=None, attempts=(1, 2, 3)):
     res = plan.resources(stage, method)
     return [(res["mem_mb"](None, a), res["runtime"](None, a)) for a in attempts]
 
@@ -58,11 +58,11 @@ def test_retries_ask_for_more_memory_and_time_within_the_limit():
     plan = _plan()
     mem, runtime = (plan.config["resources"]["train"][k] for k in ("mem_mb", "runtime"))
     cap = plan.config["slurm"]["max_runtime"]
-    assert _first_attempts(plan, "train", "bc_p") == [
+    assert _per_attempt(plan, "train", "bc_p") == [
         (mem, runtime), (2 * mem, min(2 * runtime, cap)), (3 * mem, min(3 * runtime, cap))]
     # a stage asking for more than the limit gets the limit, on every attempt
     long = _plan(lambda c: c["resources"].update(collect={"mem_mb": 100, "runtime": 99999}))
-    assert [t for _, t in _first_attempts(long, "collect")] == [cap] * 3
+    assert [t for _, t in _per_attempt(long, "collect")] == [cap] * 3
 
 
 def test_gpu_account_and_partition_only_where_the_config_asks():
@@ -140,6 +140,7 @@ def cluster():
     env = dict(os.environ, PEDA_SLURM_DIR=str(state),
                PEDA_SLURM_CTLD_PORT=str(_free_port()),
                PEDA_SLURM_SLURMD_PORT=str(_free_port()))
+    old_conf = os.environ.get("SLURM_CONF")
     t0 = time.perf_counter()
     p = subprocess.run(["bash", str(SCRIPT), "start"], env=env, capture_output=True,
                        text=True, timeout=600)
@@ -147,14 +148,15 @@ def cluster():
     try:
         if p.returncode != 0:
             pytest.fail(f"the SLURM cluster did not come up: {p.stderr.strip()}", False)
-        old = os.environ.get("SLURM_CONF")
-        os.environ["SLURM_CONF"] = str(state / "slurm.conf")
         print(f"\nSLURM cluster up in {seconds:.0f} s: {p.stdout.splitlines()[0]}")
+        os.environ["SLURM_CONF"] = str(state / "slurm.conf")    # for squeue/scancel here
         yield state
     finally:
         subprocess.run(["bash", str(SCRIPT), "stop"], env=env, timeout=120)
-        if "old" in locals():
-            os.environ.pop("SLURM_CONF") if old is None else os.environ.update(SLURM_CONF=old)
+        if old_conf is None:
+            os.environ.pop("SLURM_CONF", None)
+        else:
+            os.environ["SLURM_CONF"] = old_conf
 
 
 @pytest.fixture(scope="module")
