@@ -65,3 +65,4 @@ threads:
 
 resources:
   default: {mem_mb: 2000, runtime: 30}
+  train_behavior: {mem_mb: 4000, runtime: 1440}   # hours per environment; resumes from work_dir
