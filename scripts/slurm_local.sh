@@ -70,7 +70,6 @@ SlurmdPort=$SLURMD_PORT
 SlurmUser=$user
 SlurmdUser=$user
 AuthType=auth/munge
-CredType=cred/munge
 AuthInfo=socket=$STATE/munge/munge.socket
 StateSaveLocation=$STATE/ctld
 SlurmdSpoolDir=$STATE/slurmd
@@ -85,7 +84,6 @@ AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/filetxt
 JobCompLoc=$STATE/jobcomp.log
 MpiDefault=none
-SwitchType=switch/none
 SchedulerType=sched/backfill
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
