@@ -46,3 +46,11 @@ rule all:
         PLOTS,
         DATASET_STATS,
     default_target: True
+
+
+# Targets only (no work of their own): under a cluster executor they run on the submitting
+# machine rather than wait in the queue (profiles/slurm); the report's light rules are
+# declared local in report.smk.
+localrules:
+    all,
+    train_behavior,
