@@ -46,7 +46,7 @@ def _plan(edit=None) -> Plan:
     cfg = yaml.safe_load((REPO / "config/paper.yaml").read_text())
     if edit:
         edit(cfg)
-    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), pw.read_method_rules(REPO), REPO)
+    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO)
 
 
 def _per_attempt(plan, stage, method=None, attempts=(1, 2, 3)):
