@@ -108,7 +108,8 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p,
+        method_env_params.morvs_p]
     outs:
     - results/models/morvs_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_morvs_p:
@@ -131,7 +132,8 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs,
+        method_env_params.morvs]
     outs:
     - results/models/morvs/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_morvs:
@@ -154,7 +156,8 @@ stages:
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p,
+        method_env_params.bc_p]
     outs:
     - results/models/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_bc_p:
@@ -177,7 +180,7 @@ stages:
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc, method_env_params.bc]
     outs:
     - results/models/bc/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_bc:

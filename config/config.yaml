@@ -40,7 +40,19 @@ method_params:
   bc: {steps: 1000}             # BUDGET
   cql_p: {steps: 500}           # BUDGET (the first 250 fit the data actions, docs/methods.md)
   cql: {steps: 500}             # BUDGET
-method_env_params: {}
+# Where episodes end on a fall (Hopper, Hopper-3obj, Walker2d) the return-conditioned MLPs
+# need ten times the steps: the budget study (`peda budget-study --config
+# config/budget.yaml`, docs/budget/budget.md) has MORvS(P) on MO-Hopper-v2 expert at 20 % of B
+# after 1,000 steps, 65 % after 3,000 and 89 % after 10,000 (2 seeds; 30,000: 81 %), BC(P)
+# 47 / 71 / 83 / 82 %. The unconditioned twins get their (P) twin's budget (same networks).
+method_env_params:
+  morvs_p: &fall_budget         # BUDGET
+    MO-Hopper-v2: {steps: 10000}
+    MO-Hopper-v3: {steps: 10000}
+    MO-Walker2d-v2: {steps: 10000}
+  morvs: *fall_budget
+  bc_p: *fall_budget
+  bc: *fall_budget
 
 seeds: [0, 1, 2]
 
