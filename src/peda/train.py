@@ -106,7 +106,10 @@ class Trainer:
         self.cfg = self.spec.make_config(ds.env_id, profile, overrides)
         self.profile = profile
         low, high = env_action_bounds(ds.env_id)
-        self.norm = Normaliser.from_dataset(ds, low, high)
+        # The method's normalisation choices (BaseConfig.state_norm, reward_norm; docs/methods.md
+        # "Normalisation"), recorded in the artifact with the statistics they gave.
+        self.norm = Normaliser.from_dataset(ds, low, high, self.cfg.state_norm,
+                                            self.cfg.reward_norm)
         self.data = TrainData(ds, self.norm, self.device)
 
     # --- the run -----------------------------------------------------------------------

@@ -219,7 +219,6 @@ class Learner:
 
     def __init__(self, cfg: BaseConfig, data, device: torch.device):
         self.cfg, self.data, self.device = cfg, data, torch.device(device)
-        data.use_normalisation(cfg.state_norm, cfg.reward_norm)
         self.nets = self.build().to(self.device)
         self.opts = {}
         #: Updates done so far (drives the warm-up; part of the checkpoint).

@@ -162,33 +162,7 @@ class TrainData:
     the 500-step cut is not a terminal for bootstrapping).
     """
 
-    #: The choices a trainer-made normaliser stands for (``Normaliser.from_dataset``'s).
-    DEFAULT_CHOICE = (STATE_NORMS[0], REWARD_NORMS[0])
-
     def __init__(self, ds, norm: Normaliser, device="cpu"):
-        self._ds, self._device = ds, device
-        self.norm_choice = self.DEFAULT_CHOICE
-        self._fill(ds, norm, device)
-
-    def use_normalisation(self, state_norm: str, reward_norm: str) -> None:
-        """Renormalise for these choices (``BaseConfig.state_norm``, ``reward_norm``).
-
-        The trainer builds the data's default normalisation; a method config that asks for
-        another one has it applied here, *in place* on the same :class:`Normaliser`, so the
-        artifact the trainer writes records the statistics the networks were trained on.
-        Idempotent; the defaults change nothing.
-        """
-        choice = (state_norm, reward_norm)
-        if choice == self.norm_choice:
-            return
-        new = Normaliser.from_dataset(self._ds, self.norm.act_low, self.norm.act_high,
-                                      state_norm, reward_norm)
-        for name in ("state_mean", "state_std", "reward_min", "reward_max"):
-            setattr(self.norm, name, getattr(new, name))
-        self._fill(self._ds, self.norm, self._device)
-        self.norm_choice = choice
-
-    def _fill(self, ds, norm: Normaliser, device) -> None:
         self.norm = norm
         self.n_steps, self.n_traj = ds.n_steps, ds.n_traj
         self.obs_dim, self.act_dim, self.n_obj = ds.obs_dim, ds.act_dim, ds.n_obj
