@@ -62,7 +62,8 @@ stages:
       src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt_p,
+        method_env_params.modt_p]
     outs:
     - results/models/modt_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_modt_p:
@@ -85,7 +86,8 @@ stages:
       src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt,
+        method_env_params.modt]
     outs:
     - results/models/modt/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_modt:

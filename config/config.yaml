@@ -53,6 +53,13 @@ method_env_params:
   morvs: *fall_budget
   bc_p: *fall_budget
   bc: *fall_budget
+  # MODT(P) expert (`peda budget-study --config config/budget_modt.yaml`,
+  # docs/budget_modt/budget.md, 1 seed): Ant 50 / 70 / 93 % of B after 200 / 500 / 1,000
+  # steps, HalfCheetah 87 / 97 / 98 %; Swimmer already reaches B at 200.
+  modt_p: &modt_budget          # BUDGET
+    MO-Ant-v2: {steps: 1000}
+    MO-HalfCheetah-v2: {steps: 500}
+  modt: *modt_budget
 
 seeds: [0, 1, 2]
 
