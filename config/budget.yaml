@@ -8,7 +8,6 @@ qualities: [expert, amateur]
 methods: [morvs_p, bc_p]
 archs:
   cpu: {}                                        # the methods' default (CPU) profile
-  paper: {hidden: 512, dropout: 0.1, lr: 1.0e-4}  # Appendix E's width, dropout, lr
 ladder: [1000, 3000, 10000, 30000]
 seeds: [0, 1]
 plateau_fraction: 0.95

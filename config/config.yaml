@@ -41,15 +41,18 @@ method_params:
   cql_p: {steps: 500}           # BUDGET (the first 250 fit the data actions, docs/methods.md)
   cql: {steps: 500}             # BUDGET
 # Where episodes end on a fall (Hopper, Hopper-3obj, Walker2d) the return-conditioned MLPs
-# need ten times the steps: the budget study (`peda budget-study --config
-# config/budget.yaml`, docs/budget/budget.md) has MORvS(P) on MO-Hopper-v2 expert at 20 % of B
-# after 1,000 steps, 65 % after 3,000 and 89 % after 10,000 (2 seeds; 30,000: 81 %), BC(P)
-# 47 / 71 / 83 / 82 %. The unconditioned twins get their (P) twin's budget (same networks).
+# need more steps. The budget study (`peda budget-study --config config/budget.yaml`,
+# docs/budget/budget.md, 2 seeds, HV % of B after 1,000 / 3,000 / 10,000 / 30,000 steps):
+# MO-Hopper-v2 expert MORvS(P) 20 / 65 / 89 / 81, BC(P) 47 / 71 / 83 / 82; MO-Hopper-v3
+# expert MORvS(P) 54 / 68 / 78 / 74, BC(P) 33 / 62 / 70 / 58: 10,000. MO-Walker2d-v2
+# expert MORvS(P) 34 / 66 / 58 / 70, BC(P) 34 / 68 / 51 / 44, amateur MORvS(P) 67 / 85 / 65 /
+# 85: 3,000 (longer runs at lr 1e-3 get worse before they get better). The unconditioned
+# twins get their (P) twin's budget (same networks).
 method_env_params:
   morvs_p: &fall_budget         # BUDGET
     MO-Hopper-v2: {steps: 10000}
     MO-Hopper-v3: {steps: 10000}
-    MO-Walker2d-v2: {steps: 10000}
+    MO-Walker2d-v2: {steps: 3000}
   morvs: *fall_budget
   bc_p: *fall_budget
   bc: *fall_budget
