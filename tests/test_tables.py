@@ -245,57 +245,54 @@ def test_latex_compiles_when_tex_is_installed(results, tmp_path):
     assert r.returncode == 0, r.stdout[-2000:]
 
 
-def test_cli_tables(results, tmp_path, capsys):
-    saved = cli.STAGE_MODULES
-    cli.STAGE_MODULES = ["peda.report.cli"]
-    try:
-        out = tmp_path / "t"
-        rc = cli.main(["tables", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
-                       *ENVS, "--methods", *METHODS, "--qualities", "expert", "--dists",
-                       "uniform", "--n-traj", str(N_TRAJ), "--seeds", "0", "1", "2"])
-        assert rc == 0
-        assert {p.name for p in out.iterdir()} >= {"hv_expert_uniform.tex", "tables.tex",
-                                                  "tables.md", "provenance.json"}
-        assert not (out / "hv_amateur_uniform.md").exists()  # quality not selected
-        prov = json.loads((out / "provenance.json").read_text())
-        assert len(prov["inputs"]) == 2 * (1 + 4 * 3) - 1  # one bc_p seed is absent
-        rc = cli.main(["tables", "--eval-dir", str(tmp_path / "none"), "--envs", *ENVS,
-                       "--methods", "modt_p", "--out-dir", str(out)])
-        err = capsys.readouterr().err
-        assert rc == 2 and "no evaluation results under" in err
-    finally:
-        cli.STAGE_MODULES = saved
+@pytest.fixture
+def tables_cli(monkeypatch):
+    """``peda tables`` with only the report's stage module (faster parser)."""
+    monkeypatch.setattr(cli, "STAGE_MODULES", ["peda.report.cli"])
+
+    def run(results, out, *extra):
+        return cli.main(["tables", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
+                         *ENVS, *extra])
+
+    return run
 
 
-def test_missing_seeds_are_named_truthfully(results, tmp_path, capsys):
+FULL_SELECTION = ("--methods", *METHODS, "--qualities", "expert", "--dists", "uniform",
+                  "--n-traj", str(N_TRAJ), "--seeds", "0", "1", "2")
+
+
+def test_cli_tables(results, tmp_path, capsys, tables_cli):
+    out = tmp_path / "t"
+    assert tables_cli(results, out, *FULL_SELECTION) == 0
+    assert {p.name for p in out.iterdir()} >= {"hv_expert_uniform.tex", "tables.tex",
+                                              "tables.md", "provenance.json"}
+    assert not (out / "hv_amateur_uniform.md").exists()  # quality not selected
+    prov = json.loads((out / "provenance.json").read_text())
+    assert len(prov["inputs"]) == 2 * (1 + 4 * 3) - 1  # one bc_p seed is absent
+    rc = tables_cli(tmp_path / "none", out, "--methods", "modt_p")
+    err = capsys.readouterr().err
+    assert rc == 2 and "no evaluation results under" in err
+
+
+def test_missing_seeds_are_named_truthfully(results, tmp_path, capsys, tables_cli):
     """Seed 2 removed everywhere: captions name seeds 0, 1 only, and the command says how
     many files are missing, in one line."""
     for p in results.rglob("seed2.json"):
         p.unlink()
-    saved = cli.STAGE_MODULES
-    cli.STAGE_MODULES = ["peda.report.cli"]
-    try:
-        out = tmp_path / "t"
-        rc = cli.main(["tables", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
-                       *ENVS, "--methods", *METHODS, "--qualities", "expert", "--dists",
-                       "uniform", "--n-traj", str(N_TRAJ), "--seeds", "0", "1", "2"])
-        assert rc == 0
-        err = capsys.readouterr().err.strip().splitlines()
-        n_missing = 2 * 4  # seed 2 of 4 methods x 2 envs (bc_p's absent one among them)
-        assert err == [f"peda tables: warning: {n_missing} of {2 * (1 + 4 * 3)} result files "
-                       f"missing, shown as notes (first: "
-                       f"{results / 'modt_p' / f'MO-Hopper-v2_{N_TRAJ}_expert_uniform' / 'seed2.json'})"]
-        md = (out / "hv_expert_uniform.md").read_text()
-        assert "over seeds 0, 1 (no results for seed 2)," in md
-        assert "seeds 0, 1, 2" not in md
-        rc = cli.main(["tables", "--eval-dir", str(results), "--out-dir", str(out), "--envs",
-                       *ENVS, "--methods", "modt_p", "nope"])
-        assert rc == 2
-        assert capsys.readouterr().err.strip().splitlines() == [
-            f"peda tables: error: unknown method 'nope': not a registered method and no "
-            f"results under {results / 'nope'}"]
-    finally:
-        cli.STAGE_MODULES = saved
+    out = tmp_path / "t"
+    assert tables_cli(results, out, *FULL_SELECTION) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    n_missing = 2 * 4  # seed 2 of 4 methods x 2 envs (bc_p's absent one among them)
+    assert err == [f"peda tables: warning: {n_missing} of {2 * (1 + 4 * 3)} result files "
+                   f"missing, shown as notes (first: "
+                   f"{results / 'modt_p' / f'MO-Hopper-v2_{N_TRAJ}_expert_uniform' / 'seed2.json'})"]
+    md = (out / "hv_expert_uniform.md").read_text()
+    assert "over seeds 0, 1 (no results for seed 2)," in md
+    assert "seeds 0, 1, 2" not in md
+    assert tables_cli(results, out, "--methods", "modt_p", "nope") == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        f"peda tables: error: unknown method 'nope': not a registered method and no "
+        f"results under {results / 'nope'}"]
 
 
 def test_stage_modules_registered():
