@@ -731,8 +731,7 @@ def test_throwaway_method_appears_in_the_tables(smoke_ws):
     finally:
         # Leave the shared workspace as the smoke run made it, so no other test depends on
         # running before this one: the method's files go, the smoke config's tables return.
-        for f in ("src/peda/methods/throwaway.py", "workflow/rules/methods/throwaway.smk"):
-            (smoke_ws / f).unlink(missing_ok=True)
+        (smoke_ws / "src/peda/methods/throwaway.py").unlink(missing_ok=True)
         smk(smoke_ws)
     assert scheduled(smoke_ws) == {}
 
