@@ -19,8 +19,6 @@ docs/methods.md "Budgets" explains how the default config's budgets come from it
 from __future__ import annotations
 
 import argparse
-import hashlib
-import json
 import os
 import sys
 import time
@@ -82,10 +80,6 @@ def run_identity(cfg: dict, env: str, quality: str, method: str, arch: str, seed
     return {"env": env, "quality": quality, "method": method, "arch": arch, "seed": seed,
             "sets": cfg["archs"][arch], "ladder": cfg["ladder"], "data": cfg["data"],
             "eval": cfg["eval"]}
-
-
-def _id_hash(identity: dict) -> str:
-    return hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:16]
 
 
 def run_path(out: Path, env, quality, method, arch, seed) -> Path:
@@ -196,20 +190,17 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
                           profile="default", device="cpu", threads=1, progress=progress,
                           resume=False)
         trainer.run(on_step=on_step)
-    write_json_atomic(path, {"identity": identity, "id": _id_hash(identity), "hv_b": hv_b,
+    write_json_atomic(path, {"identity": identity, "hv_b": hv_b,
                              "rows": rows,
                              "provenance": provenance(inputs={"dataset": data},
                                                       config=identity)})
     return path
 
 
-def _run_if_needed(args) -> tuple[str, bool]:
-    cfg, out, key, progress = args
-    path = run_path(out, *key)
-    if _stored(cfg, out, key) is not None:
-        return str(path), False
-    study_run(cfg, out, *key, progress=progress)
-    return str(path), True
+def _run_job(job) -> Path:
+    """One run of the study (a picklable unit for ``--jobs``)."""
+    cfg, out, key, progress = job
+    return study_run(cfg, out, *key, progress=progress)
 
 
 def _stored(cfg: dict, out: Path, key: tuple) -> dict | None:
@@ -391,17 +382,16 @@ def _cli_study(args) -> int:
         print(f"budget study: {len(runs(cfg)) - len(todo)} runs stored, {len(todo)} to run",
               file=sys.stderr)
         work = [(cfg, out, k, args.progress) for k in todo]
-        if args.jobs == 1:
-            done = map(_run_if_needed, work)
-        else:
-            from concurrent.futures import ProcessPoolExecutor
+        from concurrent.futures import ProcessPoolExecutor
+        from contextlib import nullcontext
 
-            pool = ProcessPoolExecutor(args.jobs)
-            done = pool.map(_run_if_needed, work)
         t0 = time.perf_counter()
-        for i, (path, _) in enumerate(done, 1):
-            print(f"[{i}/{len(todo)}] {path} ({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
-            report(cfg, out)
+        with ProcessPoolExecutor(args.jobs) if args.jobs > 1 else nullcontext() as pool:
+            done = pool.map(_run_job, work) if pool is not None else map(_run_job, work)
+            for i, path in enumerate(done, 1):
+                print(f"[{i}/{len(todo)}] {path} ({time.perf_counter() - t0:.0f} s)",
+                      file=sys.stderr)
+                report(cfg, out)   # the table so far, so a stopped study still has one
     for p in report(cfg, out):
         print(p)
     return 0
