@@ -76,7 +76,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'results/models/modt_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/modt_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/modt_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   train_modt:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method modt --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -100,7 +100,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'results/models/modt/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/modt/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/modt/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   train_morvs_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -124,7 +124,7 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'results/models/morvs_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/morvs_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/morvs_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   train_morvs:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -148,7 +148,7 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'results/models/morvs/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/morvs/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/morvs/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   train_bc_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -172,7 +172,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'results/models/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   train_bc:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -195,7 +195,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'results/models/bc/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/bc/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/bc/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   train_cql_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -218,7 +218,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'results/models/cql_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/cql_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/cql_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   train_cql:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -241,7 +241,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'results/models/cql/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
     - config/config.yaml: [seeds, eval]
-    metrics: ['results/eval/cql/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
+    outs: ['results/eval/cql/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
   evaluate_behavior:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate-behavior --config config/config.yaml --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
@@ -252,8 +252,8 @@ stages:
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5']
     params:
     - config/config.yaml: [behavior.dir, eval]
-    outs: ['results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.npz']
-    metrics: ['results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
+    outs: ['results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.npz',
+      'results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
   tables:
     cmd: peda tables --config config/config.yaml
     deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py,
@@ -381,3 +381,72 @@ stages:
     params:
     - config/config.yaml: [seeds, datasets.n_traj]
     outs: [results/plots]
+metrics: [results/tables/metrics.json]
+plots:
+- results/plots/pareto_MO-Ant-v2_expert_uniform.png
+- results/plots/return_following_MO-Ant-v2_expert_uniform.png
+- results/plots/pareto_MO-Ant-v2_amateur_uniform.png
+- results/plots/return_following_MO-Ant-v2_amateur_uniform.png
+- results/plots/pareto_MO-HalfCheetah-v2_expert_uniform.png
+- results/plots/return_following_MO-HalfCheetah-v2_expert_uniform.png
+- results/plots/pareto_MO-HalfCheetah-v2_amateur_uniform.png
+- results/plots/return_following_MO-HalfCheetah-v2_amateur_uniform.png
+- results/plots/pareto_MO-Hopper-v2_expert_uniform.png
+- results/plots/return_following_MO-Hopper-v2_expert_uniform.png
+- results/plots/pareto_MO-Hopper-v2_amateur_uniform.png
+- results/plots/return_following_MO-Hopper-v2_amateur_uniform.png
+- results/plots/pareto_MO-Hopper-v3_expert_uniform.png
+- results/plots/return_following_MO-Hopper-v3_expert_uniform.png
+- results/plots/pareto_MO-Hopper-v3_amateur_uniform.png
+- results/plots/return_following_MO-Hopper-v3_amateur_uniform.png
+- results/plots/pareto_MO-Swimmer-v2_expert_uniform.png
+- results/plots/return_following_MO-Swimmer-v2_expert_uniform.png
+- results/plots/pareto_MO-Swimmer-v2_amateur_uniform.png
+- results/plots/return_following_MO-Swimmer-v2_amateur_uniform.png
+- results/plots/pareto_MO-Walker2d-v2_expert_uniform.png
+- results/plots/return_following_MO-Walker2d-v2_expert_uniform.png
+- results/plots/pareto_MO-Walker2d-v2_amateur_uniform.png
+- results/plots/return_following_MO-Walker2d-v2_amateur_uniform.png
+- results/dataset_stats/dataset_returns_MO-Ant-v2.png
+- results/dataset_stats/dataset_returns_MO-HalfCheetah-v2.png
+- results/dataset_stats/dataset_returns_MO-Hopper-v2.png
+- results/dataset_stats/dataset_returns_MO-Hopper-v3.png
+- results/dataset_stats/dataset_returns_MO-Swimmer-v2.png
+- results/dataset_stats/dataset_returns_MO-Walker2d-v2.png
+- hv_share_expert_uniform_modt_p: {template: bar_horizontal, title: 'MODT(P): hypervolume, % of B,
+      High-H-Expert', x: MODT(P) mean, y: {results/tables/hv_share_expert_uniform.csv: environment},
+    x_label: '% of B'}
+- hv_share_expert_uniform_modt: {template: bar_horizontal, title: 'MODT: hypervolume, % of B, High-H-Expert',
+    x: MODT mean, y: {results/tables/hv_share_expert_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_expert_uniform_morvs_p: {template: bar_horizontal, title: 'MORvS(P): hypervolume, % of
+      B, High-H-Expert', x: MORvS(P) mean, y: {results/tables/hv_share_expert_uniform.csv: environment},
+    x_label: '% of B'}
+- hv_share_expert_uniform_morvs: {template: bar_horizontal, title: 'MORvS: hypervolume, % of B, High-H-Expert',
+    x: MORvS mean, y: {results/tables/hv_share_expert_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_expert_uniform_bc_p: {template: bar_horizontal, title: 'BC(P): hypervolume, % of B, High-H-Expert',
+    x: BC(P) mean, y: {results/tables/hv_share_expert_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_expert_uniform_bc: {template: bar_horizontal, title: 'BC: hypervolume, % of B, High-H-Expert',
+    x: BC mean, y: {results/tables/hv_share_expert_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_expert_uniform_cql_p: {template: bar_horizontal, title: 'CQL(P): hypervolume, % of B, High-H-Expert',
+    x: CQL(P) mean, y: {results/tables/hv_share_expert_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_expert_uniform_cql: {template: bar_horizontal, title: 'CQL: hypervolume, % of B, High-H-Expert',
+    x: CQL mean, y: {results/tables/hv_share_expert_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_amateur_uniform_modt_p: {template: bar_horizontal, title: 'MODT(P): hypervolume, % of B,
+      High-H-Amateur', x: MODT(P) mean, y: {results/tables/hv_share_amateur_uniform.csv: environment},
+    x_label: '% of B'}
+- hv_share_amateur_uniform_modt: {template: bar_horizontal, title: 'MODT: hypervolume, % of B, High-H-Amateur',
+    x: MODT mean, y: {results/tables/hv_share_amateur_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_amateur_uniform_morvs_p: {template: bar_horizontal, title: 'MORvS(P): hypervolume, % of
+      B, High-H-Amateur', x: MORvS(P) mean, y: {results/tables/hv_share_amateur_uniform.csv: environment},
+    x_label: '% of B'}
+- hv_share_amateur_uniform_morvs: {template: bar_horizontal, title: 'MORvS: hypervolume, % of B, High-H-Amateur',
+    x: MORvS mean, y: {results/tables/hv_share_amateur_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_amateur_uniform_bc_p: {template: bar_horizontal, title: 'BC(P): hypervolume, % of B, High-H-Amateur',
+    x: BC(P) mean, y: {results/tables/hv_share_amateur_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_amateur_uniform_bc: {template: bar_horizontal, title: 'BC: hypervolume, % of B, High-H-Amateur',
+    x: BC mean, y: {results/tables/hv_share_amateur_uniform.csv: environment}, x_label: '% of B'}
+- hv_share_amateur_uniform_cql_p: {template: bar_horizontal, title: 'CQL(P): hypervolume, % of B,
+      High-H-Amateur', x: CQL(P) mean, y: {results/tables/hv_share_amateur_uniform.csv: environment},
+    x_label: '% of B'}
+- hv_share_amateur_uniform_cql: {template: bar_horizontal, title: 'CQL: hypervolume, % of B, High-H-Amateur',
+    x: CQL mean, y: {results/tables/hv_share_amateur_uniform.csv: environment}, x_label: '% of B'}

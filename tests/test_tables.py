@@ -267,6 +267,14 @@ def test_cli_tables(results, tmp_path, capsys, tables_cli):
     assert {p.name for p in out.iterdir()} >= {"hv_expert_uniform.tex", "tables.tex",
                                               "tables.md", "provenance.json"}
     assert not (out / "hv_amateur_uniform.md").exists()  # quality not selected
+    # metrics.json: the .csv means, unscaled, missing cells left out
+    metrics = json.loads((out / "metrics.json").read_text())
+    with open(out / "hv_share_expert_uniform.csv") as f:
+        for row in csv.DictReader(f):
+            for col, value in row.items():
+                if col.endswith(" mean"):
+                    got = metrics["hv_share_expert_uniform"][row["environment"]].get(col[:-5])
+                    assert got == (float(value) if value else None), (row["environment"], col)
     prov = json.loads((out / "provenance.json").read_text())
     assert len(prov["inputs"]) == 2 * (1 + 4 * 3) - 1  # one bc_p seed is absent
     rc = tables_cli(tmp_path / "none", out, "--methods", "modt_p")

@@ -9,6 +9,7 @@ The end-to-end tests are marked ``slow``.
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shlex
@@ -24,6 +25,7 @@ import yaml
 
 from peda import workflow as pw
 from peda.workflow import ConfigError, DatasetId, Plan
+from peda.workflow.dvc import dvc_metrics, dvc_plots
 
 REPO = Path(__file__).resolve().parents[1]
 WORKFLOW_FILES = ("Snakefile", "workflow", "config", "profiles")
@@ -483,8 +485,23 @@ def test_dvc_stages_mirror_the_plan():
     assert "src/peda/methods/bc.py" in do["deps"] and "src/peda/methods/rvs.py" not in do["deps"]
     params = do["params"][0][plan.config_path]
     assert "method_params.bc_p" in params and "method_params.morvs_p" not in params
-    assert stages["evaluate_bc_p"]["metrics"] == [
+    assert stages["evaluate_bc_p"]["outs"] == [
         "results/eval/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}"]
+    # what `dvc metrics/plots show` read lies in the report stages' output directories
+    assert dvc_metrics(plan) == [f"{pw.TABLES}/metrics.json"]
+    plots = dvc_plots(plan)
+    images = [p for p in plots if isinstance(p, str)]
+    assert len(images) == 2 * len(plan.train_datasets()) + len(plan.envs)
+    assert all(p.startswith((pw.PLOTS + "/", pw.DATASET_STATS + "/")) and p.endswith(".png")
+               for p in images)
+    bars = [p for p in plots if isinstance(p, dict)]
+    d = plan.config["datasets"]
+    assert len(bars) == len(d["qualities"]) * len(d["dists"]) * len(plan.method_names)
+
+
+def ran_stages(out: str) -> list[str]:
+    """The stages a `dvc repro` (or its `--dry` preview) runs, from its output."""
+    return sorted(re.findall(r"^Running stage '([^']+)':", out, re.M))
 
 
 # --- Snakemake, without running jobs ----------------------------------------------------
@@ -749,18 +766,34 @@ def test_dvc_repro_end_to_end(tmp_path):
     run(ws, "git", "init", "-q")
     dvc(ws, "init", "-q")
     dvc(ws, "config", "core.analytics", "false")
-    # A fresh clone: the preview works before anything was made. (A plain `--dry` stops at
-    # the first stage whose input is not made yet, DVC 3.67's run-cache lookup:
-    # treeverse/dvc#9818; `--force` lists every stage, which is what a fresh clone runs.)
-    dry = dvc(ws, "repro", "--dry", "--force").stdout
-    assert "Running stage 'tables'" in dry and "peda train --config" in dry
-    assert "train_bc_p@MO-Swimmer-v2-expert-uniform" in dvc(ws, "status").stdout
-    dvc(ws, "repro")
+    # A fresh clone: the preview lists every job before anything was made.
     plan = Plan.from_file(ws / path, ws)
+    dry = dvc(ws, "repro", "--dry", "--force-downstream").stdout
+    assert ran_stages(dry) == sorted(dvc_jobs(plan)) and "peda train --config" in dry
+    # A plain `--dry` stops at the first stage whose input is not made yet: DVC 3.67 hashes
+    # it for a run-cache lookup (docs/workflow.md "DVC"). Should this start to pass, DVC has
+    # fixed it: drop the note and `--force-downstream` from the docs.
+    plain = dvc(ws, "repro", "--dry", check=False)
+    assert plain.returncode != 0 and "No such file or directory" in plain.stderr, plain.stderr
+    assert "train_bc_p@MO-Swimmer-v2-expert-uniform" in dvc(ws, "status").stdout
+    assert ran_stages(dvc(ws, "repro").stdout) == sorted(dvc_jobs(plan))
     for f in plan.eval_results((".json", ".npz")):
         assert (ws / f).is_file(), f
     assert "BC(P)" in (ws / pw.TABLES / "tables.md").read_text()
     assert (ws / "dvc.lock").is_file()
+    # `dvc metrics show` reads the tables' means, `dvc plots show` every declared plot.
+    metrics = json.loads(dvc(ws, "metrics", "show", "--json").stdout)[""]
+    assert "error" not in json.dumps(metrics), metrics
+    share = metrics["data"][f"{pw.TABLES}/metrics.json"]["data"]["hv_share_expert_uniform"]
+    assert share["Swimmer"]["BC(P)"] > 0
+    shown = json.loads(dvc(ws, "plots", "show", "--json", "-o", str(tmp_path / "p")).stdout)
+    assert "errors" not in shown, shown["errors"]
+    declared = [p if isinstance(p, str) else next(iter(p)) for p in dvc_plots(plan)]
+    assert sorted(shown["data"]) == sorted(declared)
+    for name, rendered in shown["data"].items():
+        assert rendered and rendered[0]["type"] == ("image" if name.endswith(".png") else "vega")
+        if rendered[0]["type"] == "vega":
+            assert rendered[0]["content"]["data"]["values"], name
     run(ws, "git", "add", "-A")
     run(ws, "git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "run")
 
@@ -784,8 +817,15 @@ def test_dvc_repro_end_to_end(tmp_path):
     assert "method_params.bc_p.hidden" in dvc(ws, "params", "diff").stdout
     assert changed() == sorted(f"train_bc_p@{ds.env}-{ds.quality}-{ds.dist}"
                                for ds in plan.train_datasets())
-    dvc(ws, "repro")
+    # The preview names exactly what the run then runs: the edited method's jobs and the
+    # report built on them.
+    dry = ran_stages(dvc(ws, "repro", "--dry", "--force-downstream").stdout)
+    assert dry == sorted(j for j in dvc_jobs(plan) if j.split("@")[0] in
+                         ("train_bc_p", "evaluate_bc_p", "tables", "plots"))
+    assert ran_stages(dvc(ws, "repro").stdout) == dry
     assert changed() == []
+    diff = json.loads(dvc(ws, "metrics", "diff", "--json").stdout)
+    assert any("BC(P)" in key for key in diff[f"{pw.TABLES}/metrics.json"]), diff
     tables = ws / "src/peda/report/tables.py"
     tables.write_text(tables.read_text() + "\n# an edit\n")
     assert changed() == ["plots", "tables"]     # plots draw on the tables' helpers

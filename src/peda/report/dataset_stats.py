@@ -236,6 +236,11 @@ def scatter_data(summaries: list[dict], max_points: int = MAX_SCATTER_POINTS,
     return data
 
 
+def returns_figure_stem(env_id: str) -> str:
+    """The file stem (``.png``/``.pdf``) of an environment's return scatter."""
+    return f"dataset_returns_{env_id}"
+
+
 def plot_returns(env_id: str, panels: dict[str, dict]):
     """The return scatter of one environment (a matplotlib Figure)."""
     import matplotlib
@@ -295,7 +300,7 @@ def write_dataset_stats(datasets: list[str | os.PathLike], out_dir: str | os.Pat
     if plots_dir is not None:
         for env_id, panels in scatter_data(summaries).items():
             fig = plot_returns(env_id, panels)
-            written += _save_figure(fig, Path(plots_dir) / f"dataset_returns_{env_id}")
+            written += _save_figure(fig, Path(plots_dir) / returns_figure_stem(env_id))
             plt.close(fig)
     write_json_atomic(out_dir / "dataset_stats.provenance.json", provenance(
         command, config={"max_scatter_points": MAX_SCATTER_POINTS, "scatter_seed": SCATTER_SEED},

@@ -225,6 +225,12 @@ def save_figure(fig, stem: str | os.PathLike) -> list[Path]:
     return out
 
 
+def figure_stems(env: str, quality: str, dist: str) -> tuple[str, str]:
+    """The file stems (``.png``/``.pdf``) of a dataset's Pareto and return-following figures."""
+    tag = f"{env}_{quality}_{dist}"
+    return f"pareto_{tag}", f"return_following_{tag}"
+
+
 def write_plots(sel: Selection, out_dir: str | os.PathLike,
                 tolerance: float = DEFAULT_TOLERANCE, progress: bool = True) -> list[Path]:
     """Both figures for every environment, quality and distribution of the selection."""
@@ -247,11 +253,11 @@ def write_plots(sel: Selection, out_dir: str | os.PathLike,
         series = [load_series(sel, m, env, q, d) for m in sel.methods]
         b = load_series(sel, BEHAVIOR, env, q, d)
         names = list(get_task(env).objective_names)
-        tag = f"{env}_{q}_{d}"
+        pareto, following = figure_stems(env, q, d)
         fig = pareto_figure(title, [b] + series, b.achieved, tolerance, names)
-        written += save_figure(fig, out / f"pareto_{tag}")
+        written += save_figure(fig, out / pareto)
         fig = return_following_figure(title, series, dataset_range(sel, env, q, d))
-        written += save_figure(fig, out / f"return_following_{tag}")
+        written += save_figure(fig, out / following)
     config = {"eval_dir": str(sel.eval_dir), "envs": sel.envs, "methods": sel.methods,
               "qualities": sel.qualities, "dists": sel.dists, "n_traj": sel.n_traj,
               "seeds": sel.seeds, "tolerance": tolerance}

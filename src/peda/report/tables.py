@@ -23,7 +23,8 @@ of a row (highest hypervolume or share, lowest sparsity, compared at the printed
 precision; B excluded) is bold. A missing result never drops a column: its cell reads
 ``missing`` with a footnote naming the expected file, and a cell computed from fewer seeds
 than selected carries a footnote saying which are missing. The ``.csv`` holds the raw,
-unscaled numbers (mean, se, n per column).
+unscaled numbers (mean, se, n per column), and ``metrics.json`` every table's means (the
+file ``dvc metrics show`` reads, docs/workflow.md "DVC").
 """
 
 from __future__ import annotations
@@ -48,6 +49,10 @@ ENV_ORDER = ENV_IDS
 DIST_ORDER = DISTRIBUTIONS
 BEHAVIOR = "behavior"
 B_COLUMN = "B"
+#: The row header of the per-environment tables.
+ENV_ROW_HEADER = "Environment"
+#: Every table's means in one JSON file next to the tables (:func:`to_metrics`).
+METRICS_JSON = "metrics.json"
 
 
 # --- names and scales ----------------------------------------------------------------------
@@ -349,8 +354,12 @@ def metric_table(sel: Selection, metric: str, quality: str, dist: str) -> Table:
     caption = (f"{what} on the {label} datasets: mean $\\pm$ standard error over "
                f"{_seeds_shown(sel, rows)}, each row divided by its scale; best method in bold. "
                f"(B: behaviour policy, one evaluation.)" + lattice_note(sel, [quality], [dist]))
-    return Table(f"{key}_{quality}_{dist}", f"{what}, {label}", caption, "Environment", cols, rows,
+    return Table(f"{key}_{quality}_{dist}", f"{what}, {label}", caption, ENV_ROW_HEADER, cols, rows,
                  "max" if metric == "hypervolume" else "min")
+
+
+def share_table_name(quality: str, dist: str) -> str:
+    return f"hv_share_{quality}_{dist}"
 
 
 def share_table(sel: Selection, quality: str, dist: str) -> Table:
@@ -366,8 +375,8 @@ def share_table(sel: Selection, quality: str, dist: str) -> Table:
     caption = (f"Hypervolume as a share of the behaviour policy's (B) on the {label} datasets, "
                f"in percent: mean $\\pm$ standard error over {_seeds_shown(sel, rows)}; "
                f"best method in bold." + lattice_note(sel, [quality], [dist]))
-    return Table(f"hv_share_{quality}_{dist}", f"Hypervolume, % of B, {label}", caption,
-                 "Environment", cols, rows, "max", has_b=False, decimals=1)
+    return Table(share_table_name(quality, dist), f"Hypervolume, % of B, {label}", caption,
+                 ENV_ROW_HEADER, cols, rows, "max", has_b=False, decimals=1)
 
 
 def dists_table(sel: Selection) -> Table:
@@ -601,13 +610,30 @@ def _num(x: float) -> str:
     return "" if x is None or (isinstance(x, float) and math.isnan(x)) else repr(float(x))
 
 
+def csv_label_column(row_header: str) -> str:
+    """The ``.csv`` column of the row labels (``environment``)."""
+    return row_header.lower()
+
+
+def csv_mean_column(column: str) -> str:
+    """The ``.csv`` column of a table column's mean (``BC(P) mean``)."""
+    return f"{column} mean"
+
+
+def to_metrics(tables: list[Table]) -> dict:
+    """Every table's means as ``{table: {row: {column: mean}}}``, unscaled as in the ``.csv``
+    (missing cells left out): the file ``dvc metrics show`` / ``dvc metrics diff`` read."""
+    return {t.name: {row.label: {col: c.mean for col, c in row.cells.items() if c.values}
+                     for row in t.rows} for t in tables}
+
+
 def to_csv(table: Table) -> str:
     """Raw (unscaled) numbers: per column its mean, standard error and number of seeds."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    head = [table.row_header.lower(), "scale"]
+    head = [csv_label_column(table.row_header), "scale"]
     for col in table.columns:
-        head += [f"{col} mean", f"{col} se", f"{col} n"]
+        head += [csv_mean_column(col), f"{col} se", f"{col} n"]
     w.writerow(head)
     for row in table.rows:
         line = [row.label, _num(row.scale)]
@@ -629,8 +655,8 @@ def standalone_latex(tables: list[Table]) -> str:
 
 # --- writing -------------------------------------------------------------------------------
 def write_tables(sel: Selection, out_dir: str | os.PathLike) -> list[Path]:
-    """Write every table as .tex/.md/.csv, ``tables.tex``, ``tables.md`` and a provenance
-    record (the result files read, with their sha256); returns the paths written."""
+    """Write every table as .tex/.md/.csv, ``tables.tex``, ``tables.md``, their means as
+    :data:`METRICS_JSON` (:func:`to_metrics`) and a provenance record (the result files read, with their sha256); returns the paths written."""
     from peda.provenance import provenance, write_json_atomic, write_text_atomic
 
     found = [p for p in sel.expected_files() if p.is_file()]
@@ -644,6 +670,7 @@ def write_tables(sel: Selection, out_dir: str | os.PathLike) -> list[Path]:
         for ext, fn in (("tex", to_latex), ("md", to_markdown), ("csv", to_csv)):
             written.append(write_text_atomic(out / f"{t.name}.{ext}", fn(t)))
     written.append(write_text_atomic(out / "tables.tex", standalone_latex(tables)))
+    written.append(write_json_atomic(out / METRICS_JSON, to_metrics(tables)))
     written.append(write_text_atomic(out / "tables.md", "# Results\n\n" + "\n".join(
         to_markdown(t) for t in tables)))
     config = {"eval_dir": str(sel.eval_dir), "envs": sel.envs, "methods": sel.methods,

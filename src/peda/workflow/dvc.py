@@ -52,7 +52,7 @@ def dvc_stages(plan: Plan) -> dict:
         present = [k for k in keys if _present(raw, k)]
         return [{cfg_path: present}] if present else []
 
-    def stage(cmd, deps, matrix=None, params_=(), outs=(), metrics=()):
+    def stage(cmd, deps, matrix=None, params_=(), outs=()):
         st = {}
         if matrix:
             st["matrix"] = matrix
@@ -62,8 +62,6 @@ def dvc_stages(plan: Plan) -> dict:
             st["params"] = list(params_)
         if outs:
             st["outs"] = list(outs)
-        if metrics:
-            st["metrics"] = list(metrics)
         return st
 
     d = plan.config["datasets"]
@@ -111,12 +109,12 @@ def dvc_stages(plan: Plan) -> dict:
         stages[f"evaluate_{m}"] = stage(
             short_command("evaluate", cfg_path, method=m, dataset=NAME),
             plan.sources("evaluate", m) + [models], train_axes, params("seeds", "eval"),
-            metrics=[f"results/eval/{m}/{NAME}"])
+            [f"results/eval/{m}/{NAME}"])
     behavior_eval = "results/eval/behavior/" + NAME
     stages["evaluate_behavior"] = stage(
         short_command("evaluate-behavior", cfg_path, dataset=NAME),
         plan.sources("evaluate_behavior") + beh + [path], train_axes,
-        params("behavior.dir", "eval"), [behavior_eval + ".npz"], [behavior_eval + ".json"])
+        params("behavior.dir", "eval"), [behavior_eval + ".npz", behavior_eval + ".json"])
 
     def literal_name(ds):
         return ds.name.replace(f"_{ds.n_traj}_", "_${datasets.n_traj}_")
@@ -134,6 +132,46 @@ def dvc_stages(plan: Plan) -> dict:
     return stages
 
 
+class _Flow(dict):
+    """A mapping written on one (wrapped) line, to keep the file short."""
+
+
+def dvc_metrics(plan: Plan) -> list[str]:
+    """Top-level ``metrics:``: the tables' means (``dvc metrics show`` / ``diff``). A file in
+    the tables stage's output directory, which only a top-level entry may name."""
+    from peda.report.tables import METRICS_JSON
+
+    return [f"{TABLES}/{METRICS_JSON}"]
+
+
+def dvc_plots(plan: Plan) -> list:
+    """Top-level ``plots:`` (``dvc plots show`` / ``diff``): the figures the plots and dataset
+    statistics stages draw, and per method a bar chart of its hypervolume as a share of B
+    per environment, from the share tables' ``.csv``. Named by the report's own helpers, so
+    the paths are the files the stages write."""
+    from peda.report.dataset_stats import returns_figure_stem
+    from peda.report.plots import figure_stems
+    from peda.report.tables import (ENV_ROW_HEADER, csv_label_column, csv_mean_column,
+                                    dataset_label, display_name, share_table_name)
+
+    images = [f"{PLOTS}/{stem}.png" for ds in plan.train_datasets()
+              for stem in figure_stems(ds.env, ds.quality, ds.dist)]
+    envs = dict.fromkeys(ds.env for ds in plan.all_datasets())
+    images += [f"{DATASET_STATS}/{returns_figure_stem(env)}.png" for env in envs]
+    d = plan.config["datasets"]
+    bars = []
+    for q in d["qualities"]:
+        for dist in d["dists"]:
+            table = f"{TABLES}/{share_table_name(q, dist)}.csv"
+            for m in plan.method_names:
+                bars.append({f"hv_share_{q}_{dist}_{m}": _Flow({
+                    "template": "bar_horizontal",
+                    "title": f"{display_name(m)}: hypervolume, % of B, {dataset_label(q, dist)}",
+                    "x": csv_mean_column(display_name(m)),
+                    "y": {table: csv_label_column(ENV_ROW_HEADER)}, "x_label": "% of B"})})
+    return images + bars
+
+
 def dvc_yaml(plan: Plan) -> str:
     import yaml
 
@@ -141,7 +179,12 @@ def dvc_yaml(plan: Plan) -> str:
         def ignore_aliases(self, data):
             return True   # every stage spelt out, no &id001 anchors
 
+    _Dumper.add_representer(_Flow, lambda d, data: d.represent_mapping(
+        "tag:yaml.org,2002:map", data, flow_style=True))
+
     # Lists of paths in flow style, wrapped: the file stays a few hundred lines.
-    text = yaml.dump({"vars": [plan.config_path], "stages": dvc_stages(plan)}, Dumper=_Dumper,
+    doc = {"vars": [plan.config_path], "stages": dvc_stages(plan),
+           "metrics": dvc_metrics(plan), "plots": dvc_plots(plan)}
+    text = yaml.dump(doc, Dumper=_Dumper,
                      sort_keys=False, width=96, default_flow_style=None)
     return HEADER.format(config=plan.config_path) + text
