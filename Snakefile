@@ -10,6 +10,7 @@ Targets, paths and resolved flags come from src/peda/workflow/, which also gener
 dvc.yaml, so both tools run the same jobs with the same `peda STAGE --config ...` commands.
 
     snakemake --cores 2 --report report.html      # tables, plots and dataset statistics
+    snakemake --cores 2 ablations                 # the paper's ablation tables (not in all)
 """
 
 from snakemake.utils import min_version
@@ -37,6 +38,7 @@ include: "workflow/rules/rtg.smk"
 include: "workflow/rules/train.smk"
 include: "workflow/rules/evaluate.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/ablations.smk"
 
 
 rule all:

@@ -64,6 +64,22 @@ method_env_params:
     MO-HalfCheetah-v2: {steps: 500}
   modt: *modt_budget
 
+# The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/,
+# not part of `all`. Each trains what the main grid lacks, with the main grid's budgets (a
+# 1-dim RTG twin gets its vector-RTG method's method_params / method_env_params); its tables
+# also read High-H next to Med-H / Low-H, and the vector-RTG methods next to their twins.
+ablations:
+  dists:                        # paper Table "wide_narrow": HalfCheetah, amateur data
+    envs: [MO-HalfCheetah-v2]
+    qualities: [amateur]
+    dists: [wide, narrow]
+    methods: [modt_p, morvs_p, bc_p, modt, morvs, bc]
+  rtg_1dim:                     # paper Table "final_rtg_exp": HalfCheetah, High-H expert
+    envs: [MO-HalfCheetah-v2]
+    qualities: [expert]
+    dists: [uniform]
+    methods: [modt_p_1d, morvs_p_1d, modt_1d, morvs_1d]
+
 seeds: [0, 1, 2]
 
 train:

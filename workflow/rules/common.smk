@@ -9,6 +9,7 @@ from pathlib import Path as _Path
 import peda.workflow as pw
 from peda import vocab as _vocab
 from peda.workflow.commands import resolved_args
+from peda.workflow.layout import ablation_dir as _ablation_dir
 
 
 def _config_path():
@@ -53,6 +54,7 @@ DatasetId = pw.DatasetId
 TABLES = pw.TABLES
 PLOTS = pw.PLOTS
 DATASET_STATS = pw.DATASET_STATS
+ABLATION_DIR = _ablation_dir
 
 # Every job runs the `peda` CLI from the environment peda is installed in; this file pins
 # the same software for `--sdm conda`.

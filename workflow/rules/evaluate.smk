@@ -29,5 +29,5 @@ def evaluate_rule(method):
             "--dataset {wildcards.dataset} > {log} 2>&1"
 
 
-for _method in PLAN.method_names:
+for _method in PLAN.all_method_names:   # the ablations' too
     evaluate_rule(_method)

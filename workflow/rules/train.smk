@@ -30,5 +30,5 @@ def train_rule(method):
             "--dataset {wildcards.dataset} > {log} 2>&1"
 
 
-for _method in PLAN.method_names:
+for _method in PLAN.all_method_names:   # the ablations' too
     train_rule(_method)

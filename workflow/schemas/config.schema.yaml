@@ -18,6 +18,27 @@ $defs:
     minimum: 1
   env_id:
     enum: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
+  envs:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/env_id"}
+  qualities:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {enum: [expert, amateur]}
+  dists:
+    description: uniform = High-H, wide = Med-H, narrow = Low-H
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {enum: [uniform, wide, narrow]}
+  methods:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/method_name"}
   method_name:
     type: string
     pattern: "^[a-z][a-z0-9_]*$"
@@ -39,10 +60,7 @@ $defs:
 properties:
   envs:
     description: D4MORL environment ids
-    type: array
-    minItems: 1
-    uniqueItems: true
-    items: {$ref: "#/$defs/env_id"}
+    $ref: "#/$defs/envs"
 
   behavior:
     type: object
@@ -74,17 +92,8 @@ properties:
     required: [n_traj, qualities, dists, seed]
     properties:
       n_traj: {description: trajectories per dataset (paper 50000), $ref: "#/$defs/count"}
-      qualities:
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items: {enum: [expert, amateur]}
-      dists:
-        description: uniform = High-H, wide = Med-H, narrow = Low-H
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items: {enum: [uniform, wide, narrow]}
+      qualities: {$ref: "#/$defs/qualities"}
+      dists: {$ref: "#/$defs/dists"}
       variants:
         description: MODULI variants made from every dataset (data + statistics only)
         type: array
@@ -115,10 +124,26 @@ properties:
     description: >-
       the methods to train and report, by path name: each is registered by a module in
       src/peda/methods (peda.methods.register)
-    type: array
-    minItems: 1
-    uniqueItems: true
-    items: {$ref: "#/$defs/method_name"}
+    $ref: "#/$defs/methods"
+
+  ablations:
+    description: >-
+      the paper's ablation tables, {name: selection}: the explicit target `snakemake
+      ablations` trains and evaluates what the main grid lacks and writes
+      results/ablations/{name}/ (docs/workflow.md "Ablations"); never part of `all`. The
+      tables also read High-H next to Med-H / Low-H and a 1-dim RTG twin's vector-RTG method.
+    type: object
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [envs, qualities, dists, methods]
+      properties:
+        envs: {$ref: "#/$defs/envs"}
+        qualities: {$ref: "#/$defs/qualities"}
+        dists: {$ref: "#/$defs/dists"}
+        methods: {$ref: "#/$defs/methods"}
+    default: {}
 
   method_params:
     description: >-

@@ -55,12 +55,16 @@ def _check_config_cmd(args) -> int:
     plan = Plan.from_file(args.config)
     for stage in STAGE_SOURCES:
         if stage in METHOD_STAGES:
-            for m in plan.method_names:
+            for m in plan.all_method_names:
                 plan.sources(stage, m)
         elif stage != "train_behavior":
             plan.sources(stage)
     counts = plan.summary()
     total = sum(counts.values())
+    extra = plan.ablation_summary()
+    ablations = (f"; the ablations target ({', '.join(plan.ablation_names)}) adds "
+                 f"{sum(extra.values())} jobs: " + ", ".join(f"{k} {v}" for k, v in extra.items())
+                 if plan.ablation_names else "")
     print(f"{args.config}: valid; {total} jobs: "
-          + ", ".join(f"{k} {v}" for k, v in counts.items()))
+          + ", ".join(f"{k} {v}" for k, v in counts.items()) + ablations)
     return 0

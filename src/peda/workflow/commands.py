@@ -29,7 +29,7 @@ SHORT_FORMS = {
                           lambda p, a: p.evaluate_behavior_args(p.dataset(a.dataset,
                                                                           ("train",)))),
     "dataset-stats": ((), lambda p, a: p.dataset_stats_args()),
-    "tables": ((), lambda p, a: p.tables_args()),
+    "tables": (("ablation",), lambda p, a: p.tables_args(_ablation(p, a))),
     "plots": ((), lambda p, a: p.plots_args()),
     "train-behavior": (("env",), lambda p, a: p.train_behavior_args(_env(p, a))),
 }
@@ -41,9 +41,15 @@ EPILOG = ("Workflow form: peda {stage} --config CONFIG{flags} resolves every oth
 def _method(plan, args) -> str:
     from peda.workflow.config import ConfigError
 
-    if args.method not in plan.method_names:
+    if args.method not in plan.all_method_names:
         raise ConfigError(f"method {args.method} is not in the methods of {plan.config_path}")
     return args.method
+
+
+def _ablation(plan, args) -> str | None:
+    if args.ablation is not None:
+        plan.ablation(args.ablation)      # one line naming it, if the config has none such
+    return args.ablation
 
 
 def _env(plan, args) -> str:
@@ -60,7 +66,8 @@ def flags_help(stage: str) -> str:
     names = SHORT_FORMS[stage][0]
     out = ""
     for n in names:
-        out += " [--seeds S ...]" if n == "seeds" else f" --{n} {n.upper()}"
+        out += (" [--seeds S ...]" if n == "seeds" else " [--ablation NAME]"
+                if n == "ablation" else f" --{n} {n.upper()}")
     return out
 
 
@@ -72,6 +79,10 @@ def short_parser(stage: str) -> argparse.ArgumentParser:
         if n == "seeds":
             p.add_argument("--seeds", type=int, nargs="+", default=None,
                            help="training seeds (default: the config's seeds)")
+        elif n == "ablation":
+            p.add_argument("--ablation", default=None, metavar="NAME",
+                           help="the tables of this ablation of the config (its `ablations:` "
+                                "block) instead of the main ones")
         elif n == "dataset":
             p.add_argument("--dataset", required=True, metavar="NAME",
                            help="dataset name, e.g. MO-Hopper-v2_200_expert_uniform")

@@ -103,15 +103,28 @@ def check_semantics(cfg: dict) -> None:
         if m not in METHODS:
             raise ConfigError(f"config key methods[{i}]: {m!r} is not a registered method "
                               f"(known: {known}; a method is a module in src/peda/methods)")
+    for name, ablation in cfg.get("ablations", {}).items():
+        for i, m in enumerate(ablation["methods"]):
+            if m not in METHODS:
+                raise ConfigError(f"config key ablations.{name}.methods[{i}]: {m!r} is not a "
+                                  f"registered method (known: {known})")
     for key in ("method_params", "method_env_params"):
         for m in cfg.get(key, {}):
             if m != "default" and m not in METHODS:
                 raise ConfigError(f"config key {key}.{m}: no such method (known: {known})")
-    checked = set(cfg["methods"]) | {m for key in ("method_params", "method_env_params")
-                                     for m in cfg.get(key, {}) if m != "default"}
-    for m in sorted(checked):
+    # Every (method, env) a training job may get: the main grid, the methods a key names
+    # on the main envs, and each ablation's methods (with their vector-RTG twins) on its envs.
+    envs_of: dict[str, set] = {}
+    for m in set(cfg["methods"]) | {m for key in ("method_params", "method_env_params")
+                                    for m in cfg.get(key, {}) if m != "default"}:
+        envs_of.setdefault(m, set()).update(cfg["envs"])
+    for ablation in cfg.get("ablations", {}).values():
+        for m in ablation["methods"]:
+            for name in filter(None, (m, vector_rtg_base(m))):
+                envs_of.setdefault(name, set()).update(ablation["envs"])
+    for m in sorted(envs_of):
         spec = get_method(m)
-        for env in cfg["envs"]:
+        for env in sorted(envs_of[m]):
             layers = hyperparameter_layers(cfg, m, env)
             try:
                 spec.make_config(env, cfg["train"]["profile"], resolve_layers(layers))
@@ -127,15 +140,25 @@ def check_semantics(cfg: dict) -> None:
                           "(retrained ensembles are used by pointing behavior.dir at them)")
 
 
+def vector_rtg_base(method: str) -> str | None:
+    """The vector-RTG method of a 1-dim RTG twin (``modt_1d`` -> ``modt``), else None
+    (:func:`peda.report.tables.vector_rtg_method`: the pairing comes from the registry)."""
+    from peda.report.tables import vector_rtg_method
+
+    return vector_rtg_method(method)
+
+
 def hyperparameter_layers(cfg: dict, method: str, env: str) -> list[tuple[str, dict]]:
     """The config entries a training job's hyperparameters come from, weakest first:
     ``method_params.default`` < ``method_params.M`` < ``method_env_params.default.ENV`` <
-    ``method_env_params.M.ENV``."""
+    ``method_env_params.M.ENV``. A 1-dim RTG twin inherits its vector-RTG method's entries
+    (weaker than its own), so the ablation compares the two at the same budget."""
     mp, mep = cfg.get("method_params", {}), cfg.get("method_env_params", {})
+    names = [m for m in (vector_rtg_base(method), method) if m]
     return [("method_params.default", mp.get("default", {})),
-            (f"method_params.{method}", mp.get(method, {})),
+            *[(f"method_params.{m}", mp.get(m, {})) for m in names],
             (f"method_env_params.default.{env}", mep.get("default", {}).get(env, {})),
-            (f"method_env_params.{method}.{env}", mep.get(method, {}).get(env, {}))]
+            *[(f"method_env_params.{m}.{env}", mep.get(m, {}).get(env, {})) for m in names]]
 
 
 def resolve_layers(layers) -> dict:

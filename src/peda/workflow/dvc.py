@@ -12,7 +12,7 @@ the datasets made, which keys the config sets), never when a value does
 from __future__ import annotations
 
 from peda.workflow.commands import short_command
-from peda.workflow.layout import DATASET_STATS, PLOTS, TABLES
+from peda.workflow.layout import DATASET_STATS, PLOTS, TABLES, ablation_dir
 from peda.workflow.plan import Plan
 
 HEADER = ("# Generated from {config} by `peda dvc-yaml --config {config} --out dvc.yaml`.\n"
@@ -131,6 +131,111 @@ def dvc_stages(plan: Plan) -> dict:
                             plan.sources("plots") + evals
                             + [b + x for b in behavior for x in (".json", ".npz")],
                             params_=report, outs=[PLOTS])
+    stages.update(_ablation_stages(plan, stage, params))
+    return stages
+
+
+class FlowMatrix(dict):
+    """A matrix of literal lists, written on one line like the others."""
+
+
+def _blocks(items, axes: int) -> list[list[list]]:
+    """``items`` (tuples of ``axes`` values) as few-ish exact products, each one list of
+    values per axis: merge along each axis in turn the items that agree on the others."""
+    blocks = [[[v] for v in it] for it in dict.fromkeys(items)]
+    for axis in range(axes):
+        merged: dict = {}
+        for b in blocks:
+            key = tuple(tuple(v) for i, v in enumerate(b) if i != axis)
+            merged.setdefault(key, [*b[:axis], [], *b[axis + 1:]])[axis].extend(b[axis])
+        blocks = list(merged.values())
+    return blocks
+
+
+def _ablation_stages(plan: Plan, stage, params) -> dict:
+    """The jobs the ablations add to the main grid (:meth:`Plan.extra_train_jobs`) as
+    matrix stages over literal axes, ``ablation_{name}_{stage}[_{family}]`` after the first
+    ablation that needs a job, and one ``ablation_{name}_tables`` stage per ablation
+    (docs/workflow.md "Ablations")."""
+    from peda.methods import get_method
+    from peda.workflow.config import hyperparameter_layers
+
+    cfg_path = plan.config_path
+    path = "data/d4morl/${item.env}/" + NAME + ".h5"
+    rtg = "results/rtg/" + NAME + ".json"
+    rtg_src = path if plan.config["rtg"]["fit_on"] == "same" else \
+        "data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_expert_${item.dist}.h5"
+    beh = ["${behavior.dir}/${item.env}/ensemble.json", "${behavior.dir}/${item.env}/policies.npz"]
+    jobs = plan.extra_train_jobs()
+    owner = {}                                    # dataset -> the first ablation needing it
+    for (_, ds), ablation in jobs.items():
+        owner.setdefault(ds, ablation)
+        owner.setdefault(plan.rtg_source(ds).base, ablation)
+
+    def matrices(stage_name, items, keys=("env", "quality", "dist")):
+        """``{stage@ablation[_k]: matrix}``: each ablation's items as exact products."""
+        groups: dict = {}
+        for ablation, item in items:
+            groups.setdefault(ablation, []).append(item)
+        return {f"ablation_{a}_{stage_name}" + (f"_{k + 1}" if k else ""):
+                FlowMatrix(zip(keys, b))
+                for a, its in groups.items() for k, b in enumerate(_blocks(its, len(keys)))}
+
+    def dataset_items(datasets):
+        return [(owner[ds], (ds.env, ds.quality, ds.dist)) for ds in datasets]
+
+    stages = {}
+    for st, matrix in matrices("collect", dataset_items(plan.extra_collect_datasets())).items():
+        stages[st] = stage(short_command("collect", cfg_path, dataset=NAME),
+                           plan.sources("collect") + beh, matrix=matrix,
+                           params_=params("behavior.dir", "datasets.seed", "datasets.batch_size"),
+                           outs=[path])
+    extra = dataset_items(plan.extra_train_datasets())
+    for st, matrix in matrices("fit_rtg", extra).items():
+        stages[st] = stage(short_command("fit-rtg", cfg_path, dataset=NAME),
+                           plan.sources("fit_rtg") + [rtg_src], matrix=matrix,
+                           params_=params("rtg"), outs=[rtg])
+    behavior_eval = "results/eval/behavior/" + NAME
+    for st, matrix in matrices("evaluate_behavior", extra).items():
+        stages[st] = stage(short_command("evaluate-behavior", cfg_path, dataset=NAME),
+                           plan.sources("evaluate_behavior") + beh + [path], matrix=matrix,
+                           params_=params("behavior.dir", "eval"), outs=[behavior_eval + ".npz"],
+                           metrics=[behavior_eval + ".json"])
+    # One stage per method family (the same code files) and block, with a method axis:
+    # dvc.yaml stays short; its params are the entries of every method in the block.
+    families: dict = {}
+    for (m, ds), ablation in jobs.items():
+        family = get_method(m).module.rsplit(".", 1)[1]
+        families.setdefault(family, []).append((ablation, (m, ds.env, ds.quality, ds.dist)))
+    models = "results/models/${item.method}/" + NAME
+    for family, items in families.items():
+        for st, matrix in matrices(family, items, ("method", "env", "quality", "dist")).items():
+            methods = matrix["method"]
+            entries = [".".join(where.split(".")[:2]) for m in methods
+                       for where, _ in hyperparameter_layers(plan.config, m, "")]
+            train, evaluate = (st.replace(f"_{family}", f"_{kind}_{family}", 1)
+                               for kind in ("train", "evaluate"))
+            stages[train] = stage(
+                short_command("train", cfg_path, method="${item.method}", dataset=NAME),
+                plan.sources("train", methods[0]) + [path, rtg], matrix=matrix,
+                params_=params("seeds", "train", "threads.train", *dict.fromkeys(entries)),
+                outs=[{models: {"persist": True}}])
+            stages[evaluate] = stage(
+                short_command("evaluate", cfg_path, method="${item.method}", dataset=NAME),
+                plan.sources("evaluate", methods[0]) + [models], matrix=matrix,
+                params_=params("seeds", "eval"), metrics=["results/eval/${item.method}/" + NAME])
+
+    def literal(ds):
+        return ds.name.replace(f"_{ds.n_traj}_", "_${datasets.n_traj}_")
+
+    for ablation in plan.ablation_names:
+        evals = [f"results/eval/{m}/{literal(ds)}" for m, ds in plan.ablation_runs(ablation)]
+        behavior = [f"results/eval/behavior/{literal(ds)}.json"
+                    for ds in plan.ablation_datasets(ablation)]
+        stages[f"ablation_{ablation}_tables"] = stage(
+            short_command("tables", cfg_path, ablation=ablation),
+            plan.sources("tables") + evals + behavior,
+            params_=params("seeds", "datasets.n_traj"), outs=[ablation_dir(ablation)])
     return stages
 
 
@@ -141,6 +246,8 @@ def dvc_yaml(plan: Plan) -> str:
         def ignore_aliases(self, data):
             return True   # every stage spelt out, no &id001 anchors
 
+    _Dumper.add_representer(FlowMatrix, lambda d, data: d.represent_mapping(
+        "tag:yaml.org,2002:map", data, flow_style=True))
     # Lists of paths in flow style, wrapped: the file stays a few hundred lines.
     text = yaml.dump({"vars": [plan.config_path], "stages": dvc_stages(plan)}, Dumper=_Dumper,
                      sort_keys=False, width=96, default_flow_style=None)

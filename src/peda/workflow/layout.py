@@ -15,6 +15,7 @@ MODEL_FILES = ("policy.json", "model.safetensors", "train_log.csv")
 EVAL = "results/eval/{method}/{dataset}/seed{seed}"        # + .json / .npz
 BEHAVIOR_EVAL = "results/eval/behavior/{dataset}"          # + .json / .npz
 TABLES = "results/tables"
+ABLATIONS = "results/ablations"                            # + /{ablation}: its tables
 PLOTS = "results/plots"
 DATASET_STATS = "results/dataset_stats"
 LOGS = "logs"
@@ -69,3 +70,7 @@ def behavior_eval_stem(ds) -> str:
 
 def rtg_path(ds) -> str:
     return RTG.format(dataset=_name(ds))
+
+
+def ablation_dir(name: str) -> str:
+    return f"{ABLATIONS}/{name}"

@@ -20,7 +20,7 @@ from peda.workflow import layout
 from peda.workflow.config import (DEFAULT_CONFIG, ConfigError, check_semantics,
                                   hyperparameter_layers, load_config, repo_root,
                                   resolve_layers)
-from peda.workflow.layout import DATASET_STATS, PLOTS, TABLES, DatasetId
+from peda.workflow.layout import DATASET_STATS, PLOTS, TABLES, DatasetId, ablation_dir
 
 #: The ``src/peda`` files whose code decides each stage's artifacts: they are inputs of
 #: that stage's jobs, so editing one reruns those jobs (and their dependents). cli.py,
@@ -137,15 +137,88 @@ class Plan:
         return [(m, ds) for m in methods for ds in self.train_datasets()]
 
     def dataset(self, name: str, kinds=("train", "collect", "variant")) -> DatasetId:
-        """The dataset called ``name`` if the config makes it (a path's stem is accepted)."""
+        """The dataset called ``name`` if the config makes it (a path's stem is accepted),
+        for the main grid or an ablation."""
         name = Path(str(name)).name.removesuffix(".h5")
         ds = DatasetId.parse(name)
-        pools = {"train": self.train_datasets, "collect": self.collect_datasets,
+        pools = {"train": lambda: self.train_datasets() + self.extra_train_datasets(),
+                 "collect": lambda: self.collect_datasets() + self.extra_collect_datasets(),
                  "variant": self.variant_datasets}
         if not any(ds in pools[k]() for k in kinds):
             raise ConfigError(f"dataset {name} is not made by {self.config_path} "
                               f"(as a {' or '.join(kinds)} dataset)")
         return ds
+
+    # -- ablations (docs/workflow.md "Ablations") ----------------------------------------
+    @property
+    def ablation_names(self) -> list[str]:
+        return list(self.config.get("ablations", {}))
+
+    def ablation(self, name: str) -> dict:
+        """What the tables of ablation ``name`` select: its envs, qualities, dists and
+        methods, plus what they compare with: the main distribution (High-H) next to Med-H /
+        Low-H, and each 1-dim RTG twin's vector-RTG method (paper Appendix F)."""
+        from peda.vocab import MAIN_DISTRIBUTION
+        from peda.workflow.config import vector_rtg_base
+
+        ablations = self.config.get("ablations", {})
+        if name not in ablations:
+            raise ConfigError(f"ablation {name} is not in the ablations of {self.config_path} "
+                              f"(known: {', '.join(ablations) or 'none'})")
+        a = ablations[name]
+        dists = list(a["dists"])
+        if set(dists) - {MAIN_DISTRIBUTION}:
+            dists = list(dict.fromkeys(dists + [MAIN_DISTRIBUTION]))
+        methods = list(dict.fromkeys(a["methods"] + [b for b in map(vector_rtg_base, a["methods"])
+                                                      if b]))
+        return {"envs": list(a["envs"]), "qualities": list(a["qualities"]), "dists": dists,
+                "methods": methods}
+
+    def ablation_datasets(self, name: str) -> list[DatasetId]:
+        s, n_traj = self.ablation(name), self.config["datasets"]["n_traj"]
+        return [DatasetId(env, n_traj, q, d)
+                for env in s["envs"] for q in s["qualities"] for d in s["dists"]]
+
+    def ablation_runs(self, name: str) -> list[tuple[str, DatasetId]]:
+        """Every (method, dataset) the ablation's tables read, the main grid's included."""
+        return [(m, ds) for m in self.ablation(name)["methods"]
+                for ds in self.ablation_datasets(name)]
+
+    def extra_train_jobs(self) -> dict[tuple[str, DatasetId], str]:
+        """The training (and evaluation) jobs the ablations add to the main grid, each once:
+        job -> the first ablation that needs it."""
+        main = set(self.train_jobs())
+        out: dict = {}
+        for name in self.ablation_names:
+            for job in self.ablation_runs(name):
+                if job not in main:
+                    out.setdefault(job, name)
+        return out
+
+    def extra_train_datasets(self) -> list[DatasetId]:
+        """Datasets the ablations train on that the main grid does not (their RTG fit and
+        behaviour evaluation are extra jobs too)."""
+        main = set(self.train_datasets())
+        return list(dict.fromkeys(ds for name in self.ablation_names
+                                  for ds in self.ablation_datasets(name) if ds not in main))
+
+    def extra_collect_datasets(self) -> list[DatasetId]:
+        main = set(self.collect_datasets())
+        out = {d: None for ds in self.extra_train_datasets()
+               for d in (ds, self.rtg_source(ds).base) if d not in main}
+        return list(out)
+
+    @property
+    def all_method_names(self) -> list[str]:
+        """The main grid's methods, then those only the ablations train."""
+        return list(dict.fromkeys(self.method_names + [m for m, _ in self.extra_train_jobs()]))
+
+    def ablation_eval_results(self, name: str, suffixes=(".json",)) -> list[str]:
+        """Everything the ablation's tables read: its runs and the behaviour rows."""
+        out = [f for m, ds in self.ablation_runs(name) for f in self.eval_files(m, ds, suffixes)]
+        out += [self.behavior_eval_stem(ds) + x for ds in self.ablation_datasets(name)
+                for x in suffixes]
+        return out
 
     # -- paths ---------------------------------------------------------------------------
     def behavior_files(self, env: str, directory: str | None = None) -> list[str]:
@@ -305,14 +378,19 @@ class Plan:
         paths = " ".join(_q(ds.path) for ds in self.all_datasets())
         return f"--datasets {paths} --out-dir {DATASET_STATS} --plots-dir {DATASET_STATS}"
 
-    def _selection(self) -> str:
+    def _selection(self, ablation: str | None = None) -> str:
         d = self.config["datasets"]
-        return (f"--envs {' '.join(self.envs)} --methods {' '.join(self.method_names)} "
-                f"--qualities {' '.join(d['qualities'])} --dists {' '.join(d['dists'])} "
+        s = self.ablation(ablation) if ablation else {
+            "envs": self.envs, "methods": self.method_names, "qualities": d["qualities"],
+            "dists": d["dists"]}
+        return (f"--envs {' '.join(s['envs'])} --methods {' '.join(s['methods'])} "
+                f"--qualities {' '.join(s['qualities'])} --dists {' '.join(s['dists'])} "
                 f"--n-traj {d['n_traj']} --seeds {' '.join(map(str, self.seeds))}")
 
-    def tables_args(self) -> str:
-        return f"--eval-dir results/eval --out-dir {TABLES} {self._selection()}"
+    def tables_args(self, ablation: str | None = None) -> str:
+        """The main tables, or with ``ablation`` that ablation's (``results/ablations/NAME``)."""
+        out = ablation_dir(ablation) if ablation else TABLES
+        return f"--eval-dir results/eval --out-dir {out} {self._selection(ablation)}"
 
     def plots_args(self) -> str:
         return f"--eval-dir results/eval --out-dir {PLOTS} {self._selection()}"
@@ -348,4 +426,15 @@ class Plan:
             "evaluate_behavior": len(self.train_datasets()),
             "tables": 1,
             "plots": 1,
+        }
+
+    def ablation_summary(self) -> dict:
+        """Jobs the ``ablations`` target adds to the main grid's, per stage."""
+        return {
+            "collect": len(self.extra_collect_datasets()),
+            "fit_rtg": len(self.extra_train_datasets()),
+            "train": len(self.extra_train_jobs()),
+            "evaluate": len(self.extra_train_jobs()),
+            "evaluate_behavior": len(self.extra_train_datasets()),
+            "ablation_tables": len(self.ablation_names),
         }
