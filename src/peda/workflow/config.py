@@ -114,17 +114,17 @@ def check_semantics(cfg: dict) -> None:
                 raise ConfigError(f"config key {key}.{m}: no such method (known: {known})")
     # Every (method, env) a training job may get: the main grid, the methods a key names
     # on the main envs, and each ablation's methods (with their vector-RTG twins) on its envs.
-    envs_of: dict[str, set] = {}
+    envs_of: dict[str, dict] = {}     # method -> envs, in config order
     for m in set(cfg["methods"]) | {m for key in ("method_params", "method_env_params")
                                     for m in cfg.get(key, {}) if m != "default"}:
-        envs_of.setdefault(m, set()).update(cfg["envs"])
+        envs_of.setdefault(m, {}).update(dict.fromkeys(cfg["envs"]))
     for ablation in cfg.get("ablations", {}).values():
         for m in ablation["methods"]:
             for name in filter(None, (m, vector_rtg_base(m))):
-                envs_of.setdefault(name, set()).update(ablation["envs"])
+                envs_of.setdefault(name, {}).update(dict.fromkeys(ablation["envs"]))
     for m in sorted(envs_of):
         spec = get_method(m)
-        for env in sorted(envs_of[m]):
+        for env in envs_of[m]:
             layers = hyperparameter_layers(cfg, m, env)
             try:
                 spec.make_config(env, cfg["train"]["profile"], resolve_layers(layers))
