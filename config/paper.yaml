@@ -34,6 +34,20 @@ method_params:
   default: {}
 method_env_params: {}
 
+# The paper's ablation tables (`snakemake ablations`, docs/workflow.md "Ablations"): the main
+# grid already has every dist, so only the 1-dim RTG twins train for them.
+ablations:
+  dists:                        # Table "wide_narrow"
+    envs: [MO-HalfCheetah-v2]
+    qualities: [amateur]
+    dists: [wide, narrow]
+    methods: [modt_p, morvs_p, bc_p, modt, morvs, bc]
+  rtg_1dim:                     # Table "final_rtg_exp"
+    envs: [MO-HalfCheetah-v2]
+    qualities: [expert]
+    dists: [uniform]
+    methods: [modt_p_1d, morvs_p_1d, modt_1d, morvs_1d]
+
 seeds: [0, 1, 2]
 
 train:
