@@ -57,7 +57,8 @@ def _ds(quality, dist, env="MO-Swimmer-v2"):
     (lambda c: c["ablations"]["rtg_1dim"].pop("envs"),
      "config ablations.rtg_1dim: 'envs' is a required property"),
     (lambda c: c["ablations"]["dists"].update(envs=["MO-Hoper-v2"]), "ablations.dists.envs[0]"),
-    (lambda c: c["ablations"].update({"Bad-Name": TOY["dists"]}), "config key ablations: 'Bad-Name' does not match"),
+    (lambda c: c["ablations"].update({"Bad-Name": TOY["dists"]}),
+     "config key ablations: 'Bad-Name' does not match"),
     # an ablation's method is checked on the ablation's envs, with the config's values
     (lambda c: c.update(method_env_params={"morvs_p": {"MO-Ant-v2": {"dropout": 2.0}}},
                         ablations={"rtg_1dim": {**TOY["rtg_1dim"], "envs": ["MO-Ant-v2"]}}),
@@ -281,3 +282,16 @@ def test_toy_ablations_end_to_end(tmp_path):
     smk(ws, "ablations", "--report", str(html), "--configfile", path)
     text = html.read_text()
     assert "Ablations" in text and "hv_dists.csv" in text and "hv_rtg_dim.csv" in text
+
+
+def test_dvc_blocks_cover_the_jobs_exactly():
+    import itertools
+
+    from peda.workflow.dvc import _blocks
+
+    items = [("a", 1, "x"), ("a", 2, "x"), ("b", 1, "x"), ("b", 2, "x"), ("a", 1, "y"),
+             ("c", 3, "z"), ("a", 1, "x")]
+    blocks = _blocks(items, 3)
+    covered = [t for b in blocks for t in itertools.product(*b)]
+    assert sorted(covered) == sorted(set(items))          # each job once, nothing else
+    assert [["a", "b"], [1, 2], ["x"]] in blocks            # the product part is one block

@@ -208,13 +208,14 @@ def _ablation_stages(plan: Plan, stage, params) -> dict:
         family = get_method(m).module.rsplit(".", 1)[1]
         families.setdefault(family, []).append((ablation, (m, ds.env, ds.quality, ds.dist)))
     models = "results/models/${item.method}/" + NAME
+    keys = ("method", "env", "quality", "dist")
     for family, items in families.items():
-        for st, matrix in matrices(family, items, ("method", "env", "quality", "dist")).items():
+        trains, evaluates = (matrices(f"{kind}_{family}", items, keys)
+                             for kind in ("train", "evaluate"))
+        for (train, matrix), evaluate in zip(trains.items(), evaluates):
             methods = matrix["method"]
             entries = [".".join(where.split(".")[:2]) for m in methods
                        for where, _ in hyperparameter_layers(plan.config, m, "")]
-            train, evaluate = (st.replace(f"_{family}", f"_{kind}_{family}", 1)
-                               for kind in ("train", "evaluate"))
             stages[train] = stage(
                 short_command("train", cfg_path, method="${item.method}", dataset=NAME),
                 plan.sources("train", methods[0]) + [path, rtg], matrix=matrix,
