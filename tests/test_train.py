@@ -192,6 +192,43 @@ def test_policy_drives_the_real_environment(tmp_path):
         obs, last, *_ = env.step(a)
 
 
+@pytest.mark.parametrize("method", ["morvs_p", "modt_p", "cql_p"])
+def test_weight_average_is_what_the_policy_stores_and_resumes(method, ds, rtg, tmp_path):
+    """``ema``: the artifact holds the exponential moving average of the actor's iterates
+    (decay ``min(ema, (1+t)/(10+t))``), recomputed here from the live weights after every
+    update; a killed and resumed run ends at the same bytes."""
+    from safetensors.torch import load_file
+
+    from peda.methods.base import ema_decay
+
+    N, decay = 24, 0.9
+    o = tiny(method, N, checkpoint_every=5, log_every=4, ema=decay)
+    tr = Trainer(method, ds, rtg, 3, tmp_path / "full", o, progress=False)
+    avg = {}
+
+    def track(step, learner):
+        if not avg:
+            # The average starts at the weights before the first update: the initial
+            # weights, which the same seed rebuilds exactly (off the run's random stream).
+            with torch.random.fork_rng():
+                torch.manual_seed(3)
+                fresh = tr.spec.learner_cls(tr.cfg, learner.data, "cpu")
+            avg.update({k: v.detach().clone() for k, v in fresh.nets["actor"].named_parameters()})
+        d = ema_decay(step - 1, decay)
+        for k, live in learner.nets["actor"].named_parameters():
+            avg[k] = d * avg[k] + (1 - d) * live.detach()
+
+    tr.run(on_step=track)
+    stored = load_file(tmp_path / "full" / "model.safetensors")
+    for k, v in avg.items():
+        torch.testing.assert_close(stored[k], v, rtol=1e-5, atol=1e-6)
+    Trainer(method, ds, rtg, 3, tmp_path / "cut", o, progress=False).run(stop_at=12)
+    Trainer(method, ds, rtg, 3, tmp_path / "cut", o, progress=False).run()
+    assert _weights(tmp_path / "full") == _weights(tmp_path / "cut")
+    Trainer(method, ds, rtg, 3, tmp_path / "plain", tiny(method, N), progress=False).run()
+    assert _weights(tmp_path / "full") != _weights(tmp_path / "plain")
+
+
 # --- several seeds in one process (train_seeds) ---------------------------------------------
 def _tensors(out):
     from safetensors.torch import load_file
@@ -199,13 +236,14 @@ def _tensors(out):
     return load_file(out / "model.safetensors")
 
 
-@pytest.mark.parametrize("method", ["morvs_p", "bc"])
-def test_stacked_seeds_train_like_each_seed_alone(method, ds, rtg, tmp_path):
-    """Seed-stacked training keeps each seed's own initialisation and batch stream: seed k of
-    the stack ends where seed k trained alone ends (up to matmul rounding), not elsewhere."""
+@pytest.mark.parametrize("method,ema", [("morvs_p", 0), ("bc", 0), ("bc_p", 0.9)])
+def test_stacked_seeds_train_like_each_seed_alone(method, ema, ds, rtg, tmp_path):
+    """Seed-stacked training keeps each seed's own initialisation and batch stream (and
+    weight average): seed k of the stack ends where seed k trained alone ends (up to matmul
+    rounding), not elsewhere."""
     from peda.train import train_seeds
 
-    o = tiny(method, 20, dropout="0")
+    o = tiny(method, 20, dropout="0", ema=ema)
     dirs = train_seeds(method, ds, rtg, [4, 5, 6], str(tmp_path / "st" / "seed{seed}"),
                        overrides=o, progress=False, device="cpu")
     assert [d.name for d in dirs] == ["seed4", "seed5", "seed6"]
@@ -226,12 +264,13 @@ def test_stacked_seeds_train_like_each_seed_alone(method, ds, rtg, tmp_path):
         load_policy(tmp_path / "st" / f"seed{s}")  # a loadable artifact
 
 
-@pytest.mark.parametrize("method", ["morvs_p", "bc_p", "modt"])
-def test_train_seeds_is_deterministic_and_resumes_to_the_same_bytes(method, ds, rtg, tmp_path):
+@pytest.mark.parametrize("method,ema", [("morvs_p", 0), ("bc_p", 0), ("modt", 0), ("morvs", 0.9)])
+def test_train_seeds_is_deterministic_and_resumes_to_the_same_bytes(method, ema, ds, rtg,
+                                                                   tmp_path):
     from peda.train import train_seeds
 
     N = 24
-    o = tiny(method, N, checkpoint_every=5, log_every=4, dropout="0.1")
+    o = tiny(method, N, checkpoint_every=5, log_every=4, dropout="0.1", ema=ema)
     kw = dict(overrides=o, progress=False, device="cpu")
     train_seeds(method, ds, rtg, [0, 1], str(tmp_path / "a" / "s{seed}"), **kw)
     train_seeds(method, ds, rtg, [0, 1], str(tmp_path / "b" / "s{seed}"), **kw)

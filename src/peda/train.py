@@ -363,8 +363,9 @@ class StackedLearner:
     def __init__(self, learners: list):
         from torch import nn
 
-        from peda.methods.optim import make_adamw
+        from peda.methods.base import WeightAverage
         from peda.methods.nets import StackedMLP
+        from peda.methods.optim import make_adamw
 
         host = learners[0]
         self.cfg, self.device, self.n = host.cfg, host.device, len(learners)
@@ -374,6 +375,9 @@ class StackedLearner:
         self.host = host
         self.opt, self.optimizer_kind = make_adamw(self.actor.parameters(), self.cfg.lr,
                                                    self.cfg.weight_decay, self.device)
+        # Elementwise, like the optimiser: each seed's average is its own.
+        self.average = (WeightAverage(self.actor.parameters(), self.cfg.ema)
+                        if self.cfg.ema > 0 else None)
         self.step = 0
 
     def sample(self, gens: list) -> dict:
@@ -400,19 +404,31 @@ class StackedLearner:
             for g in grads:
                 g.mul_(coef.view(-1, *([1] * (g.dim() - 1))))
         self.opt.step()
+        if self.average is not None:
+            self.average.update()
         self.step += 1
         return {"loss": losses.detach(), "lr": lr}
+
+    def seed_export(self, s: int) -> dict:
+        """Seed ``s``'s inference weights (its weight average where ``cfg.ema`` is on)."""
+        state = self.average.averaged(self.actor) if self.average is not None else None
+        return self.actor.seed_state(s, state)
 
     def train(self, mode: bool = True) -> None:
         self.actor.train(mode)
 
     def state_dict(self) -> dict:
-        return {"actor": self.actor.state_dict(), "opt": self.opt.state_dict(), "step": self.step}
+        sd = {"actor": self.actor.state_dict(), "opt": self.opt.state_dict(), "step": self.step}
+        if self.average is not None:
+            sd["average"] = self.average.state_dict()
+        return sd
 
     def load_state_dict(self, sd: dict) -> None:
         self.actor.load_state_dict(sd["actor"])
         self.opt.load_state_dict(sd["opt"])
         self.step = int(sd["step"])
+        if self.average is not None:
+            self.average.load_state_dict(sd["average"])
 
 
 def _stack_seed(seeds: list[int]) -> int:
@@ -508,7 +524,7 @@ def _run_stacked(trainers: list, stop_at: int | None) -> bool:
     if step >= cfg.steps:
         sl.train(False)
         for s, (t, log) in enumerate(zip(trainers, logs)):
-            t._export(sl, step, log, tensors=sl.actor.seed_state(s),
+            t._export(sl, step, log, tensors=sl.seed_export(s),
                       extra={"trained_with_seeds": seeds})
         for t in trainers:
             shutil.rmtree(t.out / CHECKPOINT_DIR, ignore_errors=True)

@@ -44,6 +44,11 @@ class BaseConfig:
     warmup_steps: int = 0
     #: Global gradient-norm clip; 0 = off.
     grad_clip: float = 0.0
+    #: Decay of an exponential moving average of the actor's weights; the policy artifact
+    #: stores the average instead of the last iterate. 0 = off (the paper). The decay at
+    #: update t is ``min(ema, (1 + t) / (10 + t))`` (:func:`ema_decay`), so a k-step run's
+    #: average is the same whatever the run's total length.
+    ema: float = 0.0
     #: Whether the preference w is an input (the "(P)" variants). Fixed by the method name.
     use_pref: bool = True
     #: bf16 autocast for the forward pass (weights and optimiser stay float32).
@@ -97,6 +102,8 @@ class BaseConfig:
                 raise ValueError(f"config {name} must be >= 1, got {getattr(self, name)}")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"config dropout must be in [0, 1), got {self.dropout}")
+        if not 0.0 <= self.ema < 1.0:
+            raise ValueError(f"config ema must be in [0, 1), got {self.ema}")
         if self.lr <= 0:
             raise ValueError(f"config lr must be > 0, got {self.lr}")
         for name in ("warmup_steps", "grad_clip", "weight_decay", "checkpoint_every"):
@@ -201,6 +208,47 @@ def warmup_factor(step: int, warmup: int) -> float:
     return 1.0 if warmup <= 0 else min((step + 1) / warmup, 1.0)
 
 
+def ema_decay(step: int, decay: float) -> float:
+    """The averaging weight of update ``step`` (0-based): ``decay``, lowered early in a run
+    so the average is not dominated by the initial weights."""
+    return min(decay, (1 + step) / (10 + step))
+
+
+class WeightAverage:
+    """An exponential moving average of a list of parameters (``BaseConfig.ema``), kept as
+    tensors of the same shapes; ``update`` after every optimiser step."""
+
+    def __init__(self, params, decay: float):
+        self.params = list(params)
+        self.decay = float(decay)
+        self.avg = [p.detach().clone() for p in self.params]
+        self.n = 0
+
+    @torch.no_grad()
+    def update(self) -> None:
+        d = ema_decay(self.n, self.decay)
+        torch._foreach_lerp_(self.avg, [p.detach() for p in self.params], 1.0 - d)
+        self.n += 1
+
+    def state_dict(self) -> dict:
+        return {"avg": [a.clone() for a in self.avg], "n": self.n}
+
+    def load_state_dict(self, sd: dict) -> None:
+        for a, v in zip(self.avg, sd["avg"]):
+            a.copy_(v)
+        self.n = int(sd["n"])
+
+    def averaged(self, module: nn.Module) -> dict:
+        """``module``'s state dict with its averaged parameters in place of the live ones."""
+        live = {id(p): a for p, a in zip(self.params, self.avg)}
+        out = {}
+        named = dict(module.named_parameters())
+        for k, v in module.state_dict().items():
+            p = named.get(k)
+            out[k] = live[id(p)] if p is not None and id(p) in live else v
+        return out
+
+
 # --- learner ---------------------------------------------------------------------------
 class Learner:
     """Owns a method's networks and optimisers during training.
@@ -224,6 +272,9 @@ class Learner:
         #: Updates done so far (drives the warm-up; part of the checkpoint).
         self.step = 0
         self.optimizer_kind = self.build_optimizers()
+        #: The actor's weight average (``cfg.ema > 0``), what :meth:`export` stores.
+        self.average = (WeightAverage(self.nets["actor"].parameters(), cfg.ema)
+                        if cfg.ema > 0 else None)
 
     # subclasses -------------------------------------------------------------------
     def build(self) -> nn.ModuleDict:
@@ -257,26 +308,40 @@ class Learner:
             torch.nn.utils.clip_grad_norm_(self.nets.parameters(), self.cfg.grad_clip,
                                            foreach=True)
         opt.step()
+        self.after_actor_step()
         self.step += 1
         return {"loss": loss.detach(), "lr": lr}
+
+    def after_actor_step(self) -> None:
+        """Called after every optimiser step of the actor (a method with its own
+        :meth:`update` calls it too): updates the weight average."""
+        if self.average is not None:
+            self.average.update()
 
     def train(self, mode: bool = True) -> None:
         self.nets.train(mode)
 
     def state_dict(self) -> dict:
-        return {"nets": self.nets.state_dict(), "step": self.step,
-                "opts": {k: o.state_dict() for k, o in self.opts.items()}}
+        sd = {"nets": self.nets.state_dict(), "step": self.step,
+              "opts": {k: o.state_dict() for k, o in self.opts.items()}}
+        if self.average is not None:
+            sd["average"] = self.average.state_dict()
+        return sd
 
     def load_state_dict(self, sd: dict) -> None:
         self.nets.load_state_dict(sd["nets"])
         for k, o in self.opts.items():
             o.load_state_dict(sd["opts"][k])
         self.step = int(sd["step"])
+        if self.average is not None:
+            self.average.load_state_dict(sd["average"])
 
     def export(self) -> dict:
-        """The inference weights (``model.safetensors``): the actor's state dict."""
-        return {k: v.detach().to("cpu").contiguous().clone()
-                for k, v in self.nets["actor"].state_dict().items()}
+        """The inference weights (``model.safetensors``): the actor's state dict (its
+        weight average where ``cfg.ema`` is on)."""
+        actor = self.nets["actor"]
+        sd = self.average.averaged(actor) if self.average is not None else actor.state_dict()
+        return {k: v.detach().to("cpu").contiguous().clone() for k, v in sd.items()}
 
 
 # --- policy ----------------------------------------------------------------------------

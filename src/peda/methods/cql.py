@@ -196,6 +196,7 @@ class CQLLearner(Learner):
                 q_pi = torch.minimum(q1(b["s"], a_pi), q2(b["s"], a_pi)).float()
                 actor_loss = (alpha * logp_pi - q_pi).mean()
         self._step("actor", actor_loss, list(actor.parameters()))
+        self.after_actor_step()
         alpha_loss = -(n["log_alpha"].value * (logp_pi.detach() + self.target_entropy)).mean()
         self._step("alpha", alpha_loss, [n["log_alpha"].value])
         self.step += 1

@@ -133,11 +133,13 @@ class StackedMLP(nn.Module):
                 x = F.dropout(x, arg, self.training)
         return x
 
-    def seed_state(self, s: int) -> dict:
-        """Seed ``s``'s weights as the state dict of the :func:`mlp` they came from."""
+    def seed_state(self, s: int, state: dict | None = None) -> dict:
+        """Seed ``s``'s weights as the state dict of the :func:`mlp` they came from, read
+        from ``state`` (a state dict of this module, e.g. a weight average) or the live one."""
+        state = self.state_dict() if state is None else state
         out = {}
         for kind, i, arg in self.kinds:
             if kind == "linear":
-                out[f"{i}.weight"] = self.weight[arg][s].detach().t().contiguous().clone()
-                out[f"{i}.bias"] = self.bias[arg][s, 0].detach().clone()
+                out[f"{i}.weight"] = state[f"weight.{arg}"][s].detach().t().contiguous().clone()
+                out[f"{i}.bias"] = state[f"bias.{arg}"][s, 0].detach().clone()
         return out
