@@ -41,21 +41,26 @@ method_params:
   cql_p: {steps: 500}           # BUDGET (the first 250 fit the data actions, docs/methods.md)
   cql: {steps: 500}             # BUDGET
 # Where episodes end on a fall (Hopper, Hopper-3obj, Walker2d) the return-conditioned MLPs
-# need more steps. The budget study (`peda budget-study --config config/budget.yaml`,
-# docs/budget/budget.md, 2 seeds, HV % of B after 1,000 / 3,000 / 10,000 / 30,000 steps):
-# MO-Hopper-v2 expert MORvS(P) 20 / 65 / 89 / 81, BC(P) 47 / 71 / 83 / 82; MO-Hopper-v3
-# expert MORvS(P) 54 / 68 / 78 / 74, BC(P) 33 / 62 / 70 / 58: 10,000. MO-Walker2d-v2
-# expert MORvS(P) 34 / 66 / 58 / 70, BC(P) 34 / 68 / 51 / 44, amateur MORvS(P) 67 / 85 / 65 /
-# 85: 3,000 (longer runs at lr 1e-3 get worse before they get better). The unconditioned
-# twins get their (P) twin's budget (same networks).
+# need more steps, and at the CPU profile's lr 1e-3 the last iterate is noisy: a moving
+# average of the weights (`ema: 0.999`, docs/methods.md "Budgets") steadies it. The budget
+# study (`peda budget-study --config config/budget_arch.yaml`, docs/budget_arch/budget.md,
+# expert, 2 seeds, HV % of B after 1,000 / 3,000 / 10,000 / 30,000 steps, with ema):
+# MORvS(P) MO-Hopper-v2 75 / 83 / 84 / 95, MO-Walker2d-v2 44 / 64 / 76 / 89 -> 30,000;
+# MO-Hopper-v3 72 / 79 / 84 / 79 -> 10,000. BC(P) MO-Hopper-v2 72 / 94 / 88 / 91 and
+# MO-Hopper-v3 54 / 82 / 82 / 79 -> 3,000; MO-Walker2d-v2 46 / 66 / 71 / 71 -> 10,000
+# (each the smallest rung within 95 % of the best; the CPU profile without ema:
+# docs/budget/budget.md). The unconditioned twins get their (P) twin's budget (same networks).
 method_env_params:
-  morvs_p: &fall_budget         # BUDGET
-    MO-Hopper-v2: {steps: 10000}
-    MO-Hopper-v3: {steps: 10000}
-    MO-Walker2d-v2: {steps: 3000}
-  morvs: *fall_budget
-  bc_p: *fall_budget
-  bc: *fall_budget
+  morvs_p: &morvs_budget        # BUDGET
+    MO-Hopper-v2: {steps: 30000, ema: 0.999}
+    MO-Hopper-v3: {steps: 10000, ema: 0.999}
+    MO-Walker2d-v2: {steps: 30000, ema: 0.999}
+  morvs: *morvs_budget
+  bc_p: &bc_budget              # BUDGET
+    MO-Hopper-v2: {steps: 3000, ema: 0.999}
+    MO-Hopper-v3: {steps: 3000, ema: 0.999}
+    MO-Walker2d-v2: {steps: 10000, ema: 0.999}
+  bc: *bc_budget
   # MODT(P) expert (`peda budget-study --config config/budget_modt.yaml`,
   # docs/budget_modt/budget.md, 1 seed): Ant 50 / 70 / 93 % of B after 200 / 500 / 1,000
   # steps, HalfCheetah 87 / 97 / 98 %; Swimmer already reaches B at 200.

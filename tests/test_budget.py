@@ -97,6 +97,19 @@ def test_rerun_reuses_stored_runs_and_reproduces_the_table(toy):
     assert hv_table((out / "budget.md").read_text()) == hv_table(before)
 
 
+def test_a_study_reuses_another_studys_runs_without_copying_them(toy):
+    tmp, _ = toy
+    config = toy_config(tmp, tmp / "behavior", out=str(tmp / "study2"), reuse=[str(tmp / "study")],
+                        qualities=["expert"], seeds=[0], archs={"cpu": {}, "tiny": {"hidden": 8}})
+    p = study(tmp, config)
+    assert "1 runs stored, 1 to run" in p.stderr
+    assert [f.name for f in (tmp / "study2" / "runs" / ENV).glob("*.json")] == \
+        ["expert_morvs_p_tiny_seed0.json"]
+    md = (tmp / "study2" / "budget.md").read_text()
+    assert "| MO-Swimmer-v2 | expert | MORvS(P) | cpu | 1 |" in md
+    assert "| MO-Swimmer-v2 | expert | MORvS(P) | tiny | 1 |" in md
+
+
 def test_a_rung_is_a_run_of_that_many_steps(toy):
     """The snapshot evaluated at rung 3 of a 6-step run is a 3-step run's policy."""
     from peda import budget

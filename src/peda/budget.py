@@ -120,10 +120,12 @@ def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) ->
     identity = {"env": env, "quality": quality, "eval": e,
                 "behavior_dir": cfg["data"]["behavior_dir"]}
     path = out / "behavior" / f"{env}_{quality}.json"
-    if path.is_file():
-        stored = read_json(path, "budget study behaviour result")
-        if stored.get("identity") == identity:
-            return float(stored["hv"])
+    for root in (out, *map(Path, cfg.get("reuse", []))):
+        cached = root / "behavior" / path.name
+        if cached.is_file():
+            stored = read_json(cached, "budget study behaviour result")
+            if stored.get("identity") == identity:
+                return float(stored["hv"])
     ens = load_ensemble(env, root=cfg["data"]["behavior_dir"])
     res = evaluate_behavior(ens, quality, lattice_for(cfg, env), e["episodes"], e["seed"],
                             e["aggregate"], progress=progress)
@@ -204,13 +206,17 @@ def _run_job(job) -> Path:
 
 
 def _stored(cfg: dict, out: Path, key: tuple) -> dict | None:
+    """The stored run of ``key`` with this study's identity: under ``out``, else under one of
+    the config's ``reuse`` directories (another study's ``out``, read, not copied)."""
     from peda.provenance import read_json
 
-    path = run_path(out, *key)
-    if not path.is_file():
-        return None
-    rec = read_json(path, "budget study run")
-    return rec if rec.get("identity") == run_identity(cfg, *key) else None
+    for root in (out, *map(Path, cfg.get("reuse", []))):
+        path = run_path(root, *key)
+        if path.is_file():
+            rec = read_json(path, "budget study run")
+            if rec.get("identity") == run_identity(cfg, *key):
+                return rec
+    return None
 
 
 # --- the report ------------------------------------------------------------------------

@@ -7,6 +7,11 @@ additionalProperties: false
 required: [out, envs, qualities, methods, archs, ladder, seeds, plateau_fraction, data, eval]
 properties:
   out: {type: string, description: "output directory (runs/, budget.csv/md/png)"}
+  reuse:
+    type: array
+    uniqueItems: true
+    items: {type: string}
+    description: "other studies' out directories whose runs (same identity) count as stored"
   envs: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
   qualities:
     type: array
