@@ -411,7 +411,7 @@ def test_conda_env_pins_follow_environment_txt():
     pins = {line.strip() for line in (REPO / "environment.txt").read_text().splitlines()
             if "==" in line and not line.startswith("#")}
     env = (REPO / "workflow/envs/peda.yaml").read_text()
-    tools = {"snakemake", "snakemake-executor-plugin-slurm", "dvc", "pytest"}
+    tools = {"snakemake", "snakemake-executor-plugin-slurm", "dvc", "pytest", "pytest-xdist"}
     missing = [p for p in pins if p.split("==")[0] not in tools and p not in env]
     assert not missing, f"workflow/envs/peda.yaml lacks {missing}"
 
