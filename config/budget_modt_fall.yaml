@@ -1,0 +1,15 @@
+# The budget study of MODT(P) where a fall ends the episode (the default run's 200 steps
+# leave it far below B there): `peda budget-study --config config/budget_modt_fall.yaml`
+# (docs/methods.md "Budgets"). The datasets are the default run's.
+# Schema: workflow/schemas/budget.schema.yaml.
+out: docs/budget_modt_fall
+envs: [MO-Hopper-v2, MO-Walker2d-v2]
+qualities: [expert]
+methods: [modt_p]
+archs:
+  cpu: {}                                        # the method's default (CPU) profile
+ladder: [1000, 3000]
+seeds: [0]
+plateau_fraction: 0.95
+data: {n_traj: 200, dist: uniform, seed: 0, batch_size: 64, behavior_dir: data/behavior}
+eval: {divisions_2obj: 40, divisions_3obj: 8, episodes: 3, aggregate: median, seed: 0}
