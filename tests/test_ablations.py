@@ -16,7 +16,8 @@ import yaml
 
 from peda import workflow as pw
 from peda.workflow import ConfigError, DatasetId, Plan
-from tests.test_workflow import REPO, dvc_jobs, make_workspace, scheduled, smk, write_config
+from tests.test_workflow import (REPO, dvc_jobs, make_workspace, scheduled, shell_commands, smk,
+                                 write_config)
 
 #: Toy ablations on the smoke config (MO-Swimmer-v2 + MO-Hopper-v3, uniform, morvs_p + bc_p,
 #: seed 0): a Low-H table for BC(P) on the amateur data, a 1-dim RTG table for MORvS(P).
@@ -246,11 +247,8 @@ def test_ablation_tables_job_reads_its_runs(abl_ws):
 
 
 def test_snakemake_and_dvc_run_the_same_ablation_commands(abl_ws):
-    p = smk(abl_ws, "-n", "-p", "all", "ablations", "--configfile", "config/abl.yaml")
-    shell = set()
-    for line in (p.stdout + p.stderr).splitlines():
-        if line.startswith("Shell command: peda "):
-            shell.add(line[len("Shell command: "):].split(" > logs/")[0])
+    shell = shell_commands(smk(abl_ws, "-n", "-p", "all", "ablations", "--configfile",
+                               "config/abl.yaml"))
     plan = Plan.from_file(abl_ws / "config/abl.yaml", abl_ws)
     assert "peda tables --config config/abl.yaml --ablation rtg_1dim" in shell
     assert shell == set(dvc_jobs(plan).values())

@@ -538,12 +538,15 @@ def test_wrong_key_fails_snakemake_at_once(dry_ws):
     assert "Building DAG" not in out
 
 
+def shell_commands(p) -> set[str]:
+    """The ``peda`` commands a ``snakemake -n -p`` run printed, without their log redirect."""
+    return {line[len("Shell command: "):].split(" > logs/")[0]
+            for line in (p.stdout + p.stderr).splitlines()
+            if line.startswith("Shell command: peda ")}
+
+
 def test_snakemake_and_dvc_run_the_same_commands(dry_ws):
-    p = smk(dry_ws, "-n", "-p")
-    shell = set()
-    for line in (p.stdout + p.stderr).splitlines():
-        if line.startswith("Shell command: peda "):
-            shell.add(line[len("Shell command: "):].split(" > logs/")[0])
+    shell = shell_commands(smk(dry_ws, "-n", "-p"))
     plan = Plan.from_file(dry_ws / "config/smoke.yaml", dry_ws)
     assert "peda tables --config config/smoke.yaml" in shell
     assert shell == set(dvc_jobs(plan).values())
