@@ -120,7 +120,7 @@ def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) ->
     identity = {"env": env, "quality": quality, "eval": e,
                 "behavior_dir": cfg["data"]["behavior_dir"]}
     path = out / "behavior" / f"{env}_{quality}.json"
-    for root in (out, *map(Path, cfg.get("reuse", []))):
+    for root in _stored_roots(cfg, out):
         cached = root / "behavior" / path.name
         if cached.is_file():
             stored = read_json(cached, "budget study behaviour result")
@@ -205,12 +205,17 @@ def _run_job(job) -> Path:
     return study_run(cfg, out, *key, progress=progress)
 
 
+def _stored_roots(cfg: dict, out: Path) -> list[Path]:
+    """Where stored results are looked up: ``out``, then the config's ``reuse`` directories
+    (other studies' ``out``, read, not copied)."""
+    return [out, *map(Path, cfg.get("reuse", []))]
+
+
 def _stored(cfg: dict, out: Path, key: tuple) -> dict | None:
-    """The stored run of ``key`` with this study's identity: under ``out``, else under one of
-    the config's ``reuse`` directories (another study's ``out``, read, not copied)."""
+    """The stored run of ``key`` with this study's identity (:func:`_stored_roots`)."""
     from peda.provenance import read_json
 
-    for root in (out, *map(Path, cfg.get("reuse", []))):
+    for root in _stored_roots(cfg, out):
         path = run_path(root, *key)
         if path.is_file():
             rec = read_json(path, "budget study run")
