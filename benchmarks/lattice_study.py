@@ -17,6 +17,14 @@ a policy that is B inside the data's preference region (``Ensemble.region``) and
 it, returns what B returns at the nearest in-region dense point: a method that is right
 inside the data's band and does nothing better outside it (issue 13). Prints a markdown table
 of each HV as a percentage of the same row's dense value.
+
+``--policies`` does the same for trained policy artifacts (the seeds of one method and
+dataset, e.g. a default run's ``results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed*``):
+each candidate lattice is rolled out on its own (as ``peda evaluate`` does; a learned
+policy's falls make every roll-out count), and each seed's HV is printed as a percentage of
+its own dense HV.
+
+    python benchmarks/lattice_study.py --cache /tmp/ls --policies results/models/bc_p/MO-Walker2d-v2_200_expert_uniform/seed*
 """
 
 from __future__ import annotations
@@ -32,7 +40,10 @@ ENVS = ("MO-Ant-v2", "MO-HalfCheetah-v2", "MO-Hopper-v2", "MO-Hopper-v3", "MO-Sw
 DENSE = {2: (100, 5), 3: (12, 3)}
 CANDIDATES = {2: (10, 20, 25, 50, 100), 3: (3, 4, 6, 12)}
 #: Lattices that are not subsets of the dense one, rolled out on their own.
-DIRECT = {2: (), 3: (5, 8)}
+DIRECT = {2: (40,), 3: (5, 8)}
+#: (divisions, episodes) rolled out for ``--policies``: the dense reference first.
+POLICY_LATTICES = {2: ((100, 5), (25, 3), (40, 3), (50, 2), (50, 3), (100, 1)),
+                   3: ((12, 3), (6, 3), (7, 3), (8, 2), (8, 3), (12, 1))}
 
 
 def dense_run(env_id: str, cache: Path, behavior_dir: str) -> dict:
@@ -123,12 +134,47 @@ def table(runs: dict, direct: dict) -> str:
     return "\n".join(lines)
 
 
+def policy_table(policy_dirs: list[str], cache: Path) -> str:
+    """Each seed's HV on every candidate of ``POLICY_LATTICES`` as a % of its dense HV."""
+    import json
+
+    from peda.evaluate import evaluate_seeds, lattice
+    from peda.methods import load_policy
+
+    dirs = [Path(d) for d in sorted(policy_dirs)]
+    n_obj = int(load_policy(dirs[0]).n_obj)
+    tag = f"{dirs[0].parent.parent.name}/{dirs[0].parent.name}"
+    hv = {}
+    for div, eps in POLICY_LATTICES[n_obj]:
+        outs = [cache / tag / f"d{div}e{eps}" / f"{d.name}.json" for d in dirs]
+        if not all(o.is_file() for o in outs):
+            t0 = time.process_time()
+            evaluate_seeds(dirs, outs, divisions=div, episodes=eps, progress=False)
+            print(f"{tag}: {div} x {eps} rolled out in {time.process_time() - t0:.0f} CPU-s",
+                  flush=True)
+        hv[div, eps] = [json.loads(o.read_text())["metrics"]["hypervolume"] for o in outs]
+    dense = hv[POLICY_LATTICES[n_obj][0]]
+    lines = ["| policies | points x episodes | HV % of dense, per seed | mean |",
+             "|---|---|---|---:|"]
+    for (div, eps), rows in hv.items():
+        share = [100 * a / b for a, b in zip(rows, dense)]
+        points = len(lattice(n_obj, div))
+        lines.append(f"| {tag} | {points} x {eps} | {', '.join(f'{x:.1f}' for x in share)} | "
+                     f"{np.mean(share):.1f} |")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--envs", nargs="+", default=list(ENVS))
     p.add_argument("--cache", default="/tmp/lattice_study")
     p.add_argument("--behavior-dir", default="data/behavior")
+    p.add_argument("--policies", nargs="+", help="trained policy artifact directories (the "
+                   "seeds of one method and dataset): study them instead of B")
     a = p.parse_args(argv)
+    if a.policies:
+        print(policy_table(a.policies, Path(a.cache)))
+        return 0
     runs = {}
     for env_id in a.envs:
         runs[env_id] = dense_run(env_id, Path(a.cache), a.behavior_dir)

@@ -94,11 +94,13 @@ train:
   gpu: false
 
 eval:
-  # BUDGET (paper 500 / 24: 501 / 325 points, 5 episodes). B's HV on 26 x 3 / 28 x 3 is
-  # within 1.4 % / 2.4 % of the dense 101 x 5 / 91 x 3 lattice, all six envs (docs/benchmarks.md
-  # "Evaluation lattice"); 3 episodes: one fall does not move a point's median.
-  divisions_2obj: 25            # 26 points
-  divisions_3obj: 6             # 28 points
+  # BUDGET (paper 500 / 24: 501 / 325 points, 5 episodes). On 41 x 3 / 45 x 3, B's HV is
+  # within 0.4 % / 1.5 % of the dense 101 x 5 / 91 x 3 lattice (all six envs), and trained
+  # MLPs where a fall ends the episode score 97 % of their dense HV on average (26 x 3 /
+  # 28 x 3: 95 / 92 %, one seed at half): docs/benchmarks.md "Evaluation lattice". It is also
+  # the budget study's lattice. 3 episodes: one fall does not move a point's median.
+  divisions_2obj: 40            # 41 points
+  divisions_3obj: 8             # 45 points
   episodes: 3
   aggregate: median
   seed: 0
