@@ -4,6 +4,7 @@
 # (docs/methods.md "Budgets"). The datasets are the default run's.
 # Schema: workflow/schemas/budget.schema.yaml.
 out: docs/budget_walker_long
+reuse: [docs/budget]                  # B's evaluation is config/budget.yaml's
 envs: [MO-Walker2d-v2]
 qualities: [expert]
 methods: [morvs_p, bc_p]
