@@ -138,11 +138,11 @@ def policy_table(policy_dirs: list[str], cache: Path) -> str:
     """Each seed's HV on every candidate of ``POLICY_LATTICES`` as a % of its dense HV."""
     import json
 
+    from peda.envs import get_task
     from peda.evaluate import evaluate_seeds, lattice
-    from peda.methods import load_policy
 
     dirs = [Path(d) for d in sorted(policy_dirs)]
-    n_obj = int(load_policy(dirs[0]).n_obj)
+    n_obj = get_task(json.loads((dirs[0] / "policy.json").read_text())["env_id"]).n_obj
     tag = f"{dirs[0].parent.parent.name}/{dirs[0].parent.name}"
     hv = {}
     for div, eps in POLICY_LATTICES[n_obj]:

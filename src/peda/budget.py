@@ -114,18 +114,16 @@ def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) ->
     """B's hypervolume on the study's lattice (cached in ``OUT/behavior/``)."""
     from peda.behavior.ensemble import load_ensemble
     from peda.evaluate import evaluate_behavior
-    from peda.provenance import read_json, write_json_atomic
+    from peda.provenance import write_json_atomic
 
     e = cfg["eval"]
     identity = {"env": env, "quality": quality, "eval": e,
                 "behavior_dir": cfg["data"]["behavior_dir"]}
     path = out / "behavior" / f"{env}_{quality}.json"
-    for root in _stored_roots(cfg, out):
-        cached = root / "behavior" / path.name
-        if cached.is_file():
-            stored = read_json(cached, "budget study behaviour result")
-            if stored.get("identity") == identity:
-                return float(stored["hv"])
+    stored = _find_stored([root / "behavior" / path.name for root in _stored_roots(cfg, out)],
+                          "budget study behaviour result", identity)
+    if stored is not None:
+        return float(stored["hv"])
     ens = load_ensemble(env, root=cfg["data"]["behavior_dir"])
     res = evaluate_behavior(ens, quality, lattice_for(cfg, env), e["episodes"], e["seed"],
                             e["aggregate"], progress=progress)
@@ -211,17 +209,22 @@ def _stored_roots(cfg: dict, out: Path) -> list[Path]:
     return [out, *map(Path, cfg.get("reuse", []))]
 
 
-def _stored(cfg: dict, out: Path, key: tuple) -> dict | None:
-    """The stored run of ``key`` with this study's identity (:func:`_stored_roots`)."""
+def _find_stored(candidates: list[Path], what: str, identity: dict) -> dict | None:
+    """The first of ``candidates`` that exists and was made with ``identity``."""
     from peda.provenance import read_json
 
-    for root in _stored_roots(cfg, out):
-        path = run_path(root, *key)
+    for path in candidates:
         if path.is_file():
-            rec = read_json(path, "budget study run")
-            if rec.get("identity") == run_identity(cfg, *key):
+            rec = read_json(path, what)
+            if rec.get("identity") == identity:
                 return rec
     return None
+
+
+def _stored(cfg: dict, out: Path, key: tuple) -> dict | None:
+    """The stored run of ``key`` with this study's identity (:func:`_stored_roots`)."""
+    return _find_stored([run_path(root, *key) for root in _stored_roots(cfg, out)],
+                        "budget study run", run_identity(cfg, *key))
 
 
 # --- the report ------------------------------------------------------------------------

@@ -11,7 +11,7 @@ properties:
     type: array
     uniqueItems: true
     items: {type: string}
-    description: "other studies' out directories whose runs (same identity) count as stored"
+    description: "other studies' out directories whose runs and behaviour results (same identity) count as stored"
   envs: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
   qualities:
     type: array
