@@ -42,7 +42,7 @@ CANDIDATES = {2: (10, 20, 25, 50, 100), 3: (3, 4, 6, 12)}
 #: Lattices that are not subsets of the dense one, rolled out on their own.
 DIRECT = {2: (40,), 3: (5, 8)}
 #: (divisions, episodes) rolled out for ``--policies``: the dense reference first.
-POLICY_LATTICES = {2: ((100, 5), (25, 3), (40, 3), (50, 2), (50, 3), (100, 1)),
+POLICY_LATTICES = {2: ((100, 5), (25, 3), (40, 3), (50, 2), (50, 3), (100, 1), (100, 3)),
                    3: ((12, 3), (6, 3), (7, 3), (8, 2), (8, 3), (12, 1))}
 
 

@@ -17,7 +17,8 @@ Prints a markdown table (for docs/benchmarks.md) and, with ``--json``, writes th
 ``--jobs`` instead times whole ``peda`` processes as the workflow runs them, per seed of
 ``--seeds``: training each seed in its own process (``peda train --seed S``, one job per
 seed) against all seeds in one (``peda train --seeds ...``), and evaluating each seed in
-its own process against all seeds in one roll-out (``peda evaluate --policy D0 D1 ...``),
+its own process against all seeds in one roll-out (``peda evaluate --policy D0 D1 ...``,
+with ``--precision bf16`` for the transformers, as the default workflow evaluates them),
 at the default budget (``--set`` as the workflow's ``method_params``). Figures are
 per seed: CPU-seconds of the child processes (robust on a shared machine) and wall
 seconds, process start, imports, data loading and artifact writing included.
@@ -217,6 +218,8 @@ def jobs(args) -> int:
     import tempfile
     from pathlib import Path
 
+    from peda.methods import get_method
+
     if not args.dataset:
         raise SystemExit("--jobs needs --dataset (a real dataset .h5)")
     methods = args.methods or ["morvs_p", "bc_p", "modt_p", "cql_p"]
@@ -245,6 +248,10 @@ def jobs(args) -> int:
                                        str(tmp / "one" / m / "seed{seed}")])
             cpu, wall = cpu / len(seeds), wall / len(seeds)
             dirs = [str(tmp / "one" / m / f"seed{s}") for s in seeds]
+            # The one-process evaluation runs as the default workflow does: the methods
+            # registered with bf16_inference act under bf16 (config eval.bf16_inference).
+            workflow_precision = (["--precision", "bf16"] if get_method(m).bf16_inference
+                                  else [])
             cells = []
             for d, e in lattices:
                 ev = py + ["evaluate", "--divisions", str(d), "--episodes", str(e),
@@ -253,7 +260,7 @@ def jobs(args) -> int:
                       for i, p in enumerate(dirs)]
                 e_cpu = sum(x[0] for x in es) / len(seeds)
                 e_wall = sum(x[1] for x in es) / len(seeds)
-                o_cpu, o_wall = _timed(ev + ["--policy", *dirs, "--out", *[
+                o_cpu, o_wall = _timed(ev + workflow_precision + ["--policy", *dirs, "--out", *[
                     str(tmp / "ev1" / f"{m}_{d}_{e}_{i}.json") for i in range(len(dirs))]])
                 cells.append(f"{e_cpu:.1f} / {e_wall:.1f} -> {o_cpu / len(seeds):.1f} / "
                              f"{o_wall / len(seeds):.1f}")

@@ -101,9 +101,16 @@ eval:
   # the budget study's lattice. 3 episodes: one fall does not move a point's median.
   divisions_2obj: 40            # 41 points
   divisions_3obj: 8             # 45 points
+  # Walker2d's trained walkers fall at scattered preferences more than any other env's: on
+  # 41 x 3 its return-conditioned MLPs (MORvS(P), MORvS, expert and amateur) score 86-94 %
+  # of their dense HV (Hopper's 97-99 %), on 101 x 3, a subset of the dense points, 100-103 %.
+  divisions_by_env: {MO-Walker2d-v2: 100}   # 101 points
   episodes: 3
   aggregate: median
   seed: 0
+  # The transformers act under bf16 autocast: their evaluation jobs take 1.4x less CPU, the
+  # HV of the 24 MODT(P)/MODT jobs stays within the seed spread (docs/benchmarks.md "bf16").
+  bf16_inference: true
 
 threads:
   collect: 1

@@ -478,3 +478,39 @@ def test_seeds_evaluated_together_give_each_seed_its_solo_result(tmp_path, capsy
     assert main(["evaluate", "--policy", *map(str, dirs), "--out", str(together[0]),
                  *common]) == 2
     assert "3 --policy but 1 --out" in capsys.readouterr().err
+
+
+def test_precision_bf16_is_recorded_and_seeds_together_stay_solo(tmp_path, capsys):
+    """``--precision bf16`` runs the transformer's forward pass under bf16 autocast: the
+    result records it, and several seeds rolled out together still give each its solo
+    bytes; ``trained`` keeps a float32-trained artifact in float32."""
+    from peda import results
+    from peda.datasets import load
+    from peda.evaluate import evaluate_seeds
+    from peda.rtg import RTGRegressor
+    from peda.train import train_seeds
+
+    h5 = tmp_path / "MO-Swimmer-v2_4_expert_uniform.h5"
+    _tiny_dataset(h5)
+    ds = load(h5)
+    reg = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Swimmer-v2")
+    dirs = train_seeds("modt_p", ds, reg, [0, 1], str(tmp_path / "m" / "seed{seed}"),
+                       overrides=["steps=2"], device="cpu", threads=1, progress=False)
+    common = ["--divisions", "1", "--episodes", "1", "--no-progress"]
+    outs = {}
+    for precision in ("trained", "bf16"):
+        outs[precision] = [tmp_path / precision / f"seed{s}.json" for s in range(2)]
+        assert main(["evaluate", "--policy", *map(str, dirs), "--out",
+                     *map(str, outs[precision]), "--precision", precision, *common]) == 0
+        for out in outs[precision]:
+            rec = results.load_result(out, arrays=False)[0]
+            assert rec["provenance"]["config"]["bf16"] is (precision == "bf16")
+    alone = tmp_path / "alone" / "seed1.json"
+    assert main(["evaluate", "--policy", str(dirs[1]), "--out", str(alone), "--precision",
+                 "bf16", *common]) == 0
+    assert results.npz_path(alone).read_bytes() == \
+        results.npz_path(outs["bf16"][1]).read_bytes()
+    capsys.readouterr()
+    with pytest.raises(ev.EvaluationError, match="unknown precision 'fp16'"):
+        evaluate_seeds(dirs[:1], [tmp_path / "x.json"], divisions=1, episodes=1,
+                       precision="fp16", progress=False)

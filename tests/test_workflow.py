@@ -203,6 +203,10 @@ def _smoke_cfg():
     (lambda c: c["method_params"].update(bcp={"steps": 1}), "method_params.bcp"),
     (lambda c: c["method_params"]["bc_p"].update(hidden=[64]), "method_params.bc_p.hidden"),
     (lambda c: c.update(methods=["behavior"]), "methods[0]"),
+    (lambda c: c["eval"].update(divisions_by_env={"MO-Walker-v2": 100}),
+     "eval.divisions_by_env"),
+    (lambda c: c["eval"].update(divisions_by_env={"MO-Walker2d-v2": 0}),
+     "eval.divisions_by_env.MO-Walker2d-v2"),
     (lambda c: c["behavior"]["retrain"].update(out="data/behavior"), "behavior.retrain.out"),
 ])
 def test_bad_config_is_one_line_naming_the_key(tmp_path, edit, named):
@@ -304,6 +308,25 @@ def test_set_params_layering_and_divisions():
     assert "--no-resume" in args
     assert plan.divisions("MO-Hopper-v3") == 2 and plan.divisions("MO-Swimmer-v2") == 4
     assert "--divisions 2 " in plan.evaluate_args("bc_p", hop)
+
+
+def test_divisions_by_env_override_one_environment_for_b_and_every_method():
+    plan = _plan(lambda c: c["eval"].update(divisions_by_env={"MO-Swimmer-v2": 10}))
+    swim = next(d for d in plan.train_datasets() if d.env == "MO-Swimmer-v2")
+    hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
+    assert plan.divisions("MO-Swimmer-v2") == 10 and plan.divisions("MO-Hopper-v3") == 2
+    for args in (plan.evaluate_args("bc_p", swim), plan.evaluate_behavior_args(swim)):
+        assert "--divisions 10 " in args
+    assert "--divisions 2 " in plan.evaluate_args("bc_p", hop)
+    assert "--divisions 2 " in plan.evaluate_behavior_args(hop)
+
+
+def test_bf16_inference_reaches_only_the_methods_registered_for_it():
+    hop = _plan().train_datasets()[0]
+    for on in (False, True):
+        plan = _plan(lambda c: c["eval"].update(bf16_inference=on))
+        assert plan.evaluate_args("modt_p", hop).endswith(" --precision bf16") is on
+        assert "--precision" not in plan.evaluate_args("morvs_p", hop)
 
 
 def test_short_commands_resolve_to_the_plans_flags():

@@ -51,6 +51,11 @@ DEFAULT_EPISODES = 5
 _RESET_TAG = 0x5EED
 
 
+#: ``peda evaluate --precision``: the forward pass as the artifact was trained, under bf16
+#: autocast, or float32.
+PRECISIONS = ("trained", "bf16", "fp32")
+
+
 # --- protocol pieces -----------------------------------------------------------------------
 def default_divisions(n_obj: int) -> int:
     """The paper's lattice step for ``n_obj`` objectives (500 for 2, 24 for 3)."""
@@ -366,18 +371,27 @@ class StackedPolicies:
 def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
                    episodes: int = DEFAULT_EPISODES, seed: int = 0, aggregate: str = "median",
                    rtg: str | None = None, device: str = "cpu", progress: bool = True,
-                   config: dict | None = None) -> list[Path]:
+                   config: dict | None = None, precision: str = "trained") -> list[Path]:
     """Evaluate several policy artifacts (the seeds of one method and dataset) in ONE
     lock-step roll-out of ``len(policy_dirs) x points x episodes`` environments and write
     one result per policy (``outs[k]``: ``.json`` and ``.npz``), each the same bytes as
-    evaluating that policy alone (:class:`StackedPolicies`)."""
+    evaluating that policy alone (:class:`StackedPolicies`). ``precision``: the policies'
+    forward pass as trained, or under bf16 autocast / in float32 (:data:`PRECISIONS`)."""
     from peda.methods import load_policy
 
+    if precision not in PRECISIONS:
+        raise EvaluationError(f"unknown precision {precision!r}; expected one of {PRECISIONS}")
     dirs, outs = [Path(d) for d in policy_dirs], [Path(o) for o in outs]
     if not dirs or len(dirs) != len(outs):
         raise EvaluationError(f"{len(dirs)} policies but {len(outs)} output paths")
     metas = [read_json(d / "policy.json", "policy artifact") for d in dirs]
     policies = [load_policy(d, device=device) for d in dirs]
+    if precision != "trained":
+        for d, p in zip(dirs, policies):
+            if not hasattr(p, "bf16"):
+                raise EvaluationError(f"the policy of {d} has no bf16 switch; evaluate it "
+                                      f"with --precision trained")
+            p.bf16 = precision == "bf16"
     prefs = lattice(int(policies[0].n_obj), divisions)
     tgt = [policy_targets(p, d, m, prefs, rtg) for p, d, m in zip(policies, dirs, metas)]
     K, P = len(dirs), prefs.shape[0]
@@ -397,8 +411,9 @@ def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
                   if (d / name).is_file()}
         if rtg_path:
             inputs["rtg"] = rtg_path
-        cfg = config or {"divisions": divisions, "episodes": episodes, "aggregate": aggregate,
-                         "eval_seed": seed, "device": device}
+        cfg = {**(config or {"divisions": divisions, "episodes": episodes,
+                             "aggregate": aggregate, "eval_seed": seed, "device": device}),
+               "bf16": bool(getattr(pol, "bf16", False))}
         written.append(write_result(out, result, method=str(pol.method), dataset=dataset,
                                     seed=train_seed, extra={"policy": str(d), "rtg": rtg_path},
                                     prov=provenance(inputs=inputs, config=cfg)))
@@ -426,7 +441,7 @@ def _cmd_evaluate(args) -> int:
               "aggregate": args.aggregate, "eval_seed": args.seed, "device": args.device}
     for out in evaluate_seeds(policies, outs, args.divisions, args.episodes, args.seed,
                               args.aggregate, args.rtg, args.device, not args.no_progress,
-                              config):
+                              config, args.precision):
         print(out)
     return 0
 
@@ -493,6 +508,9 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
                    help="RTG regressor JSON (default: the one recorded in policy.json)")
     p.add_argument("--device", default="cpu", choices=["cpu", "cuda", "auto"],
                    help="torch device of the policy (results are bit-reproducible on cpu)")
+    p.add_argument("--precision", choices=PRECISIONS, default="trained",
+                   help="the policy's forward pass: as trained (default), under bf16 autocast, "
+                        "or float32 (docs/evaluation.md)")
     _add_protocol_args(p, several=True)
     p.set_defaults(func=_cmd_evaluate)
 

@@ -199,9 +199,23 @@ properties:
     properties:
       divisions_2obj: {description: lattice step 1/N, N+1 points (paper 500), $ref: "#/$defs/count"}
       divisions_3obj: {description: "lattice step 1/N, (N+1)(N+2)/2 points (paper 24: 325)", $ref: "#/$defs/count"}
+      divisions_by_env:
+        description: >-
+          per-environment lattice step 1/N, winning over divisions_2obj / divisions_3obj
+          for that environment (B and every method evaluated on it alike)
+        type: object
+        propertyNames: {$ref: "#/$defs/env_id"}
+        additionalProperties: {$ref: "#/$defs/count"}
+        default: {}
       episodes: {description: episodes per preference (paper 5), $ref: "#/$defs/count"}
       aggregate: {enum: [median, mean], default: median}
       seed: {description: reset seed shared by every evaluation (common random numbers), type: integer, minimum: 0, default: 0}
+      bf16_inference:
+        description: >-
+          the methods registered with bf16_inference=True (the transformers) act under bf16
+          autocast (`peda evaluate --precision bf16`); off: as trained
+        type: boolean
+        default: false
 
   threads:
     description: threads per job of each stage

@@ -188,13 +188,18 @@ class DTPolicy(Policy):
         return pred
 
 
+# bf16_inference: acting is most of a transformer's evaluation job, and its forward pass
+# under bf16 autocast is 2.1-2.5x faster on a CPU with AMX; the hypervolumes stay within
+# the seed-to-seed spread (docs/benchmarks.md "bf16 autocast").
 register("modt_p", "MODT(P)", DTConfig, DTLearner, DTPolicy,
          "decision transformer, w concatenated to every token", use_pref=True,
-         gpu=True)
+         gpu=True, bf16_inference=True)
 register("modt", "MODT", DTConfig, DTLearner, DTPolicy,
          "decision transformer, w only through the weighted RTG", use_pref=False,
-         gpu=True)
+         gpu=True, bf16_inference=True)
 register("modt_p_1d", "MODT(P) 1-dim", DTConfig, DTLearner, DTPolicy,
-         "MODT(P) fed the 1-dim RTG w . g", use_pref=True, scalar_rtg=True, gpu=True)
+         "MODT(P) fed the 1-dim RTG w . g", use_pref=True, scalar_rtg=True, gpu=True,
+         bf16_inference=True)
 register("modt_1d", "MODT 1-dim", DTConfig, DTLearner, DTPolicy,
-         "MODT fed the 1-dim RTG w . g", use_pref=False, scalar_rtg=True, gpu=True)
+         "MODT fed the 1-dim RTG w . g", use_pref=False, scalar_rtg=True, gpu=True,
+         bf16_inference=True)

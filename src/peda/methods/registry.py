@@ -33,6 +33,9 @@ class MethodSpec:
     """One row of the paper's tables: a path name, a display name and the family classes.
 
     ``gpu``: the method asks for a GPU when the workflow config's ``train.gpu`` is on.
+    ``bf16_inference``: its policy acts under bf16 autocast when the workflow config's
+    ``eval.bf16_inference`` is on (``peda evaluate --precision bf16``; docs/evaluation.md
+    "Precision").
     """
 
     name: str
@@ -44,6 +47,7 @@ class MethodSpec:
     description: str = ""
     module: str = ""
     gpu: bool = False
+    bf16_inference: bool = False
 
     def make_config(self, env_id: str, profile: str = "default", overrides=None):
         """The config for ``env_id`` under ``profile`` with the variant's fixed values and
@@ -94,7 +98,8 @@ def _package_imports(module: str, package: str) -> list[str]:
 
 
 def register(name: str, display: str, config_cls: type, learner_cls: type, policy_cls: type,
-             description: str = "", *, gpu: bool = False, **fixed) -> MethodSpec:
+             description: str = "", *, gpu: bool = False, bf16_inference: bool = False,
+             **fixed) -> MethodSpec:
     """Register a method; ``fixed`` are the config values that define this variant.
 
     The policy class loads its artifact's config with ``config_cls``: it is set here
@@ -122,7 +127,7 @@ def register(name: str, display: str, config_cls: type, learner_cls: type, polic
         raise TypeError(f"method {name!r}: fixed values {sorted(unknown)} are not fields of "
                         f"{config_cls.__name__}")
     spec = MethodSpec(name, display, config_cls, learner_cls, policy_cls, dict(fixed),
-                      description, module, bool(gpu))
+                      description, module, bool(gpu), bool(bf16_inference))
     METHODS[name] = spec
     return spec
 

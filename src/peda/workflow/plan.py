@@ -354,7 +354,12 @@ class Plan:
                 f"--threads {self.threads('train')}{resume} --no-progress")
 
     def divisions(self, env: str) -> int:
+        """The lattice step 1/N of ``env``'s evaluations: its ``eval.divisions_by_env`` entry,
+        else the one for its number of objectives."""
         e = self.config["eval"]
+        by_env = e.get("divisions_by_env") or {}
+        if env in by_env:
+            return int(by_env[env])
         return e["divisions_3obj"] if n_obj(env) == 3 else e["divisions_2obj"]
 
     def _protocol(self, env: str) -> str:
@@ -363,11 +368,14 @@ class Plan:
                 f"--aggregate {e['aggregate']} --seed {e['seed']} --no-progress")
 
     def evaluate_args(self, method: str, ds: DatasetId, seeds=None) -> str:
+        from peda.methods import get_method
+
         seeds = list(seeds) if seeds is not None else self.seeds
+        bf16 = self.config["eval"].get("bf16_inference") and get_method(method).bf16_inference
         return (f"--policy {_q(self.model_dir(method, ds, '{seed}'))} "
                 f"--seeds {' '.join(map(str, seeds))} "
                 f"--out {_q(self.eval_stem(method, ds, '{seed}') + '.json')} "
-                f"{self._protocol(ds.env)}")
+                f"{self._protocol(ds.env)}{' --precision bf16' if bf16 else ''}")
 
     def evaluate_behavior_args(self, ds: DatasetId) -> str:
         return (f"--env {ds.env} --quality {ds.quality} --dataset {_q(ds.path)} "
