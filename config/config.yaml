@@ -1,7 +1,8 @@
 # Default workflow config: the whole benchmark at CPU size, for this 2-core machine.
 #   snakemake --profile profiles/default          (or: dvc repro, after `peda dvc-yaml`)
-# Budget target: a fresh run finishes in <= 90 minutes on 2 cores. The budget numbers are
-# marked BUDGET; config/paper.yaml has the paper's scale. Keys: workflow/schemas/config.schema.yaml.
+# Budget target: `snakemake --cores 2 results/tables` takes about an hour on 2 cores (README,
+# "Measured"). The budget numbers are marked BUDGET; config/paper.yaml has the paper's scale.
+# Keys: workflow/schemas/config.schema.yaml.
 
 envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
 
