@@ -514,3 +514,40 @@ def test_precision_bf16_is_recorded_and_seeds_together_stay_solo(tmp_path, capsy
     with pytest.raises(ev.EvaluationError, match="unknown precision 'fp16'"):
         evaluate_seeds(dirs[:1], [tmp_path / "x.json"], divisions=1, episodes=1,
                        precision="fp16", progress=False)
+
+
+@pytest.mark.parametrize("native", [False, True])
+def test_precision_auto_is_bf16_only_where_the_hardware_has_it(tmp_path, monkeypatch,
+                                                              native):
+    """``--precision auto`` acts under bf16 where :func:`native_bf16` says the hardware
+    multiplies bf16 natively and in float32 elsewhere: the same bytes as naming that
+    precision, and the result records which ran."""
+    from peda import results
+    from peda.datasets import load
+    from peda.rtg import RTGRegressor
+    from peda.train import train_seeds
+
+    h5 = tmp_path / "MO-Swimmer-v2_4_expert_uniform.h5"
+    _tiny_dataset(h5)
+    ds = load(h5)
+    reg = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Swimmer-v2")
+    d = train_seeds("modt_p", ds, reg, [0], str(tmp_path / "m" / "seed{seed}"),
+                    overrides=["steps=2"], device="cpu", threads=1, progress=False)[0]
+    monkeypatch.setattr(ev, "native_bf16", lambda device="cpu": native)
+    common = ["--divisions", "1", "--episodes", "1", "--no-progress", "--policy", str(d)]
+    auto, named = tmp_path / "auto.json", tmp_path / "named.json"
+    assert main(["evaluate", "--out", str(auto), "--precision", "auto", *common]) == 0
+    assert main(["evaluate", "--out", str(named), "--precision",
+                 "bf16" if native else "fp32", *common]) == 0
+    assert results.load_result(auto, arrays=False)[0]["provenance"]["config"]["bf16"] is native
+    assert results.npz_path(auto).read_bytes() == results.npz_path(named).read_bytes()
+
+
+def test_native_bf16_reads_the_cpu_capabilities(monkeypatch):
+    import torch
+
+    for amx, avx512_bf16 in ((False, False), (True, False), (False, True)):
+        monkeypatch.setattr(torch.cpu, "_is_amx_tile_supported", lambda v=amx: v)
+        monkeypatch.setattr(torch.cpu, "_is_avx512_bf16_supported", lambda v=avx512_bf16: v)
+        assert ev.native_bf16("cpu") is (amx or avx512_bf16)
+

@@ -208,6 +208,7 @@ def _smoke_cfg():
     (lambda c: c["eval"].update(divisions_by_env={"MO-Walker2d-v2": 0}),
      "eval.divisions_by_env.MO-Walker2d-v2"),
     (lambda c: c["behavior"]["retrain"].update(out="data/behavior"), "behavior.retrain.out"),
+    (lambda c: c["eval"].update(bf16_inference="sometimes"), "eval.bf16_inference"),
 ])
 def test_bad_config_is_one_line_naming_the_key(tmp_path, edit, named):
     cfg = _smoke_cfg()
@@ -323,9 +324,11 @@ def test_divisions_by_env_override_one_environment_for_b_and_every_method():
 
 def test_bf16_inference_reaches_only_the_methods_registered_for_it():
     hop = _plan().train_datasets()[0]
-    for on in (False, True):
-        plan = _plan(lambda c: c["eval"].update(bf16_inference=on))
-        assert plan.evaluate_args("modt_p", hop).endswith(" --precision bf16") is on
+    for setting, flag in ((False, None), (True, " --precision bf16"),
+                          ("auto", " --precision auto")):
+        plan = _plan(lambda c: c["eval"].update(bf16_inference=setting))
+        args = plan.evaluate_args("modt_p", hop)
+        assert args.endswith(flag) if flag else "--precision" not in args
         assert "--precision" not in plan.evaluate_args("morvs_p", hop)
 
 

@@ -52,8 +52,22 @@ _RESET_TAG = 0x5EED
 
 
 #: ``peda evaluate --precision``: the forward pass as the artifact was trained, under bf16
-#: autocast, or float32.
-PRECISIONS = ("trained", "bf16", "fp32")
+#: autocast, in float32, or ``auto``: bf16 where the hardware multiplies bf16 natively
+#: (:func:`native_bf16`), else float32.
+PRECISIONS = ("trained", "bf16", "fp32", "auto")
+
+
+def native_bf16(device: str = "cpu") -> bool:
+    """Does ``device`` multiply bf16 matrices natively? A CUDA device that supports bf16, or
+    a CPU with AMX or AVX512-BF16. Elsewhere (e.g. an AVX2-only CPU) torch emulates bf16 and
+    a transformer's forward pass under autocast is ~9x slower than float32, not ~2x faster
+    (docs/evaluation.md "Precision")."""
+    import torch
+
+    if str(device).startswith("cuda"):
+        return torch.cuda.is_available() and torch.cuda.is_bf16_supported()
+    probes = ("_is_amx_tile_supported", "_is_avx512_bf16_supported")
+    return any(bool(getattr(torch.cpu, name, lambda: False)()) for name in probes)
 
 
 # --- protocol pieces -----------------------------------------------------------------------
@@ -376,7 +390,8 @@ def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
     lock-step roll-out of ``len(policy_dirs) x points x episodes`` environments and write
     one result per policy (``outs[k]``: ``.json`` and ``.npz``), each the same bytes as
     evaluating that policy alone (:class:`StackedPolicies`). ``precision``: the policies'
-    forward pass as trained, or under bf16 autocast / in float32 (:data:`PRECISIONS`)."""
+    forward pass as trained, under bf16 autocast, in float32, or bf16 where the hardware
+    has it (:data:`PRECISIONS`); the result records which ran (``provenance.config.bf16``)."""
     from peda.methods import load_policy
 
     if precision not in PRECISIONS:
@@ -391,7 +406,8 @@ def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
             if not hasattr(p, "bf16"):
                 raise EvaluationError(f"the policy of {d} has no bf16 switch; evaluate it "
                                       f"with --precision trained")
-            p.bf16 = precision == "bf16"
+            p.bf16 = precision == "bf16" or (precision == "auto"
+                                         and native_bf16(getattr(p, "device", device)))
     prefs = lattice(int(policies[0].n_obj), divisions)
     tgt = [policy_targets(p, d, m, prefs, rtg) for p, d, m in zip(policies, dirs, metas)]
     K, P = len(dirs), prefs.shape[0]
@@ -510,7 +526,8 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
                    help="torch device of the policy (results are bit-reproducible on cpu)")
     p.add_argument("--precision", choices=PRECISIONS, default="trained",
                    help="the policy's forward pass: as trained (default), under bf16 autocast, "
-                        "or float32 (docs/evaluation.md)")
+                        "in float32, or auto: bf16 where the hardware multiplies bf16 natively "
+                        "(AMX, AVX512-BF16, CUDA), else float32 (docs/evaluation.md)")
     _add_protocol_args(p, several=True)
     p.set_defaults(func=_cmd_evaluate)
 

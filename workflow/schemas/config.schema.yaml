@@ -213,8 +213,10 @@ properties:
       bf16_inference:
         description: >-
           the methods registered with bf16_inference=True (the transformers) act under bf16
-          autocast (`peda evaluate --precision bf16`); off: as trained
-        type: boolean
+          autocast (true: `peda evaluate --precision bf16`), or under bf16 where the
+          evaluating machine multiplies bf16 natively (AMX, AVX512-BF16, CUDA) and in float32
+          elsewhere ("auto": `--precision auto`); false: as trained
+        enum: [true, false, auto]
         default: false
 
   threads:

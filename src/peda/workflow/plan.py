@@ -371,11 +371,15 @@ class Plan:
         from peda.methods import get_method
 
         seeds = list(seeds) if seeds is not None else self.seeds
-        bf16 = self.config["eval"].get("bf16_inference") and get_method(method).bf16_inference
+        # eval.bf16_inference: true -> bf16, "auto" -> bf16 where the hardware has it.
+        setting = self.config["eval"].get("bf16_inference", False)
+        precision = ""
+        if setting and get_method(method).bf16_inference:
+            precision = " --precision " + ("auto" if setting == "auto" else "bf16")
         return (f"--policy {_q(self.model_dir(method, ds, '{seed}'))} "
                 f"--seeds {' '.join(map(str, seeds))} "
                 f"--out {_q(self.eval_stem(method, ds, '{seed}') + '.json')} "
-                f"{self._protocol(ds.env)}{' --precision bf16' if bf16 else ''}")
+                f"{self._protocol(ds.env)}{precision}")
 
     def evaluate_behavior_args(self, ds: DatasetId) -> str:
         return (f"--env {ds.env} --quality {ds.quality} --dataset {_q(ds.path)} "
