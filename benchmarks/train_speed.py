@@ -18,7 +18,8 @@ Prints a markdown table (for docs/benchmarks.md) and, with ``--json``, writes th
 ``--seeds``: training each seed in its own process (``peda train --seed S``, one job per
 seed) against all seeds in one (``peda train --seeds ...``), and evaluating each seed in
 its own process against all seeds in one roll-out (``peda evaluate --policy D0 D1 ...``,
-with ``--precision bf16`` for the transformers, as the default workflow evaluates them),
+with ``--precision auto`` for the transformers, as the default workflow evaluates them:
+bf16 where the CPU multiplies it natively),
 at the default budget (``--set`` as the workflow's ``method_params``). Figures are
 per seed: CPU-seconds of the child processes (robust on a shared machine) and wall
 seconds, process start, imports, data loading and artifact writing included.
@@ -249,8 +250,9 @@ def jobs(args) -> int:
             cpu, wall = cpu / len(seeds), wall / len(seeds)
             dirs = [str(tmp / "one" / m / f"seed{s}") for s in seeds]
             # The one-process evaluation runs as the default workflow does: the methods
-            # registered with bf16_inference act under bf16 (config eval.bf16_inference).
-            workflow_precision = (["--precision", "bf16"] if get_method(m).bf16_inference
+            # registered with bf16_inference act under bf16 where the hardware has it
+            # (config eval.bf16_inference: auto).
+            workflow_precision = (["--precision", "auto"] if get_method(m).bf16_inference
                                   else [])
             cells = []
             for d, e in lattices:
