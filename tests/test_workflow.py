@@ -351,7 +351,12 @@ def test_short_commands_resolve_to_the_plans_flags():
 
 
 def test_train_and_evaluate_cli_do_every_seed(tmp_path):
-    """`--seeds` trains (evaluates) each seed into its own file, as one seed alone would."""
+    """`--seeds` trains (evaluates) each seed into its own file, as one seed alone would:
+    training to within rounding (a stack's batched matmuls may round differently from one
+    seed's, CPU by CPU: `train_seeds`), evaluation to the byte."""
+    import torch
+    from safetensors.torch import load_file
+
     from peda import datasets
     from peda.cli import main
     from tests.test_methods import synthetic_dataset
@@ -364,15 +369,17 @@ def test_train_and_evaluate_cli_do_every_seed(tmp_path):
     assert main(["train", *common, "--seeds", "0", "1",
                  "--out", str(tmp_path / "both/seed{seed}")]) == 0
     assert main(["train", *common, "--seed", "1", "--out", str(tmp_path / "one")]) == 0
-    assert (tmp_path / "both/seed1/model.safetensors").read_bytes() == \
-        (tmp_path / "one/model.safetensors").read_bytes()
-    assert (tmp_path / "both/seed0/model.safetensors").read_bytes() != \
-        (tmp_path / "one/model.safetensors").read_bytes()
+    seed0, seed1, one = (load_file(tmp_path / d / "model.safetensors")
+                         for d in ("both/seed0", "both/seed1", "one"))
+    assert seed1.keys() == one.keys()
+    for k in one:
+        torch.testing.assert_close(seed1[k], one[k], rtol=1e-4, atol=1e-5)
+    assert any(not torch.allclose(seed0[k], one[k], atol=1e-3) for k in one)
     assert main(["train", *common, "--seeds", "0", "1", "--out", str(tmp_path / "x")]) == 2
     protocol = ["--divisions", "2", "--episodes", "1", "--no-progress"]
     assert main(["evaluate", "--policy", str(tmp_path / "both/seed{seed}"), "--seeds", "0", "1",
                  "--out", str(tmp_path / "ev/seed{seed}.json"), *protocol]) == 0
-    assert main(["evaluate", "--policy", str(tmp_path / "one"),
+    assert main(["evaluate", "--policy", str(tmp_path / "both/seed1"),
                  "--out", str(tmp_path / "one.json"), *protocol]) == 0
     assert (tmp_path / "ev/seed1.npz").read_bytes() == (tmp_path / "one.npz").read_bytes()
     assert (tmp_path / "ev/seed0.npz").is_file()
