@@ -112,7 +112,7 @@ eval:
   # The transformers act under bf16 autocast where the CPU multiplies bf16 natively (AMX,
   # AVX512-BF16; a GPU): there their evaluation jobs take 1.2-1.3x less CPU and the HV of the
   # 28 MODT(P)/MODT jobs stays within the seed spread (docs/benchmarks.md "bf16"). On an
-  # AVX2-only CPU bf16 is emulated and acting ~9x slower, so "auto" keeps float32 there;
+  # AVX2-only CPU bf16 is emulated and acting 9-12x slower, so "auto" keeps float32 there;
   # each result records which ran (provenance.config.bf16).
   bf16_inference: auto
 
