@@ -18,8 +18,8 @@ Prints a markdown table (for docs/benchmarks.md) and, with ``--json``, writes th
 ``--seeds``: training each seed in its own process (``peda train --seed S``, one job per
 seed) against all seeds in one (``peda train --seeds ...``), and evaluating each seed in
 its own process against all seeds in one roll-out (``peda evaluate --policy D0 D1 ...``,
-with ``--precision auto`` for the transformers, as the default workflow evaluates them:
-bf16 where the CPU multiplies it natively),
+with the ``--precision`` the default workflow's config gives each method: ``auto`` for the
+transformers, bf16 where the CPU multiplies it natively),
 at the default budget (``--set`` as the workflow's ``method_params``). Figures are
 per seed: CPU-seconds of the child processes (robust on a shared machine) and wall
 seconds, process start, imports, data loading and artifact writing included.
@@ -219,10 +219,13 @@ def jobs(args) -> int:
     import tempfile
     from pathlib import Path
 
-    from peda.methods import get_method
+    from peda.workflow.plan import Plan
 
     if not args.dataset:
         raise SystemExit("--jobs needs --dataset (a real dataset .h5)")
+    repo = Path(__file__).resolve().parents[1]
+    # The one-process evaluation runs as the default workflow does (its --precision).
+    workflow = Plan.from_file(repo / "config" / "config.yaml", repo)
     methods = args.methods or ["morvs_p", "bc_p", "modt_p", "cql_p"]
     steps = {"modt_p": 200, "modt": 200, "cql_p": 500, "cql": 500}
     py = [sys.executable, "-m", "peda"]
@@ -249,11 +252,8 @@ def jobs(args) -> int:
                                        str(tmp / "one" / m / "seed{seed}")])
             cpu, wall = cpu / len(seeds), wall / len(seeds)
             dirs = [str(tmp / "one" / m / f"seed{s}") for s in seeds]
-            # The one-process evaluation runs as the default workflow does: the methods
-            # registered with bf16_inference act under bf16 where the hardware has it
-            # (config eval.bf16_inference: auto).
-            workflow_precision = (["--precision", "auto"] if get_method(m).bf16_inference
-                                  else [])
+            precision = workflow.evaluate_precision(m)
+            workflow_precision = ["--precision", precision] if precision else []
             cells = []
             for d, e in lattices:
                 ev = py + ["evaluate", "--divisions", str(d), "--episodes", str(e),

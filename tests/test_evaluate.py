@@ -480,13 +480,9 @@ def test_seeds_evaluated_together_give_each_seed_its_solo_result(tmp_path, capsy
     assert "3 --policy but 1 --out" in capsys.readouterr().err
 
 
-def test_precision_bf16_is_recorded_and_seeds_together_stay_solo(tmp_path, capsys):
-    """``--precision bf16`` runs the transformer's forward pass under bf16 autocast: the
-    result records it, and several seeds rolled out together still give each its solo
-    bytes; ``trained`` keeps a float32-trained artifact in float32."""
-    from peda import results
+def _tiny_modt_p(tmp_path, seeds):
+    """MODT(P) artifacts of ``seeds``, trained 2 steps on a tiny Swimmer dataset."""
     from peda.datasets import load
-    from peda.evaluate import evaluate_seeds
     from peda.rtg import RTGRegressor
     from peda.train import train_seeds
 
@@ -494,8 +490,18 @@ def test_precision_bf16_is_recorded_and_seeds_together_stay_solo(tmp_path, capsy
     _tiny_dataset(h5)
     ds = load(h5)
     reg = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Swimmer-v2")
-    dirs = train_seeds("modt_p", ds, reg, [0, 1], str(tmp_path / "m" / "seed{seed}"),
+    return train_seeds("modt_p", ds, reg, seeds, str(tmp_path / "m" / "seed{seed}"),
                        overrides=["steps=2"], device="cpu", threads=1, progress=False)
+
+
+def test_precision_bf16_is_recorded_and_seeds_together_stay_solo(tmp_path, capsys):
+    """``--precision bf16`` runs the transformer's forward pass under bf16 autocast: the
+    result records it, and several seeds rolled out together still give each its solo
+    bytes; ``trained`` keeps a float32-trained artifact in float32."""
+    from peda import results
+    from peda.evaluate import evaluate_seeds
+
+    dirs = _tiny_modt_p(tmp_path, [0, 1])
     common = ["--divisions", "1", "--episodes", "1", "--no-progress"]
     outs = {}
     for precision in ("trained", "bf16"):
@@ -523,16 +529,8 @@ def test_precision_auto_is_bf16_only_where_the_hardware_has_it(tmp_path, monkeyp
     multiplies bf16 natively and in float32 elsewhere: the same bytes as naming that
     precision, and the result records which ran."""
     from peda import results
-    from peda.datasets import load
-    from peda.rtg import RTGRegressor
-    from peda.train import train_seeds
 
-    h5 = tmp_path / "MO-Swimmer-v2_4_expert_uniform.h5"
-    _tiny_dataset(h5)
-    ds = load(h5)
-    reg = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Swimmer-v2")
-    d = train_seeds("modt_p", ds, reg, [0], str(tmp_path / "m" / "seed{seed}"),
-                    overrides=["steps=2"], device="cpu", threads=1, progress=False)[0]
+    d = _tiny_modt_p(tmp_path, [0])[0]
     monkeypatch.setattr(ev, "native_bf16", lambda device="cpu": native)
     common = ["--divisions", "1", "--episodes", "1", "--no-progress", "--policy", str(d)]
     auto, named = tmp_path / "auto.json", tmp_path / "named.json"
@@ -550,4 +548,3 @@ def test_native_bf16_reads_the_cpu_capabilities(monkeypatch):
         monkeypatch.setattr(torch.cpu, "_is_amx_tile_supported", lambda v=amx: v)
         monkeypatch.setattr(torch.cpu, "_is_avx512_bf16_supported", lambda v=avx512_bf16: v)
         assert ev.native_bf16("cpu") is (amx or avx512_bf16)
-

@@ -367,19 +367,24 @@ class Plan:
         return (f"--divisions {self.divisions(env)} --episodes {e['episodes']} "
                 f"--aggregate {e['aggregate']} --seed {e['seed']} --no-progress")
 
-    def evaluate_args(self, method: str, ds: DatasetId, seeds=None) -> str:
+    def evaluate_precision(self, method: str) -> str | None:
+        """``peda evaluate --precision`` for ``method``, or None (as trained): the config's
+        ``eval.bf16_inference`` (true -> bf16, "auto" -> bf16 where the hardware has it)
+        reaches the methods registered with ``bf16_inference`` only."""
         from peda.methods import get_method
 
-        seeds = list(seeds) if seeds is not None else self.seeds
-        # eval.bf16_inference: true -> bf16, "auto" -> bf16 where the hardware has it.
         setting = self.config["eval"].get("bf16_inference", False)
-        precision = ""
-        if setting and get_method(method).bf16_inference:
-            precision = " --precision " + ("auto" if setting == "auto" else "bf16")
+        if not (setting and get_method(method).bf16_inference):
+            return None
+        return "auto" if setting == "auto" else "bf16"
+
+    def evaluate_args(self, method: str, ds: DatasetId, seeds=None) -> str:
+        seeds = list(seeds) if seeds is not None else self.seeds
+        precision = self.evaluate_precision(method)
         return (f"--policy {_q(self.model_dir(method, ds, '{seed}'))} "
                 f"--seeds {' '.join(map(str, seeds))} "
                 f"--out {_q(self.eval_stem(method, ds, '{seed}') + '.json')} "
-                f"{self._protocol(ds.env)}{precision}")
+                f"{self._protocol(ds.env)}{f' --precision {precision}' if precision else ''}")
 
     def evaluate_behavior_args(self, ds: DatasetId) -> str:
         return (f"--env {ds.env} --quality {ds.quality} --dataset {_q(ds.path)} "
