@@ -68,13 +68,14 @@ class PrefPolicy:
 
     def __init__(self, env_id="MO-Swimmer-v2", n_obj=2, scale=1.0):
         self.env_id, self.n_obj, self.scale = env_id, n_obj, scale
-        self.calls = []
+        self.calls, self.live = [], []
 
     def reset(self, prefs, targets):
         self.prefs, self.targets = prefs.copy(), targets.copy()
 
-    def act(self, obs, last_rewards):
+    def act(self, obs, last_rewards, live=None):
         self.calls.append(last_rewards.copy())
+        self.live.append(None if live is None else live.copy())
         return self.scale * self.prefs
 
 
@@ -148,6 +149,9 @@ def test_finished_episodes_stop_counting_and_last_rewards():
     np.testing.assert_allclose(pol.calls[1], prefs)  # then the previous step's raw reward
     np.testing.assert_allclose(pol.calls[3][0], 0.0)  # a finished episode receives nothing
     assert len(pol.calls) == 6  # one batched call per env step, stops when all are done
+    # each call is told which episodes still run, so a policy may skip the finished ones
+    want = [[t < n for n in (2, 6, 4)] for t in range(6)]
+    np.testing.assert_array_equal(np.array(pol.live), want)
 
 
 # --- real environments -----------------------------------------------------------------------
@@ -174,7 +178,7 @@ def test_lockstep_matches_single_env_rollouts():
         def reset(self, prefs, targets):
             self.w = prefs[:, :1]
 
-        def act(self, obs, last):
+        def act(self, obs, last, live=None):
             return np.concatenate([np.sin(3 * obs[:, :1] + self.w), 2 * self.w - 1], 1)
 
     prefs = ev.lattice(2, 2)
@@ -273,7 +277,7 @@ def test_bad_lattice_and_shapes():
 
 def test_non_finite_actions_are_reported():
     class NaN(PrefPolicy):
-        def act(self, obs, last):
+        def act(self, obs, last, live=None):
             return np.full_like(self.prefs, np.nan)
 
     env = LinearEnv("MO-Swimmer-v2", 3, max_episode_steps=3)
@@ -379,7 +383,7 @@ def stub_methods(monkeypatch):
     class Policy(PrefPolicy):
         method = "modt_p"
 
-        def act(self, obs, last):
+        def act(self, obs, last, live=None):
             # Swimmer: speed follows the first preference component.
             return np.concatenate([np.sin(obs[:, :1]) * self.prefs[:, :1],
                                    np.full_like(self.prefs[:, :1], self.prefs[0, 0])], 1)
@@ -539,6 +543,38 @@ def test_precision_auto_is_bf16_only_where_the_hardware_has_it(tmp_path, monkeyp
                  "bf16" if native else "fp32", *common]) == 0
     assert results.load_result(auto, arrays=False)[0]["provenance"]["config"]["bf16"] is native
     assert results.npz_path(auto).read_bytes() == results.npz_path(named).read_bytes()
+
+
+def test_transformer_acts_on_the_live_rows_only(tmp_path):
+    """``act(..., live)``: MODT runs its transformer on the episodes still running; their
+    actions are those of acting on every row (to rounding: fewer rows may change the matmul
+    blocking), the finished rows get finite actions, and the mask is checked."""
+    from peda.methods import load_policy
+
+    d = _tiny_modt_p(tmp_path, [0])[0]
+    full, some = load_policy(d), load_policy(d)
+    rng = np.random.default_rng(0)
+    B = 6
+    prefs = rng.dirichlet([1, 1], B)
+    targets = prefs * 50.0
+    full.reset(prefs, targets)
+    some.reset(prefs, targets)
+    live = np.ones(B, bool)
+    last = np.zeros((B, 2))
+    for t in range(8):
+        if t in (2, 5):
+            live[[t - 2, t]] = False  # episodes end and never restart
+        obs = rng.normal(size=(B, full.obs_dim))
+        a_full, a_some = full.act(obs, last, None), some.act(obs, last, live.copy())
+        np.testing.assert_allclose(a_some[live], a_full[live], rtol=1e-5, atol=1e-6)
+        assert np.isfinite(a_some).all()
+        last = rng.normal(size=(B, 2))
+    with pytest.raises(ValueError, match=r"live must be a bool mask of shape \(6,\)"):
+        some.act(obs, last, np.ones(5, bool))
+    with pytest.raises(ValueError, match="live must be a bool mask"):
+        some.act(obs, last, np.ones(B))
+    none_live = some.act(obs, last, np.zeros(B, bool))
+    assert none_live.shape == (B, full.act_dim) and np.isfinite(none_live).all()
 
 
 def test_native_bf16_reads_the_cpu_capabilities(monkeypatch):

@@ -60,7 +60,7 @@ PRECISIONS = ("trained", "bf16", "fp32", "auto")
 def native_bf16(device: str = "cpu") -> bool:
     """Does ``device`` multiply bf16 matrices natively? A CUDA device that supports bf16, or
     a CPU with AMX or AVX512-BF16. Elsewhere (e.g. an AVX2-only CPU) torch emulates bf16 and
-    a transformer's forward pass under autocast is ~9x slower than float32, not ~2x faster
+    a transformer's forward pass under autocast is 9-12x slower than float32, not ~2x faster
     (docs/evaluation.md "Precision")."""
     import torch
 
@@ -197,7 +197,8 @@ def evaluate_policy(policy, env_id: str, prefs, targets=None, episodes: int = DE
 
     ``policy`` is anything with the method contract (``docs/architecture.md``):
     ``reset(prefs (B, n_obj), targets (B, n_obj))`` and ``act(obs (B, obs_dim),
-    last_rewards (B, n_obj)) -> (B, act_dim)``, ``B = len(prefs) * episodes``; row
+    last_rewards (B, n_obj), live (B,)) -> (B, act_dim)``, ``B = len(prefs) * episodes``,
+    ``live`` the episodes still running (the actions of the others are ignored); row
     ``p * episodes + e`` is episode ``e`` of point ``p``, started from reset seed
     ``reset_seeds(seed, episodes)[e]``. ``env`` may replace the default
     ``BatchedEnv(env_id, B)`` by any object with its interface (tests use scripted envs).
@@ -231,11 +232,11 @@ def evaluate_policy(policy, env_id: str, prefs, targets=None, episodes: int = DE
     for t in steps:
         if env.done.all():
             break
-        actions = np.asarray(policy.act(obs, last), dtype=np.float64)
+        live = ~env.done
+        actions = np.asarray(policy.act(obs, last, live), dtype=np.float64)
         if actions.shape != (B, env.act_dim):
             raise EvaluationError(f"policy.act returned shape {actions.shape}, expected "
                                   f"{(B, env.act_dim)}")
-        live = ~env.done
         if not np.isfinite(actions[live]).all():
             raise EvaluationError(f"policy returned non-finite actions at step {t}")
         obs, rewards, _, _, active = env.step(actions)
@@ -377,9 +378,11 @@ class StackedPolicies:
         for pol, w, g in zip(self.policies, self._blocks(prefs), self._blocks(targets)):
             pol.reset(w, g)
 
-    def act(self, obs, last_rewards) -> np.ndarray:
-        return np.concatenate([pol.act(o, r) for pol, o, r in
-                               zip(self.policies, self._blocks(obs), self._blocks(last_rewards))])
+    def act(self, obs, last_rewards, live=None) -> np.ndarray:
+        live = self._blocks(live) if live is not None else [None] * len(self.policies)
+        return np.concatenate([pol.act(o, r, m) for pol, o, r, m in
+                               zip(self.policies, self._blocks(obs), self._blocks(last_rewards),
+                                   live)])
 
 
 def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,

@@ -169,7 +169,9 @@ class BehaviorPolicy:
         # A fresh stream per reset: the same evaluation gives the same amateur noise.
         self._rng = np.random.default_rng(np.random.SeedSequence([BEHAVIOR_NOISE_TAG, self.seed]))
 
-    def act(self, obs, last_rewards=None) -> np.ndarray:
+    def act(self, obs, last_rewards=None, live=None) -> np.ndarray:
+        # Every row, live or not: the amateur rule draws its noise for all rows, and
+        # ``rowwise_act`` is cheap next to the physics.
         if self._ids is None:
             raise RuntimeError("BehaviorPolicy.act called before reset")
         expert = rowwise_act(self.ensemble, obs, self._ids)

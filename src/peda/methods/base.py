@@ -350,6 +350,7 @@ class Policy:
 
     ``reset(prefs (B, n_obj), targets (B, n_obj))`` starts B episodes with raw-unit initial
     targets; ``act(obs (B, obs_dim), last_rewards (B, n_obj)) -> actions (B, act_dim)``.
+    ``act`` also takes ``live``, the mask of episodes still running (:meth:`_act_rows`).
     The target ``g`` is kept normalised (per-objective min-max of the training rewards)
     and decreased by the normalised reward received at every step (paper section 5,
     docs/methods.md "Normalisation"). Subclasses implement :meth:`build_net`,
@@ -400,6 +401,12 @@ class Policy:
     def _act(self, obs: torch.Tensor) -> torch.Tensor:
         raise NotImplementedError
 
+    def _act_rows(self, obs: torch.Tensor, rows: torch.Tensor | None) -> torch.Tensor:
+        """Actions for the rows ``rows`` (the episodes still running; None: all). The others'
+        actions are ignored, so a policy whose forward pass is expensive computes only these
+        rows and returns anything finite for the rest (``dt.py``); by default every row."""
+        return self._act(obs)
+
     def _check(self, name: str, a, dim: int, B: int | None = None) -> torch.Tensor:
         a = np.asarray(a, dtype=np.float32)
         if a.ndim != 2 or a.shape[1] != dim or (B is not None and a.shape[0] != B):
@@ -416,15 +423,26 @@ class Policy:
         self._reset_context(w.shape[0])
 
     @torch.inference_mode()
-    def act(self, obs, last_rewards) -> np.ndarray:
+    def act(self, obs, last_rewards, live=None) -> np.ndarray:
+        """Actions for all B rows; ``live`` (B,) bool, optional: the episodes still running.
+        The rows of finished episodes get some finite action, which the environment ignores
+        (:meth:`_act_rows`)."""
         if self.w is None:
             raise RuntimeError(f"{self.method}: call reset() before act()")
         B = self.w.shape[0]
         o = self.norm.obs(self._check("obs", obs, self.obs_dim, B))
         r = self._check("last_rewards", last_rewards, self.n_obj, B)
+        rows = None
+        if live is not None:
+            live = np.asarray(live)
+            if live.shape != (B,) or live.dtype != bool:
+                raise ValueError(f"{self.method}: live must be a bool mask of shape ({B},), "
+                                 f"got {live.dtype} {live.shape}")
+            if not live.all():
+                rows = torch.from_numpy(np.flatnonzero(live)).to(self.device)
         if self.t > 0:
             self.g = self.g - self.norm.reward(r)
         with self.autocast():
-            a = self._act(o).float()
+            a = self._act_rows(o, rows).float()
         self.t += 1
         return self.norm.action_out(a).to("cpu", torch.float32).numpy()

@@ -169,7 +169,7 @@ class DTPolicy(Policy):
         self.G = torch.zeros(B, K, rtg_width(self.n_obj, self.cfg.scalar_rtg) + p, device=dev)
         self.T = torch.zeros(B, K, dtype=torch.int64, device=dev)
 
-    def _act(self, obs: torch.Tensor) -> torch.Tensor:
+    def _act_rows(self, obs: torch.Tensor, rows: torch.Tensor | None) -> torch.Tensor:
         B = obs.shape[0]
         # The current step's action token is a placeholder: the state token that predicts
         # it cannot attend to it (causal mask).
@@ -181,8 +181,15 @@ class DTPolicy(Policy):
                        device=self.device)
         self.T = roll(self.T, t)
         n = min(self.t + 1, self.eval_context)
-        pred = self.net.forward_last(self.G[:, -n:], self.S[:, -n:], self.A[:, -n:],
-                                     self.T[:, -n:]).float()
+        context = (self.G[:, -n:], self.S[:, -n:], self.A[:, -n:], self.T[:, -n:])
+        if rows is None:
+            pred = self.net.forward_last(*context).float()
+        else:
+            # The transformer is most of an evaluation's work, and where a fall ends the
+            # episode most rows are finished long before the horizon: run it on the rest.
+            pred = torch.zeros(B, self.act_dim, device=self.device)
+            if rows.numel():
+                pred[rows] = self.net.forward_last(*(x[rows] for x in context)).float()
         a_tok = torch.cat([pred, self.w], dim=-1) if self.cfg.use_pref else pred
         self.A[:, -1] = a_tok
         return pred
@@ -190,7 +197,7 @@ class DTPolicy(Policy):
 
 # bf16_inference: acting is most of a transformer's evaluation job, and its forward pass
 # under bf16 autocast is about 2x faster on a CPU that multiplies bf16 natively (AMX), the
-# hypervolumes within the seed-to-seed spread; on an AVX2-only CPU it is ~9x slower, which
+# hypervolumes within the seed-to-seed spread; on an AVX2-only CPU it is 9-12x slower, which
 # `--precision auto` avoids (docs/benchmarks.md "bf16 autocast").
 register("modt_p", "MODT(P)", DTConfig, DTLearner, DTPolicy,
          "decision transformer, w concatenated to every token", use_pref=True,
