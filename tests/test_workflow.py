@@ -350,6 +350,39 @@ def test_short_commands_resolve_to_the_plans_flags():
         expand(["fit-rtg", "--config", cfg, "--dataset", "MO-Ant-v2_10_expert_uniform"])
 
 
+def test_stages_without_a_method_do_not_import_torch(tmp_path):
+    """collect / variant / fit-rtg / evaluate-behavior resolve their flags and write their
+    provenance without importing torch (~1.4 s a job); train and evaluate still run the
+    method checks, so a bad method value is refused where it is used."""
+    bad = yaml.safe_load((REPO / "config/smoke.yaml").read_text())
+    bad["method_params"] = {"bc_p": {"hidden": "wide"}}
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump(bad))
+    code = f"""
+import sys
+from peda.workflow.commands import expand
+from peda.workflow import Plan
+from peda.provenance import provenance
+plan = Plan.from_file({str(REPO / 'config/smoke.yaml')!r}, {str(REPO)!r}, check_methods=False)
+ds, base = plan.train_datasets()[0], plan.collect_datasets()[0]
+for stage, name in (("collect", base.name), ("fit-rtg", ds.name),
+                    ("evaluate-behavior", ds.name)):
+    expand([stage, "--config", {str(tmp_path / 'bad.yaml')!r}, "--dataset", name])
+assert "torch" not in sys.modules, "a stage without a method imported torch"
+version = provenance([])["torch"]
+import torch
+assert version == torch.__version__, (version, torch.__version__)
+try:
+    expand(["train", "--config", {str(tmp_path / 'bad.yaml')!r}, "--method", "bc_p",
+            "--dataset", ds.name])
+except Exception as e:
+    print("refused:", e)
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=REPO)
+    assert out.returncode == 0, out.stderr
+    assert "refused:" in out.stdout and "method_params.bc_p.hidden" in out.stdout
+
+
 def test_train_and_evaluate_cli_do_every_seed(tmp_path):
     """`--seeds` trains (evaluates) each seed into its own file, as one seed alone would:
     training to within rounding (a stack's batched matmuls may round differently from one

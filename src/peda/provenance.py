@@ -104,6 +104,21 @@ def code_version() -> dict:
     return info
 
 
+def _torch_version() -> str | None:
+    """torch's version without importing it (~1.3 s) in the stages that never use it:
+    from the running module where it is loaded, else from its installed metadata (the same
+    string, e.g. ``2.13.0+cpu``)."""
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        return torch.__version__
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("torch")
+    except PackageNotFoundError:
+        return None
+
+
 def provenance(command: list[str] | None = None, inputs: dict | None = None,
                config: dict | None = None, run_specific: bool = True, **extra) -> dict:
     """A provenance record: command line, input hashes, config slice, code, machine.
@@ -125,12 +140,9 @@ def provenance(command: list[str] | None = None, inputs: dict | None = None,
     }
     if not run_specific:
         del record["created_utc"], record["host"]
-    try:
-        import torch
-
-        record["torch"] = torch.__version__
-    except ImportError:
-        pass
+    torch_version = _torch_version()
+    if torch_version is not None:
+        record["torch"] = torch_version
     if inputs:
         record["inputs"] = {str(k): (sha256_file(v) if Path(v).is_file() else None)
                             for k, v in inputs.items()}

@@ -34,6 +34,10 @@ SHORT_FORMS = {
     "train-behavior": (("env",), lambda p, a: p.train_behavior_args(_env(p, a))),
 }
 
+#: The stages that train or evaluate a method: only they need the method checks of
+#: :func:`peda.workflow.config.check_semantics` (and the torch import those cost).
+METHOD_STAGES = frozenset({"train", "evaluate"})
+
 EPILOG = ("Workflow form: peda {stage} --config CONFIG{flags} resolves every other flag from "
           "the workflow config (docs/workflow.md); the jobs of Snakemake and DVC run it.")
 
@@ -118,5 +122,5 @@ def expand(argv: list[str]) -> list[str]:
 
     stage = argv[0]
     args = short_parser(stage).parse_args(argv[1:])
-    plan = Plan.from_file(args.config)
+    plan = Plan.from_file(args.config, check_methods=stage in METHOD_STAGES)
     return [stage, *shlex.split(SHORT_FORMS[stage][1](plan, args))]

@@ -92,10 +92,21 @@ def validate_config(cfg, schema: dict | None = None) -> dict:
     return cfg
 
 
-def check_semantics(cfg: dict) -> None:
+def check_semantics(cfg: dict, methods: bool = True) -> None:
     """What the schema cannot say: methods are registered, every hyperparameter a training
     job will get is a field of its method's config with a value of the field's type that
-    the method's ``check()`` accepts, and retraining does not overwrite the shipped data."""
+    the method's ``check()`` accepts, and retraining does not overwrite the shipped data.
+
+    ``methods=False`` skips the method checks, which import every method (and torch,
+    ~1.4 s): the stages that train or evaluate no method (collect, fit-rtg, ...) run
+    without them, since Snakemake and ``peda dvc-yaml`` check the whole config up front
+    and ``peda train`` / ``peda evaluate`` check it again (docs/workflow.md)."""
+    _check_behavior(cfg)
+    if methods:
+        _check_methods(cfg)
+
+
+def _check_methods(cfg: dict) -> None:
     from peda.methods import METHODS, get_method
 
     known = ", ".join(sorted(METHODS))
@@ -131,6 +142,9 @@ def check_semantics(cfg: dict) -> None:
             except ValueError as e:
                 where = _culprit(layers, e) or f"method_params.{m}"
                 raise ConfigError(f"config key {where} ({m} on {env}): {e}") from None
+
+
+def _check_behavior(cfg: dict) -> None:
     beh = cfg["behavior"]
     retrain_out = beh.get("retrain", {}).get("out", "data/behavior_retrained")
     if Path(retrain_out) == Path(beh["dir"]):

@@ -76,13 +76,16 @@ class Plan:
     config: dict
     root: Path = field(default_factory=Path)
     config_path: str = DEFAULT_CONFIG
+    #: False for a stage that trains or evaluates no method (:func:`check_semantics`).
+    check_methods: bool = True
 
     def __post_init__(self):
         self.root = Path(self.root)
-        check_semantics(self.config)
+        check_semantics(self.config, methods=self.check_methods)
 
     @classmethod
-    def from_file(cls, config_path: str | Path, root: str | Path | None = None) -> "Plan":
+    def from_file(cls, config_path: str | Path, root: str | Path | None = None,
+                  check_methods: bool = True) -> "Plan":
         root = Path(root) if root is not None else repo_root(Path(config_path).resolve().parent)
         cfg = load_config(config_path, root)
         try:
@@ -90,7 +93,7 @@ class Plan:
         except ValueError:
             rel = str(config_path)
         try:
-            return cls(cfg, root, rel)
+            return cls(cfg, root, rel, check_methods)
         except ConfigError as e:
             raise ConfigError(f"{config_path}: {e}") from None
 
@@ -158,26 +161,35 @@ class Plan:
         """What the tables of ablation ``name`` select: its envs, qualities, dists and
         methods, plus what they compare with: the main distribution (High-H) next to Med-H /
         Low-H, and each 1-dim RTG twin's vector-RTG method (paper Appendix F)."""
-        from peda.vocab import MAIN_DISTRIBUTION
         from peda.workflow.config import vector_rtg_base
 
+        a = self._ablation_entry(name)
+        methods = list(dict.fromkeys(a["methods"] + [b for b in map(vector_rtg_base, a["methods"])
+                                                      if b]))
+        return {"envs": list(a["envs"]), "qualities": list(a["qualities"]),
+                "dists": self._ablation_dists(a), "methods": methods}
+
+    def _ablation_entry(self, name: str) -> dict:
         ablations = self.config.get("ablations", {})
         if name not in ablations:
             raise ConfigError(f"ablation {name} is not in the ablations of {self.config_path} "
                               f"(known: {', '.join(ablations) or 'none'})")
-        a = ablations[name]
+        return ablations[name]
+
+    @staticmethod
+    def _ablation_dists(a: dict) -> list[str]:
+        from peda.vocab import MAIN_DISTRIBUTION
+
         dists = list(a["dists"])
         if set(dists) - {MAIN_DISTRIBUTION}:
             dists = list(dict.fromkeys(dists + [MAIN_DISTRIBUTION]))
-        methods = list(dict.fromkeys(a["methods"] + [b for b in map(vector_rtg_base, a["methods"])
-                                                      if b]))
-        return {"envs": list(a["envs"]), "qualities": list(a["qualities"]), "dists": dists,
-                "methods": methods}
+        return dists
 
     def ablation_datasets(self, name: str) -> list[DatasetId]:
-        s, n_traj = self.ablation(name), self.config["datasets"]["n_traj"]
+        # From the config entry, not ablation(): the methods' pairing imports the registry.
+        a, n_traj = self._ablation_entry(name), self.config["datasets"]["n_traj"]
         return [DatasetId(env, n_traj, q, d)
-                for env in s["envs"] for q in s["qualities"] for d in s["dists"]]
+                for env in a["envs"] for q in a["qualities"] for d in self._ablation_dists(a)]
 
     def ablation_runs(self, name: str) -> list[tuple[str, DatasetId]]:
         """Every (method, dataset) the ablation's tables read, the main grid's included."""
