@@ -51,6 +51,8 @@ method_params:
 # MO-Hopper-v3 54 / 82 / 82 / 79 -> 3,000; MO-Walker2d-v2 46 / 66 / 71 / 71 -> 10,000
 # (each the smallest rung within 95 % of the best; the CPU profile without ema:
 # docs/budget/budget.md). The unconditioned twins get their (P) twin's budget (same networks).
+# The amateur data get the expert budgets; their own study (config/budget_amateur.yaml,
+# docs/budget_amateur/budget.md) puts MORvS(P)'s plateau at 10,000 on all three.
 method_env_params:
   morvs_p: &morvs_budget        # BUDGET
     MO-Hopper-v2: {steps: 30000, ema: 0.999}

@@ -1,0 +1,17 @@
+# The amateur side of the budget study: `peda budget-study --config config/budget_amateur.yaml`
+# (docs/methods.md "Budgets"). The default config's budgets on the fall environments come
+# from the expert data (config/budget_arch.yaml, arch `cpu_ema`); this asks whether the
+# amateur data reach their plateau sooner, with the same recipe (the CPU profile + ema).
+# Schema: workflow/schemas/budget.schema.yaml.
+out: docs/budget_amateur
+reuse: [docs/budget]                  # the behaviour results (B) of the amateur data
+envs: [MO-Hopper-v2, MO-Walker2d-v2, MO-Hopper-v3]
+qualities: [amateur]
+methods: [morvs_p, bc_p]
+archs:
+  cpu_ema: {ema: 0.999}               # the default config's recipe on these environments
+ladder: [3000, 10000, 30000]
+seeds: [0, 1]
+plateau_fraction: 0.95
+data: {n_traj: 200, dist: uniform, seed: 0, batch_size: 64, behavior_dir: data/behavior}
+eval: {divisions_2obj: 40, divisions_3obj: 8, episodes: 3, aggregate: median, seed: 0}
