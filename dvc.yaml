@@ -104,7 +104,8 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p,
+        method_quality_params.morvs_p]
     outs:
     - results/models/morvs_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_morvs_p:
@@ -127,7 +128,8 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs, method_env_params.morvs]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs, method_env_params.morvs,
+        method_quality_params.morvs]
     outs:
     - results/models/morvs/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_morvs:
@@ -150,7 +152,8 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p, method_env_params.bc_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p, method_env_params.bc_p,
+        method_quality_params.bc_p]
     outs:
     - results/models/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_bc_p:
@@ -173,7 +176,8 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc, method_env_params.bc]
+    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc, method_env_params.bc,
+        method_quality_params.bc]
     outs:
     - results/models/bc/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_bc:
@@ -453,7 +457,7 @@ stages:
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p,
-        method_params.morvs, method_env_params.morvs]
+        method_quality_params.morvs_p, method_params.morvs, method_env_params.morvs, method_quality_params.morvs]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_dists_evaluate_rvs:
@@ -477,7 +481,7 @@ stages:
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p,
-        method_params.morvs, method_env_params.morvs]
+        method_quality_params.morvs_p, method_params.morvs, method_env_params.morvs, method_quality_params.morvs]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_rtg_1dim_evaluate_rvs:
@@ -501,7 +505,7 @@ stages:
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p, method_env_params.bc_p,
-        method_params.bc, method_env_params.bc]
+        method_quality_params.bc_p, method_params.bc, method_env_params.bc, method_quality_params.bc]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_dists_evaluate_bc:

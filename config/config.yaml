@@ -51,8 +51,7 @@ method_params:
 # MO-Hopper-v3 54 / 82 / 82 / 79 -> 3,000; MO-Walker2d-v2 46 / 66 / 71 / 71 -> 10,000
 # (each the smallest rung within 95 % of the best; the CPU profile without ema:
 # docs/budget/budget.md). The unconditioned twins get their (P) twin's budget (same networks).
-# The amateur data get the expert budgets; their own study (config/budget_amateur.yaml,
-# docs/budget_amateur/budget.md) puts MORvS(P)'s plateau at 10,000 on all three.
+# The amateur data have their own budgets (method_quality_params, below).
 method_env_params:
   morvs_p: &morvs_budget        # BUDGET
     MO-Hopper-v2: {steps: 30000, ema: 0.999}
@@ -71,6 +70,23 @@ method_env_params:
     MO-Ant-v2: {steps: 1000}
     MO-HalfCheetah-v2: {steps: 500}
   modt: *modt_budget
+# The same rule on the amateur data (`peda budget-study --config config/budget_amateur.yaml`,
+# docs/budget_amateur/budget.md, 2 seeds, with ema, HV % of B after 3,000 / 10,000 / 30,000
+# steps): MORvS(P) MO-Hopper-v2 92 / 102 / 104, MO-Walker2d-v2 93 / 98 / 97, MO-Hopper-v3
+# 79 / 93 / 89 -> 10,000 on all three; BC(P) MO-Hopper-v2 96 / 98 / 98 and MO-Walker2d-v2
+# 92 / 95 / 96 -> 3,000, MO-Hopper-v3 85 / 94 / 94 -> 10,000. Listed where they differ from
+# the expert budgets above, which they refine (ema stays on).
+method_quality_params:
+  morvs_p: &morvs_amateur       # BUDGET
+    amateur:
+      MO-Hopper-v2: {steps: 10000}
+      MO-Walker2d-v2: {steps: 10000}
+  morvs: *morvs_amateur
+  bc_p: &bc_amateur             # BUDGET
+    amateur:
+      MO-Hopper-v3: {steps: 10000}
+      MO-Walker2d-v2: {steps: 3000}
+  bc: *bc_amateur
 
 # The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/,
 # not part of `all`. Each trains what the main grid lacks, with the main grid's budgets (a

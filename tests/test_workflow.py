@@ -201,6 +201,11 @@ def _smoke_cfg():
     (lambda c: c.update(method_env_params={"bc_p": {"MO-Hopper-v3": {"context": 0}}}),
      "method_env_params.bc_p.MO-Hopper-v3.context"),
     (lambda c: c["method_params"].update(bcp={"steps": 1}), "method_params.bcp"),
+    (lambda c: c.update(method_quality_params={"bc_p": {"amateur": {"MO-Swimmer-v2": {
+        "steps": "x"}}}}), "method_quality_params.bc_p.amateur.MO-Swimmer-v2.steps (bc_p on "
+        "MO-Swimmer-v2, amateur data)"),
+    (lambda c: c.update(method_quality_params={"bc_p": {"novice": {}}}),
+     "method_quality_params.bc_p"),
     (lambda c: c["method_params"]["bc_p"].update(hidden=[64]), "method_params.bc_p.hidden"),
     (lambda c: c.update(methods=["behavior"]), "methods[0]"),
     (lambda c: c["eval"].update(divisions_by_env={"MO-Walker-v2": 100}),
@@ -309,6 +314,37 @@ def test_set_params_layering_and_divisions():
     assert "--no-resume" in args
     assert plan.divisions("MO-Hopper-v3") == 2 and plan.divisions("MO-Swimmer-v2") == 4
     assert "--divisions 2 " in plan.evaluate_args("bc_p", hop)
+
+
+def test_method_quality_params_win_for_that_quality_only(tmp_path):
+    def edit(c):
+        c["datasets"]["qualities"] = ["expert", "amateur"]
+        c["method_env_params"] = {"bc_p": {"MO-Hopper-v3": {"steps": 9, "dropout": 0.0}}}
+        c["method_quality_params"] = {
+            "bc_p": {"amateur": {"MO-Hopper-v3": {"steps": 4}}},
+            "default": {"amateur": {"MO-Hopper-v3": {"lr": 0.5, "steps": 3}}}}
+
+    plan = _plan(edit)
+    hop = {d.quality: d for d in plan.train_datasets() if d.env == "MO-Hopper-v3"}
+    bc, rvs = (plan.set_params(m, "MO-Swimmer-v2", "expert") for m in ("bc_p", "morvs_p"))
+    assert plan.set_params("bc_p", "MO-Swimmer-v2", "amateur") == bc   # no entry there
+    assert plan.set_params("bc_p", "MO-Hopper-v3", "expert") == {**bc, "dropout": 0.0,
+                                                                 "steps": 9}
+    # the method's own entry beats the default one, both beat method_env_params
+    assert plan.set_params("bc_p", "MO-Hopper-v3", "amateur") == \
+        {**bc, "dropout": 0.0, "lr": 0.5, "steps": 4}
+    assert plan.set_params("morvs_p", "MO-Hopper-v3", "amateur") == {**rvs, "lr": 0.5,
+                                                                     "steps": 3}
+    assert "--set steps=4 " in plan.train_args("bc_p", hop["amateur"])
+    assert "--set steps=9 " in plan.train_args("bc_p", hop["expert"])
+    # DVC tracks the key for the train stages, as it does method_env_params
+    cfg = _smoke_cfg()
+    edit(cfg)
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    shutil.copytree(REPO / "src", tmp_path / "src")
+    dvc_plan = Plan(pw.validate_config(cfg, pw.load_schema(REPO)), tmp_path, "c.yaml")
+    params = pw.dvc_stages(dvc_plan)["train_bc_p"]["params"][0]["c.yaml"]
+    assert {"method_quality_params.default", "method_quality_params.bc_p"} <= set(params)
 
 
 def test_divisions_by_env_override_one_environment_for_b_and_every_method():

@@ -164,6 +164,21 @@ properties:
       additionalProperties: {$ref: "#/$defs/set_map"}
     default: {}
 
+  method_quality_params:
+    description: >-
+      per-quality `--set` values, {method or default: {quality: {env: {key: value}}}}, for the
+      datasets of that quality on that environment; they win over method_env_params
+    type: object
+    propertyNames: {$ref: "#/$defs/method_name"}
+    additionalProperties:
+      type: object
+      propertyNames: {$ref: "#/$defs/qualities/items"}
+      additionalProperties:
+        type: object
+        propertyNames: {$ref: "#/$defs/env_id"}
+        additionalProperties: {$ref: "#/$defs/set_map"}
+    default: {}
+
   seeds:
     type: array
     minItems: 1

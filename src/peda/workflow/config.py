@@ -119,29 +119,35 @@ def _check_methods(cfg: dict) -> None:
             if m not in METHODS:
                 raise ConfigError(f"config key ablations.{name}.methods[{i}]: {m!r} is not a "
                                   f"registered method (known: {known})")
-    for key in ("method_params", "method_env_params"):
+    keys = ("method_params", "method_env_params", "method_quality_params")
+    for key in keys:
         for m in cfg.get(key, {}):
             if m != "default" and m not in METHODS:
                 raise ConfigError(f"config key {key}.{m}: no such method (known: {known})")
-    # Every (method, env) a training job may get: the main grid, the methods a key names
-    # on the main envs, and each ablation's methods (with their vector-RTG twins) on its envs.
-    envs_of: dict[str, dict] = {}     # method -> envs, in config order
-    for m in set(cfg["methods"]) | {m for key in ("method_params", "method_env_params")
-                                    for m in cfg.get(key, {}) if m != "default"}:
-        envs_of.setdefault(m, {}).update(dict.fromkeys(cfg["envs"]))
+    # Every (method, env, quality) a training job may get: the main grid, the methods a key
+    # names on the main grid, and each ablation's methods (with their vector-RTG twins) on
+    # its envs and qualities.
+    grid_of: dict[str, dict] = {}     # method -> {(env, quality)}, in config order
+    main = [(env, q) for env in cfg["envs"] for q in cfg["datasets"]["qualities"]]
+    for m in set(cfg["methods"]) | {m for key in keys for m in cfg.get(key, {})
+                                    if m != "default"}:
+        grid_of.setdefault(m, {}).update(dict.fromkeys(main))
     for ablation in cfg.get("ablations", {}).values():
         for m in ablation["methods"]:
             for name in filter(None, (m, vector_rtg_base(m))):
-                envs_of.setdefault(name, {}).update(dict.fromkeys(ablation["envs"]))
-    for m in sorted(envs_of):
+                grid_of.setdefault(name, {}).update(dict.fromkeys(
+                    (env, q) for env in ablation["envs"] for q in ablation["qualities"]))
+    for m in sorted(grid_of):
         spec = get_method(m)
-        for env in envs_of[m]:
-            layers = hyperparameter_layers(cfg, m, env)
+        for env, quality in grid_of[m]:
+            layers = hyperparameter_layers(cfg, m, env, quality)
             try:
                 spec.make_config(env, cfg["train"]["profile"], resolve_layers(layers))
             except ValueError as e:
                 where = _culprit(layers, e) or f"method_params.{m}"
-                raise ConfigError(f"config key {where} ({m} on {env}): {e}") from None
+                on = f"{m} on {env}" + (f", {quality} data"
+                                        if where.startswith("method_quality_params") else "")
+                raise ConfigError(f"config key {where} ({on}): {e}") from None
 
 
 def _check_behavior(cfg: dict) -> None:
@@ -162,17 +168,25 @@ def vector_rtg_base(method: str) -> str | None:
     return vector_rtg_method(method)
 
 
-def hyperparameter_layers(cfg: dict, method: str, env: str) -> list[tuple[str, dict]]:
+def hyperparameter_layers(cfg: dict, method: str, env: str,
+                          quality: str | None = None) -> list[tuple[str, dict]]:
     """The config entries a training job's hyperparameters come from, weakest first:
     ``method_params.default`` < ``method_params.M`` < ``method_env_params.default.ENV`` <
-    ``method_env_params.M.ENV``. A 1-dim RTG twin inherits its vector-RTG method's entries
+    ``method_env_params.M.ENV`` < ``method_quality_params.default.Q.ENV`` <
+    ``method_quality_params.M.Q.ENV`` (the last two for a dataset of quality ``Q``; none
+    when ``quality`` is None). A 1-dim RTG twin inherits its vector-RTG method's entries
     (weaker than its own), so the ablation compares the two at the same budget."""
     mp, mep = cfg.get("method_params", {}), cfg.get("method_env_params", {})
+    mqp = cfg.get("method_quality_params", {})
     names = [m for m in (vector_rtg_base(method), method) if m]
-    return [("method_params.default", mp.get("default", {})),
-            *[(f"method_params.{m}", mp.get(m, {})) for m in names],
-            (f"method_env_params.default.{env}", mep.get("default", {}).get(env, {})),
-            *[(f"method_env_params.{m}.{env}", mep.get(m, {}).get(env, {})) for m in names]]
+    layers = [("method_params.default", mp.get("default", {})),
+              *[(f"method_params.{m}", mp.get(m, {})) for m in names],
+              (f"method_env_params.default.{env}", mep.get("default", {}).get(env, {})),
+              *[(f"method_env_params.{m}.{env}", mep.get(m, {}).get(env, {})) for m in names]]
+    if quality is not None:
+        layers += [(f"method_quality_params.{m}.{quality}.{env}",
+                    mqp.get(m, {}).get(quality, {}).get(env, {})) for m in ("default", *names)]
+    return layers
 
 
 def resolve_layers(layers) -> dict:

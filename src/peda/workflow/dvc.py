@@ -103,7 +103,8 @@ def dvc_stages(plan: Plan) -> dict:
             plan.sources("train", m) + [path, rtg], train_axes,
             params("seeds", "train", "threads.train", "method_params.default",
                    f"method_params.{m}", "method_env_params.default",
-                   f"method_env_params.{m}"),
+                   f"method_env_params.{m}", "method_quality_params.default",
+                   f"method_quality_params.{m}"),
             # persist: the trainer's checkpoint survives a killed run (train.resume)
             [{models: {"persist": True}}])
         stages[f"evaluate_{m}"] = stage(
@@ -221,7 +222,7 @@ def _ablation_stages(plan: Plan, stage, params) -> dict:
         for (train, matrix), evaluate in zip(trains.items(), evaluates):
             methods = matrix["method"]
             entries = [".".join(where.split(".")[:2]) for m in methods
-                       for where, _ in hyperparameter_layers(plan.config, m, "")]
+                       for where, _ in hyperparameter_layers(plan.config, m, "", "")]
             stages[train] = stage(
                 short_command("train", cfg_path, method="${item.method}", dataset=NAME),
                 plan.sources("train", methods[0]) + [path, rtg], matrix=matrix,

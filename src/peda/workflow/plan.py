@@ -346,16 +346,16 @@ class Plan:
         extra = f" --best-fraction {bf}" if bf is not None else ""
         return f"--dataset {_q(self.rtg_source(ds).path)} --out {_q(self.rtg_path(ds))}{extra}"
 
-    def set_params(self, method: str, env: str) -> dict:
-        """The hyperparameters of one training job: default < method < per-env entries
-        (:func:`peda.workflow.config.hyperparameter_layers`)."""
-        return resolve_layers(hyperparameter_layers(self.config, method, env))
+    def set_params(self, method: str, env: str, quality: str | None = None) -> dict:
+        """The hyperparameters of one training job: default < method < per-env < per-quality
+        entries (:func:`peda.workflow.config.hyperparameter_layers`)."""
+        return resolve_layers(hyperparameter_layers(self.config, method, env, quality))
 
     def train_args(self, method: str, ds: DatasetId, seeds=None) -> str:
         t = self.config["train"]
         seeds = list(seeds) if seeds is not None else self.seeds
         sets = "".join(f" --set {_q(f'{k}={_set_value(v)}')}"
-                       for k, v in self.set_params(method, ds.env).items())
+                       for k, v in self.set_params(method, ds.env, ds.quality).items())
         # Without resume a rerun always trains afresh: the trainer's checkpoint of a finished
         # run would otherwise be taken as the result of changed code (docs/workflow.md).
         resume = "" if t["resume"] else " --no-resume"
