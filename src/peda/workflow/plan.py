@@ -188,8 +188,9 @@ class Plan:
     def ablation_datasets(self, name: str) -> list[DatasetId]:
         # From the config entry, not ablation(): the methods' pairing imports the registry.
         a, n_traj = self._ablation_entry(name), self.config["datasets"]["n_traj"]
+        dists = self._ablation_dists(a)
         return [DatasetId(env, n_traj, q, d)
-                for env in a["envs"] for q in a["qualities"] for d in self._ablation_dists(a)]
+                for env in a["envs"] for q in a["qualities"] for d in dists]
 
     def ablation_runs(self, name: str) -> list[tuple[str, DatasetId]]:
         """Every (method, dataset) the ablation's tables read, the main grid's included."""
