@@ -400,7 +400,8 @@ from peda.workflow import Plan
 from peda.provenance import provenance
 plan = Plan.from_file({str(REPO / 'config/smoke.yaml')!r}, {str(REPO)!r}, check_methods=False)
 ds, base = plan.train_datasets()[0], plan.collect_datasets()[0]
-for stage, name in (("collect", base.name), ("fit-rtg", ds.name),
+variant = plan.variant_datasets()[0]
+for stage, name in (("collect", base.name), ("variant", variant.name), ("fit-rtg", ds.name),
                     ("evaluate-behavior", ds.name)):
     expand([stage, "--config", {str(tmp_path / 'bad.yaml')!r}, "--dataset", name])
 assert "torch" not in sys.modules, "a stage without a method imported torch"
