@@ -71,11 +71,12 @@ method_env_params:
     MO-HalfCheetah-v2: {steps: 500}
   modt: *modt_budget
 # The same rule on the amateur data (`peda budget-study --config config/budget_amateur.yaml`,
-# docs/budget_amateur/budget.md, 2 seeds, with ema, HV % of B after 3,000 / 10,000 / 30,000
-# steps): MORvS(P) MO-Hopper-v2 92 / 102 / 104, MO-Walker2d-v2 93 / 98 / 97, MO-Hopper-v3
-# 79 / 93 / 89 -> 10,000 on all three; BC(P) MO-Hopper-v2 96 / 98 / 98 and MO-Walker2d-v2
-# 92 / 95 / 96 -> 3,000, MO-Hopper-v3 85 / 94 / 94 -> 10,000. Listed where they differ from
-# the expert budgets above, which they refine (ema stays on).
+# docs/budget_amateur/budget.md, 4 seeds, with ema, on this config's lattice, Walker2d's
+# 101 points included; HV % of B after 3,000 / 10,000 / 30,000 steps): MORvS(P)
+# MO-Hopper-v2 94 / 102 / 104, MO-Walker2d-v2 92 / 104 / 103, MO-Hopper-v3 81 / 89 / 88;
+# BC(P) MO-Hopper-v2 92 / 98 / 99, MO-Walker2d-v2 94 / 103 / 102, MO-Hopper-v3 86 / 93 / 92
+# -> 10,000 for both on all three. Listed where they differ from the expert budgets above,
+# which they refine (ema stays on).
 method_quality_params:
   morvs_p: &morvs_amateur       # BUDGET
     amateur:
@@ -84,8 +85,8 @@ method_quality_params:
   morvs: *morvs_amateur
   bc_p: &bc_amateur             # BUDGET
     amateur:
+      MO-Hopper-v2: {steps: 10000}
       MO-Hopper-v3: {steps: 10000}
-      MO-Walker2d-v2: {steps: 3000}
   bc: *bc_amateur
 
 # The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/,

@@ -144,7 +144,34 @@ def test_a_rung_is_a_run_of_that_many_steps(toy):
     assert np.isfinite(rec["hv_b"]) and rec["hv_b"] > 0
 
 
+def test_divisions_by_env_redoes_only_that_envs_runs(toy):
+    """A per-environment lattice (as the default config's ``eval.divisions_by_env``): the
+    runs of the environment it names are redone on it, the others' stored runs stay valid."""
+    from peda import budget
+    from peda.provenance import read_json
+
+    tmp, _ = toy
+    base = {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1, "aggregate": "median",
+            "seed": 0}
+    other = toy_config(tmp, tmp / "behavior", out=str(tmp / "study3"), reuse=[str(tmp / "study")],
+                       qualities=["expert"], seeds=[0], archs={"cpu": {}},
+                       eval={**base, "divisions_by_env": {"MO-Hopper-v2": 5}})
+    assert "1 runs stored, 0 to run" in study(tmp, other).stderr
+    mine = toy_config(tmp, tmp / "behavior", out=str(tmp / "study3"), reuse=[str(tmp / "study")],
+                      qualities=["expert"], seeds=[0], archs={"cpu": {}},
+                      eval={**base, "divisions_by_env": {ENV: 4}})
+    assert "0 runs stored, 1 to run" in study(tmp, mine).stderr
+    assert len(budget.lattice_for(budget.load_study(mine), ENV)) == 5
+    rec = read_json(tmp / "study3/runs" / ENV / "expert_morvs_p_cpu_seed0.json", "run")
+    assert rec["identity"]["eval"]["divisions"] == 4
+    assert "1/4 on MO-Swimmer-v2" in (tmp / "study3" / "budget.md").read_text()
+
+
 @pytest.mark.parametrize("change, named", [
+    ({"eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1, "aggregate": "median",
+               "seed": 0, "divisions_by_env": {"MO-Nowhere-v0": 4}}}, "MO-Nowhere-v0"),
+    ({"eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1, "aggregate": "median",
+               "seed": 0, "divisions_by_env": {ENV: 0}}}, "divisions_by_env"),
     ({"ladder": [0, 5]}, "ladder"),
     ({"qualities": ["expert", "great"]}, "qualities"),
     ({"archs": {"cpu": {"stepz": 3}}}, "stepz"),

@@ -55,8 +55,11 @@ def load_study(path: str | os.PathLike) -> dict:
     from peda.envs import get_task
     from peda.methods import get_method
 
-    for env in cfg["envs"]:
-        get_task(env)
+    for env in [*cfg["envs"], *(cfg["eval"].get("divisions_by_env") or {})]:
+        try:
+            get_task(env)
+        except (KeyError, ValueError) as e:
+            raise ConfigError(f"{path}: {e}") from None
     for m in cfg["methods"]:
         spec = get_method(m)
         for arch, sets in cfg["archs"].items():
@@ -79,7 +82,7 @@ def run_identity(cfg: dict, env: str, quality: str, method: str, arch: str, seed
     """What a run's result depends on; a stored run with another identity is redone."""
     return {"env": env, "quality": quality, "method": method, "arch": arch, "seed": seed,
             "sets": cfg["archs"][arch], "ladder": cfg["ladder"], "data": cfg["data"],
-            "eval": cfg["eval"]}
+            "eval": eval_identity(cfg, env)}
 
 
 def run_path(out: Path, env, quality, method, arch, seed) -> Path:
@@ -103,11 +106,22 @@ def dataset(cfg: dict, env: str, quality: str, progress: bool) -> Path:
 
 
 def lattice_for(cfg: dict, env: str) -> np.ndarray:
+    """``env``'s lattice, by the default run's rule (``eval.divisions_by_env`` first)."""
     from peda.envs import get_task
-    from peda.evaluate import lattice
+    from peda.evaluate import config_divisions, lattice
 
-    n_obj = get_task(env).n_obj
-    return lattice(n_obj, cfg["eval"]["divisions_2obj" if n_obj == 2 else "divisions_3obj"])
+    return lattice(get_task(env).n_obj, config_divisions(cfg["eval"], env))
+
+
+def eval_identity(cfg: dict, env: str) -> dict:
+    """The evaluation protocol of ``env``'s runs as it enters their identity: the ``eval``
+    block without ``divisions_by_env``, plus ``divisions`` where that names ``env``. So
+    adding an entry for one environment leaves the stored runs of the others valid."""
+    e = {k: v for k, v in cfg["eval"].items() if k != "divisions_by_env"}
+    by_env = cfg["eval"].get("divisions_by_env") or {}
+    if env in by_env:
+        e["divisions"] = int(by_env[env])
+    return e
 
 
 def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) -> float:
@@ -117,7 +131,7 @@ def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) ->
     from peda.provenance import write_json_atomic
 
     e = cfg["eval"]
-    identity = {"env": env, "quality": quality, "eval": e,
+    identity = {"env": env, "quality": quality, "eval": eval_identity(cfg, env),
                 "behavior_dir": cfg["data"]["behavior_dir"]}
     path = out / "behavior" / f"{env}_{quality}.json"
     stored = _find_stored([root / "behavior" / path.name for root in _stored_roots(cfg, out)],
@@ -278,7 +292,10 @@ def _table(cfg: dict, summary: list[dict]) -> str:
         "",
         f"Mean over seeds (+- s.e. where 2 or more); {cfg['data']['n_traj']} trajectories per "
         f"dataset ({cfg['data']['dist']}), lattice 1/{e['divisions_2obj']} (2 objectives) and "
-        f"1/{e['divisions_3obj']} (3 objectives), {e['episodes']} episodes per point "
+        f"1/{e['divisions_3obj']} (3 objectives)"
+        + "".join(f", 1/{n} on {env}" for env, n in (e.get("divisions_by_env") or {}).items()
+                  if env in cfg["envs"])
+        + f", {e['episodes']} episodes per point "
         f"({e['aggregate']}). *budget* is the smallest rung whose mean is within "
         f"{cfg['plateau_fraction']:.0%} of the best rung's. Architectures: "
         + "; ".join(f"`{a}` = {v or 'the default profile'}" for a, v in cfg["archs"].items())

@@ -80,6 +80,18 @@ def default_divisions(n_obj: int) -> int:
                               f"pass --divisions") from None
 
 
+def config_divisions(eval_cfg: dict, env_id: str) -> int:
+    """The lattice step 1/N a config's ``eval`` block gives ``env_id``: its
+    ``divisions_by_env`` entry, else ``divisions_2obj`` / ``divisions_3obj`` by its number of
+    objectives. One rule for the default run (``Plan.divisions``) and the budget study."""
+    from peda.envs import get_task
+
+    by_env = eval_cfg.get("divisions_by_env") or {}
+    if env_id in by_env:
+        return int(by_env[env_id])
+    return int(eval_cfg["divisions_3obj" if get_task(env_id).n_obj == 3 else "divisions_2obj"])
+
+
 def lattice(n_obj: int, divisions: int | None = None) -> np.ndarray:
     """The evaluation preferences: the simplex lattice with step ``1/divisions``."""
     from peda.preferences import simplex_grid

@@ -51,6 +51,10 @@ properties:
     properties:
       divisions_2obj: {type: integer, minimum: 1}
       divisions_3obj: {type: integer, minimum: 1}
+      divisions_by_env:
+        type: object
+        description: "per-environment lattice step 1/N, winning over divisions_2obj / divisions_3obj (as in the default config)"
+        additionalProperties: {type: integer, minimum: 1}
       episodes: {type: integer, minimum: 1}
       aggregate: {enum: [median, mean]}
       seed: {type: integer, minimum: 0}

@@ -51,12 +51,6 @@ STAGE_SOURCES = {
 METHOD_STAGES = ("train", "evaluate")
 
 
-def n_obj(env_id: str) -> int:
-    from peda.envs import get_task
-
-    return get_task(env_id).n_obj
-
-
 def _q(x) -> str:
     return shlex.quote(str(x))
 
@@ -367,13 +361,10 @@ class Plan:
                 f"--threads {self.threads('train')}{resume} --no-progress")
 
     def divisions(self, env: str) -> int:
-        """The lattice step 1/N of ``env``'s evaluations: its ``eval.divisions_by_env`` entry,
-        else the one for its number of objectives."""
-        e = self.config["eval"]
-        by_env = e.get("divisions_by_env") or {}
-        if env in by_env:
-            return int(by_env[env])
-        return e["divisions_3obj"] if n_obj(env) == 3 else e["divisions_2obj"]
+        """The lattice step 1/N of ``env``'s evaluations (``peda.evaluate.config_divisions``)."""
+        from peda.evaluate import config_divisions
+
+        return config_divisions(self.config["eval"], env)
 
     def _protocol(self, env: str) -> str:
         e = self.config["eval"]
