@@ -118,10 +118,17 @@ def test_ensemble_for_another_env_is_refused(tiny_behavior_root, tmp_path):
         load_ensemble("MO-Hopper-v2", root=root)
 
 
-def test_tiny_training_run_end_to_end(tmp_path):
+def test_tiny_training_run_end_to_end(tmp_path, monkeypatch):
     """Seconds of PPO: archive, checkpoints, resume, ensemble, and exact numpy acting."""
+    import tempfile
+
     from peda.behavior.train import (BehaviorConfig, BehaviorTrainer, ensemble_from_arrays,
                                      policy_arrays)
+
+    scratch = tmp_path / "tmpdir"       # where SB3's default logger would make its folders
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    monkeypatch.delenv("SB3_LOGDIR", raising=False)
 
     cfg = BehaviorConfig.for_env("MO-Swimmer-v2", steps_per_weight=512, round_steps=256,
                                  snapshot_every=256, n_envs=2, n_steps=64, batch_size=64,
@@ -145,6 +152,7 @@ def test_tiny_training_run_end_to_end(tmp_path):
     assert [w["steps"] for w in trainer2.state["weights"].values()] == [768, 768]
     assert len(trainer2.state["archive"]) == 8
     assert any("512 -> 768" in line for line in log)
+    assert list(scratch.glob("SB3-*")) == []    # no empty SB3-<timestamp> folders left behind
 
     # A changed PPO setting cannot silently reuse the work directory.
     cfg3 = dataclasses.replace(cfg, gamma=0.9)

@@ -14,3 +14,13 @@ max-checksum-file-size: 100000000000
 # mtime (with the checksum check above), changed params (each job's command line is a
 # param), a changed set of input files (e.g. a new method in the tables), changed rule code.
 rerun-triggers: [mtime, params, input, software-env, code]
+# Snakemake's job-rate limiter (default 100 submissions per 1 s) runs the scheduler again a
+# timespan after each round that leaves jobs waiting, and that round starts its own timer,
+# so every round started by a finished job adds a chain: with jobs waiting for cores, about
+# one round per finished job per timespan, each re-evaluating every waiting job. Over 1 s a
+# default run's snakemake process used 1,619 CPU-s of its two cores (docs/workflow.md
+# "Scheduler"; `python benchmarks/scheduler_overhead.py`). Over 10 s those rounds are 10x
+# rarer. Not longer: the timers are threads Python waits for at exit, so a run can end up to
+# one timespan after its last job (100 s at "1000/100s", measured). 1,000 per 10 s is
+# Snakemake's default rate.
+max-jobs-per-timespan: "1000/10s"

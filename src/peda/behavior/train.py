@@ -196,6 +196,7 @@ class BehaviorTrainer:
     def _make_model(self, widx: int):
         import torch
         from stable_baselines3 import PPO
+        from stable_baselines3.common.logger import Logger
         from stable_baselines3.common.vec_env import VecNormalize
 
         from peda.behavior.vecenv import ScalarizedBatchedVecEnv
@@ -215,6 +216,9 @@ class BehaviorTrainer:
             policy_kwargs=dict(net_arch=dict(pi=list(cfg.hidden), vf=list(cfg.hidden)),
                                activation_fn=torch.nn.Tanh, log_std_init=cfg.log_std_init),
         )
+        # A logger of our own with no outputs: without one, every learn() call makes SB3
+        # create an empty folder TMPDIR/SB3-<timestamp> (its default logger's directory).
+        model.set_logger(Logger(folder=None, output_formats=[]))
         return model, venv
 
     def _ckpt_path(self, widx: int) -> Path:
