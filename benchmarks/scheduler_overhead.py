@@ -8,7 +8,8 @@ timer after every scheduling round that leaves jobs waiting; the timer runs one 
 timespan later, and that round starts a timer of its own. A round started by a finished job
 starts a new chain, so the chains add up: with jobs waiting for cores, the scheduler runs
 about one round per finished job per timespan. Each round re-evaluates every waiting job's
-params and resources. ``profiles/default/config.yaml`` therefore sets a long timespan.
+params and resources. ``profiles/default/config.yaml`` therefore sets a 10 s timespan (not
+longer: the timers are threads that Snakemake's process waits for at exit).
 
 This runs a toy workflow (``--jobs`` independent jobs that only ``sleep``, each with a
 params function and a few inputs, as the default workflow's jobs have) once with Snakemake's
@@ -63,7 +64,8 @@ def run(workdir: Path, n: int, sleep: float, cores: int, timespan: str) -> dict:
     # one-letter config keys are refused by Snakemake's --config parser; "all" goes last
     # because --quiet takes optional values
     cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores), "--quiet",
-           "--config", f"count={n}", f"sleep={sleep}", "--max-jobs-per-timespan", timespan, "--", "all"]
+           "--config", f"count={n}", f"sleep={sleep}", "--max-jobs-per-timespan", timespan,
+           "--", "all"]
     tck = os.sysconf("SC_CLK_TCK")
     t0 = time.time()
     p = subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
