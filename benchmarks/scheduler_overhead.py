@@ -8,12 +8,14 @@ timer after every scheduling round that leaves jobs waiting; the timer runs one 
 timespan later, and that round starts a timer of its own. A round started by a finished job
 starts a new chain, so the chains add up: with jobs waiting for cores, the scheduler runs
 about one round per finished job per timespan. Each round re-evaluates every waiting job's
-params and resources. ``profiles/default/config.yaml`` therefore sets a 10 s timespan (not
-longer: the timers are threads that Snakemake's process waits for at exit).
+params and resources. ``profiles/default/config.yaml`` sets a 10 s timespan, and the
+Snakefile replaces the timers with one pending daemon timer
+(:mod:`peda.workflow.scheduler`), which also ends the wait for them at exit.
 
 This runs a toy workflow (``--jobs`` independent jobs that only ``sleep``, each with a
-params function and a few inputs, as the default workflow's jobs have) once with Snakemake's
-default and once with the workflow profile's value. It prints, for each, the wall time, the
+params function and a few inputs, as the default workflow's jobs have) with Snakemake's
+default, with the workflow profile's value, and with that value and the workaround, as the
+workflow runs. It prints, for each, the wall time, the
 snakemake process's own CPU seconds (utime + stime from ``/proc``, without its jobs') and
 its peak thread count. The jobs use no CPU, so the CPU is the scheduler's.
 """
@@ -34,6 +36,10 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 
 SNAKEFILE = textwrap.dedent("""
+    from peda.workflow.scheduler import coalesce_reevaluation_timers
+    if config["workaround"] == "on":
+        coalesce_reevaluation_timers()
+
     N = int(config["count"])
 
     rule all:
@@ -59,12 +65,13 @@ def profile_value() -> str:
     return str(cfg["max-jobs-per-timespan"])
 
 
-def run(workdir: Path, n: int, sleep: float, cores: int, timespan: str) -> dict:
+def run(workdir: Path, n: int, sleep: float, cores: int, timespan: str, workaround: bool) -> dict:
     (workdir / "Snakefile").write_text(SNAKEFILE)
     # one-letter config keys are refused by Snakemake's --config parser; "all" goes last
     # because --quiet takes optional values
     cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores), "--quiet",
-           "--config", f"count={n}", f"sleep={sleep}", "--max-jobs-per-timespan", timespan,
+           "--config", f"count={n}", f"sleep={sleep}", f"workaround={'on' if workaround else 'off'}",
+           "--max-jobs-per-timespan", timespan,
            "--", "all"]
     tck = os.sysconf("SC_CLK_TCK")
     t0 = time.time()
@@ -93,13 +100,17 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     ours = profile_value()
     print(f"{args.jobs} jobs of {args.sleep:g} s on {args.cores} cores; snakemake's own CPU")
-    print("| --max-jobs-per-timespan | wall s | scheduler CPU s | peak threads |")
-    print("|---|---:|---:|---:|")
-    for label, value in (("100/1s (Snakemake's default)", "100/1s"),
-                         (f"{ours} (profiles/default)", ours)):
+    print("| --max-jobs-per-timespan | timers | wall s | scheduler CPU s | peak threads |")
+    print("|---|---|---:|---:|---:|")
+    for label, value, workaround in (
+            ("100/1s (Snakemake's default)", "100/1s", False),
+            (f"{ours} (profiles/default)", ours, False),
+            (f"{ours} (profiles/default)", ours, True)):
         with tempfile.TemporaryDirectory(prefix="peda-sched-") as tmp:
-            r = run(Path(tmp), args.jobs, args.sleep, args.cores, value)
-        print(f"| {label} | {r['wall_s']:.1f} | {r['cpu_s']:.1f} | {r['threads']} |")
+            r = run(Path(tmp), args.jobs, args.sleep, args.cores, value, workaround)
+        timers = "one pending (the workflow's)" if workaround else "Snakemake's"
+        print(f"| {label} | {timers} | {r['wall_s']:.1f} | {r['cpu_s']:.1f} | "
+              f"{r['threads']} |")
     return 0
 
 

@@ -18,9 +18,9 @@ rerun-triggers: [mtime, params, input, software-env, code]
 # timespan after each round that leaves jobs waiting, and that round starts its own timer,
 # so every round started by a finished job adds a chain: with jobs waiting for cores, about
 # one round per finished job per timespan, each re-evaluating every waiting job. Over 1 s a
-# default run's snakemake process used 1,619 CPU-s of its two cores (docs/workflow.md
-# "Scheduler"; `python benchmarks/scheduler_overhead.py`). Over 10 s those rounds are 10x
-# rarer. Not longer: the timers are threads Python waits for at exit, so a run can end up to
-# one timespan after its last job (100 s at "1000/100s", measured). 1,000 per 10 s is
-# Snakemake's default rate.
+# default run's snakemake process used 1,619 CPU-s of its two cores, over 10 s 331
+# (docs/workflow.md "Scheduler"; `python benchmarks/scheduler_overhead.py`). The Snakefile
+# also keeps one timer pending instead of a chain per job (peda.workflow.scheduler); this
+# span bounds the cost where that workaround is not installed (another Snakemake), and how
+# long such a run can wait for the timers at exit. 1,000 per 10 s is Snakemake's default rate.
 max-jobs-per-timespan: "1000/10s"

@@ -10,6 +10,13 @@ import peda.workflow as pw
 from peda import vocab as _vocab
 from peda.workflow.commands import resolved_args
 from peda.workflow.layout import ablation_dir as _ablation_dir
+from peda.workflow.scheduler import coalesce_reevaluation_timers
+
+# Snakemake's rate limiter starts one more chain of scheduler timers per finished job, each
+# round re-evaluating every waiting job (1,619 CPU-s of a 74 min default run at its default
+# 1 s span, 331 at the profile's 10 s), and Python waits for those timers at exit. One
+# pending daemon timer does the limiter's work (docs/workflow.md "Scheduler").
+coalesce_reevaluation_timers()
 
 
 def _config_path():

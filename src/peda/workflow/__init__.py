@@ -5,7 +5,9 @@
 * :mod:`peda.workflow.plan`: every job's inputs, outputs, resources and resolved flags;
 * :mod:`peda.workflow.commands`: the short ``peda STAGE --config C ...`` form the jobs run;
 * :mod:`peda.workflow.dvc`: ``dvc.yaml``; :mod:`peda.workflow.cli`: ``peda dvc-yaml``,
-  ``peda check-config``.
+  ``peda check-config``;
+* :mod:`peda.workflow.scheduler`: a workaround for Snakemake's rate-limiter timers, which
+  the Snakefile installs.
 """
 
 from peda.workflow.cli import add_cli
