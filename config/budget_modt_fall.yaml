@@ -8,8 +8,9 @@ qualities: [expert]
 methods: [modt_p]
 archs:
   cpu: {}                                        # the method's default (CPU) profile
-ladder: [1000, 3000]
+ladder: [1000, 3000, 10000, 30000]
 seeds: [0]
 plateau_fraction: 0.95
 data: {n_traj: 200, dist: uniform, seed: 0, batch_size: 64, behavior_dir: data/behavior}
-eval: {divisions_2obj: 40, divisions_3obj: 8, episodes: 3, aggregate: median, seed: 0}
+eval: {divisions_2obj: 40, divisions_3obj: 8, episodes: 3, aggregate: median, seed: 0,
+       divisions_by_env: {MO-Walker2d-v2: 100}}   # the default run's lattice

@@ -65,7 +65,10 @@ method_env_params:
   bc: *bc_budget
   # MODT(P) expert (`peda budget-study --config config/budget_modt.yaml`,
   # docs/budget_modt/budget.md, 1 seed): Ant 50 / 70 / 93 % of B after 200 / 500 / 1,000
-  # steps, HalfCheetah 87 / 97 / 98 %; Swimmer already reaches B at 200.
+  # steps, HalfCheetah 87 / 97 / 98 %; Swimmer already reaches B at 200. Where a fall ends
+  # the episode it keeps 200: there MODT(P) passes 80 % only at ~30,000 steps
+  # (config/budget_modt_fall.yaml, seed 0: Hopper 85 %, Walker2d 80.5 % of B), ~73 min more
+  # of two cores for the expert Hopper and Walker2d data alone.
   modt_p: &modt_budget          # BUDGET
     MO-Ant-v2: {steps: 1000}
     MO-HalfCheetah-v2: {steps: 500}
