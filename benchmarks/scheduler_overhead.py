@@ -15,9 +15,9 @@ Snakefile replaces the timers with one pending daemon timer
 This runs a toy workflow (``--jobs`` independent jobs that only ``sleep``, each with a
 params function and a few inputs, as the default workflow's jobs have) with Snakemake's
 default, with the workflow profile's value, and with that value and the workaround, as the
-workflow runs. It prints, for each, the wall time, the
-snakemake process's own CPU seconds (utime + stime from ``/proc``, without its jobs') and
-its peak thread count. The jobs use no CPU, so the CPU is the scheduler's.
+workflow runs. It prints, for each, the wall time, the snakemake process's own CPU seconds
+(utime + stime from ``/proc``, without its jobs') and its peak thread count. The jobs use no
+CPU, so the CPU is the scheduler's.
 """
 
 from __future__ import annotations
@@ -65,14 +65,15 @@ def profile_value() -> str:
     return str(cfg["max-jobs-per-timespan"])
 
 
-def run(workdir: Path, n: int, sleep: float, cores: int, timespan: str, workaround: bool) -> dict:
+def run(workdir: Path, n: int, sleep: float, cores: int, timespan: str,
+        workaround: bool) -> dict:
     (workdir / "Snakefile").write_text(SNAKEFILE)
     # one-letter config keys are refused by Snakemake's --config parser; "all" goes last
     # because --quiet takes optional values
     cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores), "--quiet",
-           "--config", f"count={n}", f"sleep={sleep}", f"workaround={'on' if workaround else 'off'}",
-           "--max-jobs-per-timespan", timespan,
-           "--", "all"]
+           "--config", f"count={n}", f"sleep={sleep}",
+           f"workaround={'on' if workaround else 'off'}",
+           "--max-jobs-per-timespan", timespan, "--", "all"]
     tck = os.sysconf("SC_CLK_TCK")
     t0 = time.time()
     p = subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,

@@ -46,8 +46,7 @@ def test_one_pending_daemon_timer_and_the_next_after_it_fires():
 
 SNAKEFILE = textwrap.dedent("""
     from peda.workflow.scheduler import coalesce_reevaluation_timers
-    if config.get("workaround", True):
-        coalesce_reevaluation_timers()
+    coalesce_reevaluation_timers()          # as workflow/rules/common.smk does
 
     rule all:
         input: expand("out/{i}.txt", i=range(6))
