@@ -197,7 +197,10 @@ def test_dvc_ablation_stages_are_the_extra_jobs_and_the_tables(tmp_path):
         f"peda tables --config {c} --ablation {a}" for a in TOY}
     # no job twice: every command (and so every output) belongs to one stage
     assert len(set(jobs.values())) == len(jobs)
-    stages = pw.dvc_stages(plan)
+    # their own file: a plain `dvc repro` (./dvc.yaml) makes `snakemake all`'s jobs only
+    assert not any(name.startswith("ablation_") for name in pw.dvc_stages(plan))
+    stages = pw.dvc_ablation_stages(plan)
+    assert {st["wdir"] for st in stages.values()} == {".."}      # run from the root
     deps = stages["ablation_dists_tables"]["deps"]
     assert "results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform" in deps
     assert "results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_amateur_narrow.json" in deps
@@ -208,6 +211,35 @@ def test_dvc_ablation_stages_are_the_extra_jobs_and_the_tables(tmp_path):
     assert "method_params.morvs_p" in train["params"][0][c]
     assert "src/peda/methods/rvs.py" in train["deps"]
     assert "src/peda/methods/bc.py" not in train["deps"]
+
+
+def test_dvc_repro_runs_the_ablations_only_when_asked(tmp_path):
+    from tests.test_workflow import dvc, ran_stages, run
+
+    ws = make_workspace(tmp_path / "ws")
+    path = write_config(ws, "abl.yaml", _add_toy)
+    run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
+    run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml", "--check")
+    assert (ws / pw.ABLATIONS_DVC).read_text().startswith("# The ablation tables' stages")
+    run(ws, "git", "init", "-q")
+    dvc(ws, "init", "-q")
+    plan = Plan.from_file(ws / path, ws)
+    main = sorted(dvc_jobs(plan, ablations=False))
+    # A plain `dvc repro` is `snakemake all`: the stages of ./dvc.yaml, no ablation job.
+    assert ran_stages(dvc(ws, "repro", "--dry", "--force-downstream").stdout) == main
+    # `dvc repro ablations/dvc.yaml` makes every ablation job (DVC names them by their
+    # file) and what they read of the main grid; the vars path resolves from ablations/.
+    out = dvc(ws, "repro", "--dry", "--force-downstream", pw.ABLATIONS_DVC).stdout
+    ran = ran_stages(out)
+    ablation = {f"{pw.ABLATIONS_DVC}:{j}" for j in dvc_jobs(plan) if j not in main}
+    assert ablation <= set(ran), sorted(ablation - set(ran))
+    assert set(ran) - ablation <= set(main)
+    assert "peda tables --config config/abl.yaml --ablation dists" in out
+    # A config without ablations: the generated file goes, --check agrees.
+    write_config(ws, "abl.yaml", lambda c: c.pop("ablations", None))
+    run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
+    assert not (ws / pw.ABLATIONS_DVC).exists()
+    run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml", "--check")
 
 
 # --- Snakemake ---------------------------------------------------------------------------

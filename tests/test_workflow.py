@@ -522,8 +522,10 @@ def test_conda_env_pins_follow_environment_txt():
 # --- DVC ---------------------------------------------------------------------------------
 def test_committed_dvc_yaml_is_the_generated_one():
     plan = Plan.from_file(REPO / "config/config.yaml", REPO)
-    assert (REPO / "dvc.yaml").read_text() == pw.dvc_yaml(plan), \
-        "dvc.yaml is stale: run `peda dvc-yaml --config config/config.yaml --out dvc.yaml`"
+    hint = "run `peda dvc-yaml --config config/config.yaml --out dvc.yaml`"
+    assert (REPO / "dvc.yaml").read_text() == pw.dvc_yaml(plan), f"dvc.yaml is stale: {hint}"
+    assert (REPO / pw.ABLATIONS_DVC).read_text() == pw.dvc_ablations_yaml(plan), \
+        f"{pw.ABLATIONS_DVC} is stale: {hint}"
 
 
 def test_a_value_edit_changes_no_line_of_dvc_yaml():
@@ -532,18 +534,22 @@ def test_a_value_edit_changes_no_line_of_dvc_yaml():
         edit(cfg)
         return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO, "config/config.yaml")
 
-    base = pw.dvc_yaml(plan_with(lambda c: None))
-    assert len(base.splitlines()) <= 600
+    def texts(plan):
+        return pw.dvc_yaml(plan), pw.dvc_ablations_yaml(plan)
+
+    base = texts(plan_with(lambda c: None))
+    assert all(len(text.splitlines()) <= 600 for text in base)
     for edit in (lambda c: c["method_params"]["bc_p"].update(steps=7),
                  lambda c: c["datasets"].update(n_traj=300, seed=4),
                  lambda c: c.update(seeds=[0, 1, 2, 3, 4]),
                  lambda c: c["eval"].update(episodes=5, divisions_2obj=500),
                  lambda c: c["train"].update(profile="paper")):
-        assert pw.dvc_yaml(plan_with(edit)) == base
+        assert texts(plan_with(edit)) == base
 
 
-def dvc_jobs(plan: Plan) -> dict[str, str]:
-    """The command of every DVC job (stage@item), the matrices expanded from the config."""
+def dvc_jobs(plan: Plan, ablations: bool = True) -> dict[str, str]:
+    """The command of every DVC job (stage@item), the matrices expanded from the config:
+    both files' (``ablations``), or the main ``dvc.yaml``'s only."""
     import itertools
 
     cfg = plan.config
@@ -564,7 +570,10 @@ def dvc_jobs(plan: Plan) -> dict[str, str]:
         return text
 
     jobs = {}
-    for name, st in pw.dvc_stages(plan).items():
+    stages = pw.dvc_stages(plan)
+    if ablations:
+        stages.update(pw.dvc_ablation_stages(plan))
+    for name, st in stages.items():
         if "matrix" not in st:
             jobs[name] = st["cmd"]
             continue

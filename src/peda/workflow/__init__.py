@@ -4,8 +4,8 @@
 * :mod:`peda.workflow.layout`: artifact paths and dataset names;
 * :mod:`peda.workflow.plan`: every job's inputs, outputs, resources and resolved flags;
 * :mod:`peda.workflow.commands`: the short ``peda STAGE --config C ...`` form the jobs run;
-* :mod:`peda.workflow.dvc`: ``dvc.yaml``; :mod:`peda.workflow.cli`: ``peda dvc-yaml``,
-  ``peda check-config``;
+* :mod:`peda.workflow.dvc`: ``dvc.yaml`` and ``ablations/dvc.yaml``;
+* :mod:`peda.workflow.cli`: ``peda dvc-yaml``, ``peda check-config``;
 * :mod:`peda.workflow.scheduler`: a workaround for Snakemake's rate-limiter timers, which
   the Snakefile installs.
 """
@@ -13,12 +13,14 @@
 from peda.workflow.cli import add_cli
 from peda.workflow.config import (DEFAULT_CONFIG, SCHEMA_PATH, ConfigError, load_config,
                                   load_schema, repo_root, validate_config)
-from peda.workflow.dvc import dvc_stages, dvc_yaml
+from peda.workflow.dvc import (ABLATIONS_DVC, dvc_ablation_stages, dvc_ablations_yaml,
+                               dvc_stages, dvc_yaml)
 from peda.workflow.layout import (BENCHMARKS, DATASET_STATS, LOGS, MODEL_DIR, MODEL_FILES, PLOTS,
                                   TABLES, DatasetId)
 from peda.workflow.plan import METHOD_STAGES, STAGE_SOURCES, Plan
 
-__all__ = ["BENCHMARKS", "DATASET_STATS", "DEFAULT_CONFIG", "LOGS", "METHOD_STAGES",
-           "MODEL_DIR", "MODEL_FILES", "PLOTS", "SCHEMA_PATH", "STAGE_SOURCES", "TABLES",
-           "ConfigError", "DatasetId", "Plan", "add_cli", "dvc_stages", "dvc_yaml",
-           "load_config", "load_schema", "repo_root", "validate_config"]
+__all__ = ["ABLATIONS_DVC", "BENCHMARKS", "DATASET_STATS", "DEFAULT_CONFIG", "LOGS",
+           "METHOD_STAGES", "MODEL_DIR", "MODEL_FILES", "PLOTS", "SCHEMA_PATH", "STAGE_SOURCES",
+           "TABLES", "ConfigError", "DatasetId", "Plan", "add_cli", "dvc_ablation_stages",
+           "dvc_ablations_yaml", "dvc_stages", "dvc_yaml", "load_config", "load_schema",
+           "repo_root", "validate_config"]

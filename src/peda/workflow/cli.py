@@ -14,7 +14,9 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
                        description="Write the DVC pipeline equivalent to the Snakemake "
                                    "workflow for CONFIG (same stages and commands).")
     p.add_argument("--config", default=DEFAULT_CONFIG, help="workflow config (YAML)")
-    p.add_argument("--out", default="dvc.yaml", help="output file ('-' for stdout)")
+    p.add_argument("--out", default="dvc.yaml",
+                   help="output file ('-' for stdout); the ablation stages go to "
+                        "ablations/dvc.yaml next to it")
     p.add_argument("--check", action="store_true",
                    help="write nothing; exit 1 if OUT differs from what would be generated")
     p.set_defaults(func=_dvc_yaml_cmd)
@@ -29,23 +31,33 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
 
 def _dvc_yaml_cmd(args) -> int:
     from peda.provenance import write_text_atomic
-    from peda.workflow.dvc import dvc_yaml
+    from peda.workflow.dvc import ABLATIONS_DVC, ABLATIONS_HEADER, dvc_ablations_yaml, dvc_yaml
     from peda.workflow.plan import Plan
 
-    text = dvc_yaml(Plan.from_file(args.config))
+    plan = Plan.from_file(args.config)
+    if args.out == "-":
+        sys.stdout.write(dvc_yaml(plan))
+        return 0
+    # The ablations' file lies next to the main one; None: the config names no ablation.
+    files = {Path(args.out): dvc_yaml(plan),
+             Path(args.out).parent / ABLATIONS_DVC: dvc_ablations_yaml(plan)}
     if args.check:
-        current = Path(args.out).read_text() if Path(args.out).is_file() else None
-        if current != text:
-            print(f"peda dvc-yaml: {args.out} does not match the shape of {args.config}; "
-                  f"regenerate it with `peda dvc-yaml --config {args.config} --out {args.out}`",
-                  file=sys.stderr)
+        stale = [str(f) for f, text in files.items()
+                 if (f.read_text() if f.is_file() else None) != text]
+        if stale:
+            print(f"peda dvc-yaml: {', '.join(stale)} does not match the shape of "
+                  f"{args.config}; regenerate with `peda dvc-yaml --config {args.config} "
+                  f"--out {args.out}`", file=sys.stderr)
             return 1
         return 0
-    if args.out == "-":
-        sys.stdout.write(text)
-    else:
-        write_text_atomic(args.out, text)
-        print(args.out)
+    for f, text in files.items():
+        if text is not None:
+            f.parent.mkdir(parents=True, exist_ok=True)
+            write_text_atomic(f, text)
+            print(f)
+        elif f.is_file() and f.read_text().startswith(ABLATIONS_HEADER):
+            f.unlink()   # generated for a config that named ablations; this one names none
+            print(f"{f} removed (the config names no ablation)")
     return 0
 
 

@@ -1,5 +1,10 @@
 """``dvc.yaml`` from the plan: the same jobs as the Snakefile, in DVC 3 ``matrix`` stages.
 
+Two files, as the Snakefile has two targets: ``dvc.yaml`` holds the jobs of ``snakemake
+all`` (a plain ``dvc repro`` runs the stages of ``./dvc.yaml``), and ``ablations/dvc.yaml``
+those the ``ablations`` target adds (``dvc repro ablations/dvc.yaml``), its stages run from
+the repository root (``wdir: ..``) and depending on the main file's outputs.
+
 The matrices' axes and every value come from the config through ``vars:`` (``${envs}``,
 ``${datasets.n_traj}``, ...), each job runs the same short ``peda STAGE --config C ...``
 command as Snakemake, and ``params:`` names the config keys a stage reads, so that
@@ -19,6 +24,13 @@ HEADER = ("# Generated from {config} by `peda dvc-yaml --config {config} --out d
           "# Values live in the config (vars:); regenerate only when the DAG's shape changes\n"
           "# (methods, envs, qualities, dists, variants, the config keys set), which\n"
           "# `peda dvc-yaml --check` and tests/test_workflow.py check.\n")
+ABLATIONS_HEADER = ("# The ablation tables' stages (`dvc repro ablations/dvc.yaml`), the jobs of\n"
+                    "# `snakemake ablations`; generated with ../dvc.yaml (same command, same rules).\n"
+                    "# Each stage runs from the repository root (wdir), as ../dvc.yaml's do.\n")
+#: Where the ablation stages live, relative to the main ``dvc.yaml``'s directory: a file
+#: of their own, so that a plain ``dvc repro`` (the stages of ``./dvc.yaml``) makes what
+#: ``snakemake all`` makes, and the ablations are asked for, as in Snakemake.
+ABLATIONS_DVC = "ablations/dvc.yaml"
 
 #: A dataset name with the value of n_traj read from the config.
 NAME = "${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}"
@@ -42,8 +54,8 @@ def _raw_config(plan: Plan) -> dict:
     return plan.config
 
 
-def dvc_stages(plan: Plan) -> dict:
-    """The DVC pipeline: one stage per Snakemake rule, the same short commands."""
+def _stage_builders(plan: Plan, wdir: str | None = None):
+    """``(stage, params)``: a stage's mapping, and the ``params:`` entry for config keys."""
     raw = _raw_config(plan)
     cfg_path = plan.config_path
 
@@ -56,6 +68,8 @@ def dvc_stages(plan: Plan) -> dict:
         st = {}
         if matrix:
             st["matrix"] = matrix
+        if wdir:
+            st["wdir"] = wdir
         st["cmd"] = cmd
         st["deps"] = list(deps)
         if params_:
@@ -64,6 +78,14 @@ def dvc_stages(plan: Plan) -> dict:
             st["outs"] = list(outs)
         return st
 
+    return stage, params
+
+
+def dvc_stages(plan: Plan) -> dict:
+    """The main DVC pipeline: one stage per Snakemake rule of ``all``, the same short
+    commands (the ablations': :func:`dvc_ablation_stages`)."""
+    stage, params = _stage_builders(plan)
+    cfg_path = plan.config_path
     d = plan.config["datasets"]
     train_axes = {"env": "${envs}", "quality": "${datasets.qualities}",
                   "dist": "${datasets.dists}"}
@@ -127,8 +149,19 @@ def dvc_stages(plan: Plan) -> dict:
                             plan.sources("plots") + evals
                             + [b + x for b in behavior for x in (".json", ".npz")],
                             params_=report, outs=[PLOTS])
-    stages.update(_ablation_stages(plan, stage, params))
     return stages
+
+
+def dvc_ablation_stages(plan: Plan) -> dict:
+    """The stages of :data:`ABLATIONS_DVC`: what the ``ablations`` target adds to the main
+    grid, run from the repository root (empty when the config names no ablation)."""
+    stage, params = _stage_builders(plan, wdir=_up(ABLATIONS_DVC))
+    return _ablation_stages(plan, stage, params)
+
+
+def _up(relpath: str) -> str:
+    """The path from the directory of ``relpath`` back to where it is relative to."""
+    return "/".join([".."] * (len(relpath.split("/")) - 1)) or "."
 
 
 def literal_name(ds, text: str | None = None) -> str:
@@ -281,6 +314,24 @@ def dvc_plots(plan: Plan) -> list:
 
 
 def dvc_yaml(plan: Plan) -> str:
+    """The text of the main ``dvc.yaml``."""
+    doc = {"vars": [plan.config_path], "stages": dvc_stages(plan),
+           "metrics": dvc_metrics(plan), "plots": dvc_plots(plan)}
+    return HEADER.format(config=plan.config_path) + _dump(doc)
+
+
+def dvc_ablations_yaml(plan: Plan) -> str | None:
+    """The text of :data:`ABLATIONS_DVC`, or None when the config names no ablation. Its
+    ``vars:`` path is relative to its own directory (DVC reads it from there)."""
+    stages = dvc_ablation_stages(plan)
+    if not stages:
+        return None
+    cfg = plan.config_path
+    vars_path = cfg if cfg.startswith("/") else f"{_up(ABLATIONS_DVC)}/{cfg}"
+    return ABLATIONS_HEADER + _dump({"vars": [vars_path], "stages": stages})
+
+
+def _dump(doc: dict) -> str:
     import yaml
 
     class _Dumper(yaml.SafeDumper):
@@ -293,8 +344,4 @@ def dvc_yaml(plan: Plan) -> str:
         "tag:yaml.org,2002:seq", data, flow_style=True))
 
     # Lists of paths in flow style, wrapped: the file stays a few hundred lines.
-    doc = {"vars": [plan.config_path], "stages": dvc_stages(plan),
-           "metrics": dvc_metrics(plan), "plots": dvc_plots(plan)}
-    text = yaml.dump(doc, Dumper=_Dumper,
-                     sort_keys=False, width=110, default_flow_style=None)
-    return HEADER.format(config=plan.config_path) + text
+    return yaml.dump(doc, Dumper=_Dumper, sort_keys=False, width=110, default_flow_style=None)
