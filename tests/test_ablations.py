@@ -220,7 +220,13 @@ def test_dvc_repro_runs_the_ablations_only_when_asked(tmp_path):
     path = write_config(ws, "abl.yaml", _add_toy)
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml", "--check")
-    assert (ws / pw.ABLATIONS_DVC).read_text().startswith("# The ablation tables' stages")
+    generated = (ws / pw.ABLATIONS_DVC).read_text()
+    assert generated.startswith("# The ablation tables' stages")
+    (ws / pw.ABLATIONS_DVC).write_text(generated.replace("wdir: ..", "wdir: .", 1))
+    stale = run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml", "--check",
+                check=False)
+    assert stale.returncode == 1 and f"{pw.ABLATIONS_DVC} does not match" in stale.stderr
+    (ws / pw.ABLATIONS_DVC).write_text(generated)
     run(ws, "git", "init", "-q")
     dvc(ws, "init", "-q")
     plan = Plan.from_file(ws / path, ws)
