@@ -15,8 +15,8 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
                                    "workflow for CONFIG (same stages and commands).")
     p.add_argument("--config", default=DEFAULT_CONFIG, help="workflow config (YAML)")
     p.add_argument("--out", default="dvc.yaml",
-                   help="output file ('-' for stdout); the ablation stages go to "
-                        "ablations/dvc.yaml next to it")
+                   help="output file ('-': the main file to stdout); the ablation stages "
+                        "go to ablations/dvc.yaml next to it")
     p.add_argument("--check", action="store_true",
                    help="write nothing; exit 1 if OUT differs from what would be generated")
     p.set_defaults(func=_dvc_yaml_cmd)

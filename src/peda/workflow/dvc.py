@@ -2,8 +2,8 @@
 
 Two files, as the Snakefile has two targets: ``dvc.yaml`` holds the jobs of ``snakemake
 all`` (a plain ``dvc repro`` runs the stages of ``./dvc.yaml``), and ``ablations/dvc.yaml``
-those the ``ablations`` target adds (``dvc repro ablations/dvc.yaml``), its stages run from
-the repository root (``wdir: ..``) and depending on the main file's outputs.
+those the ``ablations`` target adds (``dvc repro ablations/dvc.yaml``), whose stages run
+from the repository root (``wdir: ..``) and depend on the main file's outputs.
 
 The matrices' axes and every value come from the config through ``vars:`` (``${envs}``,
 ``${datasets.n_traj}``, ...), each job runs the same short ``peda STAGE --config C ...``
@@ -24,9 +24,10 @@ HEADER = ("# Generated from {config} by `peda dvc-yaml --config {config} --out d
           "# Values live in the config (vars:); regenerate only when the DAG's shape changes\n"
           "# (methods, envs, qualities, dists, variants, the config keys set), which\n"
           "# `peda dvc-yaml --check` and tests/test_workflow.py check.\n")
-ABLATIONS_HEADER = ("# The ablation tables' stages (`dvc repro ablations/dvc.yaml`), the jobs of\n"
-                    "# `snakemake ablations`; generated with ../dvc.yaml (same command, same rules).\n"
-                    "# Each stage runs from the repository root (wdir), as ../dvc.yaml's do.\n")
+ABLATIONS_HEADER = (
+    "# The ablation tables' stages (`dvc repro ablations/dvc.yaml`), the jobs of\n"
+    "# `snakemake ablations`; generated with ../dvc.yaml (same command, same rules).\n"
+    "# Each stage runs from the repository root (wdir), as ../dvc.yaml's do.\n")
 #: Where the ablation stages live, relative to the main ``dvc.yaml``'s directory: a file
 #: of their own, so that a plain ``dvc repro`` (the stages of ``./dvc.yaml``) makes what
 #: ``snakemake all`` makes, and the ablations are asked for, as in Snakemake.
