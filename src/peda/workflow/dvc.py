@@ -35,6 +35,19 @@ ABLATIONS_DVC = "ablations/dvc.yaml"
 
 #: A dataset name with the value of n_traj read from the config.
 NAME = "${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}"
+#: The matrix item's dataset, regressor, behaviour-ensemble files and B's evaluation: the
+#: paths both files' stages name.
+DATASET = "data/d4morl/${item.env}/" + NAME + ".h5"
+RTG = "results/rtg/" + NAME + ".json"
+BEHAVIOR = ["${behavior.dir}/${item.env}/ensemble.json",
+            "${behavior.dir}/${item.env}/policies.npz"]
+BEHAVIOR_EVAL = "results/eval/behavior/" + NAME
+
+
+def _rtg_source(plan: Plan) -> str:
+    """The dataset the item's regressor is fitted on (``rtg.fit_on``)."""
+    return DATASET if plan.config["rtg"]["fit_on"] == "same" else \
+        "data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_expert_${item.dist}.h5"
 
 
 def _present(raw: dict, dotted: str) -> bool:
@@ -95,8 +108,7 @@ def dvc_stages(plan: Plan) -> dict:
     collect_axes = dict(train_axes)
     if collect_qualities != list(d["qualities"]):
         collect_axes["quality"] = collect_qualities   # the RTG's expert data, too
-    path = "data/d4morl/${item.env}/" + NAME + ".h5"
-    beh = ["${behavior.dir}/${item.env}/ensemble.json", "${behavior.dir}/${item.env}/policies.npz"]
+    path, beh = DATASET, BEHAVIOR
     stages = {}
     stages["collect"] = stage(
         short_command("collect", cfg_path, dataset=NAME),
@@ -113,9 +125,7 @@ def dvc_stages(plan: Plan) -> dict:
         short_command("dataset-stats", cfg_path),
         plan.sources("dataset_stats") + list(literal.values()),
         params_=params("datasets.variants"), outs=[DATASET_STATS])
-    rtg_src = path if plan.config["rtg"]["fit_on"] == "same" else \
-        "data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_expert_${item.dist}.h5"
-    rtg = "results/rtg/" + NAME + ".json"
+    rtg_src, rtg = _rtg_source(plan), RTG
     stages["fit_rtg"] = stage(
         short_command("fit-rtg", cfg_path, dataset=NAME),
         plan.sources("fit_rtg") + [rtg_src], train_axes, params("rtg"), [rtg])
@@ -134,7 +144,7 @@ def dvc_stages(plan: Plan) -> dict:
             short_command("evaluate", cfg_path, method=m, dataset=NAME),
             plan.sources("evaluate", m) + [models], train_axes, params("seeds", "eval"),
             [f"results/eval/{m}/{NAME}"])
-    behavior_eval = "results/eval/behavior/" + NAME
+    behavior_eval = BEHAVIOR_EVAL
     stages["evaluate_behavior"] = stage(
         short_command("evaluate-behavior", cfg_path, dataset=NAME),
         plan.sources("evaluate_behavior") + beh + [path], train_axes,
@@ -202,11 +212,7 @@ def _ablation_stages(plan: Plan, stage, params) -> dict:
     from peda.workflow.config import hyperparameter_layers
 
     cfg_path = plan.config_path
-    path = "data/d4morl/${item.env}/" + NAME + ".h5"
-    rtg = "results/rtg/" + NAME + ".json"
-    rtg_src = path if plan.config["rtg"]["fit_on"] == "same" else \
-        "data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_expert_${item.dist}.h5"
-    beh = ["${behavior.dir}/${item.env}/ensemble.json", "${behavior.dir}/${item.env}/policies.npz"]
+    path, rtg, rtg_src, beh = DATASET, RTG, _rtg_source(plan), BEHAVIOR
     jobs = plan.extra_train_jobs()
     owner = {}                                    # dataset -> the first ablation needing it
     for (_, ds), ablation in jobs.items():
@@ -236,7 +242,7 @@ def _ablation_stages(plan: Plan, stage, params) -> dict:
         stages[st] = stage(short_command("fit-rtg", cfg_path, dataset=NAME),
                            plan.sources("fit_rtg") + [rtg_src], matrix=matrix,
                            params_=params("rtg"), outs=[rtg])
-    behavior_eval = "results/eval/behavior/" + NAME
+    behavior_eval = BEHAVIOR_EVAL
     for st, matrix in matrices("evaluate_behavior", extra).items():
         stages[st] = stage(short_command("evaluate-behavior", cfg_path, dataset=NAME),
                            plan.sources("evaluate_behavior") + beh + [path], matrix=matrix,
