@@ -121,51 +121,23 @@ class Trainer:
         study evaluates snapshots there, :mod:`peda.budget`); it must leave the global
         torch RNG as it found it, or the run would no longer match an unhooked one."""
         import torch
-        from tqdm.auto import tqdm
 
-        cfg = self.cfg
         torch.manual_seed(self.seed)
-        gen = torch.Generator().manual_seed(self.seed + 1_000_003)
-        learner = self.spec.learner_cls(cfg, self.data, self.device)
-        log: list[dict] = []
-        step = 0
-        acc: dict = {}
-        n_acc = 0
+        gen = torch.Generator().manual_seed(_sampler_seed(self.seed))
+        learner = self.spec.learner_cls(self.cfg, self.data, self.device)
+        step, log, acc, n_acc = 0, [], {}, 0
         if self.resume:
             step, log, acc, n_acc = self._load_checkpoint(learner, gen)
-        every = cfg.checkpoint_every or max(1, cfg.steps // 5)
-        end = cfg.steps if stop_at is None else min(cfg.steps, int(stop_at))
-        learner.train(True)
-        t0 = time.perf_counter()
-        elapsed0 = log[-1]["time_s"] if log else 0.0
 
-        bar = tqdm(total=cfg.steps, initial=step, disable=not self.progress,
-                   desc=f"{self.spec.name} {self.ds.env_id}", unit="step", leave=False,
-                   dynamic_ncols=True)
-        try:
-            while step < end:
-                out = learner.update(learner.sample(gen))
-                step += 1
-                if on_step is not None:
-                    on_step(step, learner)
-                for k, v in out.items():
-                    # Summed as tensors: no device sync per step on CUDA.
-                    v = v.detach().float() if isinstance(v, torch.Tensor) else torch.tensor(float(v))
-                    acc[k] = acc[k] + v.to(acc[k].device) if k in acc else v
-                n_acc += 1
-                if step % cfg.log_every == 0 or step == cfg.steps:
-                    row = {"step": step, **{k: float(v) / n_acc for k, v in acc.items()},
-                           "time_s": round(elapsed0 + time.perf_counter() - t0, 3)}
-                    log.append(row)
-                    acc, n_acc = {}, 0
-                    bar.set_postfix(loss=f"{row['loss']:.4g}")
-                bar.update(1)
-                if step % every == 0 or step == end:
-                    self._save_checkpoint(learner, gen, step, log, acc, n_acc)
-        finally:
-            bar.close()
+        def save(step: int, acc: dict, n_acc: int) -> None:
+            self._save_checkpoint(learner, gen, step, log, acc, n_acc)
+
+        learner.train(True)
+        step = _train_loop(self, lambda: learner.update(learner.sample(gen)), step, stop_at,
+                           [log], acc, n_acc, save, f"{self.spec.name} {self.ds.env_id}",
+                           None if on_step is None else (lambda k: on_step(k, learner)))
         self._write_log(log)
-        if step >= cfg.steps:
+        if step >= self.cfg.steps:
             self._export(learner, step, log)
             # A finished artifact needs no resume state; keeping it would make a rerun (say,
             # after a code change) "resume" at the last step and re-export the old weights.
@@ -178,41 +150,19 @@ class Trainer:
                 "config": self.cfg.weights_dict()}
 
     def _save_checkpoint(self, learner, gen, step: int, log: list, acc: dict, n_acc: int) -> None:
-        import torch
-
-        from peda.provenance import write_bytes_atomic
-
         # The partial loss sums go along so a resumed run logs the same rows.
-        state = {"step": step, "identity": _jsonable(self._identity()),
-                 "learner": learner.state_dict(), "torch_rng": torch.get_rng_state(),
-                 "sampler_rng": gen.get_state(), "log": log,
-                 "acc": {k: torch.as_tensor(v).detach().cpu() for k, v in acc.items()},
-                 "n_acc": n_acc}
-        if self.device.type == "cuda":
-            state["cuda_rng"] = torch.cuda.get_rng_state(self.device)
-        buf = io.BytesIO()
-        torch.save(state, buf)
-        write_bytes_atomic(self.out / CHECKPOINT, buf.getvalue())
+        _write_state(self.out / CHECKPOINT, {
+            "step": step, "identity": _jsonable(self._identity()), "learner": learner.state_dict(),
+            "sampler_rng": gen.get_state(), "log": log, "n_acc": n_acc,
+            "acc": {k: v.detach().cpu() for k, v in acc.items()}, **_rng_state(self.device)})
 
     def _load_checkpoint(self, learner, gen) -> tuple:
-        import torch
-
-        path = self.out / CHECKPOINT
-        if not path.is_file():
+        state = _read_state(self.out / CHECKPOINT, _jsonable(self._identity()), self.device,
+                            "method, seed, dataset or config")
+        if state is None:
             return 0, [], {}, 0
-        try:
-            state = torch.load(path, map_location=self.device, weights_only=True)
-        except Exception as e:  # a truncated or foreign file: say which, do not guess
-            raise ValueError(f"checkpoint {path} is unreadable ({type(e).__name__}); delete it "
-                             "to start afresh") from None
-        if state.get("identity") != _jsonable(self._identity()):
-            raise ValueError(f"checkpoint {path} was made with another method, seed, dataset or "
-                             "config; delete it (or pass --no-resume) to start afresh")
         learner.load_state_dict(state["learner"])
-        torch.set_rng_state(state["torch_rng"].cpu())
         gen.set_state(state["sampler_rng"].cpu())
-        if "cuda_rng" in state and self.device.type == "cuda":
-            torch.cuda.set_rng_state(state["cuda_rng"].cpu(), self.device)
         acc = {k: v.to(self.device) for k, v in state.get("acc", {}).items()}
         return int(state["step"]), list(state["log"]), acc, int(state.get("n_acc", 0))
 
@@ -275,6 +225,100 @@ class Trainer:
                 torch_threads=torch.get_num_threads()),
             **(extra or {}),
         }
+
+
+def _sampler_seed(seed: int) -> int:
+    """Seed of a run's batch-index generator: apart from ``seed`` itself, which seeds the
+    initialisation and dropout (global torch RNG), so the two streams do not coincide."""
+    return int(seed) + 1_000_003
+
+
+def _train_loop(first: "Trainer", update, step: int, stop_at: int | None, logs: list,
+                acc: dict, n_acc: int, save, desc: str, on_step=None) -> int:
+    """The training loop of :meth:`Trainer.run` (``logs`` holds one log) and of
+    :func:`_run_stacked` (one log per seed; the update's values are then per-seed vectors).
+
+    Runs ``update()`` from ``step`` to ``cfg.steps`` (or ``stop_at``), sums its values
+    between log rows (as tensors: no device sync per step on CUDA), appends each seed's
+    means every ``log_every`` steps and at the last step, and calls ``save(step, acc,
+    n_acc)`` every ``checkpoint_every`` steps (default a fifth of the run) and where it
+    stops. Returns the step reached."""
+    import torch
+    from tqdm.auto import tqdm
+
+    cfg = first.cfg
+    every = cfg.checkpoint_every or max(1, cfg.steps // 5)
+    end = cfg.steps if stop_at is None else min(cfg.steps, int(stop_at))
+    t0 = time.perf_counter()
+    elapsed0 = logs[0][-1]["time_s"] if logs[0] else 0.0
+    bar = tqdm(total=cfg.steps, initial=step, disable=not first.progress, desc=desc,
+               unit="step", leave=False, dynamic_ncols=True)
+    try:
+        while step < end:
+            out = update()
+            step += 1
+            if on_step is not None:
+                on_step(step)
+            for k, v in out.items():
+                v = v.detach().float() if isinstance(v, torch.Tensor) else torch.tensor(float(v))
+                acc[k] = acc[k] + v.to(acc[k].device) if k in acc else v
+            n_acc += 1
+            if step % cfg.log_every == 0 or step == cfg.steps:
+                t = round(elapsed0 + time.perf_counter() - t0, 3)
+                # A scalar (the lr) is every seed's; a vector has one entry per seed.
+                means = {k: [x / n_acc for x in v.reshape(-1).tolist()] for k, v in acc.items()}
+                for s, log in enumerate(logs):
+                    log.append({"step": step, **{k: m[0] if len(m) == 1 else m[s]
+                                                 for k, m in means.items()}, "time_s": t})
+                acc, n_acc = {}, 0
+                bar.set_postfix(loss=f"{logs[0][-1]['loss']:.4g}")
+            bar.update(1)
+            if step % every == 0 or step == end:
+                save(step, acc, n_acc)
+    finally:
+        bar.close()
+    return step
+
+
+def _rng_state(device) -> dict:
+    import torch
+
+    state = {"torch_rng": torch.get_rng_state()}
+    if device.type == "cuda":
+        state["cuda_rng"] = torch.cuda.get_rng_state(device)
+    return state
+
+
+def _write_state(path: Path, state: dict) -> None:
+    import torch
+
+    from peda.provenance import write_bytes_atomic
+
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    write_bytes_atomic(path, buf.getvalue())
+
+
+def _read_state(path: Path, identity: dict, device, what: str) -> dict | None:
+    """The checkpoint at ``path`` (None if there is none) with the global RNG restored from
+    it; a one-line error if it is unreadable or was made by another run (``what`` names
+    what has to match)."""
+    import torch
+
+    if not path.is_file():
+        return None
+    try:
+        state = torch.load(path, map_location=device, weights_only=True)
+    except Exception as e:  # a truncated or foreign file: say which, do not guess
+        raise ValueError(f"checkpoint {path} is unreadable ({type(e).__name__}); delete it "
+                         "to start afresh") from None
+    if state.get("identity") != identity:
+        raise ValueError(f"checkpoint {path} was made with another {what}; delete it (or "
+                         "pass --no-resume) to start afresh")
+    torch.set_rng_state(state["torch_rng"].cpu())
+    if "cuda_rng" in state and device.type == "cuda":
+        torch.cuda.set_rng_state(state["cuda_rng"].cpu(), device)
+    return state
 
 
 def _jsonable(d: dict) -> dict:
@@ -440,7 +484,6 @@ def _run_stacked(trainers: list, stop_at: int | None) -> bool:
     """Train ``trainers`` (one per seed, same method, data and config) as one stacked run;
     False (nothing written) if the method's actor cannot be stacked."""
     import torch
-    from tqdm.auto import tqdm
 
     from peda.methods.nets import StackedMLP
 
@@ -453,72 +496,32 @@ def _run_stacked(trainers: list, stop_at: int | None) -> bool:
         learners.append(spec.learner_cls(cfg, t.data, t.device))
     if not StackedMLP.supports(learners[0].nets["actor"]) or set(learners[0].nets) != {"actor"}:
         return False
-    gens = [torch.Generator().manual_seed(s + 1_000_003) for s in seeds]
+    gens = [torch.Generator().manual_seed(_sampler_seed(s)) for s in seeds]
     torch.manual_seed(_stack_seed(seeds))
     sl = StackedLearner(learners)
-    S = len(trainers)
     identity = _jsonable({"method": spec.name, "seeds": seeds, "data_hash": first.data_hash,
                           "config": cfg.weights_dict()})
     ckpt = first.out / STACKED_CHECKPOINT
     step, logs, acc, n_acc = 0, [[] for _ in seeds], {}, 0
-    if first.resume and ckpt.is_file():
-        try:
-            state = torch.load(ckpt, map_location=first.device, weights_only=True)
-        except Exception as e:
-            raise ValueError(f"checkpoint {ckpt} is unreadable ({type(e).__name__}); delete it "
-                             "to start afresh") from None
-        if state.get("identity") != identity:
-            raise ValueError(f"checkpoint {ckpt} was made with another method, seeds, dataset "
-                             "or config; delete it (or pass --no-resume) to start afresh")
+    state = (_read_state(ckpt, identity, first.device, "method, seeds, dataset or config")
+             if first.resume else None)
+    if state is not None:
         sl.load_state_dict(state["learner"])
-        torch.set_rng_state(state["torch_rng"].cpu())
         for g, st in zip(gens, state["sampler_rng"]):
             g.set_state(st.cpu())
         step, n_acc = int(state["step"]), int(state["n_acc"])
         logs = [list(x) for x in state["logs"]]
         acc = {k: v.to(first.device) for k, v in state["acc"].items()}
 
-    def save() -> None:
-        from peda.provenance import write_bytes_atomic
+    def save(step: int, acc: dict, n_acc: int) -> None:
+        _write_state(ckpt, {"step": step, "identity": identity, "learner": sl.state_dict(),
+                            "sampler_rng": [g.get_state() for g in gens], "logs": logs,
+                            "acc": {k: v.detach().cpu() for k, v in acc.items()},
+                            "n_acc": n_acc, **_rng_state(first.device)})
 
-        state = {"step": step, "identity": identity, "learner": sl.state_dict(),
-                 "torch_rng": torch.get_rng_state(), "sampler_rng": [g.get_state() for g in gens],
-                 "logs": logs, "acc": {k: v.detach().cpu() for k, v in acc.items()},
-                 "n_acc": n_acc}
-        buf = io.BytesIO()
-        torch.save(state, buf)
-        write_bytes_atomic(ckpt, buf.getvalue())
-
-    every = cfg.checkpoint_every or max(1, cfg.steps // 5)
-    end = cfg.steps if stop_at is None else min(cfg.steps, int(stop_at))
     sl.train(True)
-    t0 = time.perf_counter()
-    elapsed0 = logs[0][-1]["time_s"] if logs[0] else 0.0
-    bar = tqdm(total=cfg.steps, initial=step, disable=not first.progress,
-               desc=f"{spec.name} {first.ds.env_id} x{S} seeds", unit="step", leave=False,
-               dynamic_ncols=True)
-    try:
-        while step < end:
-            out = sl.update(sl.sample(gens))
-            step += 1
-            for k, v in out.items():
-                v = (v.detach().float() if isinstance(v, torch.Tensor)
-                     else torch.full((S,), float(v)))
-                acc[k] = acc[k] + v if k in acc else v
-            n_acc += 1
-            if step % cfg.log_every == 0 or step == cfg.steps:
-                t = round(elapsed0 + time.perf_counter() - t0, 3)
-                means = {k: (v / n_acc).tolist() for k, v in acc.items()}
-                for s in range(S):
-                    logs[s].append({"step": step, **{k: m[s] for k, m in means.items()},
-                                    "time_s": t})
-                acc, n_acc = {}, 0
-                bar.set_postfix(loss=f"{logs[0][-1]['loss']:.4g}")
-            bar.update(1)
-            if step % every == 0 or step == end:
-                save()
-    finally:
-        bar.close()
+    step = _train_loop(first, lambda: sl.update(sl.sample(gens)), step, stop_at, logs, acc,
+                       n_acc, save, f"{spec.name} {first.ds.env_id} x{len(seeds)} seeds")
     for t, log in zip(trainers, logs):
         t._write_log(log)
     if step >= cfg.steps:
