@@ -152,6 +152,54 @@ def bf16_ab(args, ds) -> int:
     return 0
 
 
+def queries_ab(args, ds) -> int:
+    """The transformers' training step with the last block run for the state tokens only
+    (``DecisionTransformer.forward``) against every token through every block (the
+    forward before that change), one process, interleaved rounds, CPU time per step."""
+    import torch
+
+    from peda.methods.dt import DecisionTransformer
+    from peda.train import Trainer
+
+    def every_token(self, g, s, a, t):
+        B, L = t.shape
+        x = self.embed(g, s, a, t)
+        for blk in self.blocks:
+            x = blk(x)
+        return self.head(self.ln_f(x).reshape(B, L, 3, -1)[:, :, 1])
+
+    forwards = {"every token": every_token, "state tokens": DecisionTransformer.forward}
+    print("| method | profile | every token ms/step | last block state tokens ms/step | "
+          "speed-up |\n|---|---|---:|---:|---:|")
+    try:
+        for m in args.methods or ["modt_p", "modt"]:
+            runs = {}
+            for name, fwd in forwards.items():
+                DecisionTransformer.forward = fwd
+                tr = Trainer(m, ds, None, 0, "/nonexistent", args.overrides, args.profile,
+                             args.device, None, False, False)
+                torch.manual_seed(0)
+                learner = tr.spec.learner_cls(tr.cfg, tr.data, tr.device)
+                gen = torch.Generator().manual_seed(0)
+                for _ in range(args.warmup):
+                    learner.update(learner.sample(gen))
+                runs[name] = [learner, gen, 0.0]
+            n = args.steps or (2 if args.profile == "paper" else 20)
+            for _ in range(5):
+                for name, r in runs.items():
+                    DecisionTransformer.forward = forwards[name]
+                    t0 = time.process_time()
+                    for _ in range(n):
+                        r[0].update(r[0].sample(r[1]))
+                    r[2] += time.process_time() - t0
+            old, new = (1000 * runs[k][2] / (5 * n) for k in forwards)
+            print(f"| {m} | {args.profile} | {old:.1f} | {new:.1f} | {old / new:.2f}x |",
+                  flush=True)
+    finally:
+        DecisionTransformer.forward = forwards["state tokens"]
+    return 0
+
+
 def stack_ab(args, ds) -> int:
     """CPU time per seed-step: the seeds' learners one after another against one
     seed-stacked learner (``peda.train.StackedLearner``), interleaved rounds."""
@@ -293,6 +341,8 @@ def main(argv=None) -> int:
                     help="time the seeds' learners alone against one seed-stacked learner")
     ap.add_argument("--bf16-ab", action="store_true",
                     help="time fp32 against bf16 autocast in one process, interleaved")
+    ap.add_argument("--queries-ab", action="store_true",
+                    help="MODT: time the last block on the state tokens only against every token")
     ap.add_argument("--lattices", nargs="*", default=["20x2", "50x3"],
                     help="--jobs: evaluation lattices as DIVISIONSxEPISODES")
     args = ap.parse_args(argv)
@@ -310,6 +360,8 @@ def main(argv=None) -> int:
         return stack_ab(args, ds)
     if args.bf16_ab:
         return bf16_ab(args, ds)
+    if args.queries_ab:
+        return queries_ab(args, ds)
     methods = args.methods or ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
     rows = []
     print(f"# {ds.env_id}, profile {args.profile}, {args.threads} thread(s), {args.device}, "

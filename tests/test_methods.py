@@ -480,6 +480,41 @@ def test_fused_adamw_equals_torch_optim_fused_adamw_bitwise():
     assert make_adamw(a.parameters(), 1e-3, 0.0, "cpu")[1] == "fused"
 
 
+def test_dt_training_forward_equals_every_token_through_every_block():
+    """The last block computes the state tokens' outputs only (``queries``); the actions and
+    the gradients are those of running every token through every block."""
+    from peda.methods.dt import DecisionTransformer, DTConfig
+
+    def reference(net, g, s, a, t):
+        x = net.embed(g, s, a, t)
+        for blk in net.blocks:
+            x = blk(x)
+        B, L = t.shape
+        return net.head(net.ln_f(x).reshape(B, L, 3, -1)[:, :, 1])
+
+    torch.manual_seed(0)
+    cfg = DTConfig(hidden=32, n_inner=64, n_layer=3, n_head=2, dropout=0.0)
+    net = DecisionTransformer(cfg, 11, 3, 2)
+    B, n = 5, 6
+    g, s, a = torch.randn(B, n, 4), torch.randn(B, n, 13), torch.randn(B, n, 5)
+    t = torch.randint(0, 500, (B, n))
+    grads = []
+    for f in (net.forward, lambda *x: reference(net, *x)):
+        net.zero_grad()
+        out = f(g, s, a, t)
+        (out ** 2).sum().backward()
+        grads.append((out.detach(), [p.grad.clone() for p in net.parameters()]))
+    (fast, fast_g), (ref, ref_g) = grads
+    assert fast.shape == (B, n, 3)
+    torch.testing.assert_close(fast, ref, rtol=1e-6, atol=1e-6)
+    for x, y in zip(fast_g, ref_g):
+        torch.testing.assert_close(x, y, rtol=1e-5, atol=1e-6)
+    # Causal: a later step's tokens do not move an earlier step's action.
+    g2 = g.clone()
+    g2[:, -1] += 10.0
+    torch.testing.assert_close(net(g2, s, a, t)[:, :-1], fast[:, :-1])
+
+
 def test_dt_forward_last_equals_the_full_forward_at_the_last_step():
     from peda.methods.dt import DecisionTransformer, DTConfig
 

@@ -100,12 +100,13 @@ class DecisionTransformer(nn.Module):
 
     def forward(self, g, s, a, t) -> torch.Tensor:
         """``g, s, a`` (B, L, *) token inputs, ``t`` (B, L) timesteps -> actions (B, L, act)."""
-        B, L = t.shape
         x = self.embed(g, s, a, t)
-        for blk in self.blocks:
+        for blk in self.blocks[:-1]:
             x = blk(x)
-        x = self.ln_f(x).reshape(B, L, 3, -1)[:, :, 1]
-        return self.head(x)
+        # Actions are read at the state tokens (positions 1, 4, ...) only, so the last block
+        # runs its projection and MLP for those: ~1/6 less work with 3 layers.
+        x = self.blocks[-1](x, queries=slice(1, None, 3))
+        return self.head(self.ln_f(x))
 
     def forward_last(self, g, s, a, t) -> torch.Tensor:
         """The action predicted at the last step only, (B, act): what acting needs. Equal
@@ -115,7 +116,7 @@ class DecisionTransformer(nn.Module):
         x = self.embed(g, s, a, t)[:, :-1]
         for blk in self.blocks[:-1]:
             x = blk(x)
-        x = self.blocks[-1](x, last_only=True)
+        x = self.blocks[-1](x, queries=slice(-1, None))
         return self.head(self.ln_f(x[:, 0]))
 
 

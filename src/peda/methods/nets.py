@@ -50,14 +50,19 @@ class CausalSelfAttention(nn.Module):
         self.proj = nn.Linear(hidden, hidden)
         self.resid_drop = nn.Dropout(dropout)
 
-    def forward(self, x: torch.Tensor, last_only: bool = False) -> torch.Tensor:
-        """Causal self-attention; ``last_only`` returns the last position's output only
-        (B, 1, H), whose query may see every key (inference needs nothing else)."""
+    def forward(self, x: torch.Tensor, queries: slice | None = None) -> torch.Tensor:
+        """Causal self-attention (B, L, H) -> (B, L, H); with ``queries`` (a slice of the L
+        positions) the outputs at those positions only, each still seeing every key up to
+        its own position."""
         B, L, H = x.shape
         q, k, v = self.qkv(x).view(B, L, 3, self.n_head, H // self.n_head).permute(2, 0, 3, 1, 4)
-        if last_only:
-            q, L = q[:, :, -1:], 1
-        y = F.scaled_dot_product_attention(q, k, v, is_causal=not last_only,
+        mask = None
+        if queries is not None:
+            q, pos = q[:, :, queries], torch.arange(L, device=x.device)
+            if list(range(L)[queries]) != [L - 1]:  # the last position alone sees every key
+                mask = pos[None] <= pos[queries][:, None]
+            L = q.shape[2]
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask, is_causal=queries is None,
                                            dropout_p=self.dropout if self.training else 0.0)
         return self.resid_drop(self.proj(y.transpose(1, 2).reshape(B, L, H)))
 
@@ -78,11 +83,14 @@ class Block(nn.Module):
         self.mlp = nn.Sequential(nn.Linear(hidden, n_inner), ACTIVATIONS[activation](),
                                  nn.Linear(n_inner, hidden), nn.Dropout(dropout))
 
-    def forward(self, x: torch.Tensor, last_only: bool = False) -> torch.Tensor:
-        if last_only:
-            x = x[:, -1:] + self.attn(self.ln1(x), last_only=True)
-        else:
+    def forward(self, x: torch.Tensor, queries: slice | None = None) -> torch.Tensor:
+        """(B, L, H) -> (B, L, H), or with ``queries`` the outputs at those positions only
+        (:meth:`CausalSelfAttention.forward`): where only some tokens' outputs are read, the
+        attention's projection and the MLP run for those alone."""
+        if queries is None:
             x = x + self.attn(self.ln1(x))
+        else:
+            x = x[:, queries] + self.attn(self.ln1(x), queries)
         return x + self.mlp(self.ln2(x))
 
 
