@@ -50,7 +50,10 @@ method_params:
 # MO-Hopper-v3 72 / 79 / 84 / 79 -> 10,000. BC(P) MO-Hopper-v2 72 / 94 / 88 / 91 and
 # MO-Hopper-v3 54 / 82 / 82 / 79 -> 3,000; MO-Walker2d-v2 46 / 66 / 71 / 71 -> 10,000
 # (each the smallest rung within 95 % of the best; the CPU profile without ema:
-# docs/budget/budget.md). The unconditioned twins get their (P) twin's budget (same networks).
+# docs/budget/budget.md). On MO-Walker2d-v2 the same budgets on seeds 3-5 and the default
+# lattice give MORvS(P) 89.7 %, BC(P) 80.5 % (seeds 0-2: 86.9 / 69.4); a slower average
+# or half the lr is no better (docs/budget_walker_ema, docs/budget_walker_stack).
+# The unconditioned twins get their (P) twin's budget (same networks).
 # The amateur data have their own budgets (method_quality_params, below).
 method_env_params:
   morvs_p: &morvs_budget        # BUDGET
