@@ -121,32 +121,44 @@ def measure_act(tr, learner, rows: int, calls: int = 5) -> float:
     return 1000 * (time.perf_counter() - t0) / calls
 
 
-def bf16_ab(args, ds) -> int:
-    """fp32 against bf16 autocast in one process, interleaved rounds, CPU time per step."""
+def _warm_learner(tr, warmup: int) -> list:
+    """``[learner, batch generator, CPU-s so far]`` for ``tr``'s method, after ``warmup``
+    updates (seed 0)."""
     import torch
 
+    torch.manual_seed(0)
+    learner = tr.spec.learner_cls(tr.cfg, tr.data, tr.device)
+    gen = torch.Generator().manual_seed(0)
+    for _ in range(warmup):
+        learner.update(learner.sample(gen))
+    return [learner, gen, 0.0]
+
+
+def _interleaved(runs: dict, steps: int, rounds: int, before=lambda name: None) -> dict:
+    """Milliseconds of CPU per update of each ``_warm_learner`` run, timed in ``rounds``
+    interleaved rounds of ``steps`` updates (``before(name)`` runs ahead of each)."""
+    for _ in range(rounds):
+        for name, r in runs.items():
+            before(name)
+            t0 = time.process_time()
+            for _ in range(steps):
+                r[0].update(r[0].sample(r[1]))
+            r[2] += time.process_time() - t0
+    return {name: 1000 * r[2] / (rounds * steps) for name, r in runs.items()}
+
+
+def bf16_ab(args, ds) -> int:
+    """fp32 against bf16 autocast in one process, interleaved rounds, CPU time per step."""
     from peda.train import Trainer
 
     print("| method | overrides | fp32 ms/step | bf16 ms/step | bf16 speed-up |\n|---|---|---:|---:|---:|")
     for m in args.methods or ["modt_p", "morvs_p", "bc_p", "cql_p"]:
-        runs = {}
-        for bf in ("false", "true"):
-            tr = Trainer(m, ds, None, 0, "/nonexistent", [*args.overrides, f"bf16={bf}"],
-                         args.profile, args.device, None, False, False)
-            torch.manual_seed(0)
-            learner = tr.spec.learner_cls(tr.cfg, tr.data, tr.device)
-            gen = torch.Generator().manual_seed(0)
-            for _ in range(args.warmup):
-                learner.update(learner.sample(gen))
-            runs[bf] = [learner, gen, 0.0]
-        n = args.steps or 10
-        for _ in range(3):
-            for r in runs.values():
-                t0 = time.process_time()
-                for _ in range(n):
-                    r[0].update(r[0].sample(r[1]))
-                r[2] += time.process_time() - t0
-        fp, bf = (1000 * runs[k][2] / (3 * n) for k in ("false", "true"))
+        runs = {bf: _warm_learner(Trainer(m, ds, None, 0, "/nonexistent",
+                                          [*args.overrides, f"bf16={bf}"], args.profile,
+                                          args.device, None, False, False), args.warmup)
+                for bf in ("false", "true")}
+        ms = _interleaved(runs, args.steps or 10, 3)
+        fp, bf = ms["false"], ms["true"]
         print(f"| {m} | {' '.join(args.overrides) or '-'} | {fp:.1f} | {bf:.1f} | {fp / bf:.2f}x |",
               flush=True)
     return 0
@@ -156,8 +168,6 @@ def queries_ab(args, ds) -> int:
     """The transformers' training step with the last block run for the state tokens only
     (``DecisionTransformer.forward``) against every token through every block (the
     forward before that change), one process, interleaved rounds, CPU time per step."""
-    import torch
-
     from peda.methods.dt import DecisionTransformer
     from peda.train import Trainer
 
@@ -171,28 +181,21 @@ def queries_ab(args, ds) -> int:
     forwards = {"every token": every_token, "state tokens": DecisionTransformer.forward}
     print("| method | profile | every token ms/step | last block state tokens ms/step | "
           "speed-up |\n|---|---|---:|---:|---:|")
+
+    def use(name):
+        DecisionTransformer.forward = forwards[name]
+
     try:
         for m in args.methods or ["modt_p", "modt"]:
             runs = {}
-            for name, fwd in forwards.items():
-                DecisionTransformer.forward = fwd
-                tr = Trainer(m, ds, None, 0, "/nonexistent", args.overrides, args.profile,
-                             args.device, None, False, False)
-                torch.manual_seed(0)
-                learner = tr.spec.learner_cls(tr.cfg, tr.data, tr.device)
-                gen = torch.Generator().manual_seed(0)
-                for _ in range(args.warmup):
-                    learner.update(learner.sample(gen))
-                runs[name] = [learner, gen, 0.0]
-            n = args.steps or (2 if args.profile == "paper" else 20)
-            for _ in range(5):
-                for name, r in runs.items():
-                    DecisionTransformer.forward = forwards[name]
-                    t0 = time.process_time()
-                    for _ in range(n):
-                        r[0].update(r[0].sample(r[1]))
-                    r[2] += time.process_time() - t0
-            old, new = (1000 * runs[k][2] / (5 * n) for k in forwards)
+            for name in forwards:
+                use(name)
+                runs[name] = _warm_learner(Trainer(m, ds, None, 0, "/nonexistent",
+                                                   args.overrides, args.profile, args.device,
+                                                   None, False, False), args.warmup)
+            ms = _interleaved(runs, args.steps or (2 if args.profile == "paper" else 20), 5,
+                              use)
+            old, new = (ms[k] for k in forwards)
             print(f"| {m} | {args.profile} | {old:.1f} | {new:.1f} | {old / new:.2f}x |",
                   flush=True)
     finally:
