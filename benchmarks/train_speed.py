@@ -35,6 +35,11 @@ import time
 import numpy as np
 
 
+#: Issue 13's baseline budgets (steps) where not 1,000: what ``--jobs`` and
+#: benchmarks/per_seed_cost.py train at.
+ISSUE_STEPS = {"modt_p": 200, "modt": 200, "cql_p": 500, "cql": 500}
+
+
 def synthetic_dataset(env_id: str, n_traj: int = 200, length: int = 200, seed: int = 0):
     """Random trajectories with ``env_id``'s shapes (speed depends on shapes only)."""
     from peda.datasets import Dataset
@@ -248,8 +253,9 @@ def stack_ab(args, ds) -> int:
     return 0
 
 
-def _timed(cmd: list) -> tuple[float, float]:
-    """(CPU-seconds of the child, wall seconds) of one command."""
+def _timed(cmd: list, env: dict | None = None) -> tuple[float, float]:
+    """(CPU-seconds of the child, wall seconds) of one command, one thread (``env``: more
+    environment variables)."""
     import os
     import resource
     import subprocess
@@ -257,7 +263,7 @@ def _timed(cmd: list) -> tuple[float, float]:
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                   env={**os.environ, "OMP_NUM_THREADS": "1"})
+                   env={**os.environ, "OMP_NUM_THREADS": "1", **(env or {})})
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime), wall
@@ -278,7 +284,7 @@ def jobs(args) -> int:
     # The one-process evaluation runs as the default workflow does (its --precision).
     workflow = Plan.from_file(repo / "config" / "config.yaml", repo)
     methods = args.methods or ["morvs_p", "bc_p", "modt_p", "cql_p"]
-    steps = {"modt_p": 200, "modt": 200, "cql_p": 500, "cql": 500}
+    steps = ISSUE_STEPS
     py = [sys.executable, "-m", "peda"]
     seeds = [str(s) for s in args.seeds]
     lattices = [(int(d), int(e)) for d, e in (x.split("x") for x in args.lattices)]
