@@ -52,7 +52,8 @@ method_params:
 # (each the smallest rung within 95 % of the best; the CPU profile without ema:
 # docs/budget/budget.md). On MO-Walker2d-v2 the same budgets on seeds 3-5 and the default
 # lattice give MORvS(P) 89.7 %, BC(P) 80.5 % (seeds 0-2: 86.9 / 69.4); a slower average
-# or half the lr is no better (docs/budget_walker_ema, docs/budget_walker_stack).
+# or half the lr is no better (docs/budget_walker_ema, docs/budget_walker_stack), and
+# 100,000 steps give MORvS(P) 91.2 % there (docs/budget_walker_100k): 30,000 stays.
 # The unconditioned twins get their (P) twin's budget (same networks).
 # The amateur data have their own budgets (method_quality_params, below).
 method_env_params:
