@@ -84,6 +84,10 @@ def main(argv=None) -> int:
     ap.add_argument("--log", type=Path, default=None, help="JSON lines; resumes from it")
     ap.add_argument("--floor", action="store_true", help="this checkout's process floor")
     args = ap.parse_args(argv)
+    from peda.workflow.plan import Plan
+
+    plan = Plan.from_file(REPO / "config" / "config.yaml", REPO)
+    args.methods = args.methods or plan.method_names
     if args.floor:
         return floor(args)
     args.steps = {k: int(v) for k, v in (x.split("=", 1) for x in args.steps)}
@@ -128,7 +132,10 @@ def floor(args) -> int:
     """CPU-s of jobs that do (almost) no work, best of 3 (see the module docstring)."""
     py = [sys.executable, "-m", "peda"]
     seeds = list(map(str, args.seeds))
-    best = lambda cmd: min(_timed(cmd)[0] for _ in range(3))  # noqa: E731
+
+    def best(cmd: list) -> float:
+        return min(_timed(cmd)[0] for _ in range(3))
+
     print(f"python: {best([sys.executable, '-c', 'pass']):.2f} CPU-s; import torch: "
           f"{best([sys.executable, '-c', 'import torch']):.2f} CPU-s")
     print("| method | train job, 1 step | evaluate job, 2 points x 1 episode |")

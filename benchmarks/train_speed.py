@@ -284,7 +284,6 @@ def jobs(args) -> int:
     # The one-process evaluation runs as the default workflow does (its --precision).
     workflow = Plan.from_file(repo / "config" / "config.yaml", repo)
     methods = args.methods or ["morvs_p", "bc_p", "modt_p", "cql_p"]
-    steps = ISSUE_STEPS
     py = [sys.executable, "-m", "peda"]
     seeds = [str(s) for s in args.seeds]
     lattices = [(int(d), int(e)) for d, e in (x.split("x") for x in args.lattices)]
@@ -300,7 +299,7 @@ def jobs(args) -> int:
         for m in methods:
             base = py + ["train", "--method", m, "--dataset", args.dataset, "--rtg", str(rtg),
                          "--threads", "1", "--no-progress", "--set",
-                         f"steps={steps.get(m, 1000)}", *sum((["--set", o] for o in
+                         f"steps={ISSUE_STEPS.get(m, 1000)}", *sum((["--set", o] for o in
                                                               args.overrides), [])]
             solo = [_timed(base + ["--seed", s, "--out", str(tmp / "solo" / m / f"seed{s}")])
                     for s in seeds]
@@ -323,7 +322,7 @@ def jobs(args) -> int:
                     str(tmp / "ev1" / f"{m}_{d}_{e}_{i}.json") for i in range(len(dirs))]])
                 cells.append(f"{e_cpu:.1f} / {e_wall:.1f} -> {o_cpu / len(seeds):.1f} / "
                              f"{o_wall / len(seeds):.1f}")
-            print(f"| {m} | {steps.get(m, 1000)} | {solo_cpu:.1f} / {solo_wall:.1f} | "
+            print(f"| {m} | {ISSUE_STEPS.get(m, 1000)} | {solo_cpu:.1f} / {solo_wall:.1f} | "
                   f"{cpu:.1f} / {wall:.1f} | {solo_cpu / cpu:.2f}x | " + " | ".join(cells)
                   + " |", flush=True)
     return 0
