@@ -90,7 +90,10 @@ def main(argv=None) -> int:
     args.methods = args.methods or plan.method_names
     if args.floor:
         return floor(args)
-    args.steps = {k: int(v) for k, v in (x.split("=", 1) for x in args.steps)}
+    try:
+        args.steps = {k: int(v) for k, v in (x.split("=", 1) for x in args.steps)}
+    except ValueError:
+        raise SystemExit(f"--steps {' '.join(args.steps)}: expected METHOD=N pairs") from None
     if args.baseline_src is None or not (args.baseline_src / "peda" / "__init__.py").is_file():
         raise SystemExit(f"--baseline-src {args.baseline_src}: no peda package there")
     py = [sys.executable, "-m", "peda"]
@@ -104,6 +107,8 @@ def main(argv=None) -> int:
         tmp = Path(tmp)
         for dataset in args.datasets:
             name = Path(dataset).stem
+            if all((name, m) in done for m in args.methods):
+                continue  # resumed: nothing left to time on this dataset
             rtgs = {}
             for side, env in sides.items():
                 rtgs[side] = str(tmp / f"{name}_{side}_rtg.json")
