@@ -121,6 +121,50 @@ def test_round_trip_gives_the_same_arrays_and_metadata(exported):
     assert content_hash(back) == ds.meta["content_hash"]
 
 
+@pytest.mark.parametrize("version", [2, 0, "1"])
+def test_an_export_of_an_unknown_content_hash_version_is_refused_in_one_line(exported, version):
+    """The export records the hash definition it was made with; ``to_dataset`` refuses
+    another one before comparing hashes, naming the export's metadata file and the version;
+    an export that records none (made before it was recorded) reads as version 1."""
+    from peda import minari_export
+    from peda.datasets import CONTENT_HASH_VERSION
+
+    ds, root, path = exported
+    meta_file = path / "data" / "metadata.json"
+    meta = json.loads(meta_file.read_text())
+    assert meta["content_hash_version"] == CONTENT_HASH_VERSION == 1
+    meta["content_hash_version"] = version
+    meta_file.write_text(json.dumps(meta))
+    with pytest.raises(DatasetError) as e:
+        minari_export.to_dataset(minari_export.load(MINARI_ID, root))
+    assert str(e.value) == (f"{meta_file}: content hash format version {version!r} is not one "
+                            f"this peda knows (it reads version 1); re-create the file with "
+                            f"this peda, or read it with the peda that wrote it")
+    del meta["content_hash_version"]
+    meta_file.write_text(json.dumps(meta))
+    back = minari_export.to_dataset(minari_export.load(MINARI_ID, root))
+    assert content_hash(back) == ds.meta["content_hash"]
+
+
+def test_the_same_export_a_second_later_has_the_same_bytes(exported, tmp_path):
+    """No time inside the files Minari and the export write: the same dataset exported
+    again a second later gives the same bytes, file for file."""
+    import time
+
+    from peda import minari_export
+
+    ds, _, path = exported
+
+    def files(d: Path) -> dict:
+        return {str(f.relative_to(d)): f.read_bytes() for f in sorted(d.rglob("*"))
+                if f.is_file()}
+
+    first = files(path)
+    assert "data/main_data.hdf5" in first
+    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
+    assert files(minari_export.export(ds, tmp_path / "again")) == first
+
+
 def test_minari_load_dataset_and_recover_environment_in_a_fresh_process(exported):
     # What a user runs: only minari imported; the env spec's entry point brings our class.
     _, root, _ = exported

@@ -108,3 +108,23 @@ def test_variant_cli(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "bad.h5" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "x.h5").exists() and not (tmp_path / "y.h5").exists()
+
+
+def test_the_same_variant_built_twice_a_second_apart_has_the_same_bytes(tmp_path, capsys):
+    """No time or host in the file: ``peda variant`` of the same input, a second later, writes
+    the same bytes (so a rerun changes no checksum downstream); so does ``save`` itself."""
+    import time
+
+    src = save(synthetic(60), tmp_path / "in.h5")
+    out = tmp_path / "out" / "v.h5"
+    argv = ["variant", "--kind", "shattered", "--dataset", str(src), "--out", str(out)]
+    assert main(argv) == 0
+    first = out.read_bytes()
+    out.unlink()
+    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
+    assert main(argv) == 0
+    assert out.read_bytes() == first
+    assert "created_utc" not in load(out).meta["provenance"]
+    resaved = save(load(src), tmp_path / "again.h5").read_bytes()
+    time.sleep(1.1)
+    assert save(load(src), tmp_path / "again.h5").read_bytes() == resaved

@@ -299,6 +299,16 @@ def check_content_hash(path, meta: dict, actual: str) -> None:
     if recorded is None:
         raise DatasetError(f"{path}: no content_hash in the file's metadata; it was not written "
                            f"by peda (re-create it with peda collect / import-d4morl)")
+    check_content_hash_version(path, meta)
+    if recorded != actual:
+        raise DatasetError(f"{path}: content hash mismatch (recorded {str(recorded)[:12]}..., "
+                           f"arrays hash to {actual[:12]}...): the file was changed after it "
+                           f"was written")
+
+
+def check_content_hash_version(path, meta: dict) -> None:
+    """Refuse a ``content_hash`` made by a definition this peda does not know (the
+    ``content_hash_version`` its writer recorded next to it), before comparing it."""
     # Files written before the version was recorded used version 1's definition (the pinned
     # digest in tests/test_d4morl_io.py has not changed since), so a missing one reads as 1.
     version = meta.get("content_hash_version", 1)
@@ -307,10 +317,6 @@ def check_content_hash(path, meta: dict, actual: str) -> None:
         raise DatasetError(f"{path}: content hash format version {version!r} is not one this "
                            f"peda knows (it reads version {known}); re-create the file with "
                            f"this peda, or read it with the peda that wrote it")
-    if recorded != actual:
-        raise DatasetError(f"{path}: content hash mismatch (recorded {str(recorded)[:12]}..., "
-                           f"arrays hash to {actual[:12]}...): the file was changed after it "
-                           f"was written")
 
 
 def verify_file(path: str | os.PathLike, rows_per_read: int = 1 << 20) -> dict:

@@ -15,7 +15,8 @@ One of our dataset files becomes the Minari dataset ``d4morl/{env}/{quality}-{di
 What Minari has no field for goes into the dataset's metadata: ``reward_space`` (serialized
 like Minari's own spaces), ``objective_names``, ``n_obj``, ``max_episode_steps`` (the
 horizon), ``content_hash`` (this project's hash of the arrays, ``meta["content_hash"]`` of
-the source file), ``peda_version`` and ``peda_meta`` (the source file's metadata: how it
+the source file) and ``content_hash_version`` (the definition of that hash it was made with;
+:func:`to_dataset` refuses one it does not know), ``peda_version`` and ``peda_meta`` (the source file's metadata: how it
 was collected, with which ensemble and seed).
 
 Minari is an optional dependency (``pip install peda[minari]``); it is imported only when
@@ -101,7 +102,7 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
     from minari.data_collector import EpisodeBuffer
     from minari.serialization import serialize_space
 
-    from peda.datasets import DatasetError, content_hash
+    from peda.datasets import CONTENT_HASH_VERSION, DatasetError, content_hash
     from peda.envs import get_task, make
     from peda.version import __version__
 
@@ -155,6 +156,7 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
                 "n_obj": int(task.n_obj),
                 "max_episode_steps": int(env.spec.max_episode_steps),
                 "content_hash": actual_hash,
+                "content_hash_version": CONTENT_HASH_VERSION,
                 "peda_version": __version__,
                 "peda_meta": json.loads(json.dumps(ds.meta, default=json_default)),
             })
@@ -196,12 +198,14 @@ def load(dataset_id: str, root: str | os.PathLike):
 def to_dataset(mds):
     """A :class:`peda.datasets.Dataset` from an exported Minari dataset (the inverse of
     :func:`export`: the same arrays, dtypes and metadata; the content hash is checked)."""
-    from peda.datasets import Dataset, DatasetError, content_hash
+    from peda.datasets import Dataset, DatasetError, check_content_hash_version, content_hash
 
     meta = mds.storage.metadata
     if "peda_meta" not in meta or "content_hash" not in meta:
         raise DatasetError(f"Minari dataset {mds.id} was not exported by peda (no peda_meta "
                            f"or content_hash in its metadata)")
+    # Before any array is read: a hash of another definition cannot be compared.
+    check_content_hash_version(Path(mds.storage.data_path) / "metadata.json", meta)
     episodes = list(mds.iterate_episodes())
     extra = list(mds.storage.get_episode_metadata(mds.episode_indices))
     lengths = np.array([len(e) for e in episodes], np.int64)

@@ -98,7 +98,9 @@ def write_variant(kind: str, dataset: str | os.PathLike, out: str | os.PathLike,
         raise ValueError(f"unknown variant {kind!r}; expected one of {', '.join(VARIANTS)}")
     ds = load(dataset)
     v = make_variant(ds, kind, source=str(dataset))
-    v.meta["provenance"] = provenance(command, inputs={"dataset": dataset})
+    # No time or host in the file: the same input gives the same bytes (as for a collected
+    # dataset), so Snakemake's checksum and DVC's hash see no change on a rerun.
+    v.meta["provenance"] = provenance(command, inputs={"dataset": dataset}, run_specific=False)
     out = Path(out)
     if out.is_dir():
         raise ValueError(f"output path {out} is a directory")
