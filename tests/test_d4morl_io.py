@@ -260,6 +260,24 @@ def test_truncated_pickle_is_a_clear_error(tmp_path):
         read_pickle(p)
 
 
+def test_the_same_pickle_imported_a_second_later_has_the_same_bytes(tmp_path, capsys):
+    """No time or host in the imported file: ``peda import-d4morl`` of the same pickle, a
+    second later, writes the same bytes."""
+    import time
+
+    src = write_pickle(tmp_path / "MO-Hopper-v2_50000_amateur_wide.pkl",
+                       original_layout([500, 37, 1]))
+    out = tmp_path / "out" / "x.h5"
+    argv = ["import-d4morl", str(src), "--out", str(out), "--no-progress"]
+    assert main(argv) == 0
+    first = out.read_bytes()
+    out.unlink()
+    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
+    assert main(argv) == 0
+    assert out.read_bytes() == first
+    assert "created_utc" not in load(out).meta["provenance"]
+
+
 def test_file_name_parsing_and_env_override(tmp_path, capsys):
     assert parse_name("MO-Hopper-v3_50000_amateur_narrow.pkl") == {
         "env_id": "MO-Hopper-v3", "n_traj": 50000, "quality": "amateur", "dist": "narrow"}

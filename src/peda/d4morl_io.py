@@ -237,7 +237,8 @@ def import_d4morl(path: str | os.PathLike, out: str | os.PathLike, env_id: str |
                        "n_traj_in_name": info["n_traj"]},
             "terminal_rule": _terminal_rule(n_recorded, len(data)),
             "next_observations_consistent": n_consistent,
-            "provenance": provenance(command, inputs={"pickle": path}),
+            # No time or host: the same pickle imported again gives the same bytes.
+            "provenance": provenance(command, inputs={"pickle": path}, run_specific=False),
         }
         return writer.close(meta)
 

@@ -15,9 +15,9 @@ One of our dataset files becomes the Minari dataset ``d4morl/{env}/{quality}-{di
 What Minari has no field for goes into the dataset's metadata: ``reward_space`` (serialized
 like Minari's own spaces), ``objective_names``, ``n_obj``, ``max_episode_steps`` (the
 horizon), ``content_hash`` (this project's hash of the arrays, ``meta["content_hash"]`` of
-the source file) and ``content_hash_version`` (the definition of that hash it was made with;
-:func:`to_dataset` refuses one it does not know), ``peda_version`` and ``peda_meta`` (the source file's metadata: how it
-was collected, with which ensemble and seed).
+the source file), ``content_hash_version`` (the definition of that hash it was made with;
+:func:`to_dataset` refuses one it does not know), ``peda_version`` and ``peda_meta`` (the
+source file's metadata: how it was collected, with which ensemble and seed).
 
 Minari is an optional dependency (``pip install peda[minari]``); it is imported only when
 an export or an import runs.

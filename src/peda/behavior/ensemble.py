@@ -19,13 +19,14 @@ per-policy records, provenance and the npz's sha256.
 
 from __future__ import annotations
 
+import io
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from peda.provenance import read_json, sha256_file, write_json_atomic
+from peda.provenance import read_json, sha256_file, write_bytes_atomic, write_json_atomic
 
 FORMAT_VERSION = 1
 OBS_CLIP = 10.0
@@ -147,10 +148,9 @@ class Ensemble:
             arrays[f"layer{k}.weight"] = w.astype(np.float32)
             arrays[f"layer{k}.bias"] = b.astype(np.float32)
         npz = directory / "policies.npz"
-        tmp = directory / ".policies.npz.tmp"
-        with open(tmp, "wb") as f:
-            np.savez_compressed(f, **arrays)
-        os.replace(tmp, npz)
+        buf = io.BytesIO()
+        np.savez_compressed(buf, **arrays)
+        write_bytes_atomic(npz, buf.getvalue())  # a stopped run leaves no partial file
         meta = dict(self.meta)
         meta.update({
             "format_version": FORMAT_VERSION, "env_id": self.env_id,

@@ -71,6 +71,18 @@ def training_curve(env_id: str, work_dir) -> tuple[np.ndarray, np.ndarray] | Non
     return np.asarray(steps), np.asarray(hv)
 
 
+def _save_png(fig, path: Path) -> None:
+    """``fig`` as a PNG at ``path``, atomically (temporary file, then rename): a stopped
+    report leaves the previous figure, never a partial one."""
+    import io
+
+    from peda.provenance import write_bytes_atomic
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=120)
+    write_bytes_atomic(path, buf.getvalue())
+
+
 def plot_training_curves(curves: dict[str, tuple[np.ndarray, np.ndarray]], path: Path) -> None:
     import matplotlib
 
@@ -87,7 +99,7 @@ def plot_training_curves(curves: dict[str, tuple[np.ndarray, np.ndarray]], path:
     ax.set_title("Behaviour training (dotted: targets)", fontsize=9)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    _save_png(fig, path)
     plt.close(fig)
 
 
@@ -115,7 +127,7 @@ def plot_front(summary: dict, path: Path) -> None:
     ax.set_title(f"{summary['env_id']}: {summary['n_policies']} policies, "
                  f"{100 * summary['share_of_paper_B']:.0f}% of paper B", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    _save_png(fig, path)
     plt.close(fig)
 
 

@@ -261,15 +261,18 @@ class BehaviorTrainer:
         return int(ck["steps"])
 
     def _snapshot(self, widx: int, steps: int, model, venv):
+        import io
+
+        from peda.provenance import write_bytes_atomic
+
         arrays = policy_arrays(model, venv)
         ens = ensemble_from_arrays(self.cfg.env_id, [arrays])
         G, G_std = evaluate_policies(ens, self.cfg.eval_episodes)
         name = f"w{widx:02d}/snap_{steps:09d}.npz"
         path = self.work / name
-        tmp = path.with_suffix(".tmp")
-        with open(tmp, "wb") as f:
-            np.savez_compressed(f, **arrays)
-        tmp.replace(path)
+        buf = io.BytesIO()
+        np.savez_compressed(buf, **arrays)
+        write_bytes_atomic(path, buf.getvalue())  # a stopped run leaves no partial file
         self.state["archive"].append({"file": name, "weight_index": widx,
                                       "weight": self.weights[widx].tolist(), "steps": steps,
                                       "G": G[0].tolist(), "G_std": G_std[0].tolist()})
