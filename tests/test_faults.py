@@ -78,6 +78,22 @@ def test_save_records_the_hash_of_what_it_writes(tmp_path):
     assert D.verify_file(path)["content_hash"] == D.content_hash(ds)
 
 
+def test_save_clears_a_killed_writers_temporary_file_and_keeps_a_live_ones(tmp_path):
+    ds = synthetic_dataset(HOPPER, n_traj=5, T=10)
+    out = tmp_path / "d.h5"
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()  # a pid that no longer runs, as a writer killed by -9 leaves behind
+    killed = tmp_path / f".d.h5.{dead.pid}.tmp"
+    killed.write_bytes(b"torn")
+    live = tmp_path / f".d.h5.{os.getppid()}.tmp"  # a running process: a concurrent writer
+    live.write_bytes(b"in progress")
+    D.save(ds, out)
+    assert not killed.exists()
+    assert live.read_bytes() == b"in progress"
+    assert D.load(out).meta["content_hash"] == D.content_hash(ds)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["d.h5", live.name])
+
+
 def test_load_refuses_a_file_changed_after_it_was_written(dataset):
     _edit(dataset, "actions", (3, 1), 0.123)  # a valid, finite value: only the hash sees it
     with pytest.raises(D.DatasetError, match="content hash mismatch") as e:

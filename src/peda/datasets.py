@@ -197,7 +197,7 @@ def validate_arrays(a: dict[str, np.ndarray], source: str) -> None:
 
 
 def save(ds: Dataset, path: str | os.PathLike, compression: str | None = "gzip") -> Path:
-    """Write ``ds`` to an HDF5 file atomically (temporary file, then rename).
+    """Write ``ds`` to an HDF5 file atomically (``.NAME.PID.tmp``, then rename).
 
     ``meta["content_hash"]`` is set to the hash of the arrays written (whatever ``ds.meta``
     said), so :func:`load` can check the file later.
@@ -207,7 +207,12 @@ def save(ds: Dataset, path: str | os.PathLike, compression: str | None = "gzip")
     ds.validate(str(path))
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
+    from peda.provenance import remove_stale_tmp
+
+    remove_stale_tmp(path)  # a killed (-9) writer's leftover
+    # The writer's pid in the name: concurrent writers do not share a temporary file, and
+    # a leftover names the process it came from.
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     meta = {**ds.meta, "content_hash": content_hash(ds),
             "content_hash_version": CONTENT_HASH_VERSION}
     try:
