@@ -58,8 +58,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt_p, method_env_params.modt_p,
-        method_quality_params.modt_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p]
     outs:
     - results/models/modt_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_modt_p:
@@ -82,8 +81,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt, method_env_params.modt,
-        method_quality_params.modt]
+    - config/config.yaml: [seeds, train, threads.train, method_params.modt, method_env_params.modt]
     outs:
     - results/models/modt/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_modt:
@@ -106,8 +104,7 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p,
-        method_quality_params.morvs_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p]
     outs:
     - results/models/morvs_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_morvs_p:
@@ -130,8 +127,7 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs, method_env_params.morvs,
-        method_quality_params.morvs]
+    - config/config.yaml: [seeds, train, threads.train, method_params.morvs, method_env_params.morvs]
     outs:
     - results/models/morvs/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_morvs:
@@ -154,8 +150,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p, method_env_params.bc_p,
-        method_quality_params.bc_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p]
     outs:
     - results/models/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_bc_p:
@@ -178,8 +173,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc, method_env_params.bc,
-        method_quality_params.bc]
+    - config/config.yaml: [seeds, train, threads.train, method_params.bc, method_env_params.bc]
     outs:
     - results/models/bc/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_bc:
@@ -202,7 +196,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.cql_p, method_quality_params.cql_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.cql_p, method_env_params.cql_p]
     outs:
     - results/models/cql_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_cql_p:
@@ -225,7 +219,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.cql, method_quality_params.cql]
+    - config/config.yaml: [seeds, train, threads.train, method_params.cql, method_env_params.cql]
     outs:
     - results/models/cql/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   evaluate_cql:

@@ -42,8 +42,8 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt_p, method_env_params.modt_p,
-        method_quality_params.modt_p, method_params.modt, method_env_params.modt, method_quality_params.modt]
+    - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p, method_params.modt,
+        method_env_params.modt]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_dists_evaluate_dt:
@@ -68,8 +68,8 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.modt_p, method_env_params.modt_p,
-        method_quality_params.modt_p, method_params.modt, method_env_params.modt, method_quality_params.modt]
+    - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p, method_params.modt,
+        method_env_params.modt]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_rtg_1dim_evaluate_dt:
@@ -94,8 +94,8 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p,
-        method_quality_params.morvs_p, method_params.morvs, method_env_params.morvs, method_quality_params.morvs]
+    - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p, method_params.morvs,
+        method_env_params.morvs]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_dists_evaluate_rvs:
@@ -120,8 +120,8 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p,
-        method_quality_params.morvs_p, method_params.morvs, method_env_params.morvs, method_quality_params.morvs]
+    - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p, method_params.morvs,
+        method_env_params.morvs]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_rtg_1dim_evaluate_rvs:
@@ -146,8 +146,8 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p, method_env_params.bc_p,
-        method_quality_params.bc_p, method_params.bc, method_env_params.bc, method_quality_params.bc]
+    - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p, method_params.bc,
+        method_env_params.bc]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}: {persist: true}
   ablation_dists_evaluate_bc:

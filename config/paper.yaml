@@ -30,8 +30,7 @@ methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql]
 
 # The `paper` profile is Appendix E: width 512, 3 layers, batch 64, the paper's steps per
 # environment (MODT 20K-400K, MORvS/BC 200K) and warm-ups.
-method_params:
-  default: {}
+method_params: {}
 method_env_params: {}
 
 # The paper's ablation tables (`snakemake ablations`, docs/workflow.md "Ablations"): the main

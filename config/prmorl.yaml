@@ -29,10 +29,9 @@ rtg:
 methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql,
           prmorl, prmorl_nofilter, prmorl_noadapt]
 
-# Method settings, `peda train --set key=value` (keys: each method's config dataclass).
-# The `default` profile is CPU-sized already; the steps are pinned here to be visible.
+# Per method, `peda train --set key=value` over its profile (keys: its config dataclass);
+# the steps are pinned to be visible. A 1-dim RTG twin trains with its method's values.
 method_params:
-  default: {}
   modt_p: {steps: 200}          # paper 20K-400K
   modt: {steps: 200}
   morvs_p: {steps: 1000}        # paper 200K
@@ -44,52 +43,33 @@ method_params:
   prmorl: &prmorl_budget {steps: 3000}   # the 95 % rule (studies/prmorl); paper 1M
   prmorl_nofilter: *prmorl_budget
   prmorl_noadapt: *prmorl_budget
-# Per environment (winning over method_params): where a fall ends the episode the
-# return-conditioned methods need more steps and a weight average (docs/methods.md
-# "Budgets"). A twin shares its (P) method's values.
+# Per environment, over method_params; an `expert:` / `amateur:` entry wins on that
+# quality's data (docs/methods.md "Budgets").
 method_env_params:
   morvs_p: &morvs_budget
-    MO-Hopper-v2: {steps: 30000, ema: 0.999}
+    MO-Hopper-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
     MO-Hopper-v3: {steps: 10000, ema: 0.999}
-    MO-Walker2d-v2: {steps: 30000, ema: 0.999}
+    MO-Walker2d-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
   morvs: *morvs_budget
   bc_p: &bc_budget
-    MO-Hopper-v2: {steps: 3000, ema: 0.999}
-    MO-Hopper-v3: {steps: 3000, ema: 0.999}
+    MO-Hopper-v2: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
+    MO-Hopper-v3: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
     MO-Walker2d-v2: {steps: 10000, ema: 0.999}
   bc: *bc_budget
   modt_p: &modt_budget
     MO-Ant-v2: {steps: 1000}
     MO-HalfCheetah-v2: {steps: 500}
-    # GPT-2's initialisation, the RTG / horizon and a weight average (the MODT recipe study)
+    # GPT-2's initialisation, the RTG / horizon and a weight average (the MODT recipe
+    # study); on the expert data the study's 95 % rule
     MO-Hopper-v2: &modt_fall {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500,
-                              ema: 0.999}
+                              ema: 0.999, expert: {steps: 2000}}
     MO-Hopper-v3: *modt_fall
     MO-Walker2d-v2: *modt_fall
   modt: *modt_budget
-# Per quality and environment (winning over method_env_params): budgets that differ by quality.
-method_quality_params:
-  morvs_p: &morvs_amateur
-    amateur:
-      MO-Hopper-v2: {steps: 10000}
-      MO-Walker2d-v2: {steps: 10000}
-  morvs: *morvs_amateur
-  bc_p: &bc_amateur
-    amateur:
-      MO-Hopper-v2: {steps: 10000}
-      MO-Hopper-v3: {steps: 10000}
-  bc: *bc_amateur
-  modt_p: &modt_expert           # the expert data: the MODT recipe study's 95 % rule
-    expert:
-      MO-Hopper-v2: {steps: 2000}
-      MO-Hopper-v3: {steps: 2000}
-      MO-Walker2d-v2: {steps: 2000}
-  modt: *modt_expert
-  cql_p: &cql_expert            # the expert data: the CQL budget study
-    expert:
-      MO-Ant-v2: {steps: 3000}
-      MO-HalfCheetah-v2: {steps: 3000}
-  cql: *cql_expert
+  cql_p: &cql_budget            # the expert data: the CQL budget study
+    MO-Ant-v2: {expert: {steps: 3000}}
+    MO-HalfCheetah-v2: {expert: {steps: 3000}}
+  cql: *cql_budget
 
 # The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/
 # (not part of `all`), at the main grid's budgets.

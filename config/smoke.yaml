@@ -28,8 +28,8 @@ rtg:
 methods: [morvs_p, bc_p]
 
 method_params:
-  default: {steps: 20, log_every: 5}
-  bc_p: {hidden: 64}
+  morvs_p: {steps: 20, log_every: 5}
+  bc_p: {steps: 20, log_every: 5, hidden: 64}
 method_env_params: {}
 
 seeds: [0]

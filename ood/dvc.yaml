@@ -22,8 +22,7 @@ stages:
       src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.morvs_p, method_env_params.morvs_p,
-        method_quality_params.morvs_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}: {
         persist: true}
@@ -51,8 +50,7 @@ stages:
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.json']
     params:
-    - config/config.yaml: [seeds, train, threads.train, method_params.default, method_params.bc_p, method_env_params.bc_p,
-        method_quality_params.bc_p]
+    - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p]
     outs:
     - results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}: {
         persist: true}

@@ -137,7 +137,7 @@ def test_two_ablations_share_their_jobs():
 
 def test_a_1dim_twin_trains_at_its_methods_budget():
     def edit(c):
-        c["method_params"]["morvs_p"] = {"steps": 7, "hidden": 32}
+        c["method_params"]["morvs_p"] = {"steps": 7, "hidden": 32, "log_every": 5}
         c["method_env_params"] = {"morvs_p": {"MO-Swimmer-v2": {"steps": 11}}}
 
     plan = _plan(edit)
@@ -146,9 +146,12 @@ def test_a_1dim_twin_trains_at_its_methods_budget():
         {"hidden": 32, "log_every": 5, "steps": 11}
     assert plan.train_args("morvs_p_1d", ds) == \
         plan.train_args("morvs_p", ds).replace("morvs_p", "morvs_p_1d")
-    # the twin's own entries win over its method's
-    own = _plan(lambda c: (edit(c), c["method_params"].update(morvs_p_1d={"hidden": 16})))
-    assert own.set_params("morvs_p_1d", ds.env) == {"hidden": 16, "log_every": 5, "steps": 11}
+    # the values are declared once, the method's: the twin has no entry of its own
+    with pytest.raises(ConfigError, match="config key method_env_params.morvs_p_1d: a 1-dim "
+                       "RTG twin trains with its vector-RTG method's values; set them in "
+                       "method_env_params.morvs_p"):
+        _plan(lambda c: (edit(c), c["method_env_params"].update(
+            morvs_p_1d={"MO-Swimmer-v2": {"hidden": 16}})))
 
 
 def test_ablation_tables_command_resolves_to_the_ablations_selection(tmp_path):

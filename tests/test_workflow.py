@@ -193,19 +193,31 @@ def _smoke_cfg():
     (lambda c: c["datasets"].update(dists=["high"]), "datasets.dists[0]"),
     (lambda c: c["train"].update(device="tpu"), "train.device"),
     (lambda c: c.update(methods=["morvs_p", "nosuch"]), "'nosuch' is not a registered method"),
-    (lambda c: c["method_params"].update(default={"stepz": 3}),
-     "config key method_params.default.stepz (bc_p on MO-Swimmer-v2): unknown config key"),
+    (lambda c: c["method_params"]["bc_p"].update(stepz=3),
+     "config key method_params.bc_p.stepz (bc_p on MO-Swimmer-v2): unknown config key"),
+    (lambda c: c["method_params"].update(default={"steps": 3}),
+     "config key method_params.default is not accepted: set the values in each method's "
+     "entry, method_params.METHOD"),
+    (lambda c: c.update(method_env_params={"default": {"MO-Hopper-v3": {"steps": 3}}}),
+     "config key method_env_params.default is not accepted"),
+    (lambda c: c["method_params"].update(morvs_p_1d={"steps": 3}),
+     "config key method_params.morvs_p_1d: a 1-dim RTG twin trains with its vector-RTG "
+     "method's values; set them in method_params.morvs_p"),
     (lambda c: c["method_params"]["bc_p"].update(steps="lots"), "method_params.bc_p.steps"),
     (lambda c: c["method_params"]["bc_p"].update(steps=2.5), "must be int"),
     (lambda c: c["method_params"]["bc_p"].update(dropout=1.5), "dropout must be in [0, 1)"),
     (lambda c: c.update(method_env_params={"bc_p": {"MO-Hopper-v3": {"context": 0}}}),
      "method_env_params.bc_p.MO-Hopper-v3.context"),
     (lambda c: c["method_params"].update(bcp={"steps": 1}), "method_params.bcp"),
-    (lambda c: c.update(method_quality_params={"bc_p": {"amateur": {"MO-Swimmer-v2": {
-        "steps": "x"}}}}), "method_quality_params.bc_p.amateur.MO-Swimmer-v2.steps (bc_p on "
+    (lambda c: c.update(method_env_params={"bc_p": {"MO-Swimmer-v2": {"amateur": {
+        "steps": "x"}}}}), "method_env_params.bc_p.MO-Swimmer-v2.amateur.steps (bc_p on "
         "MO-Swimmer-v2, amateur data)"),
-    (lambda c: c.update(method_quality_params={"bc_p": {"novice": {}}}),
-     "method_quality_params.bc_p"),
+    (lambda c: c.update(method_env_params={"bc_p": {"MO-Swimmer-v2": {"novice": {}}}}),
+     "method_env_params.bc_p.MO-Swimmer-v2.novice"),
+    (lambda c: c.update(method_quality_params={"bc_p": {"amateur": {"MO-Swimmer-v2": {
+        "steps": 4}}}}),
+     "config key method_quality_params is not accepted: write a quality's values in the "
+     "env's entry, method_env_params.METHOD.ENV.QUALITY"),
     (lambda c: c["method_params"]["bc_p"].update(hidden=[64]), "method_params.bc_p.hidden"),
     (lambda c: c.update(methods=["behavior"]), "methods[0]"),
     (lambda c: c["eval"].update(divisions_by_env={"MO-Walker-v2": 100}),
@@ -297,11 +309,11 @@ def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
 
 def test_set_params_layering_and_divisions():
     def edit(c):
-        c["method_params"] = {"default": {"steps": 5, "lr": 0.1}, "bc_p": {"steps": 7}}
+        c["method_params"] = {"morvs_p": {"steps": 5}, "bc_p": {"steps": 7, "lr": 0.1}}
         c["method_env_params"] = {"bc_p": {"MO-Hopper-v3": {"steps": 9, "dropout": 0.0}}}
 
     plan = _plan(edit)
-    assert plan.set_params("morvs_p", "MO-Hopper-v3") == {"lr": 0.1, "steps": 5}
+    assert plan.set_params("morvs_p", "MO-Hopper-v3") == {"steps": 5}
     assert plan.set_params("bc_p", "MO-Swimmer-v2") == {"lr": 0.1, "steps": 7}
     assert plan.set_params("bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
@@ -316,35 +328,32 @@ def test_set_params_layering_and_divisions():
     assert "--divisions 2 " in plan.evaluate_args("bc_p", hop)
 
 
-def test_method_quality_params_win_for_that_quality_only(tmp_path):
+def test_a_quality_entry_wins_for_that_quality_only(tmp_path):
     def edit(c):
         c["datasets"]["qualities"] = ["expert", "amateur"]
-        c["method_env_params"] = {"bc_p": {"MO-Hopper-v3": {"steps": 9, "dropout": 0.0}}}
-        c["method_quality_params"] = {
-            "bc_p": {"amateur": {"MO-Hopper-v3": {"steps": 4}}},
-            "default": {"amateur": {"MO-Hopper-v3": {"lr": 0.5, "steps": 3}}}}
+        c["method_env_params"] = {"bc_p": {"MO-Hopper-v3": {
+            "steps": 9, "dropout": 0.0, "amateur": {"lr": 0.5, "steps": 4}}}}
 
     plan = _plan(edit)
     hop = {d.quality: d for d in plan.train_datasets() if d.env == "MO-Hopper-v3"}
-    bc, rvs = (plan.set_params(m, "MO-Swimmer-v2", "expert") for m in ("bc_p", "morvs_p"))
+    bc = plan.set_params("bc_p", "MO-Swimmer-v2", "expert")
     assert plan.set_params("bc_p", "MO-Swimmer-v2", "amateur") == bc   # no entry there
     assert plan.set_params("bc_p", "MO-Hopper-v3", "expert") == {**bc, "dropout": 0.0,
                                                                  "steps": 9}
-    # the method's own entry beats the default one, both beat method_env_params
+    # the quality's entry beats the rest of the env's entry, which beats method_params
     assert plan.set_params("bc_p", "MO-Hopper-v3", "amateur") == \
         {**bc, "dropout": 0.0, "lr": 0.5, "steps": 4}
-    assert plan.set_params("morvs_p", "MO-Hopper-v3", "amateur") == {**rvs, "lr": 0.5,
-                                                                     "steps": 3}
+    assert plan.set_params("bc_p", "MO-Hopper-v3") == {**bc, "dropout": 0.0, "steps": 9}
     assert "--set steps=4 " in plan.train_args("bc_p", hop["amateur"])
     assert "--set steps=9 " in plan.train_args("bc_p", hop["expert"])
-    # DVC tracks the key for the train stages, as it does method_env_params
+    # DVC tracks the method's two entries for the train stages, and no other key
     cfg = _smoke_cfg()
     edit(cfg)
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
     shutil.copytree(REPO / "src", tmp_path / "src")
     dvc_plan = Plan(pw.validate_config(cfg, pw.load_schema(REPO)), tmp_path, "c.yaml")
     params = pw.dvc_stages(dvc_plan)["train_bc_p"]["params"][0]["c.yaml"]
-    assert {"method_quality_params.default", "method_quality_params.bc_p"} <= set(params)
+    assert params == ["seeds", "train", "method_params.bc_p", "method_env_params.bc_p"]
 
 
 def test_divisions_by_env_override_one_environment_for_b_and_every_method():
@@ -854,7 +863,10 @@ def test_report_lists_every_table_and_plot(smoke_ws, tmp_path):
 def test_throwaway_method_appears_in_the_tables(smoke_ws):
     throwaway_method(smoke_ws)
     try:
-        path = write_config(smoke_ws, "new.yaml", lambda c: c["methods"].append("throwaway"))
+        # at the smoke config's budget (a method without an entry trains at its profile's)
+        path = write_config(smoke_ws, "new.yaml", lambda c: (
+            c["methods"].append("throwaway"),
+            c["method_params"].update(throwaway={"steps": 20, "log_every": 5})))
         assert scheduled(smoke_ws, "--configfile", path) == {
             "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1}
         smk(smoke_ws, "--configfile", path)

@@ -50,6 +50,14 @@ $defs:
     type: object
     propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*$"}
     additionalProperties: {$ref: "#/$defs/set_value"}
+  env_set_map:
+    description: "a set_map whose `expert:` / `amateur:` set_map wins for that quality"
+    type: object
+    propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*$"}
+    properties:
+      expert: {$ref: "#/$defs/set_map"}
+      amateur: {$ref: "#/$defs/set_map"}
+    additionalProperties: {$ref: "#/$defs/set_value"}
   stage_resources:
     type: object
     additionalProperties: false
@@ -167,37 +175,41 @@ properties:
 
   method_params:
     description: >-
-      `peda train --set key=value` per method; `default` applies to every method, a method's
-      own entry wins
+      `peda train --set key=value` per method, {method: {key: value}}, winning over the
+      method's profile (`train.profile`); a 1-dim RTG twin trains with its vector-RTG
+      method's values
     type: object
     propertyNames: {$ref: "#/$defs/method_name"}
+    properties:
+      default:
+        not: {}
+        instead: "set the values in each method's entry, method_params.METHOD"
     additionalProperties: {$ref: "#/$defs/set_map"}
     default: {}
 
   method_env_params:
-    description: "per-environment `--set` values, {method or default: {env: {key: value}}}; they win over method_params"
+    description: >-
+      per-environment `--set` values, {method: {env: {key: value}}}, winning over
+      method_params; an `expert:` / `amateur:` map in an env's entry wins for the datasets
+      of that quality
     type: object
     propertyNames: {$ref: "#/$defs/method_name"}
+    properties:
+      default:
+        not: {}
+        instead: "set the values in each method's entry, method_env_params.METHOD.ENV"
     additionalProperties:
       type: object
       propertyNames: {$ref: "#/$defs/env_id"}
-      additionalProperties: {$ref: "#/$defs/set_map"}
+      additionalProperties: {$ref: "#/$defs/env_set_map"}
     default: {}
 
+  # Refused keys: `instead` is the one-line hint peda.workflow.config prints for them.
   method_quality_params:
-    description: >-
-      per-quality `--set` values, {method or default: {quality: {env: {key: value}}}}, for the
-      datasets of that quality on that environment; they win over method_env_params
-    type: object
-    propertyNames: {$ref: "#/$defs/method_name"}
-    additionalProperties:
-      type: object
-      propertyNames: {$ref: "#/$defs/qualities/items"}
-      additionalProperties:
-        type: object
-        propertyNames: {$ref: "#/$defs/env_id"}
-        additionalProperties: {$ref: "#/$defs/set_map"}
-    default: {}
+    not: {}
+    instead: >-
+      write a quality's values in the env's entry, method_env_params.METHOD.ENV.QUALITY
+      (e.g. method_env_params.bc_p.MO-Hopper-v2: {amateur: {steps: 10000}})
 
   scheduler_timers:
     description: >-

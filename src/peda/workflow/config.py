@@ -50,6 +50,8 @@ def _key_path(path) -> str:
 def _error_line(err) -> str:
     """One line naming the offending key, for the most specific of the schema's errors."""
     where = _key_path(err.absolute_path)
+    if isinstance(err.schema, dict) and "instead" in err.schema:
+        return f"config key {where} is not accepted: {' '.join(err.schema['instead'].split())}"
     if err.validator == "additionalProperties" and isinstance(err.instance, dict):
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))
@@ -125,18 +127,20 @@ def _check_methods(cfg: dict) -> None:
         if m not in METHODS:
             raise ConfigError(f"config key ood.methods[{i}]: {m!r} is not a registered method "
                               f"(known: {known})")
-    keys = ("method_params", "method_env_params", "method_quality_params")
-    for key in keys:
+    for key in HYPERPARAMETER_KEYS:
         for m in cfg.get(key, {}):
-            if m != "default" and m not in METHODS:
+            if m not in METHODS:
                 raise ConfigError(f"config key {key}.{m}: no such method (known: {known})")
+            base = vector_rtg_base(m)
+            if base:
+                raise ConfigError(f"config key {key}.{m}: a 1-dim RTG twin trains with its "
+                                  f"vector-RTG method's values; set them in {key}.{base}")
     # Every (method, env, quality) a training job may get: the main grid, the methods a key
     # names on the main grid, and each ablation's methods (with their vector-RTG twins) on
     # its envs and qualities.
     grid_of: dict[str, dict] = {}     # method -> {(env, quality)}, in config order
     main = [(env, q) for env in cfg["envs"] for q in cfg["datasets"]["qualities"]]
-    for m in set(cfg["methods"]) | {m for key in keys for m in cfg.get(key, {})
-                                    if m != "default"}:
+    for m in set(cfg["methods"]) | {m for key in HYPERPARAMETER_KEYS for m in cfg.get(key, {})}:
         grid_of.setdefault(m, {}).update(dict.fromkeys(main))
     for ablation in cfg.get("ablations", {}).values():
         for m in ablation["methods"]:
@@ -155,9 +159,9 @@ def _check_methods(cfg: dict) -> None:
                 spec.make_config(env, cfg["train"]["profile"], resolve_layers(layers))
             except ValueError as e:
                 key = e.key if isinstance(e, ConfigKeyError) else None
-                where = _culprit(layers, key) or f"method_params.{m}"
-                on = f"{m} on {env}" + (f", {quality} data"
-                                        if where.startswith("method_quality_params") else "")
+                where = _culprit(layers, key) or layers[0][0]
+                by_quality = len(layers) == 3 and where.startswith(f"{layers[2][0]}.")
+                on = f"{m} on {env}" + (f", {quality} data" if by_quality else "")
                 raise ConfigError(f"config key {where} ({on}): {e}") from None
 
 
@@ -179,24 +183,27 @@ def vector_rtg_base(method: str) -> str | None:
     return vector_rtg_method(method)
 
 
+#: The config keys of a method's hyperparameters, weakest first (after its profile).
+HYPERPARAMETER_KEYS = ("method_params", "method_env_params")
+
+
 def hyperparameter_layers(cfg: dict, method: str, env: str,
                           quality: str | None = None) -> list[tuple[str, dict]]:
-    """The config entries a training job's hyperparameters come from, weakest first:
-    ``method_params.default`` < ``method_params.M`` < ``method_env_params.default.ENV`` <
-    ``method_env_params.M.ENV`` < ``method_quality_params.default.Q.ENV`` <
-    ``method_quality_params.M.Q.ENV`` (the last two for a dataset of quality ``Q``; none
-    when ``quality`` is None). A 1-dim RTG twin inherits its vector-RTG method's entries
-    (weaker than its own), so the ablation compares the two at the same budget."""
-    mp, mep = cfg.get("method_params", {}), cfg.get("method_env_params", {})
-    mqp = cfg.get("method_quality_params", {})
-    names = [m for m in (vector_rtg_base(method), method) if m]
-    layers = [("method_params.default", mp.get("default", {})),
-              *[(f"method_params.{m}", mp.get(m, {})) for m in names],
-              (f"method_env_params.default.{env}", mep.get("default", {}).get(env, {})),
-              *[(f"method_env_params.{m}.{env}", mep.get(m, {}).get(env, {})) for m in names]]
+    """The config entries a training job's hyperparameters come from, weakest first, each
+    winning over the method's profile (its config class's ``train.profile``, which
+    ``make_config`` applies): ``method_params.M``, then ``method_env_params.M.ENV``, whose
+    ``expert:`` / ``amateur:`` entry (listed after the rest of it) wins for a dataset of
+    that quality (none when ``quality`` is None). ``M`` is the method, or for a 1-dim RTG
+    twin its vector-RTG method, so the ablation compares the two at the same budget."""
+    from peda.vocab import QUALITIES
+
+    m = vector_rtg_base(method) or method
+    entry = cfg.get("method_env_params", {}).get(m, {}).get(env, {})
+    layers = [(f"method_params.{m}", cfg.get("method_params", {}).get(m, {})),
+              (f"method_env_params.{m}.{env}",
+               {k: v for k, v in entry.items() if k not in QUALITIES})]
     if quality is not None:
-        layers += [(f"method_quality_params.{m}.{quality}.{env}",
-                    mqp.get(m, {}).get(quality, {}).get(env, {})) for m in ("default", *names)]
+        layers.append((f"method_env_params.{m}.{env}.{quality}", entry.get(quality, {})))
     return layers
 
 

@@ -427,8 +427,9 @@ class Plan:
         return f"--dataset {_q(self.rtg_source(ds).path)} --out {_q(self.rtg_path(ds))}{extra}"
 
     def set_params(self, method: str, env: str, quality: str | None = None) -> dict:
-        """The hyperparameters of one training job: default < method < per-env < per-quality
-        entries (:func:`peda.workflow.config.hyperparameter_layers`)."""
+        """The config's hyperparameters of one training job (``--set``, over the method's
+        profile): ``method_params.M`` < ``method_env_params.M.ENV`` < that entry's map for
+        the quality (:func:`peda.workflow.config.hyperparameter_layers`)."""
         return resolve_layers(hyperparameter_layers(self.config, method, env, quality))
 
     def train_args(self, method: str, ds: DatasetId, seeds=None) -> str:

@@ -63,13 +63,13 @@ class Stage:
 
     def dvc_params(self, *methods: str) -> list[str]:
         """The config keys of the stage's DVC ``params:`` for jobs of ``methods``: ``{method}``
-        stands for each method and the vector-RTG method a 1-dim RTG twin inherits from
-        (:func:`peda.workflow.config.hyperparameter_layers`)."""
+        stands for each method, or for a 1-dim RTG twin the vector-RTG method whose values
+        it trains with (:func:`peda.workflow.config.hyperparameter_layers`)."""
         from peda.workflow.config import vector_rtg_base
 
         out: dict = {}
         for method in methods or (None,):
-            names = [m for m in (vector_rtg_base(method), method) if m] if method else []
+            names = [vector_rtg_base(method) or method] if method else []
             for p in self.params:
                 for key in ([p.format(method=m) for m in names] if "{method}" in p else [p]):
                     out.setdefault(key, None)
@@ -113,10 +113,8 @@ def _none(plan, sel):
 _COLLECTED = layout.DATASET.format(env="{env}", dataset="{env}_{n_traj}_{quality}_{dist}")
 _REPORT_SELECTION = ("envs", "methods", "datasets.qualities", "datasets.dists")
 
-#: The layered hyperparameter entries a training job reads, ``{method}``'s and the defaults.
-METHOD_PARAMS = tuple(f"{kind}.{who}" for kind in ("method_params", "method_env_params",
-                                                   "method_quality_params")
-                      for who in ("default", "{method}"))
+#: The config entries of a training job's hyperparameters (``{method}``'s, after its profile).
+METHOD_PARAMS = ("method_params.{method}", "method_env_params.{method}")
 
 _STAGE_LIST = [
     Stage("train_behavior", ("env",), _env, lambda p, env: p.train_behavior_args(env),
