@@ -144,39 +144,35 @@ def test_a_1dim_twin_trains_at_its_methods_budget():
     ds = _ds("expert", "uniform")
     assert plan.set_params("morvs_p_1d", ds.env) == plan.set_params("morvs_p", ds.env) == \
         {"hidden": 32, "log_every": 5, "steps": 11}
-    assert plan.train_args("morvs_p_1d", ds) == \
-        plan.train_args("morvs_p", ds).replace("morvs_p", "morvs_p_1d")
+    assert pw.flags(plan.train_args("morvs_p_1d", ds)) == \
+        pw.flags(plan.train_args("morvs_p", ds)).replace("morvs_p", "morvs_p_1d")
     # the twin's own entries win over its method's
     own = _plan(lambda c: (edit(c), c["method_params"].update(morvs_p_1d={"hidden": 16})))
     assert own.set_params("morvs_p_1d", ds.env) == {"hidden": 16, "log_every": 5, "steps": 11}
 
 
 def test_ablation_tables_command_resolves_to_the_ablations_selection(tmp_path):
-    from peda.workflow.commands import expand
+    from peda.workflow.commands import short_call
 
     cfg = tmp_path / "abl.yaml"
     cfg.write_text(yaml.safe_dump(_cfg()))
     plan = Plan.from_file(cfg, REPO)
-    args = expand(["tables", "--config", str(cfg), "--ablation", "dists"])[1:]
-    assert args == shlex.split(plan.tables_args("dists"))
-
-    def flag(name):
-        i = args.index(f"--{name}")
-        return args[i + 1:next((j for j in range(i + 1, len(args))
-                                if args[j].startswith("--")), len(args))]
-
-    assert flag("out-dir") == ["results/ablations/dists"]
-    assert flag("dists") == ["narrow", "uniform"] and flag("methods") == ["bc_p"]
-    assert flag("qualities") == ["amateur"] and flag("envs") == ["MO-Swimmer-v2"]
-    rtg = expand(["tables", "--config", str(cfg), "--ablation", "rtg_1dim"])
-    assert rtg[rtg.index("--methods") + 1:rtg.index("--qualities")] == ["morvs_p_1d", "morvs_p"]
+    stage, args = short_call(["tables", "--config", str(cfg), "--ablation", "dists"])
+    assert (stage, args) == ("tables", plan.tables_args("dists"))
+    assert args["out_dir"] == "results/ablations/dists"
+    assert args["dists"] == ["narrow", "uniform"] and args["methods"] == ["bc_p"]
+    assert args["qualities"] == ["amateur"] and args["envs"] == ["MO-Swimmer-v2"]
+    words = shlex.split(pw.flags(args))
+    assert words[words.index("--dists") + 1:words.index("--n-traj")] == ["narrow", "uniform"]
+    _, rtg = short_call(["tables", "--config", str(cfg), "--ablation", "rtg_1dim"])
+    assert rtg["methods"] == ["morvs_p_1d", "morvs_p"]
     with pytest.raises(ConfigError, match="ablation nosuch is not in the ablations of"):
-        expand(["tables", "--config", str(cfg), "--ablation", "nosuch"])
+        short_call(["tables", "--config", str(cfg), "--ablation", "nosuch"])
     # the ablation-only method and dataset resolve in the short forms of the jobs
-    assert "--method morvs_p_1d" in " ".join(expand(
-        ["train", "--config", str(cfg), "--method", "morvs_p_1d", "--dataset",
-         _ds("expert", "uniform").name]))
-    assert expand(["collect", "--config", str(cfg), "--dataset", _ds("expert", "narrow").name])
+    assert short_call(["train", "--config", str(cfg), "--method", "morvs_p_1d", "--dataset",
+                       _ds("expert", "uniform").name])[1]["method"] == "morvs_p_1d"
+    assert short_call(["collect", "--config", str(cfg), "--dataset",
+                       _ds("expert", "narrow").name])[1]["dist"] == "narrow"
 
 
 # --- DVC ---------------------------------------------------------------------------------

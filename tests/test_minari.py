@@ -174,13 +174,13 @@ def test_export_minari_command(minari, tmp_path, capsys):
 
 
 def test_export_minari_short_form_resolves_the_configured_dataset():
-    from peda.workflow.commands import expand
+    from peda.workflow.commands import short_call
 
-    argv = expand(["export-minari", "--config", str(REPO / "config/smoke.yaml"), "--dataset",
-                   f"{ENV}_10_expert_uniform_shattered"])
-    assert argv == ["export-minari", "--dataset",
-                    f"data/d4morl/{ENV}/{ENV}_10_expert_uniform_shattered.h5",
-                    "--out", "data/minari"]
+    call = short_call(["export-minari", "--config", str(REPO / "config/smoke.yaml"), "--dataset",
+                       f"{ENV}_10_expert_uniform_shattered"])
+    assert call == ("export-minari", {
+        "dataset": f"data/d4morl/{ENV}/{ENV}_10_expert_uniform_shattered.h5",
+        "out": "data/minari"})
 
 
 # --- peda.load_d4morl ---------------------------------------------------------------------

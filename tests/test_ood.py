@@ -182,7 +182,7 @@ def test_ood_jobs_reuse_the_main_grid():
                                    DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "narrow")]
     # bc_p on the complete Swimmer data is a main-grid run: only the variants are new
     assert plan.ood_train_jobs() == [("bc_p", ds) for ds in plan.ood_datasets()[1:]]
-    assert "--variants shattered narrow --n-traj 10 --seeds 0" in plan.ood_report_args()
+    assert "--variants shattered narrow --n-traj 10 --seeds 0" in pw.flags(plan.ood_report_args())
     assert plan.dataset(f"{full.name}_narrow", ("train",)).variant == "narrow"
 
 

@@ -4,14 +4,16 @@ one function reaches the DVC stages, the plan's sources and the short ``--config
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
+import shlex
 from pathlib import Path
 
 import pytest
 import yaml
 
 from peda.workflow import dvc, stages
-from peda.workflow.commands import SHORT_FORMS, expand, short_command
+from peda.workflow.commands import SHORT_FORMS, resolved_args, short_call, short_command
 from peda.workflow.plan import STAGE_SOURCES, Plan
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -157,8 +159,8 @@ def test_dvc_params_are_the_records_keys_the_config_sets(plan):
 
 
 def _toy_args(plan, ds):
-    # The toy stage's function: typed arguments in, the flags its command reads out.
-    return f"--dataset {ds.path} --seed {plan.config['datasets']['seed']}"
+    # The toy stage's function: the selection in, its command's typed arguments out.
+    return {"dataset": ds.path, "seed": plan.config["datasets"]["seed"]}
 
 
 @pytest.fixture
@@ -179,8 +181,9 @@ def test_a_new_stage_is_one_record_and_one_function(toy_stage):
 
     assert "toy-count" in SHORT_FORMS
     argv = ["toy-count", "--config", str(ROOT / "config/smoke.yaml"), "--dataset", ds.name]
-    assert expand(argv) == ["toy-count", "--dataset", ds.path, "--seed",
-                            str(plan.config["datasets"]["seed"])]
+    seed = plan.config["datasets"]["seed"]
+    assert short_call(argv) == ("toy-count", {"dataset": ds.path, "seed": seed})
+    assert resolved_args("toy-count", plan, dataset=ds.name) == f"--dataset {ds.path} --seed {seed}"
     assert STAGE_SOURCES["toy_count"] == ["vocab.py"]
     assert plan.sources("toy_count") == ["src/peda/vocab.py"]
 
@@ -194,14 +197,104 @@ def test_a_new_stage_is_one_record_and_one_function(toy_stage):
     assert "toy_count" in yaml.safe_load(dvc.dvc_yaml(plan))["stages"]
 
 
+def test_a_stage_without_a_command_is_one_line(toy_stage, capsys):
+    from peda.cli import main
+
+    plan = Plan.from_file(ROOT / "config/smoke.yaml", ROOT)
+    argv = ["toy-count", "--config", str(ROOT / "config/smoke.yaml"), "--dataset",
+            plan.train_datasets()[0].name]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err == ("peda toy-count: error: stage toy-count has no command (a module of "
+                   "peda.cli.STAGE_MODULES adds it)\n")
+
+
 def test_a_dataset_the_config_does_not_make_is_one_line(toy_stage):
     from peda.workflow.config import ConfigError
 
     argv = ["toy-count", "--config", str(ROOT / "config/smoke.yaml"), "--dataset",
             "MO-Hopper-v2_7_expert_uniform"]
     with pytest.raises(ConfigError, match="MO-Hopper-v2_7_expert_uniform is not made by"):
-        expand(argv)
+        short_call(argv)
 
 
 def test_the_toy_stage_is_gone_after_unregistering():
     assert "toy_count" not in stages.STAGES and "toy-count" not in SHORT_FORMS
+
+
+# --- the short form calls the stage with typed arguments -------------------------------
+def _same_arguments(plan, st, values, parser) -> None:
+    """The namespace the short form gives the stage is the one its parser gives for the full
+    flags written from the same values (the training overrides: the same method config)."""
+    from peda.cli import stage_namespace
+
+    typed = stage_namespace(parser, values)
+    parsed = parser.parse_args(shlex.split(stages.flags(values)))
+    if st.name == "train":
+        from peda.methods import get_method
+
+        spec, env = get_method(values["method"]), plan.dataset(values["dataset"]).env
+        assert isinstance(typed.overrides, dict)
+        assert spec.make_config(env, typed.profile, typed.overrides) == \
+            spec.make_config(env, parsed.profile, parsed.overrides)
+        typed.overrides = parsed.overrides
+    assert vars(typed) == vars(parsed), st.name
+
+
+def test_the_short_form_gives_each_stage_what_its_full_flags_give(plan):
+    from peda.cli import build_parser
+
+    parsers = build_parser().stage_parsers
+    checked = set()
+    for st in stages.STAGES.values():
+        for typed in jobs(plan, st.name):
+            _same_arguments(plan, st, st.resolve(plan, **typed), parsers[st.command])
+            checked.add(st.name)
+    assert checked >= set(stages.STAGES) - {"ood_report"}
+
+
+def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):
+    """`peda train --config C ...` hands the train command the values the resolver made
+    (the hyperparameters as a typed mapping): no command line is written and parsed."""
+    import peda.cli
+    import peda.train
+
+    plan = Plan.from_file(ROOT / "config/smoke.yaml", ROOT)
+    ds = plan.train_datasets()[0]
+    want = plan.train_args("bc_p", ds)
+    got = []
+    monkeypatch.setattr(peda.train, "_cli_train", lambda args: got.append(args) or 0)
+    built = peda.cli.build_parser
+
+    def no_reparse(*a, **k):
+        raise AssertionError("the stage's flags were parsed again")
+
+    def parser_without_reparse():
+        p = built()
+        monkeypatch.setattr(p.stage_parsers["train"], "parse_known_args", no_reparse)
+        return p
+
+    monkeypatch.setattr(peda.cli, "build_parser", parser_without_reparse)
+    monkeypatch.setattr(shlex, "split", no_reparse)
+    assert peda.cli.main(["train", "--config", str(ROOT / "config/smoke.yaml"), "--method",
+                          "bc_p", "--dataset", ds.name]) == 0
+    (args,) = got
+    assert {k: getattr(args, k) for k in want} == want
+    assert args.overrides == plan.set_params("bc_p", ds.env, ds.quality) == {
+        "steps": 20, "log_every": 5, "hidden": 64}
+    assert args.seeds == [0] and args.threads == plan.threads("train")
+    assert args.command == "train" and args.seed == 0    # the defaults of the flags left out
+
+
+def test_a_value_outside_a_flags_choices_is_one_line():
+    from peda.cli import build_parser, stage_namespace
+    from peda.errors import CLIError
+
+    parser = build_parser().stage_parsers["collect"]
+    plan = Plan.from_file(ROOT / "config/smoke.yaml", ROOT)
+    values = plan.collect_args(plan.collect_datasets()[0])
+    with pytest.raises(CLIError, match=r"argument --quality: invalid choice: 'great'"):
+        stage_namespace(parser, {**values, "quality": "great"})
+    with pytest.raises(CLIError, match="has no flag for the argument 'colour'"):
+        stage_namespace(parser, {**values, "colour": "red"})
+    assert isinstance(stage_namespace(parser, values), argparse.Namespace)

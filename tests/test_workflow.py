@@ -175,7 +175,7 @@ def test_default_smoke_and_paper_sizes():
     assert len(paper.train_datasets()) == 36
     assert paper.divisions("MO-Hopper-v2") == 500 and paper.divisions("MO-Hopper-v3") == 24
     assert paper.config["eval"]["episodes"] == 5
-    assert "--profile paper" in paper.train_args("modt_p", paper.train_datasets()[0])
+    assert paper.train_args("modt_p", paper.train_datasets()[0])["profile"] == "paper"
     assert paper.resources("train", "modt_p").get("gpu") == 1
     assert "gpu" not in paper.resources("train", "bc_p")
     assert "gpu" not in default.resources("train", "modt_p")
@@ -285,14 +285,14 @@ def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
     plan = _plan(lambda c: c["datasets"].update(qualities=["amateur"]))
     (ds,) = [d for d in plan.train_datasets() if d.env == "MO-Swimmer-v2"]
     assert ds.quality == "amateur"
-    assert f"--dataset {ds.with_quality('expert').path}" in plan.fit_rtg_args(ds)
-    assert f"--out results/rtg/{ds.name}.json" in plan.fit_rtg_args(ds)
+    assert plan.fit_rtg_args(ds) == {"dataset": ds.with_quality("expert").path,
+                                     "out": f"results/rtg/{ds.name}.json", "best_fraction": None}
     # the expert dataset is collected although only amateur data is trained on
     assert ds.with_quality("expert") in plan.collect_datasets()
     same = _plan(lambda c: c["rtg"].update(fit_on="same", best_fraction=0.2))
     ds = same.train_datasets()[1]
-    assert same.fit_rtg_args(ds) == f"--dataset {ds.path} --out results/rtg/{ds.name}.json " \
-                                    f"--best-fraction 0.2"
+    assert pw.flags(same.fit_rtg_args(ds)) == \
+        f"--dataset {ds.path} --out results/rtg/{ds.name}.json --best-fraction 0.2"
 
 
 def test_set_params_layering_and_divisions():
@@ -306,14 +306,15 @@ def test_set_params_layering_and_divisions():
     assert plan.set_params("bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
     args = plan.train_args("bc_p", hop, [3])
-    assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in args
-    words = shlex.split(args)
-    assert "--seeds 3 " in args
+    assert args["overrides"] == {"dropout": 0.0, "lr": 0.1, "steps": 9}
+    assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in pw.flags(args)
+    words = shlex.split(pw.flags(args))
+    assert args["seeds"] == [3] and "--seeds 3 " in pw.flags(args)
     assert words[words.index("--out") + 1] == f"results/models/bc_p/{hop.name}/seed{{seed}}"
-    assert "--seeds 0 " in plan.train_args("bc_p", hop)     # the config's seeds
-    assert "--no-resume" in args
+    assert plan.train_args("bc_p", hop)["seeds"] == [0]     # the config's seeds
+    assert args["no_resume"] is True and "--no-resume" in words
     assert plan.divisions("MO-Hopper-v3") == 2 and plan.divisions("MO-Swimmer-v2") == 4
-    assert "--divisions 2 " in plan.evaluate_args("bc_p", hop)
+    assert plan.evaluate_args("bc_p", hop)["divisions"] == 2
 
 
 def test_method_quality_params_win_for_that_quality_only(tmp_path):
@@ -335,8 +336,8 @@ def test_method_quality_params_win_for_that_quality_only(tmp_path):
         {**bc, "dropout": 0.0, "lr": 0.5, "steps": 4}
     assert plan.set_params("morvs_p", "MO-Hopper-v3", "amateur") == {**rvs, "lr": 0.5,
                                                                      "steps": 3}
-    assert "--set steps=4 " in plan.train_args("bc_p", hop["amateur"])
-    assert "--set steps=9 " in plan.train_args("bc_p", hop["expert"])
+    assert plan.train_args("bc_p", hop["amateur"])["overrides"]["steps"] == 4
+    assert plan.train_args("bc_p", hop["expert"])["overrides"]["steps"] == 9
     # DVC tracks the key for the train stages, as it does method_env_params
     cfg = _smoke_cfg()
     edit(cfg)
@@ -353,9 +354,9 @@ def test_divisions_by_env_override_one_environment_for_b_and_every_method():
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
     assert plan.divisions("MO-Swimmer-v2") == 10 and plan.divisions("MO-Hopper-v3") == 2
     for args in (plan.evaluate_args("bc_p", swim), plan.evaluate_behavior_args(swim)):
-        assert "--divisions 10 " in args
-    assert "--divisions 2 " in plan.evaluate_args("bc_p", hop)
-    assert "--divisions 2 " in plan.evaluate_behavior_args(hop)
+        assert args["divisions"] == 10
+    assert plan.evaluate_args("bc_p", hop)["divisions"] == 2
+    assert plan.evaluate_behavior_args(hop)["divisions"] == 2
 
 
 def test_bf16_inference_reaches_only_the_methods_registered_for_it():
@@ -363,27 +364,27 @@ def test_bf16_inference_reaches_only_the_methods_registered_for_it():
     for setting, flag in ((False, None), (True, " --precision bf16"),
                           ("auto", " --precision auto")):
         plan = _plan(lambda c: c["eval"].update(bf16_inference=setting))
-        args = plan.evaluate_args("modt_p", hop)
+        args = pw.flags(plan.evaluate_args("modt_p", hop))
         assert args.endswith(flag) if flag else "--precision" not in args
-        assert "--precision" not in plan.evaluate_args("morvs_p", hop)
+        assert plan.evaluate_args("morvs_p", hop)["precision"] is None
 
 
-def test_short_commands_resolve_to_the_plans_flags():
-    from peda.workflow.commands import expand
+def test_short_commands_resolve_to_the_plans_arguments():
+    from peda.workflow.commands import short_call
 
     plan = Plan.from_file(REPO / "config/smoke.yaml", REPO)
     ds = plan.train_datasets()[0]
     cfg = str(REPO / "config/smoke.yaml")
-    assert expand(["train", "--config", cfg, "--method", "bc_p", "--dataset", ds.name]) == \
-        ["train", *shlex.split(plan.train_args("bc_p", ds))]
-    assert expand(["evaluate", "--config", cfg, "--method", "bc_p", "--dataset", ds.name,
-                   "--seeds", "4", "5"])[1:] == shlex.split(plan.evaluate_args("bc_p", ds, [4, 5]))
-    assert expand(["tables", "--config", cfg])[1:] == shlex.split(plan.tables_args())
-    assert expand(["collect", "--dataset", "x"]) == ["collect", "--dataset", "x"]  # no config
+    assert short_call(["train", "--config", cfg, "--method", "bc_p", "--dataset", ds.name]) == \
+        ("train", plan.train_args("bc_p", ds))
+    assert short_call(["evaluate", "--config", cfg, "--method", "bc_p", "--dataset", ds.name,
+                       "--seeds", "4", "5"]) == ("evaluate", plan.evaluate_args("bc_p", ds, [4, 5]))
+    assert short_call(["tables", "--config", cfg]) == ("tables", plan.tables_args())
+    assert short_call(["collect", "--dataset", "x"]) is None  # no config: the full-flag form
     with pytest.raises(ConfigError, match="not in the methods"):
-        expand(["train", "--config", cfg, "--method", "cql", "--dataset", ds.name])
+        short_call(["train", "--config", cfg, "--method", "cql", "--dataset", ds.name])
     with pytest.raises(ConfigError, match="is not made by"):
-        expand(["fit-rtg", "--config", cfg, "--dataset", "MO-Ant-v2_10_expert_uniform"])
+        short_call(["fit-rtg", "--config", cfg, "--dataset", "MO-Ant-v2_10_expert_uniform"])
 
 
 def test_stages_without_a_method_do_not_import_torch(tmp_path):
@@ -395,7 +396,7 @@ def test_stages_without_a_method_do_not_import_torch(tmp_path):
     (tmp_path / "bad.yaml").write_text(yaml.safe_dump(bad))
     code = f"""
 import sys
-from peda.workflow.commands import expand
+from peda.workflow.commands import short_call
 from peda.workflow import Plan
 from peda.provenance import provenance
 plan = Plan.from_file({str(REPO / 'config/smoke.yaml')!r}, {str(REPO)!r}, check_methods=False)
@@ -403,13 +404,13 @@ ds, base = plan.train_datasets()[0], plan.collect_datasets()[0]
 variant = plan.variant_datasets()[0]
 for stage, name in (("collect", base.name), ("variant", variant.name), ("fit-rtg", ds.name),
                     ("evaluate-behavior", ds.name)):
-    expand([stage, "--config", {str(tmp_path / 'bad.yaml')!r}, "--dataset", name])
+    short_call([stage, "--config", {str(tmp_path / 'bad.yaml')!r}, "--dataset", name])
 assert "torch" not in sys.modules, "a stage without a method imported torch"
 version = provenance([])["torch"]
 import torch
 assert version == torch.__version__, (version, torch.__version__)
 try:
-    expand(["train", "--config", {str(tmp_path / 'bad.yaml')!r}, "--method", "bc_p",
+    short_call(["train", "--config", {str(tmp_path / 'bad.yaml')!r}, "--method", "bc_p",
             "--dataset", ds.name])
 except Exception as e:
     print("refused:", e)

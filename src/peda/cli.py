@@ -110,24 +110,66 @@ def build_parser() -> argparse.ArgumentParser:
 
     for stage in SHORT_FORMS.keys() & sub.choices.keys():
         sub.choices[stage].epilog = EPILOG.format(stage=stage, flags=flags_help(stage))
+    parser.stage_parsers = sub.choices    # command -> its parser (stage_namespace)
     return parser
 
 
+def stage_namespace(parser: argparse.ArgumentParser, values: dict) -> argparse.Namespace:
+    """What ``parser.parse_args`` would give for the full flags of ``values`` (a stage's
+    typed arguments, :func:`peda.workflow.commands.short_call`), made from the values
+    themselves: the parser's defaults, then each value under its flag's ``dest``, checked
+    against the flag's choices. ``None`` and ``False`` keep the default, as the flag left
+    out of the full flags does (:func:`peda.workflow.stages.flags`)."""
+    actions = {a.dest: a for a in parser._actions if a.dest != argparse.SUPPRESS}
+    ns = argparse.Namespace()
+    for dest, a in actions.items():
+        if a.default is not argparse.SUPPRESS:
+            # argparse types a string default as if it were given on the command line
+            typed = isinstance(a.default, str) and callable(a.type)
+            setattr(ns, dest, a.type(a.default) if typed else a.default)
+    for key, value in parser._defaults.items():   # set_defaults(func=...)
+        setattr(ns, key, value)
+    for dest, value in values.items():
+        a = actions.get(dest)
+        if a is None:
+            raise CLIError(f"the command has no flag for the argument {dest!r}")
+        if value is None or value is False:
+            continue
+        if a.choices is not None:
+            for v in value if isinstance(value, (list, tuple)) else [value]:
+                if v not in a.choices:
+                    raise CLIError(f"argument {'/'.join(a.option_strings)}: invalid choice: "
+                                   f"{v!r} (choose from {', '.join(map(str, a.choices))})")
+        setattr(ns, dest, value)
+    missing = [a.option_strings[0] for a in actions.values()
+               if a.required and getattr(ns, a.dest, None) is None]
+    if missing:
+        raise CLIError(f"the config gives no {', '.join(missing)}")
+    return ns
+
+
 def main(argv: list[str] | None = None) -> int:
-    from peda.workflow.commands import expand
+    from peda.workflow.commands import short_call
 
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     try:
-        # The workflow form `peda STAGE --config C ...` becomes the stage's full flags.
-        argv = expand(argv)
-    except (FileNotFoundError, ValueError) as e:
+        # The workflow form `peda STAGE --config C ...`: the stage's typed arguments.
+        call = short_call(argv)
+        if call is not None:
+            if call[0] not in parser.stage_parsers:
+                raise CLIError(f"stage {call[0]} has no command (a module of "
+                               f"peda.cli.STAGE_MODULES adds it)")
+            args = stage_namespace(parser.stage_parsers[call[0]], call[1])
+            args.command = call[0]
+    except (CLIError, FileNotFoundError, ValueError) as e:
         print(f"peda {argv[0]}: error: {e}", file=sys.stderr)
         return 2
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as e:  # --help, --version, or a usage error already printed
-        return e.code if isinstance(e.code, int) else 2
+    if call is None:
+        try:
+            args = parser.parse_args(argv)
+        except SystemExit as e:  # --help, --version, or a usage error already printed
+            return e.code if isinstance(e.code, int) else 2
     return run_stage(args, f"peda {args.command}")
 
 

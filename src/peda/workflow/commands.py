@@ -1,13 +1,14 @@
 """The short, config-driven form of every stage command.
 
 ``peda STAGE --config C [--method M] [--dataset NAME] [--env ENV] [--seeds S ...]`` reads
-the workflow config and runs the stage with the fully resolved flags that its record
-in :mod:`peda.workflow.stages` derives through :class:`peda.workflow.Plan` (paths, the
-protocol, a method's layered hyperparameters). Snakemake and DVC both run this short
-form, so a config edit changes no command line in ``dvc.yaml`` or a rule; what changed is
-tracked as Snakemake ``params`` (the resolved flags) and DVC ``params`` (the config keys).
-:func:`expand` is called by ``peda.cli.main`` before the stage's own parser sees the
-arguments.
+the workflow config and calls the stage with the typed arguments that its record in
+:mod:`peda.workflow.stages` resolves through :class:`peda.workflow.Plan` (paths, the
+protocol, a method's layered hyperparameters): :func:`short_call` gives them to
+``peda.cli.main``, which calls the stage's function with them; no command line is written
+and parsed again. Snakemake and DVC both run this short form, so a config edit changes no
+command line in ``dvc.yaml`` or a rule; what changed is tracked as Snakemake ``params``
+(the full flags, :func:`resolved_args`, written from the same typed arguments) and DVC
+``params`` (the config keys).
 """
 
 from __future__ import annotations
@@ -16,13 +17,13 @@ import argparse
 import shlex
 from collections.abc import Mapping
 
-from peda.workflow.stages import STAGES
+from peda.workflow.stages import STAGES, flags
 
 
 class _ShortForms(Mapping):
     """stage command -> (selection flags it takes besides --config, the resolver
-    ``(plan, namespace) -> flags``), read from :data:`peda.workflow.stages.STAGES`, so that a
-    registered stage has the short form at once."""
+    ``(plan, namespace) -> typed arguments``), read from :data:`peda.workflow.stages.STAGES`,
+    so that a registered stage has the short form at once."""
 
     def _stages(self):
         return {s.command: s for s in STAGES.values()}
@@ -82,11 +83,17 @@ def short_parser(stage: str) -> argparse.ArgumentParser:
     return p
 
 
-def resolved_args(stage: str, plan, **selection) -> str:
-    """The full flags of one job (what Snakemake records as its params)."""
+def stage_args(stage: str, plan, **selection) -> dict:
+    """The typed arguments of one job (:attr:`peda.workflow.stages.Stage.resolve`)."""
     names, resolve = SHORT_FORMS[stage]
     ns = argparse.Namespace(**{n: selection.get(n) for n in names})
     return resolve(plan, ns)
+
+
+def resolved_args(stage: str, plan, **selection) -> str:
+    """The full flags of one job (what Snakemake records as its params), written from its
+    typed arguments."""
+    return flags(stage_args(stage, plan, **selection))
 
 
 def short_command(stage: str, config_path: str, **selection) -> str:
@@ -100,14 +107,15 @@ def short_command(stage: str, config_path: str, **selection) -> str:
     return out
 
 
-def expand(argv: list[str]) -> list[str]:
-    """``[stage, --config, C, ...]`` -> ``[stage, <resolved flags>]``; other argv unchanged."""
+def short_call(argv: list[str]) -> tuple[str, dict] | None:
+    """``[stage, --config, C, ...]`` -> ``(stage, its job's typed arguments)``; None for any
+    other argv (a full-flag command, another subcommand)."""
     if not argv or argv[0] not in SHORT_FORMS or "--config" not in argv[1:] and \
             not any(a.startswith("--config=") for a in argv[1:]):
-        return argv
+        return None
     from peda.workflow.plan import Plan
 
     stage = argv[0]
     args = short_parser(stage).parse_args(argv[1:])
     plan = Plan.from_file(args.config, check_methods=stage in method_stages())
-    return [stage, *shlex.split(SHORT_FORMS[stage][1](plan, args))]
+    return stage, SHORT_FORMS[stage][1](plan, args)

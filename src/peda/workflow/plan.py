@@ -1,7 +1,8 @@
-"""The plan: every job of the DAG for one config, its inputs, outputs, resources and fully
-resolved command line. The Snakefile and the DVC generator (``peda dvc-yaml``) both build
-on :class:`Plan`; the jobs themselves run the short ``peda STAGE --config ...`` form, which
-resolves to the same command line through this class (:mod:`peda.workflow.commands`).
+"""The plan: every job of the DAG for one config, its inputs, outputs, resources and typed
+arguments. The Snakefile and the DVC generator (``peda dvc-yaml``) both build on
+:class:`Plan`; the jobs themselves run the short ``peda STAGE --config ...`` form, which
+calls the stage with the same typed arguments through this class
+(:mod:`peda.workflow.commands`).
 
 >>> from peda.workflow import Plan
 >>> plan = Plan.from_file("config/smoke.yaml")
@@ -12,7 +13,6 @@ resolves to the same command line through this class (:mod:`peda.workflow.comman
 from __future__ import annotations
 
 import glob
-import shlex
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -51,21 +51,10 @@ STAGE_SOURCES = _SourcesView()
 METHOD_STAGES = tuple(s.name for s in STAGES.values() if s.method)
 
 
-def _q(x) -> str:
-    return shlex.quote(str(x))
-
-
-def _set_value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if v is None:
-        return "none"
-    return str(v)
-
-
 @dataclass
 class Plan:
-    """Every job of the DAG, its inputs, outputs and command line, for one validated config."""
+    """Every job of the DAG, its inputs, outputs and typed arguments, for one validated
+    config."""
 
     config: dict
     root: Path = field(default_factory=Path)
@@ -277,14 +266,13 @@ class Plan:
                 for x in suffixes]
         return out
 
-    def ood_report_args(self) -> str:
+    def ood_report_args(self) -> dict:
         o, d = self.ood, self.config["datasets"]
         if o is None:
             raise ConfigError(f"{self.config_path} has no ood: block")
-        return (f"--eval-dir results/eval --out-dir {OOD} --envs {' '.join(o['envs'])} "
-                f"--methods {' '.join(o['methods'])} --qualities {' '.join(o['qualities'])} "
-                f"--variants {' '.join(o['variants'])} --n-traj {d['n_traj']} "
-                f"--seeds {' '.join(map(str, self.seeds))}")
+        return {"eval_dir": "results/eval", "out_dir": OOD, "envs": list(o["envs"]),
+                "methods": list(o["methods"]), "qualities": list(o["qualities"]),
+                "variants": list(o["variants"]), "n_traj": d["n_traj"], "seeds": self.seeds}
 
     def ood_summary(self) -> dict:
         """Jobs the ``ood`` target adds to the main grid's and the ablations', per stage."""
@@ -407,43 +395,45 @@ class Plan:
         """Minutes; the most wall time a job asks for (``slurm.max_runtime``)."""
         return self.config.get("slurm", {}).get("max_runtime", float("inf"))
 
-    # -- resolved command lines ------------------------------------------------------------
-    def collect_args(self, ds: DatasetId) -> str:
+    # -- each job's typed arguments ------------------------------------------------------
+    # Each returns the keyword arguments of one job's stage function, by the stage parser's
+    # ``dest`` names and typed as that parser would type them, in command-line order; the
+    # short form calls the stage with them, and :func:`peda.workflow.stages.flags` writes
+    # them as the full flags (Snakemake's ``params``, ``peda STAGE --print``).
+    def collect_args(self, ds: DatasetId) -> dict:
         d = self.config["datasets"]
-        return (f"--env {ds.env} --quality {ds.quality} --dist {ds.dist} --n-traj {ds.n_traj} "
-                f"--seed {d['seed']} --batch-size {d['batch_size']} "
-                f"--behavior-dir {_q(self.config['behavior']['dir'])} --out {_q(ds.path)} "
-                f"--no-progress")
+        return {"env": ds.env, "quality": ds.quality, "dist": ds.dist, "n_traj": ds.n_traj,
+                "seed": d["seed"], "batch_size": d["batch_size"],
+                "behavior_dir": str(self.config["behavior"]["dir"]), "out": ds.path,
+                "no_progress": True}
 
-    def variant_args(self, ds: DatasetId) -> str:
-        return f"--kind {ds.variant} --dataset {_q(ds.base.path)} --out {_q(ds.path)}"
+    def variant_args(self, ds: DatasetId) -> dict:
+        return {"kind": ds.variant, "dataset": ds.base.path, "out": ds.path}
 
-    def export_minari_args(self, ds: DatasetId) -> str:
-        return f"--dataset {_q(ds.path)} --out {_q(MINARI_ROOT)}"
+    def export_minari_args(self, ds: DatasetId) -> dict:
+        return {"dataset": ds.path, "out": MINARI_ROOT}
 
-    def fit_rtg_args(self, ds: DatasetId) -> str:
+    def fit_rtg_args(self, ds: DatasetId) -> dict:
         bf = self.config["rtg"]["best_fraction"]
-        extra = f" --best-fraction {bf}" if bf is not None else ""
-        return f"--dataset {_q(self.rtg_source(ds).path)} --out {_q(self.rtg_path(ds))}{extra}"
+        return {"dataset": self.rtg_source(ds).path, "out": self.rtg_path(ds),
+                "best_fraction": float(bf) if bf is not None else None}
 
     def set_params(self, method: str, env: str, quality: str | None = None) -> dict:
         """The hyperparameters of one training job: default < method < per-env < per-quality
         entries (:func:`peda.workflow.config.hyperparameter_layers`)."""
         return resolve_layers(hyperparameter_layers(self.config, method, env, quality))
 
-    def train_args(self, method: str, ds: DatasetId, seeds=None) -> str:
+    def train_args(self, method: str, ds: DatasetId, seeds=None) -> dict:
         t = self.config["train"]
         seeds = list(seeds) if seeds is not None else self.seeds
-        sets = "".join(f" --set {_q(f'{k}={_set_value(v)}')}"
-                       for k, v in self.set_params(method, ds.env, ds.quality).items())
         # Without resume a rerun always trains afresh: the trainer's checkpoint of a finished
         # run would otherwise be taken as the result of changed code (docs/workflow.md).
-        resume = "" if t["resume"] else " --no-resume"
-        return (f"--method {method} --dataset {_q(ds.path)} --rtg {_q(self.rtg_path(ds))} "
-                f"--seeds {' '.join(map(str, seeds))} "
-                f"--out {_q(self.model_dir(method, ds, '{seed}'))} "
-                f"--profile {t['profile']}{sets} --device {t['device']} "
-                f"--threads {self.threads('train')}{resume} --no-progress")
+        # ``overrides``: the typed values (``--set KEY=VALUE`` on the full command line).
+        return {"method": method, "dataset": ds.path, "rtg": self.rtg_path(ds), "seeds": seeds,
+                "out": self.model_dir(method, ds, "{seed}"), "profile": t["profile"],
+                "overrides": self.set_params(method, ds.env, ds.quality),
+                "device": t["device"], "threads": self.threads("train"),
+                "no_resume": not t["resume"], "no_progress": True}
 
     def divisions(self, env: str) -> int:
         """The lattice step 1/N of ``env``'s evaluations (``peda.evaluate.config_divisions``)."""
@@ -451,10 +441,10 @@ class Plan:
 
         return config_divisions(self.config["eval"], env)
 
-    def _protocol(self, env: str) -> str:
+    def _protocol(self, env: str) -> dict:
         e = self.config["eval"]
-        return (f"--divisions {self.divisions(env)} --episodes {e['episodes']} "
-                f"--aggregate {e['aggregate']} --seed {e['seed']} --no-progress")
+        return {"divisions": self.divisions(env), "episodes": e["episodes"],
+                "aggregate": e["aggregate"], "seed": e["seed"], "no_progress": True}
 
     def evaluate_precision(self, method: str) -> str | None:
         """``peda evaluate --precision`` for ``method``, or None (as trained): the config's
@@ -467,48 +457,47 @@ class Plan:
             return None
         return "auto" if setting == "auto" else "bf16"
 
-    def evaluate_args(self, method: str, ds: DatasetId, seeds=None) -> str:
+    def evaluate_args(self, method: str, ds: DatasetId, seeds=None) -> dict:
         seeds = list(seeds) if seeds is not None else self.seeds
-        precision = self.evaluate_precision(method)
-        return (f"--policy {_q(self.model_dir(method, ds, '{seed}'))} "
-                f"--seeds {' '.join(map(str, seeds))} "
-                f"--out {_q(self.eval_stem(method, ds, '{seed}') + '.json')} "
-                f"{self._protocol(ds.env)}{f' --precision {precision}' if precision else ''}")
+        # precision None: the command's default (as trained), left off the command line
+        return {"policy": [self.model_dir(method, ds, "{seed}")], "seeds": seeds,
+                "out": [self.eval_stem(method, ds, "{seed}") + ".json"],
+                **self._protocol(ds.env), "precision": self.evaluate_precision(method)}
 
-    def evaluate_behavior_args(self, ds: DatasetId) -> str:
-        return (f"--env {ds.env} --quality {ds.quality} --dataset {_q(ds.path)} "
-                f"--behavior-dir {_q(self.config['behavior']['dir'])} "
-                f"--out {_q(self.behavior_eval_stem(ds) + '.json')} {self._protocol(ds.env)}")
+    def evaluate_behavior_args(self, ds: DatasetId) -> dict:
+        return {"env": ds.env, "quality": ds.quality, "dataset": ds.path,
+                "behavior_dir": str(self.config["behavior"]["dir"]),
+                "out": self.behavior_eval_stem(ds) + ".json", **self._protocol(ds.env)}
 
-    def dataset_stats_args(self) -> str:
-        paths = " ".join(_q(ds.path) for ds in self.all_datasets())
-        return f"--datasets {paths} --out-dir {DATASET_STATS} --plots-dir {DATASET_STATS}"
+    def dataset_stats_args(self) -> dict:
+        return {"datasets": [ds.path for ds in self.all_datasets()], "out_dir": DATASET_STATS,
+                "plots_dir": DATASET_STATS}
 
-    def _selection(self, ablation: str | None = None) -> str:
+    def _selection(self, ablation: str | None = None) -> dict:
         d = self.config["datasets"]
         s = self.ablation(ablation) if ablation else {
             "envs": self.envs, "methods": self.method_names, "qualities": d["qualities"],
             "dists": d["dists"]}
-        return (f"--envs {' '.join(s['envs'])} --methods {' '.join(s['methods'])} "
-                f"--qualities {' '.join(s['qualities'])} --dists {' '.join(s['dists'])} "
-                f"--n-traj {d['n_traj']} --seeds {' '.join(map(str, self.seeds))}")
+        return {"envs": list(s["envs"]), "methods": list(s["methods"]),
+                "qualities": list(s["qualities"]), "dists": list(s["dists"]),
+                "n_traj": d["n_traj"], "seeds": self.seeds}
 
-    def tables_args(self, ablation: str | None = None) -> str:
+    def tables_args(self, ablation: str | None = None) -> dict:
         """The main tables, or with ``ablation`` that ablation's (``results/ablations/NAME``)."""
         out = ablation_dir(ablation) if ablation else TABLES
-        return f"--eval-dir results/eval --out-dir {out} {self._selection(ablation)}"
+        return {"eval_dir": "results/eval", "out_dir": out, **self._selection(ablation)}
 
-    def plots_args(self) -> str:
-        return f"--eval-dir results/eval --out-dir {PLOTS} {self._selection()}"
+    def plots_args(self) -> dict:
+        return {"eval_dir": "results/eval", "out_dir": PLOTS, **self._selection()}
 
-    def train_behavior_args(self, env: str) -> str:
+    def train_behavior_args(self, env: str) -> dict:
         r = self.config["behavior"].get("retrain", {})
-        args = f"--env {env}"
+        args = {"env": env}
         for key in ("steps_per_weight", "round_steps", "snapshot_every", "seed"):
             if r.get(key) is not None:
-                args += f" --{key.replace('_', '-')} {r[key]}"
-        return (f"{args} --work-dir {_q(r.get('work_dir', 'data/behavior_train'))} "
-                f"--out {_q(r.get('out', 'data/behavior_retrained'))} --no-progress")
+                args[key] = r[key]
+        return {**args, "work_dir": str(r.get("work_dir", "data/behavior_train")),
+                "out": str(r.get("out", "data/behavior_retrained")), "no_progress": True}
 
     def train_behavior_sources(self, env: str) -> list[str]:
         """Ensembles another environment's retraining must finish first (``init_from``)."""

@@ -4,9 +4,11 @@ A :class:`Stage` says what the Snakemake rules, the DVC generator and the short
 ``peda STAGE --config C ...`` form each need to know about a stage: its command, the
 selection flags its jobs are told apart by, its outputs (from :mod:`peda.workflow.layout`),
 the ``src/peda`` files whose edits rerun it, the config keys its resolver reads and how it
-resolves its full flags from the config. :mod:`peda.workflow.commands` builds the short
-form from :data:`STAGES`, :mod:`peda.workflow.plan` the code dependencies,
-:mod:`peda.workflow.dvc` each stage's ``params:``, and the rule files their outputs.
+resolves one job's typed arguments from the config. :mod:`peda.workflow.commands` builds the
+short form from :data:`STAGES` (it calls the stage with those arguments),
+:mod:`peda.workflow.plan` the code dependencies, :mod:`peda.workflow.dvc` each stage's
+``params:``, and the rule files their outputs; :func:`flags` writes the arguments as the
+stage's full flags where a string is wanted (Snakemake's ``params``).
 
 The config keys come in two kinds, and together they are exactly what the resolver reads
 (``tests/test_stages.py`` resolves every stage against a config that records each key read:
@@ -21,6 +23,8 @@ every key read is declared, every DVC param is read):
 
 from __future__ import annotations
 
+import shlex
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Callable
 
@@ -39,7 +43,9 @@ class Stage:
     #: ``(plan, selection) -> keyword arguments of resolve``: the selection checked against
     #: the config (a dataset the config does not make is one line naming it).
     select: Callable
-    #: ``(plan, **typed) -> str``: the stage's full flags for those arguments.
+    #: ``(plan, **typed) -> dict``: the keyword arguments of the stage's command for those
+    #: selections, by the ``dest`` of its parser's flags and typed as its parser types them,
+    #: in command-line order (:func:`flags` writes them as a command line).
     resolve: Callable
     #: The ``src/peda`` files (globs allowed) whose code decides the stage's artifacts.
     sources: tuple[str, ...]
@@ -74,6 +80,39 @@ class Stage:
                 for key in ([p.format(method=m) for m in names] if "{method}" in p else [p]):
                     out.setdefault(key, None)
         return list(out)
+
+
+#: The arguments whose flag is not ``--`` and their name with ``-`` for ``_``.
+OPTIONS = {"overrides": "--set"}
+
+
+def _word(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if v is None:
+        return "none"
+    return str(v)
+
+
+def flags(args: Mapping) -> str:
+    """A stage's typed arguments (:attr:`Stage.resolve`) as its full flags, the one place a
+    job's command line is written: ``True`` is the bare flag, ``None`` and ``False`` leave
+    it out (the command's default), a list is the flag's values, a mapping one
+    ``--set KEY=VALUE`` per item."""
+    out = []
+    for dest, v in args.items():
+        if v is None or v is False:
+            continue
+        opt = OPTIONS.get(dest, "--" + dest.replace("_", "-"))
+        if v is True:
+            out.append(opt)
+        elif isinstance(v, Mapping):
+            out += [f"{opt} {shlex.quote(f'{k}={_word(x)}')}" for k, x in v.items()]
+        elif isinstance(v, (list, tuple)):
+            out.append(" ".join([opt, *(shlex.quote(str(x)) for x in v)]))
+        else:
+            out.append(f"{opt} {shlex.quote(str(v))}")
+    return " ".join(out)
 
 
 def _dataset(kinds):
