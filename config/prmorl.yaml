@@ -66,8 +66,8 @@ method_env_params:
     MO-Hopper-v3: *modt_fall
     MO-Walker2d-v2: *modt_fall
   modt: *modt_budget
-  cql_p: &cql_budget            # the expert data: the CQL budget study
-    MO-Ant-v2: {expert: {steps: 3000}}
+  cql_p: &cql_budget            # the CQL budget studies (expert and amateur)
+    MO-Ant-v2: {steps: 3000}
     MO-HalfCheetah-v2: {expert: {steps: 3000}}
   cql: *cql_budget
 
