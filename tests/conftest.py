@@ -59,3 +59,19 @@ def tiny_behavior_root(tmp_path):
         return root
 
     return _make
+
+
+def rerun_a_second_later_gives_the_same_bytes(argv: list[str], out) -> bytes:
+    """Run ``peda ARGV`` twice, a second apart, deleting ``out`` in between; assert both
+    runs exit 0 and write the same bytes to ``out`` (no time or host in the file)."""
+    import time
+
+    from peda.cli import main
+
+    assert main(argv) == 0
+    first = out.read_bytes()
+    out.unlink()
+    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
+    assert main(argv) == 0
+    assert out.read_bytes() == first
+    return first

@@ -13,6 +13,7 @@ from peda.cli import main
 from peda.d4morl_io import (D4MORLFormatError, UnsafePickleError, export_d4morl, import_d4morl,
                             parse_name, read_pickle, to_original)
 from peda.datasets import Dataset, content_hash, load, save
+from tests.conftest import rerun_a_second_later_gives_the_same_bytes
 
 HOPPER = "MO-Hopper-v2"  # obs 11, actions 3, objectives 2
 
@@ -263,18 +264,11 @@ def test_truncated_pickle_is_a_clear_error(tmp_path):
 def test_the_same_pickle_imported_a_second_later_has_the_same_bytes(tmp_path, capsys):
     """No time or host in the imported file: ``peda import-d4morl`` of the same pickle, a
     second later, writes the same bytes."""
-    import time
-
     src = write_pickle(tmp_path / "MO-Hopper-v2_50000_amateur_wide.pkl",
                        original_layout([500, 37, 1]))
     out = tmp_path / "out" / "x.h5"
-    argv = ["import-d4morl", str(src), "--out", str(out), "--no-progress"]
-    assert main(argv) == 0
-    first = out.read_bytes()
-    out.unlink()
-    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
-    assert main(argv) == 0
-    assert out.read_bytes() == first
+    rerun_a_second_later_gives_the_same_bytes(
+        ["import-d4morl", str(src), "--out", str(out), "--no-progress"], out)
     assert "created_utc" not in load(out).meta["provenance"]
 
 

@@ -18,7 +18,7 @@ import pytest
 
 from peda import datasets as D
 from peda.cli import main
-from tests.conftest import make_tiny_ensemble
+from tests.conftest import make_tiny_ensemble, rerun_a_second_later_gives_the_same_bytes
 from tests.test_methods import synthetic_dataset, tiny
 
 HOPPER = "MO-Hopper-v2"
@@ -274,12 +274,7 @@ def test_recollection_gives_identical_bytes(behavior_root, tmp_path, capsys):
     out = tmp_path / "d4morl" / f"{HOPPER}_6_amateur_wide.h5"
     argv = ["collect", "--env", HOPPER, "--quality", "amateur", "--dist", "wide", "--n-traj",
             "6", "--seed", "1", "--out", str(out), "--behavior-dir", str(root), "--no-progress"]
-    assert main(argv) == 0
-    first = out.read_bytes()
-    out.unlink()
-    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
-    assert main(argv) == 0
-    assert out.read_bytes() == first
+    rerun_a_second_later_gives_the_same_bytes(argv, out)
     assert "collected in" in capsys.readouterr().err  # the run's time goes to the log
 
 

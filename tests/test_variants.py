@@ -8,6 +8,7 @@ import pytest
 from peda.cli import main
 from peda.datasets import Dataset, content_hash, load, save
 from peda.variants import make_variant, removed_ranges, variant_indices
+from tests.conftest import rerun_a_second_later_gives_the_same_bytes
 
 
 def synthetic(n_traj: int, seed: int = 0) -> Dataset:
@@ -117,13 +118,8 @@ def test_the_same_variant_built_twice_a_second_apart_has_the_same_bytes(tmp_path
 
     src = save(synthetic(60), tmp_path / "in.h5")
     out = tmp_path / "out" / "v.h5"
-    argv = ["variant", "--kind", "shattered", "--dataset", str(src), "--out", str(out)]
-    assert main(argv) == 0
-    first = out.read_bytes()
-    out.unlink()
-    time.sleep(1.1)  # a timestamp with one-second resolution would now differ
-    assert main(argv) == 0
-    assert out.read_bytes() == first
+    rerun_a_second_later_gives_the_same_bytes(
+        ["variant", "--kind", "shattered", "--dataset", str(src), "--out", str(out)], out)
     assert "created_utc" not in load(out).meta["provenance"]
     resaved = save(load(src), tmp_path / "again.h5").read_bytes()
     time.sleep(1.1)
