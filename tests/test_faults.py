@@ -196,6 +196,53 @@ def test_an_interrupt_while_the_writer_sets_up_leaves_no_file(tmp_path, monkeypa
     assert list((tmp_path / "out").iterdir()) == []
 
 
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+def test_a_signal_python_swallows_still_ends_the_stage_with_its_status(capsys):
+    """A signal whose exception lands in a weakref callback (where Python prints and ignores
+    exceptions) is not lost: the stage runs to its end and exits 128 + signal, saying so."""
+    import argparse
+    import weakref
+
+    from peda.cli import run_stage
+
+    class Thing:
+        pass
+
+    def stage(args):
+        thing = Thing()
+        ref = weakref.ref(thing, lambda _: os.kill(os.getpid(), signal.SIGTERM))
+        del thing  # the callback runs here, and the handler's exception is ignored in it
+        assert ref() is None
+        return 0
+
+    assert run_stage(argparse.Namespace(func=stage), "peda toy") == 128 + signal.SIGTERM
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1] == "peda toy: interrupted by SIGTERM as it finished; its outputs are complete"
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL  # the handler is put back
+
+
+def test_an_interrupt_ends_the_progress_bar_line_before_its_message(capsys):
+    """SIGTERM while a progress bar is drawn: the message is a line of its own, not the
+    tail of the bar's line."""
+    import argparse
+
+    from tqdm import tqdm
+
+    from peda.cli import run_stage
+
+    def stage(args):
+        bar = tqdm(total=10, desc="toy", file=sys.stderr, disable=False)  # left open, as
+        bar.update(3)                                   # a rollout loop's bar is on a signal
+        os.kill(os.getpid(), signal.SIGTERM)
+        bar.update(1)
+        return 0
+
+    assert run_stage(argparse.Namespace(func=stage), "peda toy") == 128 + signal.SIGTERM
+    lines = capsys.readouterr().err.replace("\r", "\n").splitlines()
+    assert lines[-1] == ("peda toy: interrupted by SIGTERM; stopped before finishing, "
+                         "temporary files removed")
+
+
 # --- broken method modules ---------------------------------------------------------------
 
 @pytest.fixture

@@ -272,10 +272,23 @@ def _interrupted_line(err: str, stage: str) -> None:
     assert all(s.lstrip().startswith(("evaluate ", "bc_p ")) for s in lines[:-1]), err
 
 
+def _sigterm_mid_work(work, stage: str):
+    """SIGTERM once ``stage`` is under way. On a loaded machine the signal can land after the
+    stage's last write, as it exits: the stage then says so (its outputs are complete, exit
+    ``128 + 15`` all the same) and the case is tried again, at most three times."""
+    for _ in range(3):
+        d = work.fresh(stage)
+        rc, err, sent, took = _run_until(work.cmd[stage], signal.SIGTERM,
+                                         ready=work.ready[stage])
+        if "as it finished; its outputs are complete" not in err:
+            return d, rc, err, sent
+        assert sent and rc == 128 + signal.SIGTERM, err
+        assert _snapshot(d) == work.ref[stage]  # what it says: the outputs are complete
+    pytest.fail(f"SIGTERM landed after {stage}'s work three times in a row:\n{err}")
+
+
 def test_sigterm_mid_collection(work):
-    d = work.fresh("collect")
-    rc, err, sent, _ = _run_until(work.cmd["collect"], signal.SIGTERM,
-                                  ready=work.ready["collect"])
+    d, rc, err, sent = _sigterm_mid_work(work, "collect")
     assert sent and rc == 128 + signal.SIGTERM, err
     _interrupted_line(err, "collect")
     assert list(d.iterdir()) == []
@@ -284,8 +297,7 @@ def test_sigterm_mid_collection(work):
 
 
 def test_sigterm_mid_training(work):
-    d = work.fresh("train")
-    rc, err, sent, _ = _run_until(work.cmd["train"], signal.SIGTERM, ready=work.ready["train"])
+    d, rc, err, sent = _sigterm_mid_work(work, "train")
     assert sent and rc == 128 + signal.SIGTERM, err
     _interrupted_line(err, "train")
     assert not (d / "model" / "policy.json").exists()
@@ -299,9 +311,7 @@ def test_sigterm_mid_training(work):
 def test_sigterm_mid_evaluation(work):
     """Once the rollouts run (the progress bar is up), SIGTERM ends the stage with the line
     and no result file; the same command again writes the uninterrupted result."""
-    d = work.fresh("evaluate")
-    rc, err, sent, _ = _run_until(work.cmd["evaluate"], signal.SIGTERM,
-                                  ready=work.ready["evaluate"])
+    d, rc, err, sent = _sigterm_mid_work(work, "evaluate")
     assert sent and rc == 128 + signal.SIGTERM, err
     _interrupted_line(err, "evaluate")
     assert not d.exists() or list(d.iterdir()) == []

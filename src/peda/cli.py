@@ -50,14 +50,27 @@ class Interrupted(KeyboardInterrupt):
         self.signame = signal.Signals(signum).name
 
 
+#: The signal a stage received, if any: Python ignores an exception raised in a weakref
+#: callback or ``__del__``, so a signal landing there would otherwise be lost.
+_received: list[int] = []
+
+
 def _on_signal(signum, frame):
     import signal
 
+    _received.append(signum)
     # A second signal while the first one unwinds ends the process at once (the default
     # action), instead of a traceback from inside the cleanup.
     for s in (signal.SIGTERM, signal.SIGINT):
         signal.signal(s, signal.SIG_DFL)
     raise Interrupted(signum)
+
+
+def _end_progress_bars() -> None:
+    """Close the live tqdm bars, so a last message starts on a line of its own."""
+    tqdm = getattr(sys.modules.get("tqdm"), "tqdm", None)
+    for bar in list(getattr(tqdm, "_instances", ())):
+        bar.close()
 
 
 def run_stage(args, prog: str) -> int:
@@ -72,10 +85,20 @@ def run_stage(args, prog: str) -> int:
     import threading
 
     previous = {}
+    _received.clear()
     if threading.current_thread() is threading.main_thread():  # signal.signal's requirement
         previous = {s: signal.signal(s, _on_signal) for s in (signal.SIGTERM, signal.SIGINT)}
     try:
-        return int(args.func(args) or 0)
+        status = int(args.func(args) or 0)
+        if _received:
+            # The signal's exception was swallowed where Python ignores exceptions (a
+            # weakref callback, a finaliser) and the stage ran to its end: its outputs are
+            # complete, and the exit status still says it was signalled.
+            signum = _received[0]
+            print(f"{prog}: interrupted by {signal.Signals(signum).name} as it finished; "
+                  f"its outputs are complete", file=sys.stderr)
+            return 128 + signum
+        return status
     except (CLIError, FileNotFoundError, ValueError, KeyError) as e:
         # Expected user errors: one clear line, no traceback.
         msg = e.args[0] if isinstance(e, KeyError) and e.args else e
@@ -89,6 +112,7 @@ def run_stage(args, prog: str) -> int:
     except KeyboardInterrupt as e:
         signum = getattr(e, "signum", signal.SIGINT)
         name = getattr(e, "signame", "SIGINT")
+        _end_progress_bars()
         print(f"{prog}: interrupted by {name}; stopped before finishing, temporary files "
               f"removed", file=sys.stderr)
         return 128 + int(signum)
