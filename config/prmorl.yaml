@@ -56,16 +56,19 @@ method_env_params:
     MO-Hopper-v3: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
     MO-Walker2d-v2: {steps: 10000, ema: 0.999}
   bc: *bc_budget
-  modt_p: &modt_budget
+  modt: &modt_budget
     MO-Ant-v2: {steps: 1000}
     MO-HalfCheetah-v2: {steps: 500}
     # GPT-2's initialisation, the RTG / horizon and a weight average (the MODT recipe
-    # study); on the expert data the study's 95 % rule
+    # study), 2,000 steps on the expert data (its 95 % rule)
     MO-Hopper-v2: &modt_fall {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500,
                               ema: 0.999, expert: {steps: 2000}}
     MO-Hopper-v3: *modt_fall
     MO-Walker2d-v2: *modt_fall
-  modt: *modt_budget
+  modt_p:                       # MODT's, with the MODT(P) step study's expert budgets
+    <<: *modt_budget
+    MO-Hopper-v2: {<<: *modt_fall, expert: {steps: 3500}}
+    MO-Hopper-v3: {<<: *modt_fall, expert: {steps: 5000}}
   cql_p: &cql_budget            # the CQL budget studies (expert and amateur)
     MO-Ant-v2: {steps: 3000}
     MO-HalfCheetah-v2: {expert: {steps: 3000}}
