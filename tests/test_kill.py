@@ -265,11 +265,14 @@ def test_a_dead_writers_temporary_file_is_removed_by_the_next_run(work):
 
 def _interrupted_line(err: str, stage: str) -> None:
     lines = [s for s in err.replace("\r", "\n").splitlines() if s.strip()]
+    line = (f"peda {stage}: interrupted by SIGTERM; stopped before finishing, temporary "
+            f"files removed")
     assert "Traceback" not in err, err
-    assert lines and lines[-1] == (f"peda {stage}: interrupted by SIGTERM; stopped before "
-                                   f"finishing, temporary files removed"), err
-    # Nothing else than progress-bar redraws before it.
-    assert all(s.lstrip().startswith(("evaluate ", "bc_p ")) for s in lines[:-1]), err
+    assert lines and lines[-1].endswith(line), err
+    # Before it on its line, at most a progress bar: a signal landing inside tqdm's own
+    # code (seen on a loaded machine) can leave the bar's line unended.
+    assert all(s.lstrip().startswith(("evaluate ", "bc_p "))
+               for s in [*lines[:-1], lines[-1][:-len(line)]] if s), err
 
 
 def _sigterm_mid_work(work, stage: str):
