@@ -82,7 +82,7 @@ class Stage:
         return list(out)
 
 
-#: The arguments whose flag is not ``--`` and their name with ``-`` for ``_``.
+#: The arguments whose flag is not ``--`` followed by their name with ``-`` for ``_``.
 OPTIONS = {"overrides": "--set"}
 
 
