@@ -34,15 +34,9 @@ report: "workflow/report/workflow.rst"
 # bad key is reported on one line naming it before the DAG is built.
 include: "workflow/rules/common.smk"
 
-include: "workflow/rules/behavior.smk"
-include: "workflow/rules/collect.smk"
-include: "workflow/rules/rtg.smk"
-include: "workflow/rules/train.smk"
-include: "workflow/rules/evaluate.smk"
-include: "workflow/rules/report.smk"
-include: "workflow/rules/ablations.smk"
-include: "workflow/rules/minari.smk"
-include: "workflow/rules/ood.smk"
+# Every stage's rules come from its record in src/peda/workflow/stages.py.
+include: "workflow/rules/stages.smk"
+include: "workflow/rules/targets.smk"
 
 
 rule all:
@@ -52,11 +46,4 @@ rule all:
         PLOTS,
         DATASET_STATS,
     default_target: True
-
-
-# Targets only (no work of their own): under a cluster executor they run on the submitting
-# machine rather than wait in the queue (profiles/slurm); the report's light rules are
-# declared local in report.smk.
-localrules:
-    all,
-    train_behavior,
+    localrule: True

@@ -163,13 +163,20 @@ def _toy_args(plan, ds):
     return {"dataset": ds.path, "seed": plan.config["datasets"]["seed"]}
 
 
+def _toy_select(plan, sel):
+    return {"ds": plan.dataset(sel["dataset"], ("train",))}
+
+
+def toy_record():
+    """The whole of the toy stage besides its function: one record."""
+    return stages.Stage("toy_count", ("dataset",), _toy_select, _toy_args, ("vocab.py",),
+                        params=("datasets.seed",), inputs=("data/d4morl/{env}/{dataset}.h5",),
+                        outputs=("results/toy/{dataset}.json",))
+
+
 @pytest.fixture
 def toy_stage():
-    st = stages.register(stages.Stage(
-        "toy_count", ("dataset",), lambda plan, sel: {"ds": plan.dataset(sel["dataset"],
-                                                                         ("train",))},
-        _toy_args, ("vocab.py",), params=("datasets.seed",),
-        inputs=("data/d4morl/{env}/{dataset}.h5",), outputs=("results/toy/{dataset}.json",)))
+    st = stages.register(toy_record())
     yield st
     stages.unregister("toy_count")
 
@@ -195,6 +202,33 @@ def test_a_new_stage_is_one_record_and_one_function(toy_stage):
     assert made["params"] == [{plan.config_path: ["datasets.seed"]}]
     assert made["outs"] == ["results/toy/" + dvc.NAME + ".json"]
     assert "toy_count" in yaml.safe_load(dvc.dvc_yaml(plan))["stages"]
+
+
+def test_a_new_stage_gets_its_snakemake_rule(toy_stage):
+    # Snakemake in a process where the toy record is registered (as a plugin module would
+    # register it): the workflow makes its rule from the record alone.
+    import subprocess
+    import sys
+
+    plan = Plan.from_file(ROOT / "config/smoke.yaml", ROOT)
+    ds = plan.train_datasets()[0]
+    target = f"results/toy/{ds.name}.json"
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); import test_stages; "
+            "from peda.workflow import stages; stages.register(test_stages.toy_record()); "
+            "from snakemake.cli import main; sys.argv = ['snakemake', *sys.argv[2:]]; main()")
+    p = subprocess.run([sys.executable, "-c", code, str(ROOT / "tests"), "-n", "-p", "-F",
+                        "--nolock", "--workflow-profile", "none", "--cores", "1",
+                        "--configfile", "config/smoke.yaml", "--", target],
+                       cwd=ROOT, capture_output=True, text=True, timeout=600)
+    out = p.stdout + p.stderr
+    assert p.returncode == 0, out[-3000:]
+    block = out[out.index("rule toy_count:"):].split("\n\n")[0]
+    assert f"input: {ds.path}, src/peda/vocab.py" in block, block
+    assert f"output: {target}" in block and f"log: logs/toy_count/{ds.name}.log" in block
+    assert f"benchmark: logs/benchmarks/toy_count/{ds.name}.tsv" in block
+    assert (f"peda toy-count --config config/smoke.yaml --dataset {ds.name} > "
+            f"logs/toy_count/{ds.name}.log 2>&1") in block, block
+    assert "rule collect:" in out     # its input is the main grid's dataset
 
 
 def test_a_stage_without_a_command_is_one_line(toy_stage, capsys):

@@ -1,4 +1,4 @@
-# Shared by every rule file. The plan for this config (targets, paths, resolved flags; it
+# Shared by the rule files. The plan for this config (targets, paths, resolved flags; it
 # lives in src/peda/workflow/ so that `peda dvc-yaml` builds the DVC pipeline from the same
 # jobs) and small helpers. Every job runs the short `peda STAGE --config CONFIG ...` form;
 # its resolved flags are the rule's `params`, so a changed value reruns exactly the jobs
@@ -59,7 +59,6 @@ class _Unrecorded:
 PLAN = _make_plan()
 #: The config file every job reads (`params.config` of every rule).
 CONFIG = _Unrecorded(PLAN.config_path)
-DatasetId = pw.DatasetId
 
 TABLES = pw.TABLES
 PLOTS = pw.PLOTS
@@ -83,43 +82,12 @@ wildcard_constraints:
     kind=_vocab.VARIANT_PATTERN,
 
 
-def outputs(stage):
-    """The output patterns of ``stage``'s record (peda.workflow.stages, from the layout)."""
-    return list(STAGES[stage].outputs)
+def log_path(name):
+    return f"{pw.LOGS}/{name}.log"
 
 
-def dataset_id(wildcards):
-    return DatasetId.parse(wildcards.dataset)
-
-
-def log_path(stage, pattern):
-    return f"{pw.LOGS}/{stage}/{pattern}.log"
-
-
-def benchmark_path(stage, pattern):
-    return f"{pw.BENCHMARKS}/{stage}/{pattern}.tsv"
-
-
-def resolved(stage, **fixed):
-    """The job's fully resolved flags, as a param: Snakemake reruns a job whose value changed."""
-    return lambda wc: resolved_args(stage, PLAN, **fixed, **dict(wc.items()))
-
-
-def collect_name(wc):
-    return DatasetId(wc.env, int(wc.n_traj), wc.quality, wc.dist).name
-
-
-#: `{quality}-{dist}[-{variant}]`, the last part of a Minari id (peda.minari_export.minari_id).
-MINARI_NAME_PATTERN = (f"(?:{_vocab.QUALITY_PATTERN})-(?:{_vocab.DIST_PATTERN})"
-                       f"(?:-(?:{_vocab.VARIANT_PATTERN}))?")
-#: The Minari directory of every configured dataset (collected and variants) -> the dataset.
-MINARI_DATASETS = {_minari_dir(ds): ds for ds in PLAN.all_datasets()}
-
-
-def minari_source(wc):
-    """The configured dataset that the Minari directory of these wildcards is exported from."""
-    return MINARI_DATASETS[outputs("export_minari")[0].format(env=wc.env,
-                                                             minari_name=wc.minari_name)]
+def benchmark_path(name):
+    return f"{pw.BENCHMARKS}/{name}.tsv"
 
 
 def caption(name):

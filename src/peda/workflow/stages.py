@@ -7,8 +7,9 @@ the ``src/peda`` files whose edits rerun it, the config keys its resolver reads 
 resolves one job's typed arguments from the config. :mod:`peda.workflow.commands` builds the
 short form from :data:`STAGES` (it calls the stage with those arguments),
 :mod:`peda.workflow.plan` the code dependencies, :mod:`peda.workflow.dvc` each stage's
-``params:``, and the rule files their outputs; :func:`flags` writes the arguments as the
-stage's full flags where a string is wanted (Snakemake's ``params``).
+``params:``, and ``workflow/rules/stages.smk`` the Snakemake rules (from its
+:class:`Rule` records); :func:`flags` writes the arguments as the stage's full flags where a
+string is wanted (Snakemake's ``params``).
 
 The config keys come in two kinds, and together they are exactly what the resolver reads
 (``tests/test_stages.py`` resolves every stage against a config that records each key read:
@@ -25,10 +26,47 @@ from __future__ import annotations
 
 import shlex
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
+from peda import vocab
 from peda.workflow import layout
+
+
+@dataclass(frozen=True)
+class Rule:
+    """How Snakemake runs a stage's jobs: ``workflow/rules/stages.smk`` makes one rule of
+    each, with the stage's code files as inputs, its resolved flags as ``params``, a log and
+    a benchmark, and ``peda COMMAND --config C`` plus the selection flags as the command.
+    In a method stage's rule ``{method}`` in :attr:`name` and :attr:`log` stands for each
+    method (one rule per method), and the callables get the method."""
+
+    name: str
+    #: Shown by ``snakemake --list-rules`` and in the report.
+    doc: str = ""
+    #: The log's name under ``logs/`` (``.log``) and ``logs/benchmarks/`` (``.tsv``).
+    log: str = ""
+    #: Output patterns; ``(plan, method) -> patterns`` where the config decides them; empty:
+    #: the stage's :attr:`Stage.outputs`.
+    outputs: tuple | Callable = ()
+    #: ``(plan, method) -> {name: pattern, paths, or (wildcards dict) -> paths}``; ``None``:
+    #: the stage's :attr:`Stage.inputs`.
+    inputs: Callable | None = None
+    #: Selection flag -> how a job's wildcards give it: a pattern over them (written into
+    #: the command as wildcards), or ``(plan, wildcards dict) -> value`` (then a ``params``
+    #: entry, which Snakemake records). ``None``: each of the stage's selection flags that
+    #: is a wildcard of the outputs, as itself.
+    selection: Mapping | None = None
+    #: The output is one directory; with ``report`` (``report()``'s arguments, ``caption``
+    #: by the name of its file in ``workflow/report/``) it goes into the HTML report.
+    directory: bool = False
+    report: Mapping | None = None
+    wildcard_constraints: Mapping = field(default_factory=dict)
+    #: Light enough to run where Snakemake runs, also under a cluster profile.
+    local: bool = False
+    #: The stage whose ``threads:`` and ``resources:`` config entries the rule takes
+    #: (default its own).
+    resources: str | None = None
 
 
 @dataclass(frozen=True)
@@ -55,17 +93,30 @@ class Stage:
     #: train and evaluate stages' files per seed come from :meth:`Plan.model_files` and
     #: :meth:`Plan.eval_files`.
     outputs: tuple[str, ...] = ()
-    #: Input patterns besides the code (same wildcards). The built-in stages' inputs depend
-    #: on the config (the RTG's source dataset, the behaviour directory) and come from
-    #: :class:`peda.workflow.plan.Plan`; a stage with fixed patterns lists them here.
+    #: Input patterns besides the code (the outputs' wildcards, and ``{env}`` ``{n_traj}``
+    #: ``{quality}`` ``{dist}`` of a ``{dataset}`` wildcard: :func:`input_fields`). The
+    #: built-in stages' inputs depend on the config (the RTG's source dataset, the
+    #: behaviour directory) and come from their :attr:`rules`; a stage with fixed patterns
+    #: lists them here.
     inputs: tuple[str, ...] = ()
     #: True for a stage that trains or evaluates a method: its jobs also depend on the
     #: method's modules, and only it needs the method checks of the config.
     method: bool = False
+    #: Its Snakemake rules; empty: one rule named after the stage, its log
+    #: ``NAME/{wildcard}_...`` (:meth:`snakemake_rules`).
+    rules: tuple[Rule, ...] = ()
 
     @property
     def command(self) -> str:
         return self.name.replace("_", "-")
+
+    def snakemake_rules(self) -> tuple[Rule, ...]:
+        """:attr:`rules`, or the one rule a stage without any gets."""
+        if self.rules:
+            return self.rules
+        names = [w for w in self.wildcards if any(f"{{{w}}}" in o for o in self.outputs)]
+        return (Rule(self.name, log=self.name + "/" + ("_".join(f"{{{w}}}" for w in names)
+                                                        or self.name)),)
 
     def dvc_params(self, *methods: str) -> list[str]:
         """The config keys of the stage's DVC ``params:`` for jobs of ``methods``: ``{method}``
@@ -80,6 +131,17 @@ class Stage:
                 for key in ([p.format(method=m) for m in names] if "{method}" in p else [p]):
                     out.setdefault(key, None)
         return list(out)
+
+
+def input_fields(wildcards: Mapping) -> dict:
+    """A job's wildcards, with the parts of its ``dataset`` name (env, n_traj, quality,
+    dist, variant) where it has one: what an input pattern of :attr:`Stage.inputs` may use."""
+    out = dict(wildcards)
+    if "dataset" in out:
+        ds = layout.DatasetId.parse(out["dataset"])
+        for k in ("env", "n_traj", "quality", "dist", "variant"):
+            out.setdefault(k, getattr(ds, k))
+    return out
 
 
 #: The arguments whose flag is not ``--`` followed by their name with ``-`` for ``_``.
@@ -155,64 +217,176 @@ _REPORT_SELECTION = ("envs", "methods", "datasets.qualities", "datasets.dists")
 #: The config entries of a training job's hyperparameters (``{method}``'s, after its profile).
 METHOD_PARAMS = ("method_params.{method}", "method_env_params.{method}")
 
+#: ``{quality}-{dist}[-{variant}]``, the last part of a Minari id (peda.minari_export.minari_id).
+MINARI_NAME_PATTERN = (f"(?:{vocab.QUALITY_PATTERN})-(?:{vocab.DIST_PATTERN})"
+                       f"(?:-(?:{vocab.VARIANT_PATTERN}))?")
+
+
+# What the rules read besides the code, from a job's wildcards (a dict) and the config.
+
+def _parse(wc):
+    return layout.DatasetId.parse(wc["dataset"])
+
+
+def _collected_name(plan, wc):
+    # Through DatasetId, so that the name is the one the config makes (n_traj as a number).
+    return layout.DatasetId(wc["env"], int(wc["n_traj"]), wc["quality"], wc["dist"]).name
+
+
+def minari_source(plan, wc):
+    """The configured dataset (collected or a variant) that the Minari directory of these
+    wildcards is exported from."""
+    path = f"{layout.MINARI_ROOT}/d4morl/{wc['env']}/{wc['minari_name']}-v0"
+    return {layout.minari_dir(ds): ds for ds in plan.all_datasets()}[path]
+
+
+def _retrained(plan, method=None):
+    out = plan.config["behavior"]["retrain"]["out"]
+    return [f"{out}/{{env}}/ensemble.json", f"{out}/{{env}}/policies.npz"]
+
+
+def _report(caption, category, *patterns, **more):
+    return {"caption": caption, "category": category, "patterns": list(patterns), **more}
+
+
 _STAGE_LIST = [
     Stage("train_behavior", ("env",), _env, lambda p, env: p.train_behavior_args(env),
           ("behavior/train.py", "behavior/settings.py", "behavior/vecenv.py",
            "behavior/ensemble.py", "behavior/cli.py", "envs/*.py", "preferences.py",
            "metrics.py", "vocab.py"),
-          params=("behavior.retrain",)),
+          params=("behavior.retrain",),
+          # The `train_behavior` target asks for every configured env's (workflow/rules/targets.smk).
+          rules=(Rule("train_behavior_env",
+                      "PGMORL-style PPO ensemble of one environment (resumes from "
+                      "behavior.retrain.work_dir).",
+                      log="train_behavior/{env}", outputs=_retrained,
+                      # Hopper-3obj starts from the trained MO-Hopper-v2 policies (init_from).
+                      inputs=lambda p, m: {"sources": lambda wc: p.train_behavior_sources(
+                          wc["env"])}),)),
     Stage("collect", ("dataset",), _dataset(("collect",)), lambda p, ds: p.collect_args(ds),
           ("collect.py", "datasets.py", "preferences.py", "behavior/ensemble.py",
            "behavior/policy.py", "envs/*.py", "vocab.py"),
           params=("behavior.dir", "datasets.seed", "datasets.batch_size"),
-          outputs=(_COLLECTED,)),
+          outputs=(_COLLECTED,),
+          rules=(Rule("collect", "One dataset: n_traj preferences drawn from the dist, each "
+                      "rolled out with its policy.",
+                      log="collect/{env}_{n_traj}_{quality}_{dist}",
+                      inputs=lambda p, m: {"ensemble": lambda wc: p.behavior_files(wc["env"])},
+                      selection={"dataset": _collected_name}),)),
     Stage("variant", ("dataset",), _dataset(("variant",)), lambda p, ds: p.variant_args(ds),
           ("variants.py", "datasets.py", "vocab.py"),
-          outputs=(layout.DATASET.format(env="{env}", dataset="{base}_{kind}"),)),
+          outputs=(layout.DATASET.format(env="{env}", dataset="{base}_{kind}"),),
+          rules=(Rule("variant", "Shattered (three 10 % holes) or Narrow (15 % cut at each "
+                      "end) copy of a dataset.",
+                      log="variant/{env}/{base}_{kind}",
+                      inputs=lambda p, m: {"dataset": lambda wc: layout.DatasetId.parse(
+                          wc["base"]).path},
+                      selection={"dataset": "{base}_{kind}"},
+                      wildcard_constraints={"base": vocab.BASE_DATASET_PATTERN}),)),
     Stage("export_minari", ("dataset",), _dataset(("collect", "variant")),
           lambda p, ds: p.export_minari_args(ds),
           ("minari_export.py", "datasets.py", "envs/*.py", "vocab.py"),
-          outputs=(f"{layout.MINARI_ROOT}/d4morl/{{env}}/{{minari_name}}-v0",)),
+          outputs=(f"{layout.MINARI_ROOT}/d4morl/{{env}}/{{minari_name}}-v0",),
+          rules=(Rule("export_minari", "One dataset as the Minari dataset "
+                      "d4morl/{env}/{quality}-{dist}[-{variant}]-v0.",
+                      log="export_minari/{env}/{minari_name}", directory=True,
+                      inputs=lambda p, m: {"dataset": lambda wc: minari_source(p, wc).path},
+                      selection={"dataset": lambda p, wc: minari_source(p, wc).name},
+                      wildcard_constraints={"minari_name": MINARI_NAME_PATTERN}),)),
     # Its datasets are literal dependencies: the shape of the grid decides them.
     Stage("dataset_stats", (), _none, lambda p: p.dataset_stats_args(),
           ("report/dataset_stats.py", "datasets.py", "envs/tasks.py", "vocab.py"),
           params=("datasets.variants",),
           shape=("envs", "datasets.qualities", "datasets.dists", "datasets.n_traj",
                  "rtg.fit_on"),
-          outputs=(layout.DATASET_STATS,)),
+          outputs=(layout.DATASET_STATS,),
+          rules=(Rule("dataset_stats", "Dataset table (md/tex/csv) and expert-vs-amateur "
+                      "return scatter plots per env.", log="report/dataset_stats",
+                      inputs=lambda p, m: {"datasets": [ds.path for ds in p.all_datasets()]},
+                      directory=True, local=True,
+                      report=_report("dataset_stats", "Datasets", "{name}.csv",
+                                     "{name}.png")),)),
     Stage("fit_rtg", ("dataset",), _dataset(("train",)), lambda p, ds: p.fit_rtg_args(ds),
           ("rtg.py", "datasets.py", "vocab.py"),
-          params=("rtg",), outputs=(layout.RTG,)),
+          params=("rtg",), outputs=(layout.RTG,),
+          rules=(Rule("fit_rtg", "Fitted on the expert dataset of the same env and dist for "
+                      "every quality (the paper), or on the dataset itself with rtg.fit_on: "
+                      "same.", log="fit_rtg/{dataset}",
+                      inputs=lambda p, m: {"dataset": lambda wc: p.rtg_source(_parse(wc)).path}),)),
     Stage("train", ("method", "dataset", "seeds"), _method_dataset,
           lambda p, method, ds, seeds=None: p.train_args(method, ds, seeds),
           ("train.py", "datasets.py", "rtg.py", "envs/*.py", "vocab.py", "methods/__init__.py",
            "methods/artifact.py"),
-          params=("seeds", "train", "threads.train", *METHOD_PARAMS), method=True),
+          params=("seeds", "train", "threads.train", *METHOD_PARAMS), method=True,
+          # One job per dataset trains every configured seed.
+          rules=(Rule("train_{method}", "", log="train/{method}/{dataset}",
+                      outputs=lambda p, m: p.model_files(m, "{dataset}"),
+                      inputs=lambda p, m: {"dataset": lambda wc: _parse(wc).path,
+                                           "rtg": layout.RTG}),)),
     Stage("evaluate", ("method", "dataset", "seeds"), _method_dataset,
           lambda p, method, ds, seeds=None: p.evaluate_args(method, ds, seeds),
           ("evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py", "envs/*.py",
            "vocab.py", "methods/__init__.py", "methods/artifact.py"),
-          params=("seeds", "eval"), method=True),
+          params=("seeds", "eval"), method=True,
+          rules=(Rule("evaluate_{method}", "", log="evaluate/{method}/{dataset}",
+                      outputs=lambda p, m: p.eval_files(m, "{dataset}"),
+                      inputs=lambda p, m: {"policy": [
+                          f for f in p.model_files(m, "{dataset}")
+                          if not f.endswith("train_log.csv")]}),)),
     Stage("evaluate_behavior", ("dataset",), _dataset(("train",)),
           lambda p, ds: p.evaluate_behavior_args(ds),
           ("evaluate.py", "results.py", "behavior/policy.py", "metrics.py", "preferences.py",
            "datasets.py", "behavior/ensemble.py", "envs/*.py", "vocab.py"),
           params=("behavior.dir", "eval"),
-          outputs=(layout.BEHAVIOR_EVAL + ".json", layout.BEHAVIOR_EVAL + ".npz")),
+          outputs=(layout.BEHAVIOR_EVAL + ".json", layout.BEHAVIOR_EVAL + ".npz"),
+          rules=(Rule("evaluate_behavior", "The behaviour ensemble with the dataset's action "
+                      "rule, on the same lattice.", log="evaluate_behavior/{dataset}",
+                      inputs=lambda p, m: {
+                          "ensemble": lambda wc: p.behavior_files(_parse(wc).env),
+                          "dataset": lambda wc: _parse(wc).path}),)),
     Stage("tables", ("ablation",), _ablation,
           lambda p, ablation=None: p.tables_args(ablation),
           ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py"),
           params=("seeds", "datasets.n_traj"), shape=(*_REPORT_SELECTION, "ablations"),
-          outputs=(layout.TABLES,)),
+          outputs=(layout.TABLES,),
+          rules=(Rule("tables", "Hypervolume, sparsity, ... tables (md/tex/csv): methods x "
+                      "datasets, mean +- s.e.", log="report/tables", selection={},
+                      inputs=lambda p, m: {"results": p.eval_results((".json",))},
+                      directory=True, local=True,
+                      report=_report("tables", "Tables", "{name}.csv")),
+                 # The `ablations` target asks for every configured ablation's.
+                 Rule("ablation_tables", "One ablation's tables (md/tex/csv): its datasets "
+                      "and methods, with what they are compared with (High-H next to Med-H / "
+                      "Low-H, the vector-RTG methods next to the twins).",
+                      log="ablation_tables/{ablation}",
+                      outputs=(layout.ablation_dir("{ablation}"),),
+                      inputs=lambda p, m: {"results": lambda wc: p.ablation_eval_results(
+                          wc["ablation"])},
+                      selection={"ablation": "{ablation}"}, directory=True, local=True,
+                      report=_report("ablations", "Ablations", "{name}.csv",
+                                     subcategory="{ablation}"),
+                      wildcard_constraints={"ablation": r"[a-z][a-z0-9_]*"}))),
     Stage("plots", (), _none, lambda p: p.plots_args(),
           ("report/plots.py", "report/tables.py", "report/cli.py", "metrics.py", "results.py",
            "vocab.py"),
           params=("seeds", "datasets.n_traj"), shape=_REPORT_SELECTION,
-          outputs=(layout.PLOTS,)),
+          outputs=(layout.PLOTS,),
+          rules=(Rule("plots", "Return fronts on the lattice and the metric plots (png/pdf).",
+                      log="report/plots",
+                      inputs=lambda p, m: {"results": p.eval_results((".json", ".npz"))},
+                      directory=True, local=True,
+                      report=_report("plots", "Plots", "{name}.png")),)),
     Stage("ood_report", (), _none, lambda p: p.ood_report_args(),
           ("ood.py", "variants.py", "report/plots.py", "report/tables.py", "results.py",
            "datasets.py", "vocab.py"),
-          params=("seeds", "datasets.n_traj", "ood"), outputs=(layout.OOD,)),
+          params=("seeds", "datasets.n_traj", "ood"), outputs=(layout.OOD,),
+          rules=(Rule("ood_report", "peda ood-report: the tables (md/tex/csv), bands.json "
+                      "and one figure per env and quality.", log="ood_report/ood",
+                      inputs=lambda p, m: {
+                          "results": p.ood_eval_results(),
+                          "datasets": [ds.path for ds in p.ood_datasets() if ds.variant]},
+                      directory=True, resources="tables",
+                      report=_report("ood", "OOD", "{name}.csv", "{name}.png")),)),
 ]
 
 #: name -> :class:`Stage`, in the DAG's order.
