@@ -66,7 +66,6 @@ def stage_rule(stage, spec, method=None):
             out[w] = how(PLAN, _wildcards(wc)) if callable(how) else how.format(**_wildcards(wc))
         return out
 
-    res = spec.resources or stage.name
     command = " ".join([f"peda {stage.command} --config {{params.config}}", *flags])
 
     rule:
@@ -85,9 +84,9 @@ def stage_rule(stage, spec, method=None):
             log_path(log),
         benchmark:
             benchmark_path(log)
-        threads: PLAN.threads(res)
+        threads: PLAN.threads(stage.name)
         resources:
-            **PLAN.resources(res, method),
+            **PLAN.resources(stage.name, method),
         wildcard_constraints:
             **spec.wildcard_constraints,
         localrule: spec.local

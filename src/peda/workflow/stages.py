@@ -39,7 +39,8 @@ class Rule:
     each, with the stage's code files as inputs, its resolved flags as ``params``, a log and
     a benchmark, and ``peda COMMAND --config C`` plus the selection flags as the command.
     In a method stage's rule ``{method}`` in :attr:`name` and :attr:`log` stands for each
-    method (one rule per method), and the callables get the method."""
+    method (one rule per method), and the callables get the method. Its threads and
+    resources are the stage's entries of the config's ``threads:`` and ``resources:``."""
 
     name: str
     #: Shown by ``snakemake --list-rules`` and in the report.
@@ -64,9 +65,6 @@ class Rule:
     wildcard_constraints: Mapping = field(default_factory=dict)
     #: Light enough to run where Snakemake runs, also under a cluster profile.
     local: bool = False
-    #: The stage whose ``threads:`` and ``resources:`` config entries the rule takes
-    #: (default its own).
-    resources: str | None = None
 
 
 @dataclass(frozen=True)
@@ -385,7 +383,7 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {
                           "results": p.ood_eval_results(),
                           "datasets": [ds.path for ds in p.ood_datasets() if ds.variant]},
-                      directory=True, resources="tables",
+                      directory=True,
                       report=_report("ood", "OOD", "{name}.csv", "{name}.png")),)),
 ]
 
