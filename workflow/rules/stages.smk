@@ -55,8 +55,11 @@ def stage_rule(stage, spec, method=None):
         if w == "method" and method:
             flags.append(f"{flag} {method}")
         elif w in selection and callable(selection[w]):
-            recorded[w] = lambda wc, f=selection[w]: f(PLAN, _wildcards(wc))
-            flags.append(f"{flag} {{params.{w}}}")
+            # `params.name` for a dataset: the name a job's command says (and Snakemake
+            # records, so that the rule's code and params match earlier runs).
+            key = "name" if w == "dataset" else w
+            recorded[key] = lambda wc, f=selection[w]: f(PLAN, _wildcards(wc))
+            flags.append(f"{flag} {{params.{key}}}")
         elif w in selection:
             flags.append(f"{flag} {_as_shell(selection[w])}")
 
