@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import shlex
 from collections.abc import Mapping
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -45,7 +46,8 @@ class Rule:
     name: str
     #: Shown by ``snakemake --list-rules`` and in the report.
     doc: str = ""
-    #: The log's name under ``logs/`` (``.log``) and ``logs/benchmarks/`` (``.tsv``).
+    #: The log's name under ``logs/`` (``.log``) and ``logs/benchmarks/`` (``.tsv``); empty:
+    #: ``NAME/{wildcard}_...`` (:meth:`Stage.snakemake_rules`).
     log: str = ""
     #: Output patterns; ``(plan, method) -> patterns`` where the config decides them; empty:
     #: the stage's :attr:`Stage.outputs`.
@@ -109,12 +111,12 @@ class Stage:
         return self.name.replace("_", "-")
 
     def snakemake_rules(self) -> tuple[Rule, ...]:
-        """:attr:`rules`, or the one rule a stage without any gets."""
-        if self.rules:
-            return self.rules
+        """:attr:`rules`, each with its log name (a rule that gives none logs as
+        ``NAME/{wildcard}_...``), or the one rule a stage without any gets."""
         names = [w for w in self.wildcards if any(f"{{{w}}}" in o for o in self.outputs)]
-        return (Rule(self.name, log=self.name + "/" + ("_".join(f"{{{w}}}" for w in names)
-                                                        or self.name)),)
+        default = self.name + "/" + ("_".join(f"{{{w}}}" for w in names) or self.name)
+        rules = self.rules or (Rule(self.name),)
+        return tuple(r if r.log else dataclasses.replace(r, log=default) for r in rules)
 
     def dvc_params(self, *methods: str) -> list[str]:
         """The config keys of the stage's DVC ``params:`` for jobs of ``methods``: ``{method}``
