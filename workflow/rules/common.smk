@@ -10,7 +10,6 @@ import peda.workflow as pw
 from peda import vocab as _vocab
 from peda.workflow.commands import resolved_args
 from peda.workflow.layout import ablation_dir as _ablation_dir
-from peda.workflow.layout import minari_dir as _minari_dir
 from peda.workflow.stages import STAGES
 from peda.workflow.scheduler import coalesce_reevaluation_timers
 

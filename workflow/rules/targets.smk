@@ -27,7 +27,7 @@ rule ablations:
 rule minari:
     """Every configured dataset (collected and variants) as a Minari dataset."""
     input:
-        list(dict.fromkeys(_minari_dir(ds) for ds in PLAN.all_datasets())),
+        list(PLAN.minari_datasets),
     localrule: True
 
 

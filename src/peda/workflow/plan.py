@@ -12,6 +12,8 @@ calls the stage with the same typed arguments through this class
 
 from __future__ import annotations
 
+import functools
+
 import glob
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -115,6 +117,12 @@ class Plan:
 
     def all_datasets(self) -> list[DatasetId]:
         return self.collect_datasets() + self.variant_datasets()
+
+    @functools.cached_property
+    def minari_datasets(self) -> dict[str, DatasetId]:
+        """The Minari directory of every configured dataset (collected and variants) -> the
+        dataset (the ``minari`` target's inputs, ``export_minari``'s source)."""
+        return {layout.minari_dir(ds): ds for ds in self.all_datasets()}
 
     def train_jobs(self, method: str | None = None) -> list[tuple[str, DatasetId]]:
         """One training (and one evaluation) job per method and dataset; it covers every

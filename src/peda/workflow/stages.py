@@ -236,8 +236,8 @@ def _collected_name(plan, wc):
 def minari_source(plan, wc):
     """The configured dataset (collected or a variant) that the Minari directory of these
     wildcards is exported from."""
-    path = f"{layout.MINARI_ROOT}/d4morl/{wc['env']}/{wc['minari_name']}-v0"
-    return {layout.minari_dir(ds): ds for ds in plan.all_datasets()}[path]
+    return plan.minari_datasets[f"{layout.MINARI_ROOT}/d4morl/{wc['env']}/"
+                                f"{wc['minari_name']}-v0"]
 
 
 def _retrained(plan, method=None):
