@@ -1,4 +1,4 @@
-# The default config: the whole benchmark at CPU size, about 75 min on 2 cores.
+# The default config: the whole benchmark at CPU size, 1.5 h or so on 2 cores (docs/results.md).
 #   snakemake --cores 2 results/tables        (or: dvc repro)
 # Every key: workflow/schemas/config.schema.yaml and docs/workflow.md. Where each budget
 # comes from: docs/methods.md "Budgets" (the budget studies, studies/README.md).
@@ -69,7 +69,9 @@ method_env_params:
   cql_p: &cql_budget            # the CQL budget studies (expert and amateur)
     MO-Ant-v2: {steps: 3000}
     MO-HalfCheetah-v2: {expert: {steps: 3000}}
-  cql: *cql_budget
+  cql:                          # CQL's Swimmer expert curve rises to 3,000 (cql_budget)
+    <<: *cql_budget
+    MO-Swimmer-v2: {expert: {steps: 3000}}
 
 # The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/
 # (not part of `all`), at the main grid's budgets.

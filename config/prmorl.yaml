@@ -72,7 +72,9 @@ method_env_params:
   cql_p: &cql_budget            # the CQL budget studies (expert and amateur)
     MO-Ant-v2: {steps: 3000}
     MO-HalfCheetah-v2: {expert: {steps: 3000}}
-  cql: *cql_budget
+  cql:                          # CQL's Swimmer expert curve rises to 3,000 (cql_budget)
+    <<: *cql_budget
+    MO-Swimmer-v2: {expert: {steps: 3000}}
 
 # The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/
 # (not part of `all`), at the main grid's budgets.
