@@ -69,13 +69,13 @@ method_env_params:
   cql_p:                        # the CQL budget studies (expert and amateur); on the amateur
     # HalfCheetah, Hopper and Walker2d data without the backup's entropy term (cql_amateur_recipe)
     MO-Ant-v2: &cql_ant {steps: 3000}
-    MO-HalfCheetah-v2: {expert: {steps: 3000},
+    MO-HalfCheetah-v2: {expert: &cql_hc_expert {steps: 3000},
                         amateur: &cql_amateur {steps: 3000, backup_entropy: false}}
     MO-Hopper-v2: {amateur: *cql_amateur}
     MO-Walker2d-v2: {amateur: *cql_amateur}
   cql:                          # the same studies' choices for CQL
     MO-Ant-v2: *cql_ant
-    MO-HalfCheetah-v2: {expert: {steps: 3000}, amateur: {steps: 1500}}
+    MO-HalfCheetah-v2: {expert: *cql_hc_expert, amateur: {steps: 1500}}
     MO-Swimmer-v2: {expert: {steps: 3000}}
 
 # The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/

@@ -13,7 +13,6 @@ calls the stage with the same typed arguments through this class
 from __future__ import annotations
 
 import functools
-
 import glob
 from collections.abc import Mapping
 from dataclasses import dataclass, field
