@@ -1,131 +1,13 @@
 # The default config plus PRMORL (docs/methods.md "PRMORL") and its two ablations in every
 # table and plot, beside the paper's methods. After a default run only PRMORL's jobs run:
 #   snakemake --cores 2 results/tables --configfile config/prmorl.yaml
-# Everything else is config/config.yaml's, key for key (tests/test_prmorl_config.py).
-
-envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
-
-behavior:
-  dir: data/behavior            # the shipped PPO ensembles the datasets are collected with
-  retrain:                      # only for the explicit target `snakemake train_behavior`
-    out: data/behavior_retrained
-    work_dir: data/behavior_train
-    steps_per_weight: null      # env steps per preference; null: the per-env defaults
-    round_steps: null           # env steps per resumable round; null: the default
-    snapshot_every: null        # env steps between archived snapshots; null: the default
-
-datasets:
-  n_traj: 200                   # trajectories per dataset (paper 50,000)
-  qualities: [expert, amateur]
-  dists: [uniform]              # High-H; `wide` / `narrow` are Med-H / Low-H
-  variants: [shattered, narrow] # MODULI's variants (data and dataset table; `ood` below)
-  seed: 0                       # collection seed
-  batch_size: 64                # episodes stepped together while collecting
-
-rtg:
-  fit_on: expert                # which quality's regressor gives the targets (paper: expert)
-  best_fraction: null           # fit on the best fraction per preference bin; null: all
+# Everything not set here is config/config.yaml's (`extends:`; docs/workflow.md "Config").
+extends: config.yaml
 
 methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql,
           prmorl, prmorl_nofilter, prmorl_noadapt]
 
-# Per method, `peda train --set key=value` over its profile (keys: its config dataclass);
-# the steps are pinned to be visible. A 1-dim RTG twin trains with its method's values.
-method_params:
-  modt_p: {steps: 200}          # paper 20K-400K
-  modt: {steps: 200}
-  morvs_p: {steps: 1000}        # paper 200K
-  morvs: {steps: 1000}
-  bc_p: {steps: 1000}           # paper 200K
-  bc: {steps: 1000}
-  cql_p: {steps: 500}           # the first 250 clone the data actions
-  cql: {steps: 500}
+method_params:                  # merged into config.yaml's, key by key
   prmorl: &prmorl_budget {steps: 3000}   # the 95 % rule (studies/prmorl); paper 1M
   prmorl_nofilter: *prmorl_budget
   prmorl_noadapt: *prmorl_budget
-# Per environment, over method_params; an `expert:` / `amateur:` entry wins on that
-# quality's data (docs/methods.md "Budgets").
-method_env_params:
-  morvs_p: &morvs_budget
-    MO-Hopper-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
-    MO-Hopper-v3: {steps: 10000, ema: 0.999}
-    MO-Walker2d-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
-  morvs: *morvs_budget
-  bc_p: &bc_budget
-    MO-Hopper-v2: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
-    MO-Hopper-v3: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
-    MO-Walker2d-v2: {steps: 10000, ema: 0.999}
-  bc: *bc_budget
-  modt: &modt_budget
-    MO-Ant-v2: {steps: 1000}
-    MO-HalfCheetah-v2: {steps: 500}
-    # GPT-2's initialisation, the RTG / horizon and a weight average (the MODT recipe
-    # study), 2,000 steps on the expert data (its 95 % rule)
-    MO-Hopper-v2: &modt_fall {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500,
-                              ema: 0.999, expert: {steps: 2000}}
-    MO-Hopper-v3: *modt_fall
-    MO-Walker2d-v2: *modt_fall
-  modt_p:                       # MODT's, with the MODT(P) step study's expert budgets
-    <<: *modt_budget
-    MO-Hopper-v2: {<<: *modt_fall, expert: {steps: 3500}}
-    MO-Hopper-v3: {<<: *modt_fall, expert: {steps: 5000}}
-  cql_p:                        # the CQL budget studies (expert and amateur); on the amateur
-    # HalfCheetah, Hopper and Walker2d data without the backup's entropy term (cql_amateur_recipe)
-    MO-Ant-v2: &cql_ant {steps: 3000}
-    MO-HalfCheetah-v2: {expert: &cql_hc_expert {steps: 3000},
-                        amateur: &cql_amateur {steps: 3000, backup_entropy: false}}
-    MO-Hopper-v2: {amateur: *cql_amateur}
-    MO-Walker2d-v2: {amateur: *cql_amateur}
-  cql:                          # the same studies' choices for CQL
-    MO-Ant-v2: *cql_ant
-    MO-HalfCheetah-v2: {expert: *cql_hc_expert, amateur: {steps: 1500}}
-    MO-Swimmer-v2: {expert: {steps: 3000}}
-
-# The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/
-# (not part of `all`), at the main grid's budgets.
-ablations:
-  dists:                        # paper Table "wide_narrow": High-H / Med-H / Low-H
-    envs: [MO-HalfCheetah-v2]
-    qualities: [amateur]
-    dists: [wide, narrow]
-    methods: [modt_p, morvs_p, bc_p, modt, morvs, bc]
-  rtg_1dim:                     # paper Table "final_rtg_exp": vector vs 1-dim RTG
-    envs: [MO-HalfCheetah-v2]
-    qualities: [expert]
-    dists: [uniform]
-    methods: [modt_p_1d, morvs_p_1d, modt_1d, morvs_1d]
-
-# Out-of-distribution preferences: `snakemake --cores 2 ood` -> results/ood/ (not part of
-# `all`): methods trained on the Shattered / Narrow variants, evaluated on the full lattice.
-ood:
-  envs: [MO-Swimmer-v2, MO-HalfCheetah-v2]
-  qualities: [expert]
-  methods: [morvs_p, bc_p]
-  variants: [shattered, narrow]
-
-seeds: [0, 1, 2]
-
-train:
-  profile: default              # `default` (CPU) or `paper`
-  device: cpu                   # cpu or cuda
-  resume: false                 # continue from a run's checkpoint
-  gpu: false                    # request a GPU for the methods that want one (cluster)
-
-eval:
-  divisions_2obj: 40            # preference lattice step 1/40: 41 points (paper 1/500)
-  divisions_3obj: 8             # 1/8: 45 points (paper 1/24)
-  divisions_by_env: {MO-Walker2d-v2: 100}   # Walker2d's walkers fall at scattered preferences
-  episodes: 2                   # roll-outs per point (paper 5); 3 moves the shares by ~1 point
-  aggregate: median             # per-point aggregate of the episodes (median or mean)
-  seed: 0                       # evaluation reset seed
-  bf16_inference: auto          # transformers act under bf16 where the CPU has it natively
-
-threads:                        # torch threads per job
-  collect: 1
-  train: 1
-  evaluate: 1
-  evaluate_behavior: 1
-
-resources:                      # per-job requests (cluster profiles); mem in MB, runtime in min
-  default: {mem_mb: 2000, runtime: 30}
-  train_behavior: {mem_mb: 4000, runtime: 1440}   # resumes from work_dir

@@ -1,7 +1,7 @@
-"""config/prmorl.yaml: the default config plus PRMORL. A YAML file cannot include another,
-so the file repeats config/config.yaml; these tests keep the two from drifting and check
-that after a default run the PRMORL config reruns no job of the other methods (each job's
-resolved flags are what Snakemake compares, docs/workflow.md)."""
+"""config/prmorl.yaml: the default config plus PRMORL, an overlay (`extends:`) of
+config/config.yaml; and `extends:` itself: how an overlay merges over its base, its errors,
+and that after a default run the PRMORL config reruns no job of the other methods (each
+job's resolved flags are what Snakemake compares, docs/workflow.md)."""
 
 from __future__ import annotations
 
@@ -21,8 +21,7 @@ PRMORL_METHODS = ["prmorl", "prmorl_nofilter", "prmorl_noadapt"]
 
 
 def _load(name: str) -> dict:
-    with open(REPO / "config" / name) as f:
-        return yaml.safe_load(f)
+    return pw.read_config_file(REPO / "config" / name)
 
 
 @pytest.fixture(scope="module")
@@ -32,6 +31,12 @@ def plans():
 
 
 def test_prmorl_config_is_the_default_plus_prmorl():
+    with open(REPO / "config/prmorl.yaml") as f:
+        raw = yaml.safe_load(f)
+    # It says only what it changes: the method list and PRMORL's budgets.
+    assert raw.pop("extends") == "config.yaml"
+    assert set(raw) == {"methods", "method_params"}
+    assert set(raw["method_params"]) == set(PRMORL_METHODS)
     default, prmorl = _load("config.yaml"), _load("prmorl.yaml")
     assert prmorl["methods"] == default["methods"] + PRMORL_METHODS
     rest = copy.deepcopy(prmorl)
@@ -89,3 +94,54 @@ def test_schema_rejects_an_unknown_prmorl_key():
     cfg["method_params"]["prmorl"] = {"stepz": 10}
     with pytest.raises(pw.ConfigError, match="stepz"):
         Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO)
+
+
+# --- extends: ---------------------------------------------------------------------------
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
+
+
+def test_extends_merges_mappings_and_replaces_lists(tmp_path):
+    _write(tmp_path / "base.yaml", "a: {x: 1, y: [1, 2]}\nb: [1, 2]\nc: 3\n")
+    _write(tmp_path / "mid.yaml", "extends: base.yaml\na: {y: [3]}\nc: 4\n")
+    top = _write(tmp_path / "top.yaml", "extends: mid.yaml\na: {z: 5}\nb: []\n")
+    assert pw.read_config_file(top) == {"a": {"x": 1, "y": [3], "z": 5}, "b": [], "c": 4}
+
+
+def test_extends_is_relative_to_the_overlay(tmp_path, monkeypatch):
+    (tmp_path / "sub").mkdir()
+    _write(tmp_path / "sub" / "base.yaml", "seeds: [7]\n")
+    top = _write(tmp_path / "sub" / "top.yaml", "extends: base.yaml\n")
+    monkeypatch.chdir(REPO)
+    assert pw.read_config_file(top) == {"seeds": [7]}
+
+
+@pytest.mark.parametrize("files, match", [
+    ({"top.yaml": "extends: nothere.yaml\n"}, r"extends names 'nothere.yaml'.*not a file"),
+    ({"top.yaml": "extends: 3\n"}, r"extends must be a config file's path, got 3"),
+    ({"top.yaml": "extends: a.yaml\n", "a.yaml": "extends: top.yaml\n"}, r"extends itself"),
+    ({"top.yaml": "extends: top.yaml\n"}, r"extends itself"),
+    ({"top.yaml": "extends: a.yaml\n", "a.yaml": "[1, 2]\n"}, r"a.yaml: config must be a mapping"),
+])
+def test_extends_errors_name_the_file(tmp_path, files, match):
+    for name, text in files.items():
+        _write(tmp_path / name, text)
+    with pytest.raises(pw.ConfigError, match=match):
+        pw.read_config_file(tmp_path / "top.yaml")
+
+
+def test_an_overlay_is_validated_after_the_merge(tmp_path):
+    _write(tmp_path / "config.yaml", (REPO / "config/config.yaml").read_text())
+    bad = _write(tmp_path / "mine.yaml", "extends: config.yaml\nmethod_params: {bc_p: {stepz: 3}}\n")
+    with pytest.raises(pw.ConfigError, match=r"mine.yaml: .*stepz"):
+        Plan.from_file(bad, REPO)
+    ok = _write(tmp_path / "ok.yaml", "extends: config.yaml\nseeds: [0]\n")
+    plan = Plan.from_file(ok, REPO)
+    assert plan.seeds == [0] and plan.method_names == _load("config.yaml")["methods"]
+
+
+def test_dvc_refuses_an_overlay(plans):
+    _, prmorl = plans
+    with pytest.raises(pw.ConfigError, match="extends 'config.yaml': DVC reads"):
+        pw.dvc_yaml(prmorl)

@@ -660,6 +660,23 @@ def test_wrong_key_fails_snakemake_at_once(dry_ws):
     assert "Building DAG" not in out
 
 
+def test_an_overlay_config_runs_under_snakemake(dry_ws):
+    # config/prmorl.yaml says only what it changes (`extends: config.yaml`): the DAG is the
+    # default one plus PRMORL's jobs, and a bad key in an overlay fails naming the overlay.
+    default = scheduled(dry_ws, profile="profiles/default")
+    jobs = scheduled(dry_ws, "--configfile", "config/prmorl.yaml", profile="profiles/default")
+    plan = Plan.from_file(dry_ws / "config/prmorl.yaml", dry_ws)
+    for m in ("prmorl", "prmorl_nofilter", "prmorl_noadapt"):
+        assert jobs.pop(f"train_{m}") == jobs.pop(f"evaluate_{m}") == len(plan.train_jobs(m))
+    assert jobs == default
+    (dry_ws / "config" / "mine.yaml").write_text(
+        "extends: config.yaml\nmethod_params: {bc_p: {stepz: 3}}\n")
+    p = smk(dry_ws, "-n", "--configfile", "config/mine.yaml", check=False, profile=None)
+    out = p.stdout + p.stderr
+    assert p.returncode != 0 and "config/mine.yaml" in out and "stepz" in out, out[-2000:]
+    assert "Building DAG" not in out
+
+
 def shell_commands(p) -> set[str]:
     """The ``peda`` commands a ``snakemake -n -p`` run printed, without their log redirect."""
     return {line[len("Shell command: "):].split(" > logs/")[0]

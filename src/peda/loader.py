@@ -53,15 +53,13 @@ def _workflow_dir() -> Path:
 
 def _collect(ds_id, path: Path, workdir: Path, config, progress: bool) -> None:
     """Collect ``ds_id`` as the workflow's ``collect`` job does (``Plan.collect_args``)."""
-    import yaml
-
     from peda.collect import CollectConfig, collect
-    from peda.workflow.config import DEFAULT_CONFIG
+    from peda.workflow.config import DEFAULT_CONFIG, read_config_file
 
     config = Path(config) if config is not None else workdir / DEFAULT_CONFIG
     if not config.is_file():
         raise FileNotFoundError(f"workflow config not found: {config} (pass config=)")
-    cfg = yaml.safe_load(config.read_text()) or {}
+    cfg = read_config_file(config)
     try:
         d, behavior_dir = cfg["datasets"], cfg["behavior"]["dir"]
         seed, batch_size = int(d["seed"]), int(d["batch_size"])

@@ -37,7 +37,9 @@ def _make_plan():
     # The one validation of the config (schema, methods, their hyperparameters), before the
     # DAG is built; its message names the offending key on one line.
     try:
-        cfg = pw.validate_config(dict(config), pw.load_schema(workflow.basedir))
+        # An overlay (`extends: config.yaml`) is merged over its base here, as `peda` does.
+        cfg = pw.resolve_extends(dict(config), _config_path())
+        cfg = pw.validate_config(cfg, pw.load_schema(workflow.basedir))
         return pw.Plan(cfg, _Path("."), _config_path())
     except pw.ConfigError as e:
         raise WorkflowError(f"{_config_path()}: {e}") from None

@@ -17,7 +17,8 @@
 """
 
 from peda.workflow.config import (DEFAULT_CONFIG, SCHEMA_PATH, ConfigError, load_config,
-                                  load_schema, repo_root, validate_config)
+                                  load_schema, read_config_file, repo_root, resolve_extends,
+                                  validate_config)
 from peda.workflow.dvc import (ABLATIONS_DVC, OOD_DVC, dvc_ablation_stages,
                                dvc_ablations_yaml, dvc_ood_stages, dvc_ood_yaml, dvc_stages,
                                dvc_yaml)
@@ -30,5 +31,5 @@ __all__ = ["ABLATIONS_DVC", "BENCHMARKS", "DATASET_STATS", "DEFAULT_CONFIG", "LO
            "METHOD_STAGES", "MINARI_ROOT", "MODEL_DIR", "MODEL_FILES", "OOD", "OOD_DVC", "PLOTS", "SCHEMA_PATH",
            "STAGE_SOURCES", "TABLES", "ConfigError", "DatasetId", "Plan",
            "dvc_ablation_stages", "dvc_ablations_yaml", "dvc_ood_stages", "dvc_ood_yaml", "dvc_stages", "dvc_yaml",
-           "flags", "load_config",
+           "flags", "load_config", "read_config_file", "resolve_extends",
            "load_schema", "repo_root", "validate_config"]

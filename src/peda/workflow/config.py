@@ -225,9 +225,49 @@ def _culprit(layers, key: str | None) -> str | None:
     return None
 
 
-def load_config(path: str | Path, root: str | Path | None = None) -> dict:
-    """The config at ``path``, checked against the schema with its defaults filled in
-    (:class:`peda.workflow.Plan` adds :func:`check_semantics`)."""
+#: The top-level key of a config that starts from another one (:func:`read_config_file`).
+EXTENDS = "extends"
+
+
+def merge_configs(base: dict, over: dict) -> dict:
+    """``over`` on top of ``base``: a mapping merges key by key (so an overlay's
+    ``method_params: {mine: {...}}`` adds to the base's), any other value (a list such as
+    ``methods``, a number, ``null``) replaces the base's."""
+    out = copy.deepcopy(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = merge_configs(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def resolve_extends(cfg: dict, path: str | Path, _chain: tuple = ()) -> dict:
+    """``cfg`` (read from ``path``) with its ``extends: BASE`` resolved: BASE (a path
+    relative to ``path``'s folder, itself possibly extending another) merged under the
+    rest of ``cfg`` by :func:`merge_configs`. A config without the key is returned as is."""
+    if not isinstance(cfg, dict) or EXTENDS not in cfg:
+        return cfg
+    ref = cfg[EXTENDS]
+    if not isinstance(ref, str) or not ref.strip():
+        raise ConfigError(f"{path}: config key extends must be a config file's path, "
+                          f"got {ref!r}")
+    base_path = Path(path).parent / ref
+    chain = _chain or (Path(path).resolve(),)
+    if base_path.resolve() in chain:
+        loop = " -> ".join(str(p) for p in (*chain, base_path.resolve()))
+        raise ConfigError(f"{path}: config extends itself ({loop})")
+    if not base_path.is_file():
+        raise ConfigError(f"{path}: config key extends names {ref!r}, but {base_path} "
+                          f"is not a file")
+    base = read_config_file(base_path, (*chain, base_path.resolve()))
+    return merge_configs(base, {k: v for k, v in cfg.items() if k != EXTENDS})
+
+
+def read_config_file(path: str | Path, _chain: tuple = ()) -> dict:
+    """The mapping a config file means, before the schema: its YAML, with ``extends:``
+    resolved (:func:`resolve_extends`), so that an overlay such as ``config/prmorl.yaml``
+    says only what it changes (docs/workflow.md "Config")."""
     import yaml
 
     path = Path(path)
@@ -238,7 +278,19 @@ def load_config(path: str | Path, root: str | Path | None = None) -> dict:
             cfg = yaml.safe_load(f)
     except yaml.YAMLError as e:
         raise ConfigError(f"{path}: not valid YAML: {str(e).splitlines()[0]}") from None
+    if cfg is None:
+        return {}
+    if not isinstance(cfg, dict):
+        raise ConfigError(f"{path}: config must be a mapping, got {type(cfg).__name__}")
+    return resolve_extends(cfg, path, _chain)
+
+
+def load_config(path: str | Path, root: str | Path | None = None) -> dict:
+    """The config at ``path`` (``extends:`` resolved, :func:`read_config_file`), checked
+    against the schema with its defaults filled in (:class:`peda.workflow.Plan` adds
+    :func:`check_semantics`)."""
+    cfg = read_config_file(path)
     try:
-        return validate_config(cfg or {}, load_schema(root))
+        return validate_config(cfg, load_schema(root))
     except ConfigError as e:
         raise ConfigError(f"{path}: {e}") from None

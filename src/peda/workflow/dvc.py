@@ -19,6 +19,7 @@ from __future__ import annotations
 from peda import vocab
 from peda.workflow import layout
 from peda.workflow.commands import short_command
+from peda.workflow.config import EXTENDS, ConfigError
 from peda.workflow.layout import DATASET_STATS, OOD, PLOTS, TABLES, ablation_dir
 from peda.workflow.plan import Plan
 from peda.workflow.stages import STAGES
@@ -74,7 +75,13 @@ def _raw_config(plan: Plan) -> dict:
     p = plan.root / plan.config_path
     if p.is_file():
         with open(p) as f:
-            return yaml.safe_load(f) or {}
+            raw = yaml.safe_load(f) or {}
+        if isinstance(raw, dict) and EXTENDS in raw:
+            # DVC's `vars:` reads one file, and a key only the base sets is not in it.
+            raise ConfigError(f"{plan.config_path} extends {raw[EXTENDS]!r}: DVC reads a "
+                              f"config's values from one file (vars:), so generate dvc.yaml "
+                              f"from a config that extends none")
+        return raw
     return plan.config
 
 
