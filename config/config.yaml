@@ -65,7 +65,8 @@ method_env_params:
   modt_p:                       # MODT's, with the MODT(P) step study's expert budgets
     <<: *modt_budget
     MO-Hopper-v2: {<<: *modt_fall, expert: {steps: 3500}}
-    MO-Hopper-v3: {<<: *modt_fall, expert: {steps: 5000}}
+    # the paper's dropout on the expert Hopper-3obj data (the MODT dropout study)
+    MO-Hopper-v3: {<<: *modt_fall, expert: {steps: 3500, dropout: 0.1}}
   cql_p:                        # the CQL budget studies (expert and amateur); on the amateur
     # HalfCheetah, Hopper and Walker2d data without the backup's entropy term (cql_amateur_recipe)
     MO-Ant-v2: &cql_ant {steps: 3000}
