@@ -1,4 +1,4 @@
-# The default config: the whole benchmark at CPU size, about 90 min on 2 cores (docs/results.md).
+# The default config: the whole benchmark at CPU size, about 90-105 min on 2 cores (docs/results.md).
 #   snakemake --cores 2 results/tables        (or: dvc repro)
 # Every key: workflow/schemas/config.schema.yaml and docs/workflow.md. Where each budget
 # comes from: docs/methods.md "Budgets" (the budget studies, studies/README.md).
