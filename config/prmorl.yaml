@@ -1,7 +1,7 @@
 # The default config plus PRMORL (docs/methods.md "PRMORL") and its two ablations in every
 # table and plot, beside the paper's methods. After a default run only PRMORL's jobs run:
 #   snakemake --cores 2 results/tables --configfile config/prmorl.yaml
-# Everything not set here is config/config.yaml's (`extends:`; docs/workflow.md "Config").
+# Everything not set here is config/config.yaml's (`extends:`; docs/workflow.md "Configs").
 extends: config.yaml
 
 methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql,

@@ -267,7 +267,7 @@ def resolve_extends(cfg: dict, path: str | Path, _chain: tuple = ()) -> dict:
 def read_config_file(path: str | Path, _chain: tuple = ()) -> dict:
     """The mapping a config file means, before the schema: its YAML, with ``extends:``
     resolved (:func:`resolve_extends`), so that an overlay such as ``config/prmorl.yaml``
-    says only what it changes (docs/workflow.md "Config")."""
+    says only what it changes (docs/workflow.md "Configs")."""
     import yaml
 
     path = Path(path)
