@@ -1,5 +1,6 @@
 """The budget study (peda budget-study) at toy size: a rung is exactly a run of that many
-steps, a rerun reproduces the table, stored runs are reused, bad configs are one line."""
+steps, a rerun reproduces the table, stored runs are reused, bad configs are one line; and
+every committed study's report is what its tables give."""
 
 from __future__ import annotations
 
@@ -45,6 +46,17 @@ def study(cwd: Path, config: Path, *args, check=True):
     return p
 
 
+def table(out: Path, name: str = "runs.jsonl") -> list[dict]:
+    from peda.budget import read_table
+
+    return read_table(out / name, name)
+
+
+def run_names(out: Path) -> list[str]:
+    return sorted("{quality}_{method}_{arch}_seed{seed}".format(**r["identity"])
+                  for r in table(out))
+
+
 def hv_table(md: str) -> str:
     """The share table of budget.md (the CPU-seconds table below it is timing)."""
     return md.split("## Training CPU-seconds")[0]
@@ -65,9 +77,14 @@ def toy(tmp_path_factory):
 def test_study_writes_every_run_and_the_report(toy):
     tmp, _ = toy
     out = tmp / "study"
-    runs = sorted(p.name for p in (out / "runs" / ENV).glob("*.json"))
-    assert runs == sorted(f"{q}_morvs_p_{a}_seed{s}.json" for q in ("expert", "amateur")
-                          for a in ("cpu", "small") for s in (0, 1))
+    assert run_names(out) == sorted(f"{q}_morvs_p_{a}_seed{s}" for q in ("expert", "amateur")
+                                    for a in ("cpu", "small") for s in (0, 1))
+    assert {r["identity"]["env"] for r in table(out)} == {ENV}
+    assert all(len(r["rows"]) == 2 for r in table(out))
+    assert sorted(b["identity"]["quality"] for b in table(out, "behavior.jsonl")) == \
+        ["amateur", "expert"]
+    assert sorted(p.name for p in out.iterdir()) == ["behavior.jsonl", "budget.csv", "budget.md",
+                                                    "budget.png", "runs.jsonl"]
     import csv
 
     rows = list(csv.DictReader((out / "budget.csv").open()))
@@ -93,10 +110,11 @@ def test_rerun_reuses_stored_runs_and_reproduces_the_table(toy):
     assert "8 runs stored, 0 to run" in p.stderr
     assert (out / "budget.md").read_text() == before
     # from scratch: the same numbers
-    shutil.rmtree(out / "runs")
+    (out / "runs.jsonl").unlink()
     study(tmp, config, "--max-runs", "3")
-    assert len(list((out / "runs" / ENV).glob("*.json"))) == 3
-    study(tmp, config)
+    assert len(table(out)) == 3
+    assert "3 runs stored, 5 to run" in study(tmp, config).stderr
+    assert len(table(out)) == 8
     assert hv_table((out / "budget.md").read_text()) == hv_table(before)
 
 
@@ -106,8 +124,8 @@ def test_a_study_reuses_another_studys_runs_without_copying_them(toy):
                         qualities=["expert"], seeds=[0], archs={"cpu": {}, "tiny": {"hidden": 8}})
     p = study(tmp, config)
     assert "1 runs stored, 1 to run" in p.stderr
-    assert [f.name for f in (tmp / "study2" / "runs" / ENV).glob("*.json")] == \
-        ["expert_morvs_p_tiny_seed0.json"]
+    assert run_names(tmp / "study2") == ["expert_morvs_p_tiny_seed0"]
+    assert not (tmp / "study2" / "behavior.jsonl").exists()     # B is study's
     md = (tmp / "study2" / "budget.md").read_text()
     assert "| MO-Swimmer-v2 | expert | MORvS(P) | cpu | 1 |" in md
     assert "| MO-Swimmer-v2 | expert | MORvS(P) | tiny | 1 |" in md
@@ -119,12 +137,12 @@ def test_a_rung_is_a_run_of_that_many_steps(toy):
     from peda.evaluate import evaluate_policy
     from peda.methods import load_policy
     from peda.metrics import hypervolume
-    from peda.provenance import read_json
     from peda.rtg import RTGRegressor
     from peda.train import train
 
     tmp, config = toy
-    rec = read_json(tmp / "study/runs" / ENV / "amateur_morvs_p_small_seed1.json", "run")
+    rec = next(r for r in table(tmp / "study") if r["identity"]["quality"] == "amateur"
+               and r["identity"]["arch"] == "small" and r["identity"]["seed"] == 1)
     import os
 
     cwd = os.getcwd()
@@ -151,7 +169,6 @@ def test_divisions_by_env_redoes_only_that_envs_runs(toy):
     """A per-environment lattice (as the default config's ``eval.divisions_by_env``): the
     runs of the environment it names are redone on it, the others' stored runs stay valid."""
     from peda import budget
-    from peda.provenance import read_json
 
     tmp, _ = toy
     base = {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1, "aggregate": "median",
@@ -165,7 +182,7 @@ def test_divisions_by_env_redoes_only_that_envs_runs(toy):
                       eval={**base, "divisions_by_env": {ENV: 4}})
     assert "0 runs stored, 1 to run" in study(tmp, mine).stderr
     assert len(budget.lattice_for(budget.load_study(mine), ENV)) == 5
-    rec = read_json(tmp / "study3/runs" / ENV / "expert_morvs_p_cpu_seed0.json", "run")
+    [rec] = table(tmp / "study3")
     assert rec["identity"]["eval"]["divisions"] == 4
     assert "1/4 on MO-Swimmer-v2" in (tmp / "study3" / "budget.md").read_text()
 
@@ -209,3 +226,66 @@ def test_a_study_is_found_by_its_name_in_studies(tmp_path, monkeypatch):
     assert len(studies) >= 10
     for path in studies:
         assert load_study(path)["out"] == path.parent.as_posix(), path
+
+
+def test_a_run_with_a_new_identity_replaces_the_stored_one(tmp_path):
+    """The table holds one record per (env, quality, method, arch, seed): a run redone with
+    another identity takes the place of the stored one, the others stay as they were, and
+    no temporary file is left beside the table."""
+    from peda.budget import RUN_KEY, read_table, store
+
+    path = tmp_path / "runs.jsonl"
+
+    def rec(seed, ladder):
+        return {"identity": {"env": ENV, "quality": "expert", "method": "bc_p", "arch": "cpu",
+                             "seed": seed, "ladder": ladder}, "hv_b": 1.0,
+                "rows": [{"steps": ladder[-1], "hv": float(seed), "share": float("nan"),
+                          "return_following_corr": None}]}
+
+    for seed in (0, 1, 2):
+        store(path, rec(seed, [3]), RUN_KEY, "run")
+    store(path, rec(1, [3, 6]), RUN_KEY, "run")
+    got = read_table(path, "run")
+    assert [(r["identity"]["seed"], r["identity"]["ladder"]) for r in got] == \
+        [(0, [3]), (1, [3, 6]), (2, [3])]
+    assert np.isnan(got[0]["rows"][0]["share"]) and got[0]["rows"][0]["return_following_corr"] \
+        is None
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["runs.jsonl"]
+
+
+@pytest.mark.parametrize("line, named", [("{not json", "line 2 is not valid JSON"),
+                                         ('{"hv": 1.0}', "line 2 has no identity")])
+def test_a_corrupt_table_is_one_line(tmp_path, line, named):
+    shutil.copytree(REPO / "workflow" / "schemas", tmp_path / "workflow" / "schemas")
+    config = toy_config(tmp_path, tmp_path / "behavior")
+    (tmp_path / "study").mkdir()
+    (tmp_path / "study" / "runs.jsonl").write_text('{"identity": {}}\n' + line + "\n")
+    p = study(tmp_path, config, "--report-only", check=False)
+    assert p.returncode == 2, p.stderr
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0] and "runs.jsonl" in lines[0], p.stderr
+
+
+def test_the_committed_reports_are_what_their_tables_give(tmp_path, monkeypatch):
+    """Each committed study is its config, its report and its two tables (no file per run);
+    its ``budget.md`` and ``budget.csv`` are rewritten byte for byte from the tables."""
+    from peda.budget import load_study, report
+
+    shutil.copytree(REPO / "studies", tmp_path / "studies")
+    shutil.copytree(REPO / "workflow" / "schemas", tmp_path / "workflow" / "schemas")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr("peda.budget._plot", lambda *a: None)   # the png: matplotlib's bytes
+    studies = sorted(Path("studies").glob("*/study.yaml"))
+    assert len(studies) >= 10
+    for path in studies:
+        folder = path.parent
+        files = {p.name for p in folder.iterdir()}
+        assert files - {"behavior.jsonl"} == {"study.yaml", "budget.md", "budget.png",
+                                              "budget.csv", "runs.jsonl"}, folder
+        cfg = load_study(path)
+        before = {n: (REPO / folder / n).read_bytes() for n in ("budget.md", "budget.csv")}
+        (folder / "budget.md").unlink()
+        (folder / "budget.csv").unlink()
+        report(cfg, Path(cfg["out"]))
+        for name, data in before.items():
+            assert (folder / name).read_bytes() == data, folder / name

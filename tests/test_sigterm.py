@@ -339,6 +339,8 @@ def _content(path: str, data: bytes):
         return hv_table(data.decode())
     if path.endswith("budget.png"):  # its lower panels plot the CPU-seconds
         return data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000
+    if path.endswith(".jsonl"):      # the budget study's tables: one record a line
+        return [_content(path[:-1], line.encode()) for line in data.decode().splitlines()]
     c = _normalised(path, data)
     if isinstance(c, dict):
         for key in ("wall_s", "training_wall_s", "created_utc"):

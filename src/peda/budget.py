@@ -8,9 +8,11 @@ training RNG untouched, so rung ``k`` is exactly a ``k``-step run: nothing in th
 depends on the total step count). The datasets, regressors and B are the default run's:
 the same collection command and seed, the RTG fitted on the expert data (paper Appendix D).
 
-Each finished run is one JSON file under ``OUT/runs/``, so an interrupted study resumes
-where it stopped and a study with more seeds or rungs reuses what it has. ``peda
-budget-study`` runs what is missing and writes ``OUT/budget.csv`` (every rung of every run),
+Each finished run is one line of ``OUT/runs.jsonl`` (its identity, B's hypervolume, one row
+per rung and its provenance) and B's hypervolume on the study's lattice one line of
+``OUT/behavior.jsonl``, so an interrupted study resumes where it stopped and a study with
+more seeds or rungs reuses what it has. ``peda budget-study`` runs what is missing and writes
+``OUT/budget.csv`` (every rung of every run),
 ``OUT/budget.md`` (mean +- s.e. over seeds, the plateau and the smallest rung within
 ``plateau_fraction`` of it) and ``OUT/budget.png`` (curves against steps and CPU-seconds).
 docs/methods.md "Budgets" explains how the default config's budgets come from it.
@@ -19,6 +21,7 @@ docs/methods.md "Budgets" explains how the default config's budgets come from it
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 import time
@@ -29,6 +32,13 @@ import numpy as np
 SCHEMA = "workflow/schemas/budget.schema.yaml"
 #: Where the studies live, one folder each: ``study.yaml`` and its outputs (``out``).
 STUDIES = "studies"
+#: A study's tables in its ``out``: one JSON object a line, each with its ``identity``.
+RUNS = "runs.jsonl"
+BEHAVIOR = "behavior.jsonl"
+#: The identity fields that name one record of each table: a new record with the same
+#: values replaces the stored one (made with another identity).
+RUN_KEY = ("env", "quality", "method", "arch", "seed")
+BEHAVIOR_KEY = ("env", "quality")
 CSV_COLUMNS = ("env", "quality", "method", "arch", "seed", "steps", "train_cpu_s", "hv",
                "hv_b", "share", "sparsity", "return_following_corr")
 
@@ -87,8 +97,40 @@ def run_identity(cfg: dict, env: str, quality: str, method: str, arch: str, seed
             "eval": eval_identity(cfg, env)}
 
 
-def run_path(out: Path, env, quality, method, arch, seed) -> Path:
-    return out / "runs" / env / f"{quality}_{method}_{arch}_seed{seed}.json"
+# --- the tables ------------------------------------------------------------------------
+def read_table(path: Path, what: str) -> list[dict]:
+    """The records of a study table, in file order; none when the file does not exist."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    records = []
+    for i, line in enumerate(path.read_text().splitlines(), 1):
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError as e:
+            raise ValueError(f"corrupt {what} table {path}: line {i} is not valid JSON ({e})") \
+                from None
+        if not isinstance(rec, dict) or not isinstance(rec.get("identity"), dict):
+            raise ValueError(f"corrupt {what} table {path}: line {i} has no identity")
+        records.append(rec)
+    return records
+
+
+def store(path: Path, rec: dict, key: tuple[str, ...], what: str) -> Path:
+    """Add ``rec`` to the table at ``path`` (in place of the record with the same ``key``
+    fields, if any), written to a temporary file and renamed over the table."""
+    from peda.provenance import json_default, write_text_atomic
+
+    name = tuple(rec["identity"][k] for k in key)
+    records = read_table(path, what)
+    for i, r in enumerate(records):
+        if tuple(r["identity"].get(k) for k in key) == name:
+            records[i] = rec
+            break
+    else:
+        records.append(rec)
+    return write_text_atomic(path, "".join(json.dumps(r, default=json_default) + "\n"
+                                           for r in records))
 
 
 # --- inputs shared with the default run ------------------------------------------------
@@ -127,44 +169,41 @@ def eval_identity(cfg: dict, env: str) -> dict:
 
 
 def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) -> float:
-    """B's hypervolume on the study's lattice (cached in ``OUT/behavior/``)."""
+    """B's hypervolume on the study's lattice (stored in ``OUT/behavior.jsonl``)."""
     from peda.behavior.ensemble import load_ensemble
     from peda.evaluate import evaluate_behavior
-    from peda.provenance import write_json_atomic
 
     e = cfg["eval"]
     identity = {"env": env, "quality": quality, "eval": eval_identity(cfg, env),
                 "behavior_dir": cfg["data"]["behavior_dir"]}
-    path = out / "behavior" / f"{env}_{quality}.json"
-    stored = _find_stored([root / "behavior" / path.name for root in _stored_roots(cfg, out)],
-                          "budget study behaviour result", identity)
+    stored = _find_stored(stored_records(cfg, out, BEHAVIOR), identity)
     if stored is not None:
         return float(stored["hv"])
     ens = load_ensemble(env, root=cfg["data"]["behavior_dir"])
     res = evaluate_behavior(ens, quality, lattice_for(cfg, env), e["episodes"], e["seed"],
                             e["aggregate"], progress=progress)
     hv = float(res.metrics()["hypervolume"])
-    write_json_atomic(path, {"identity": identity, "hv": hv})
+    store(out / BEHAVIOR, {"identity": identity, "hv": hv}, BEHAVIOR_KEY, "behaviour result")
     return hv
 
 
 # --- one run ---------------------------------------------------------------------------
 def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: str, seed: int,
-              progress: bool = False) -> Path:
-    """Train one run to the top of the ladder, evaluating every rung; writes its JSON."""
+              progress: bool = False) -> dict:
+    """Train one run to the top of the ladder, evaluating every rung; returns its record
+    (the caller stores it: :func:`store` in ``OUT/runs.jsonl``)."""
     import tempfile
 
     import torch
 
     from peda.evaluate import evaluate_policy, return_following_corr
     from peda.metrics import hypervolume, sparsity
-    from peda.provenance import provenance, write_json_atomic
+    from peda.provenance import provenance
     from peda.rtg import DEFAULT_BINS, RTGRegressor, dataset_hash
     from peda.train import Trainer
     from peda import datasets
 
     identity = run_identity(cfg, env, quality, method, arch, seed)
-    path = run_path(out, env, quality, method, arch, seed)
     torch.set_num_threads(1)
     expert = dataset(cfg, env, "expert", progress)
     data = expert if quality == "expert" else dataset(cfg, env, quality, progress)
@@ -207,14 +246,11 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
                           profile="default", device="cpu", threads=1, progress=progress,
                           resume=False)
         trainer.run(on_step=on_step)
-    write_json_atomic(path, {"identity": identity, "hv_b": hv_b,
-                             "rows": rows,
-                             "provenance": provenance(inputs={"dataset": data},
-                                                      config=identity)})
-    return path
+    return {"identity": identity, "hv_b": hv_b, "rows": rows,
+            "provenance": provenance(inputs={"dataset": data}, config=identity)}
 
 
-def _run_job(job) -> Path:
+def _run_job(job) -> dict:
     """One run of the study (a picklable unit for ``--jobs``)."""
     cfg, out, key, progress = job
     return study_run(cfg, out, *key, progress=progress)
@@ -226,29 +262,30 @@ def _stored_roots(cfg: dict, out: Path) -> list[Path]:
     return [out, *map(Path, cfg.get("reuse", []))]
 
 
-def _find_stored(candidates: list[Path], what: str, identity: dict) -> dict | None:
-    """The first of ``candidates`` that exists and was made with ``identity``."""
-    from peda.provenance import read_json
-
-    for path in candidates:
-        if path.is_file():
-            rec = read_json(path, what)
-            if rec.get("identity") == identity:
-                return rec
-    return None
+def stored_records(cfg: dict, out: Path, table: str) -> list[dict]:
+    """The records of ``table`` (:data:`RUNS` or :data:`BEHAVIOR`) in every root of
+    :func:`_stored_roots`, ``out``'s first."""
+    what = "budget study run" if table == RUNS else "budget study behaviour result"
+    return [rec for root in _stored_roots(cfg, out) for rec in read_table(root / table, what)]
 
 
-def _stored(cfg: dict, out: Path, key: tuple) -> dict | None:
-    """The stored run of ``key`` with this study's identity (:func:`_stored_roots`)."""
-    return _find_stored([run_path(root, *key) for root in _stored_roots(cfg, out)],
-                        "budget study run", run_identity(cfg, *key))
+def _find_stored(records: list[dict], identity: dict) -> dict | None:
+    """The first of ``records`` made with ``identity``."""
+    return next((rec for rec in records if rec["identity"] == identity), None)
+
+
+def _stored(cfg: dict, records: list[dict], key: tuple) -> dict | None:
+    """The stored run of ``key`` with this study's identity, among ``records``
+    (:func:`stored_records`)."""
+    return _find_stored(records, run_identity(cfg, *key))
 
 
 # --- the report ------------------------------------------------------------------------
 def collect_rows(cfg: dict, out: Path) -> list[dict]:
     rows = []
+    records = stored_records(cfg, out, RUNS)
     for key in runs(cfg):
-        rec = _stored(cfg, out, key)
+        rec = _stored(cfg, records, key)
         if rec is None:
             continue
         env, q, m, a, s = key
@@ -266,14 +303,15 @@ def summarise(rows: list[dict], plateau_fraction: float) -> list[dict]:
     if not rows:
         return []
     df = pd.DataFrame(rows)
+    # null (a run that did not measure it) is NaN: left out of the means
+    df["return_following_corr"] = df["return_following_corr"].astype(float)
     out = []
     for (env, q, m, a), g in df.groupby(["env", "quality", "method", "arch"], sort=False):
         per = g.groupby("steps")
         mean = per["share"].mean()
         se = per["share"].std(ddof=1) / np.sqrt(per["share"].count())
         cpu = per["train_cpu_s"].mean()
-        # Runs stored before the return-following number existed lack it.
-        rf = per["return_following_corr"].mean() if "return_following_corr" in g else None
+        rf = per["return_following_corr"].mean()
         plateau = float(mean.max())
         enough = [int(k) for k, v in mean.items() if v >= plateau_fraction * plateau]
         out.append({"env": env, "quality": q, "method": m, "arch": a,
@@ -281,8 +319,7 @@ def summarise(rows: list[dict], plateau_fraction: float) -> list[dict]:
                     "share": {int(k): float(v) for k, v in mean.items()},
                     "se": {int(k): (float(v) if np.isfinite(v) else None) for k, v in se.items()},
                     "cpu_s": {int(k): float(v) for k, v in cpu.items()},
-                    "rf": ({int(k): float(v) for k, v in rf.items() if np.isfinite(v)}
-                           if rf is not None else {}),
+                    "rf": {int(k): float(v) for k, v in rf.items() if np.isfinite(v)},
                     "plateau": plateau, "budget": min(enough)})
     return out
 
@@ -447,11 +484,15 @@ def _cli_study(args) -> int:
     if args.jobs < 1:
         raise ValueError(f"--jobs must be >= 1, got {args.jobs}")
     if not args.report_only:
-        todo = [k for k in runs(cfg) if _stored(cfg, out, k) is None]
+        records = stored_records(cfg, out, RUNS)
+        todo = [k for k in runs(cfg) if _stored(cfg, records, k) is None]
         if args.max_runs is not None:
             todo = todo[:max(0, args.max_runs)]
         print(f"budget study: {len(runs(cfg)) - len(todo)} runs stored, {len(todo)} to run",
               file=sys.stderr)
+        # B first, here: the parallel runs then only read behavior.jsonl, never write it
+        for env, quality in dict.fromkeys(k[:2] for k in todo):
+            behavior_hv(cfg, out, env, quality, args.progress)
         work = [(cfg, out, k, args.progress) for k in todo]
         from concurrent.futures import ProcessPoolExecutor
         from contextlib import nullcontext
@@ -459,9 +500,10 @@ def _cli_study(args) -> int:
         t0 = time.perf_counter()
         with ProcessPoolExecutor(args.jobs) if args.jobs > 1 else nullcontext() as pool:
             done = pool.map(_run_job, work) if pool is not None else map(_run_job, work)
-            for i, path in enumerate(done, 1):
-                print(f"[{i}/{len(todo)}] {path} ({time.perf_counter() - t0:.0f} s)",
-                      file=sys.stderr)
+            for i, (key, rec) in enumerate(zip(todo, done), 1):
+                path = store(out / RUNS, rec, RUN_KEY, "budget study run")
+                print(f"[{i}/{len(todo)}] {' '.join(map(str, key))} -> {path} "
+                      f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
                 report(cfg, out)   # the table so far, so a stopped study still has one
     for p in report(cfg, out):
         print(p)

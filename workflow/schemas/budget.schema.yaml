@@ -6,12 +6,12 @@ type: object
 additionalProperties: false
 required: [out, envs, qualities, methods, archs, ladder, seeds, plateau_fraction, data, eval]
 properties:
-  out: {type: string, description: "output directory (runs/, budget.csv/md/png)"}
+  out: {type: string, description: "output directory (runs.jsonl, behavior.jsonl, budget.csv/md/png)"}
   reuse:
     type: array
     uniqueItems: true
     items: {type: string}
-    description: "other studies' out directories whose runs and behaviour results (same identity) count as stored"
+    description: "other studies' out directories whose runs.jsonl and behavior.jsonl records (same identity) count as stored"
   envs: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
   qualities:
     type: array
