@@ -15,6 +15,7 @@ from peda.envs import ENV_IDS, BatchedEnv
 from peda.metrics import hypervolume
 
 ROOT = Path(__file__).resolve().parents[1] / "data" / "behavior"
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize("env_id", ENV_IDS)
@@ -123,7 +124,7 @@ def test_tiny_training_run_end_to_end(tmp_path, monkeypatch):
     import tempfile
 
     from peda.behavior.train import (BehaviorConfig, BehaviorTrainer, ensemble_from_arrays,
-                                     policy_arrays)
+                                     pack_work_dir, policy_arrays)
 
     scratch = tmp_path / "tmpdir"       # where SB3's default logger would make its folders
     scratch.mkdir()
@@ -159,6 +160,20 @@ def test_tiny_training_run_end_to_end(tmp_path, monkeypatch):
     with pytest.raises(ValueError, match="another config"):
         BehaviorTrainer(cfg3, tmp_path / "work", tmp_path / "out")
 
+    # The work directory as one archive: packed twice, the same bytes; where the directory
+    # is absent, a trainer unpacks it and resumes from the same state.
+    archive = pack_work_dir(tmp_path / "work")
+    assert archive == tmp_path / "work.tar.gz"
+    packed = archive.read_bytes()
+    assert pack_work_dir(tmp_path / "work").read_bytes() == packed
+    (tmp_path / "work").rename(tmp_path / "trained")
+    trainer4 = BehaviorTrainer(cfg2, tmp_path / "work", tmp_path / "out", log=log.append)
+    assert trainer4.state == trainer2.state
+    assert sorted(p.relative_to(tmp_path / "work") for p in (tmp_path / "work").rglob("*")) == \
+        sorted(p.relative_to(tmp_path / "trained") for p in (tmp_path / "trained").rglob("*"))
+    assert pack_work_dir(tmp_path / "work").read_bytes() == packed
+    assert [p.name for p in tmp_path.iterdir() if p.name.endswith(".tmp")] == []
+
     # numpy acting == SB3's deterministic action of the same checkpoint
     model, venv = trainer2._make_model(0)
     trainer2._load_ckpt(trainer2._ckpt_path(0), model, venv, with_optimizer=False)
@@ -166,6 +181,43 @@ def test_tiny_training_run_end_to_end(tmp_path, monkeypatch):
     obs = np.random.default_rng(0).normal(size=(16, 8)) * 3
     sb3, _ = model.predict(venv.normalize_obs(obs), deterministic=True)
     np.testing.assert_allclose(single.act(obs, np.zeros(16, int)), sb3, atol=1e-5)
+
+
+def test_the_shipped_work_state_resumes_at_the_envs_settings(tmp_path):
+    """data/behavior_train.tar.gz is the training state of the shipped ensembles: unpacked,
+    each environment's main run and extra runs resume at its own settings
+    (peda.behavior.settings), every stored config key a behaviour setting."""
+    import shutil
+
+    from peda.behavior.train import (EXTRA_RUNS, BehaviorConfig, BehaviorTrainer,
+                                     main_trainer, work_archive)
+
+    shipped = REPO / "data" / "behavior_train.tar.gz"
+    assert work_archive(REPO / "data" / "behavior_train") == shipped
+    shutil.copy(shipped, tmp_path / "work.tar.gz")
+    work, out = tmp_path / "work", tmp_path / "out"
+    fields = {f.name for f in dataclasses.fields(BehaviorConfig)} - {"env_id"}
+    for env in ENV_IDS:
+        trainer = main_trainer(env, work, out, log=lambda m: None)
+        assert trainer.state["archive"], env
+        assert set(trainer.state["config"]) - {"env_id"} == fields, env
+        BehaviorTrainer(BehaviorConfig.for_env(env), work, out, log=lambda m: None)
+        for run in EXTRA_RUNS.get(env, {}):
+            BehaviorTrainer(BehaviorConfig.for_env(env, run=run), work, out, run=run,
+                            log=lambda m: None)
+    assert not out.exists()          # nothing built, nothing trained
+
+
+def test_a_work_archive_is_unpacked_only_where_the_directory_is_absent(tmp_path):
+    from peda.behavior.train import unpack_work_dir
+
+    (tmp_path / "work.tar.gz").write_bytes(b"not a tar archive")
+    with pytest.raises(ValueError, match=r"work\.tar\.gz: not a readable behaviour work archive"):
+        unpack_work_dir(tmp_path / "work")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["work.tar.gz"]
+    (tmp_path / "work").mkdir()          # an existing directory is the state itself
+    assert unpack_work_dir(tmp_path / "work") == tmp_path / "work"
+    assert list((tmp_path / "work").iterdir()) == []
 
 
 def test_cross_env_warm_start_picks_best_source_policy(tmp_path, monkeypatch):

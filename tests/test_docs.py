@@ -11,7 +11,7 @@ SOURCES = sorted((REPO / "src" / "peda").rglob("*.py"))
 
 #: Top-level folders whose files are in git (generated outputs such as results/ are not).
 TRACKED_ROOTS = ("docs", "src", "tests", "config", "studies", "workflow", "profiles",
-                 "scripts", "benchmarks", "data/behavior", "data/behavior_train")
+                 "scripts", "benchmarks", "data/behavior")
 _LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 _BACKTICKED = re.compile(r"`([^`\s]+)`")
 #: A path with a placeholder or a pattern in it names a family of files, not one file.

@@ -22,7 +22,8 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
                    help="train only this extra run of the env (WORK/ENV@NAME; see EXTRA_RUNS in "
                         "peda.behavior.settings); default: the main run, then every extra run")
     p.add_argument("--work-dir", default="data/behavior_train",
-                   help="checkpoints and the archive (resumable)")
+                   help="checkpoints and the archive (resumable; unpacked from WORK.tar.gz "
+                        "where it does not exist)")
     p.add_argument("--out", default="data/behavior", help="ensembles are written to OUT/ENV")
     p.add_argument("--build-only", action="store_true",
                    help="only rebuild the ensemble from the existing archive")
@@ -33,8 +34,17 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--root", default="data/behavior")
     r.add_argument("--envs", nargs="*", default=None)
     r.add_argument("--work-dir", default="data/behavior_train",
-                   help="training state for the training curves (skipped where absent)")
+                   help="training state for the training curves (unpacked from WORK.tar.gz "
+                        "where it does not exist; skipped where both are absent)")
     r.set_defaults(func=_report)
+
+    k = sub.add_parser("behavior-pack", help="pack the behaviour work directory into one archive",
+                       description="Write WORK.tar.gz from the work directory WORK, the one file "
+                                   "that ships the training state; train-behavior and "
+                                   "behavior-report unpack it where WORK does not exist.")
+    k.add_argument("--work-dir", default="data/behavior_train",
+                   help="the work directory to pack (default: %(default)s)")
+    k.set_defaults(func=_pack)
 
 
 def _weight(text: str) -> list[float]:
@@ -157,6 +167,13 @@ def _report(args) -> int:
 
     path = write_report(args.root, args.envs, args.work_dir)
     print(path)
+    return 0
+
+
+def _pack(args) -> int:
+    from peda.behavior.train import pack_work_dir
+
+    print(pack_work_dir(args.work_dir))
     return 0
 
 

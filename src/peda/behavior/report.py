@@ -46,13 +46,14 @@ def ensemble_summary(env_id: str, root) -> dict:
 def training_curve(env_id: str, work_dir) -> tuple[np.ndarray, np.ndarray] | None:
     """``(total env steps, hypervolume of the archive so far)`` after every archived snapshot.
 
-    Read from the training state (``{work_dir}/{env}/state.json``), then that of each extra
-    run (``{work_dir}/{env}@{run}/``, trained after it); None when the main run is absent.
-    The archive's G are the snapshot evaluations (same protocol as the shipped G).
+    Read from the training state (``{work_dir}/{env}/state.json``, unpacked from
+    ``{work_dir}.tar.gz`` where the directory does not exist), then that of each extra run
+    (``{work_dir}/{env}@{run}/``, trained after it); None when the main run is absent. The
+    archive's G are the snapshot evaluations (same protocol as the shipped G).
     """
-    from peda.behavior.train import extra_run_states
+    from peda.behavior.train import extra_run_states, unpack_work_dir
 
-    path = Path(work_dir) / env_id / "state.json"
+    path = unpack_work_dir(work_dir) / env_id / "state.json"
     if not path.is_file():
         return None
     runs = {None: read_json(path, "behaviour training state"),

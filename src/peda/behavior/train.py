@@ -146,6 +146,68 @@ def extra_run_states(env_id: str, work_root: str | Path, log=None) -> dict[str, 
     return out
 
 
+def work_archive(work_dir: str | Path) -> Path:
+    """The one-file form of a work directory, beside it: ``data/behavior_train`` ships as
+    ``data/behavior_train.tar.gz`` (the training state of the shipped ensembles)."""
+    work = Path(work_dir)
+    return work.with_name(work.name + ".tar.gz")
+
+
+def unpack_work_dir(work_dir: str | Path) -> Path:
+    """``work_dir``, first unpacked from its :func:`work_archive` where the directory does
+    not exist and the archive does: training then resumes from, and the report reads, the
+    shipped state. An existing directory is the state itself and is never overwritten."""
+    import shutil
+    import tarfile
+    import tempfile
+
+    work = Path(work_dir)
+    archive = work_archive(work)
+    if work.exists() or not archive.is_file():
+        return work
+    work.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{work.name}.", suffix=".tmp", dir=work.parent))
+    try:
+        try:
+            with tarfile.open(archive, "r:gz") as tar:
+                tar.extractall(tmp, filter="data")
+        except (tarfile.TarError, EOFError, OSError) as e:
+            raise ValueError(f"{archive}: not a readable behaviour work archive ({e})") from None
+        try:
+            tmp.rename(work)
+        except OSError:
+            if not work.is_dir():   # not another process that unpacked it first
+                raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return work
+
+
+def pack_work_dir(work_dir: str | Path) -> Path:
+    """Write :func:`work_archive` from ``work_dir`` (every file but temporaries), the same
+    bytes for the same files: sorted names, no times, owners or modes of this machine."""
+    import gzip
+    import io
+    import tarfile
+
+    from peda.provenance import write_bytes_atomic
+
+    work = Path(work_dir)
+    if not work.is_dir():
+        raise FileNotFoundError(f"behaviour work directory not found: {work}")
+    buf = io.BytesIO()
+    with gzip.GzipFile(filename="", mode="wb", fileobj=buf, mtime=0) as gz, \
+            tarfile.open(fileobj=gz, mode="w", format=tarfile.USTAR_FORMAT) as tar:
+        for path in sorted(p for p in work.rglob("*") if p.is_file()):
+            if path.name.endswith(".tmp"):
+                continue
+            info = tarfile.TarInfo(path.relative_to(work).as_posix())
+            info.size, info.mode = path.stat().st_size, 0o644
+            with open(path, "rb") as f:
+                tar.addfile(info, f)
+    return write_bytes_atomic(work_archive(work), buf.getvalue())
+
+
 class BehaviorTrainer:
     """Resumable training of one environment's ensemble (see module docstring)."""
 
@@ -153,7 +215,7 @@ class BehaviorTrainer:
                  log=print, run: str | None = None):
         self.cfg = cfg
         self.run = run
-        self.work_root = Path(work_dir)
+        self.work_root = unpack_work_dir(work_dir)
         self.work = self.work_root / run_dir_name(cfg.env_id, run)
         self.out = Path(out_dir) / cfg.env_id
         self.weights = cfg.weight_grid()
@@ -171,12 +233,7 @@ class BehaviorTrainer:
             extendable = {"steps_per_weight", "round_steps", "snapshot_every", "max_policies",
                           "torch_threads"}
             current = self._config_json()
-            # Keys added to the config after a run started take their default values.
-            defaults = {f.name: (list(f.default) if isinstance(f.default, tuple) else f.default)
-                        for f in dataclasses.fields(BehaviorConfig)
-                        if f.default is not dataclasses.MISSING}
-            old = {**{k: v for k, v in defaults.items() if k in current}, **state.get("config", {})}
-            old = {k: v for k, v in old.items() if k not in extendable}
+            old = {k: v for k, v in state["config"].items() if k not in extendable}
             new = {k: v for k, v in current.items() if k not in extendable}
             if old != new:
                 raise ValueError(f"{self.state_path} was written with another config; use a new "
@@ -471,14 +528,16 @@ def main_trainer(env_id: str, work_dir: str | Path, out_dir: str | Path, log=pri
     Used to build the ensemble after an extra run: the main run's stored config (whatever
     flags it was trained with) is the one that matches its state.
     """
-    path = Path(work_dir) / env_id / "state.json"
+    path = unpack_work_dir(work_dir) / env_id / "state.json"
     if not path.exists():
         cfg = BehaviorConfig.for_env(env_id, max_policies=max_policies)
         return BehaviorTrainer(cfg, work_dir, out_dir, log)
     stored = dict(read_json(path, "behaviour training state")["config"])
-    names = {f.name for f in dataclasses.fields(BehaviorConfig)}
-    stored = {k: v for k, v in stored.items() if k in names}
-    stored["hidden"] = tuple(stored.get("hidden", (64, 64)))
+    unknown = sorted(set(stored) - {f.name for f in dataclasses.fields(BehaviorConfig)})
+    if unknown:
+        raise ValueError(f"{path}: config key {unknown[0]!r} is not a behaviour setting of this "
+                         f"peda; use a new --work-dir or delete it to start over")
+    stored["hidden"] = tuple(stored["hidden"])
     if max_policies is not None:
         stored["max_policies"] = max_policies
     return BehaviorTrainer(BehaviorConfig(**stored), work_dir, out_dir, log)
