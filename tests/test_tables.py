@@ -6,6 +6,7 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -448,3 +449,16 @@ def test_return_following_table_lists_the_return_conditioned_methods(results, tm
     assert "**0.80 ± 0.06**" in hopper and "| Hopper (r) |" in hopper
     assert tb.return_following_table(_selection(results, methods=["bc_p"]), "expert",
                                      "uniform") is None
+
+
+def test_a_result_without_the_metric_is_refused_naming_it(results):
+    """A result file lacks a metric every current one records: refused in one line naming
+    the file and the metric, not worked out from its arrays."""
+    path = results / "modt_p" / f"{ENVS[0]}_{N_TRAJ}_expert_uniform" / f"seed{SEEDS[0]}.json"
+    rec = json.loads(path.read_text())
+    del rec["metrics"]["return_following_corr"]
+    path.write_text(json.dumps(rec))
+    assert path.with_suffix(".npz").is_file()
+    with pytest.raises(ValueError, match=rf"{re.escape(str(path))} has no metric "
+                                         r"'return_following_corr'"):
+        tb.return_following_table(_selection(results), "expert", "uniform")

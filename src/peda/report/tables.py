@@ -215,23 +215,9 @@ def _read_metric(path: Path, metric: str, env_id: str) -> float | None:
     rec, _ = load_result(path, arrays=False)
     if rec.get("env_id") != env_id:
         raise ValueError(f"{path} holds a result for {rec.get('env_id')}, expected {env_id}")
-    if metric not in rec["metrics"] and metric in FROM_ARRAYS:
-        # A result written before the metric existed: computed from its arrays.
-        _, arrays = load_result(path)
-        return float(FROM_ARRAYS[metric](arrays["prefs"], arrays["aggregated"], arrays["targets"]))
     if metric not in rec["metrics"]:
         raise ValueError(f"{path} has no metric {metric!r}")
     return float(rec["metrics"][metric])
-
-
-def _return_following_corr(prefs, aggregated, targets) -> float:
-    from peda.evaluate import return_following_corr
-
-    return return_following_corr(prefs, aggregated, targets)
-
-
-#: Metrics that results written before they existed lack, computed from the result's arrays.
-FROM_ARRAYS = {"return_following_corr": _return_following_corr}
 
 
 def lattice_note(sel: Selection, qualities, dists) -> str:
