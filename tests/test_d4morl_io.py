@@ -374,13 +374,16 @@ def test_both_writers_record_the_content_hash_version(tmp_path):
 def test_an_unknown_content_hash_version_is_refused_in_one_line(tmp_path, capsys):
     """A file whose hash was made by another definition (a newer peda's, or a corrupt
     entry) is named as such, by the loader and by a stage, before the hash is compared;
-    a file written before versions were recorded reads as version 1 (the same definition)."""
+    so is a file that records no version."""
     from peda.datasets import DatasetError, verify_file
     from tests.test_methods import synthetic_dataset
 
     path = save(synthetic_dataset(HOPPER, n_traj=4, T=6), tmp_path / "d.h5")
-    _set_meta(path, content_hash_version=None)  # as written before versions were recorded
-    assert load(path).meta["content_hash"] == verify_file(path)["content_hash"]
+    _set_meta(path, content_hash_version=None)
+    for reader in (load, verify_file):
+        with pytest.raises(DatasetError, match=r"d\.h5: no content_hash_version next to the "
+                                               r"content_hash; re-create the file"):
+            reader(path)
     for bad in (2, 0, "1"):
         _set_meta(path, content_hash_version=bad)
         expected = (f"{path}: content hash format version {bad!r} is not one this peda knows "

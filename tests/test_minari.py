@@ -125,7 +125,7 @@ def test_round_trip_gives_the_same_arrays_and_metadata(exported):
 def test_an_export_of_an_unknown_content_hash_version_is_refused_in_one_line(exported, version):
     """The export records the hash definition it was made with; ``to_dataset`` refuses
     another one before comparing hashes, naming the export's metadata file and the version;
-    an export that records none (made before it was recorded) reads as version 1."""
+    an export that records none is refused too."""
     from peda import minari_export
     from peda.datasets import CONTENT_HASH_VERSION
 
@@ -142,8 +142,8 @@ def test_an_export_of_an_unknown_content_hash_version_is_refused_in_one_line(exp
                             f"this peda, or read it with the peda that wrote it")
     del meta["content_hash_version"]
     meta_file.write_text(json.dumps(meta))
-    back = minari_export.to_dataset(minari_export.load(MINARI_ID, root))
-    assert content_hash(back) == ds.meta["content_hash"]
+    with pytest.raises(DatasetError, match=f"{meta_file}: no content_hash_version"):
+        minari_export.to_dataset(minari_export.load(MINARI_ID, root))
 
 
 def test_the_same_export_a_second_later_has_the_same_bytes(exported, tmp_path):

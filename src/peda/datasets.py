@@ -314,9 +314,10 @@ def check_content_hash(path, meta: dict, actual: str) -> None:
 def check_content_hash_version(path, meta: dict) -> None:
     """Refuse a ``content_hash`` made by a definition this peda does not know (the
     ``content_hash_version`` its writer recorded next to it), before comparing it."""
-    # Files written before the version was recorded used version 1's definition (the pinned
-    # digest in tests/test_d4morl_io.py has not changed since), so a missing one reads as 1.
-    version = meta.get("content_hash_version", 1)
+    version = meta.get("content_hash_version")
+    if version is None:
+        raise DatasetError(f"{path}: no content_hash_version next to the content_hash; "
+                           f"re-create the file with this peda")
     if version not in KNOWN_CONTENT_HASH_VERSIONS:
         known = ", ".join(map(str, KNOWN_CONTENT_HASH_VERSIONS))
         raise DatasetError(f"{path}: content hash format version {version!r} is not one this "
