@@ -35,7 +35,7 @@ from peda.behavior.settings import (ENV_OVERRIDES, EXTRA_RUNS, RUN_SEPARATOR,  #
                                     BehaviorConfig)
 from peda.envs import BatchedEnv, get_task
 from peda.metrics import pareto_mask
-from peda.provenance import provenance, read_json, write_json_atomic
+from peda.provenance import provenance, read_json, write_bytes_atomic, write_json_atomic
 
 def training_order(weights: np.ndarray, start=None) -> list[tuple[int, int | None]]:
     """``(weight index, warm-start parent index or None)``, growing out from ``start``.
@@ -189,8 +189,6 @@ def pack_work_dir(work_dir: str | Path) -> Path:
     import gzip
     import io
     import tarfile
-
-    from peda.provenance import write_bytes_atomic
 
     work = Path(work_dir)
     if not work.is_dir():
