@@ -49,7 +49,7 @@ def study(cwd: Path, config: Path, *args, check=True):
 def table(out: Path, name: str = "runs.jsonl") -> list[dict]:
     from peda.budget import read_table
 
-    return read_table(out / name, name)
+    return read_table(out, name)
 
 
 def run_names(out: Path) -> list[str]:
@@ -232,9 +232,7 @@ def test_a_run_with_a_new_identity_replaces_the_stored_one(tmp_path):
     """The table holds one record per (env, quality, method, arch, seed): a run redone with
     another identity takes the place of the stored one, the others stay as they were, and
     no temporary file is left beside the table."""
-    from peda.budget import RUN_KEY, read_table, store
-
-    path = tmp_path / "runs.jsonl"
+    from peda.budget import RUNS, read_table, store
 
     def rec(seed, ladder):
         return {"identity": {"env": ENV, "quality": "expert", "method": "bc_p", "arch": "cpu",
@@ -243,9 +241,9 @@ def test_a_run_with_a_new_identity_replaces_the_stored_one(tmp_path):
                           "return_following_corr": None}]}
 
     for seed in (0, 1, 2):
-        store(path, rec(seed, [3]), RUN_KEY, "run")
-    store(path, rec(1, [3, 6]), RUN_KEY, "run")
-    got = read_table(path, "run")
+        store(tmp_path, RUNS, rec(seed, [3]))
+    store(tmp_path, RUNS, rec(1, [3, 6]))
+    got = read_table(tmp_path, RUNS)
     assert [(r["identity"]["seed"], r["identity"]["ladder"]) for r in got] == \
         [(0, [3]), (1, [3, 6]), (2, [3])]
     assert np.isnan(got[0]["rows"][0]["share"]) and got[0]["rows"][0]["return_following_corr"] \

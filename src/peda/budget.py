@@ -35,10 +35,10 @@ STUDIES = "studies"
 #: A study's tables in its ``out``: one JSON object a line, each with its ``identity``.
 RUNS = "runs.jsonl"
 BEHAVIOR = "behavior.jsonl"
-#: The identity fields that name one record of each table: a new record with the same
-#: values replaces the stored one (made with another identity).
-RUN_KEY = ("env", "quality", "method", "arch", "seed")
-BEHAVIOR_KEY = ("env", "quality")
+#: Per table, what a record is and the identity fields that name one: a new record with the
+#: same values replaces the stored one (made with another identity).
+TABLES = {RUNS: ("budget study run", ("env", "quality", "method", "arch", "seed")),
+          BEHAVIOR: ("budget study behaviour result", ("env", "quality"))}
 CSV_COLUMNS = ("env", "quality", "method", "arch", "seed", "steps", "train_cpu_s", "hv",
                "hv_b", "share", "sparsity", "return_following_corr")
 
@@ -98,9 +98,11 @@ def run_identity(cfg: dict, env: str, quality: str, method: str, arch: str, seed
 
 
 # --- the tables ------------------------------------------------------------------------
-def read_table(path: Path, what: str) -> list[dict]:
-    """The records of a study table, in file order; none when the file does not exist."""
-    path = Path(path)
+def read_table(out: str | os.PathLike, table: str) -> list[dict]:
+    """The records of ``table`` (:data:`TABLES`) in ``out``, in file order; none when the
+    file does not exist."""
+    path = Path(out) / table
+    what = TABLES[table][0]
     if not path.is_file():
         return []
     records = []
@@ -116,20 +118,21 @@ def read_table(path: Path, what: str) -> list[dict]:
     return records
 
 
-def store(path: Path, rec: dict, key: tuple[str, ...], what: str) -> Path:
-    """Add ``rec`` to the table at ``path`` (in place of the record with the same ``key``
-    fields, if any), written to a temporary file and renamed over the table."""
+def store(out: str | os.PathLike, table: str, rec: dict) -> Path:
+    """Add ``rec`` to ``table`` in ``out`` (in place of the record its key fields name, if
+    any: :data:`TABLES`), written to a temporary file and renamed over the table."""
     from peda.provenance import json_default, write_text_atomic
 
+    key = TABLES[table][1]
     name = tuple(rec["identity"][k] for k in key)
-    records = read_table(path, what)
+    records = read_table(out, table)
     for i, r in enumerate(records):
         if tuple(r["identity"].get(k) for k in key) == name:
             records[i] = rec
             break
     else:
         records.append(rec)
-    return write_text_atomic(path, "".join(json.dumps(r, default=json_default) + "\n"
+    return write_text_atomic(Path(out) / table, "".join(json.dumps(r, default=json_default) + "\n"
                                            for r in records))
 
 
@@ -183,7 +186,7 @@ def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) ->
     res = evaluate_behavior(ens, quality, lattice_for(cfg, env), e["episodes"], e["seed"],
                             e["aggregate"], progress=progress)
     hv = float(res.metrics()["hypervolume"])
-    store(out / BEHAVIOR, {"identity": identity, "hv": hv}, BEHAVIOR_KEY, "behaviour result")
+    store(out, BEHAVIOR, {"identity": identity, "hv": hv})
     return hv
 
 
@@ -263,10 +266,9 @@ def _stored_roots(cfg: dict, out: Path) -> list[Path]:
 
 
 def stored_records(cfg: dict, out: Path, table: str) -> list[dict]:
-    """The records of ``table`` (:data:`RUNS` or :data:`BEHAVIOR`) in every root of
-    :func:`_stored_roots`, ``out``'s first."""
-    what = "budget study run" if table == RUNS else "budget study behaviour result"
-    return [rec for root in _stored_roots(cfg, out) for rec in read_table(root / table, what)]
+    """The records of ``table`` (:data:`TABLES`) in every root of :func:`_stored_roots`,
+    ``out``'s first."""
+    return [rec for root in _stored_roots(cfg, out) for rec in read_table(root, table)]
 
 
 def _find_stored(records: list[dict], identity: dict) -> dict | None:
@@ -501,7 +503,7 @@ def _cli_study(args) -> int:
         with ProcessPoolExecutor(args.jobs) if args.jobs > 1 else nullcontext() as pool:
             done = pool.map(_run_job, work) if pool is not None else map(_run_job, work)
             for i, (key, rec) in enumerate(zip(todo, done), 1):
-                path = store(out / RUNS, rec, RUN_KEY, "budget study run")
+                path = store(out, RUNS, rec)
                 print(f"[{i}/{len(todo)}] {' '.join(map(str, key))} -> {path} "
                       f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
                 report(cfg, out)   # the table so far, so a stopped study still has one
