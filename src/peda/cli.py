@@ -28,6 +28,7 @@ STAGE_MODULES = [
     "peda.budget",
     "peda.minari_export",
     "peda.ood",
+    "peda.reference.cli",
 ]
 
 
