@@ -439,11 +439,11 @@ def test_three_objective_environment(tmp_path):
 
 
 def docs_example_method() -> str:
-    """The worked example of docs/methods.md "Adding a method", as a user would save it."""
+    """The module of docs/tutorials/add-method.md, as a user would save it."""
     from pathlib import Path
 
-    text = (Path(__file__).resolve().parents[1] / "docs/methods.md").read_text()
-    section = text[text.index("### Worked example"):]
+    text = (Path(__file__).resolve().parents[1] / "docs/tutorials/add-method.md").read_text()
+    section = text[text.index("## 1. The module"):]
     return section.split("```python\n", 1)[1].split("```", 1)[0]
 
 
