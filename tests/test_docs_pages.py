@@ -1,0 +1,273 @@
+"""The documentation cannot drift from the code and the configs (docs/index.md).
+
+- The generated reference pages (docs/reference/) equal what ``peda docs-reference`` makes.
+- Every number a page states about a config is marked, ``<!--n FILE EXPR-->VALUE``, and
+  equals what the config (read by the package, job counts by ``Plan``) gives; ``<!--n code
+  MODULE.NAME-->VALUE`` marks a constant of the package; a run time is marked
+  ``<!--r-->TEXT<!--/r-->`` and must be what docs/results.md says. On the pages that
+  describe the configs (the README, the tutorials, the reference pages written by hand),
+  a count of episodes, trajectories, jobs, seeds or preferences without a marker fails;
+  the explanation pages recount measurements at the settings of their own studies.
+- No date and no commit hash outside docs/results.md (and a CHANGELOG.md).
+- The tutorials' short commands run as written: the Python snippet of "use the datasets in
+  your own code" (at a toy size), every ``peda check-config`` line, every ``snakemake -n``
+  line.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+PAGES = [REPO / "README.md", *sorted((REPO / "docs").rglob("*.md"))]
+#: The pages that may carry dates and commit hashes: the run history lives there.
+HISTORY = {REPO / "docs/results.md", REPO / "CHANGELOG.md"}
+TUTORIALS = sorted((REPO / "docs/tutorials").glob("*.md"))
+
+_NUMBER_MARK = re.compile(r"<!--n (\S+) (\S+)-->\s*([0-9][0-9,.]*)")
+_RESULT_MARK = re.compile(r"<!--r-->(.+?)<!--/r-->", re.S)
+_ANY_MARK = re.compile(r"<!--n \S+ \S+-->\s*[0-9][0-9,.]*|<!--r-->.+?<!--/r-->", re.S)
+#: A count of one of the config's quantities, written in prose.
+_COUNTED = re.compile(r"(?<![\w.\-/`])([0-9][0-9,]*)(?: [a-z()-]+){0,2}? "
+                      r"(episodes?|trajectories|jobs|seeds|lattice points|preferences)\b")
+_DATE = re.compile(r"\b20[0-9]{2}-[01][0-9]-[0-3][0-9]\b|\b(?:January|February|March|April|"
+                   r"May|June|July|August|September|October|November|December) 20[0-9]{2}\b")
+#: A commit hash: 7-40 lowercase hex characters with a letter and a digit, or 7-12 hex
+#: characters in backticks (a short hash may be all digits).
+_HASH = re.compile(r"(?<![\w./#-])(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}(?![\w-])"
+                   r"|(?<=`)[0-9a-f]{7,12}(?=`)")
+#: The pages that describe the configs, where every count of a config quantity is marked.
+CONFIG_PAGES = [REPO / "README.md", REPO / "docs/index.md", *TUTORIALS,
+                *(REPO / "docs" / n for n in ("workflow.md", "evaluation.md", "datasets.md",
+                                              "architecture.md"))]
+_FENCE = re.compile(r"```(\w*)\n(.*?)```", re.S)
+
+
+def _rel(p: Path) -> str:
+    return p.relative_to(REPO).as_posix()
+
+
+# --- (1) the generated reference pages ---------------------------------------------------
+
+def test_reference_pages_equal_freshly_generated_ones():
+    from peda.reference.cli import generate
+
+    stale = [name for name, text in generate().items()
+             if (REPO / "docs/reference" / name).read_text() != text]
+    assert not stale, (f"docs/reference/{', '.join(stale)} out of date: run "
+                       f"`peda docs-reference`")
+
+
+def test_the_config_reference_names_every_schema_key():
+    from peda.reference.cli import generate
+    from peda.workflow.config import load_schema
+
+    page = generate()["config.md"]
+    for key in load_schema()["properties"]:
+        assert f"| `{key}` |" in page
+
+
+def test_docs_reference_check_flags_a_stale_page(tmp_path, capsys):
+    from peda.cli import main
+
+    assert main(["docs-reference", "--out", str(tmp_path)]) == 0
+    assert main(["docs-reference", "--out", str(tmp_path), "--check"]) == 0
+    (tmp_path / "cli.md").write_text("old\n")
+    assert main(["docs-reference", "--out", str(tmp_path), "--check"]) == 1
+    assert "cli.md out of date" in capsys.readouterr().err
+
+
+# --- (2) config-derived numbers ----------------------------------------------------------
+
+@functools.lru_cache(maxsize=None)
+def _config(name: str) -> dict:
+    from peda.workflow.config import read_config_file, validate_config
+
+    return validate_config(read_config_file(REPO / "config" / name))
+
+
+@functools.lru_cache(maxsize=None)
+def _plan(name: str):
+    from peda.workflow.plan import Plan
+
+    return Plan.from_file(REPO / "config" / name, root=REPO)
+
+
+def _value(config: str, expr: str):
+    """What ``expr`` is in ``config``: a dotted key, ``len:KEY``, ``points:ENV`` (its
+    lattice size), ``jobs`` (all jobs of the default target), ``jobs:tables`` (those
+    ``results/tables`` needs), ``jobs:ablations`` / ``jobs:ood`` (what those targets add) or
+    ``jobs:STAGE``."""
+    if config == "code":
+        import importlib
+
+        module, _, name = expr.rpartition(".")
+        return getattr(importlib.import_module(module), name)
+    if "/" in config:           # another YAML file of the repository, e.g. a profile
+        return _dig(yaml.safe_load((REPO / config).read_text()), expr)
+    cfg = _config(config)
+    kind, _, arg = expr.partition(":")
+    if kind == "len":
+        return len(_dig(cfg, arg))
+    if kind == "points":
+        from peda.envs import get_task
+        from peda.evaluate import config_divisions
+        from peda.preferences import simplex_grid
+
+        return len(simplex_grid(get_task(arg).n_obj, config_divisions(cfg["eval"], arg)))
+    if kind == "jobs":
+        plan = _plan(config)
+        counts = plan.summary()
+        if not arg:
+            return sum(counts.values())
+        if arg == "tables":
+            return sum(v for k, v in counts.items() if k not in ("variant", "dataset_stats", "plots"))
+        if arg == "ablations":
+            return sum(plan.ablation_summary().values())
+        if arg == "ood":
+            return sum(plan.ood_summary().values())
+        return counts[arg]
+    return _dig(cfg, expr)
+
+
+def _dig(cfg: dict, dotted: str):
+    for part in dotted.split("."):
+        cfg = cfg[part]
+    return cfg
+
+
+def _marks():
+    for page in PAGES:
+        for m in _NUMBER_MARK.finditer(page.read_text()):
+            yield pytest.param(page, *m.groups(), id=f"{_rel(page)}:{m.group(1)}:{m.group(2)}")
+
+
+@pytest.mark.parametrize(("page", "config", "expr", "stated"), list(_marks()))
+def test_a_marked_number_is_the_configs(page, config, expr, stated):
+    actual = _value(config, expr)
+    assert float(stated.rstrip(".").replace(",", "")) == float(actual), \
+        f"{_rel(page)} states {stated} for {expr} of config/{config}, which gives {actual}"
+
+
+def test_the_pages_mark_numbers():
+    # The checks above have work to do: the tutorials and the README state config numbers.
+    marked = {p for p in PAGES if _NUMBER_MARK.search(p.read_text())}
+    assert REPO / "README.md" in marked and REPO / "docs/tutorials/first-run.md" in marked
+
+
+@pytest.mark.parametrize("page", PAGES, ids=_rel)
+def test_a_marked_run_time_is_the_results_pages(page):
+    results = " ".join((REPO / "docs/results.md").read_text().split())
+    for text in _RESULT_MARK.findall(page.read_text()):
+        assert " ".join(text.split()) in results, \
+            f"{_rel(page)} states {text!r}, which docs/results.md does not"
+
+
+def _prose(text: str) -> str:
+    """The text outside code blocks, inline code and the marked numbers."""
+    return re.sub(r"`[^`\n]*`", " ", _FENCE.sub(" ", _ANY_MARK.sub(" MARKED ", text)))
+
+
+@pytest.mark.parametrize("page", [p for p in CONFIG_PAGES if p.is_file()], ids=_rel)
+def test_no_unmarked_count_of_a_config_quantity(page):
+    stray = [m.group(0) for m in _COUNTED.finditer(" ".join(_prose(page.read_text()).split()))]
+    assert not stray, (f"{_rel(page)} states config numbers without a marker "
+                       f"(<!--n FILE EXPR-->VALUE, tests/test_docs_pages.py): {stray}")
+
+
+def test_the_stray_number_check_catches_one():
+    text = "The default run has 255 jobs and <!--n config.yaml jobs-->255 jobs; `3 seeds`."
+    assert [m.group(0) for m in _COUNTED.finditer(_prose(text))] == ["255 jobs"]
+    assert [m.group(0) for m in _COUNTED.finditer("41 x 2 episodes")] == ["2 episodes"]
+
+
+def test_the_datasets_tutorial_uses_the_default_size():
+    text = (REPO / "docs/tutorials/datasets.md").read_text()
+    assert f"n_traj={_config('config.yaml')['datasets']['n_traj']})" in text
+
+
+# --- (3) no dates or hashes outside the results page -------------------------------------
+
+@pytest.mark.parametrize("page", [p for p in PAGES if p not in HISTORY], ids=_rel)
+def test_no_date_or_commit_hash_outside_the_results_page(page):
+    text = page.read_text()
+    found = _DATE.findall(text) + [h for h in _HASH.findall(text)]
+    assert not found, f"{_rel(page)} has dates or commit hashes (they go on docs/results.md): {found}"
+
+
+def test_the_history_check_catches_a_date_and_a_hash():
+    text = "Measured 2026-12-21 on a fresh clone of `6111235`, in December 2026; 1e-4, 0x5EED."
+    assert _DATE.findall(text) == ["2026-12-21", "December 2026"]
+    assert _HASH.findall(text) == ["6111235"]
+
+
+# --- (4) the tutorials' short commands run as written ------------------------------------
+
+def _blocks(page: Path, lang: str) -> list[str]:
+    return [body for kind, body in _FENCE.findall(page.read_text()) if kind == lang]
+
+
+def _commands(prefix: str) -> list[tuple[Path, str]]:
+    out = []
+    for page in TUTORIALS:
+        for body in _blocks(page, "bash"):
+            for line in body.splitlines():
+                line = line.split("#", 1)[0].strip()
+                if line.startswith(prefix):
+                    out.append((page, line))
+    return out
+
+
+def test_the_tutorials_have_commands_to_check():
+    assert _commands("peda check-config") and _commands("snakemake -n")
+
+
+@pytest.mark.parametrize(("page", "line"), _commands("peda check-config"),
+                         ids=lambda v: v if isinstance(v, str) else _rel(v))
+def test_a_tutorials_check_config_line_runs(page, line, monkeypatch, capsys):
+    from peda.cli import main
+
+    monkeypatch.chdir(REPO)
+    args = shlex.split(line)[1:]
+    if not (REPO / args[args.index("--config") + 1]).is_file():
+        pytest.skip("a config the tutorial asks you to write")
+    assert main(args) == 0, capsys.readouterr().err
+    assert ": valid;" in capsys.readouterr().out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("page", "line"), _commands("snakemake -n"),
+                         ids=lambda v: v if isinstance(v, str) else _rel(v))
+def test_a_tutorials_dry_run_runs(page, line):
+    # A dry run plans the DAG and writes only Snakemake's own (git-ignored) state.
+    args = shlex.split(line)[1:]
+    p = subprocess.run([sys.executable, "-m", "snakemake", *args, "--nolock"],
+                       cwd=REPO, capture_output=True, text=True, timeout=900)
+    assert p.returncode == 0, p.stderr[-2000:]
+
+
+def test_the_datasets_tutorial_runs_at_a_toy_size(tmp_path, monkeypatch, capsys):
+    # The snippet as written, with 2 trajectories collected into a scratch workflow
+    # directory whose config reads the shipped ensembles.
+    snippets = _blocks(REPO / "docs/tutorials/datasets.md", "python")
+    assert len(snippets) >= 2
+    cfg = yaml.safe_load((REPO / "config/config.yaml").read_text())
+    cfg["behavior"]["dir"] = str(REPO / "data/behavior")
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config/config.yaml").write_text(yaml.safe_dump(cfg))
+    n = _config("config.yaml")["datasets"]["n_traj"]
+    code = "\n".join(snippets).replace(
+        f"n_traj={n})", f"n_traj=2, workdir={str(tmp_path)!r})")
+    assert "n_traj=2" in code
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code, "docs/tutorials/datasets.md", "exec"), {})
+    out = capsys.readouterr().out
+    assert out.splitlines()[0].startswith("2 ")
