@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-DOCS = [REPO / "README.md", *sorted((REPO / "docs").glob("*.md"))]
+DOCS = [REPO / "README.md", *sorted((REPO / "docs").rglob("*.md"))]
 SOURCES = sorted((REPO / "src" / "peda").rglob("*.py"))
 
 #: Top-level folders whose files are in git (generated outputs such as results/ are not).
