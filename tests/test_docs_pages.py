@@ -104,8 +104,8 @@ def _plan(name: str):
 def _value(config: str, expr: str):
     """What ``expr`` is in ``config``: a dotted key, ``len:KEY``, ``points:ENV`` (its
     lattice size), ``jobs`` (all jobs of the default target), ``jobs:tables`` (those
-    ``results/tables`` needs), ``jobs:ablations`` / ``jobs:ood`` (what those targets add) or
-    ``jobs:STAGE``."""
+    ``results/tables`` needs), ``jobs:ablations`` / ``jobs:ood`` (what those targets add;
+    ``jobs:ablations:STAGE`` one stage's) or ``jobs:STAGE``."""
     if config == "code":
         import importlib
 
@@ -130,10 +130,10 @@ def _value(config: str, expr: str):
             return sum(counts.values())
         if arg == "tables":
             return sum(v for k, v in counts.items() if k not in ("variant", "dataset_stats", "plots"))
-        if arg == "ablations":
-            return sum(plan.ablation_summary().values())
-        if arg == "ood":
-            return sum(plan.ood_summary().values())
+        target, _, stage = arg.partition(":")
+        if target in ("ablations", "ood"):
+            extra = plan.ablation_summary() if target == "ablations" else plan.ood_summary()
+            return extra[stage] if stage else sum(extra.values())
         return counts[arg]
     return _dig(cfg, expr)
 
