@@ -271,3 +271,31 @@ def test_the_datasets_tutorial_runs_at_a_toy_size(tmp_path, monkeypatch, capsys)
     exec(compile(code, "docs/tutorials/datasets.md", "exec"), {})
     out = capsys.readouterr().out
     assert out.splitlines()[0].startswith("2 ")
+
+
+# --- (5) a section a page or a docstring names exists -----------------------------------
+
+_SECTION_REF = re.compile(r"([a-z_/-]+\.md)\)?,? \"([^\"]+)\"")
+
+
+def _headings(page: Path) -> list[str]:
+    return [h.strip() for h in re.findall(r"^#+ (.+)$", page.read_text(), re.M)]
+
+
+def _section_refs():
+    sources = [*PAGES, *sorted((REPO / "src/peda").rglob("*.py"))]
+    for src in sources:
+        for target, section in _SECTION_REF.findall(src.read_text()):
+            page = (REPO / target) if target.startswith("docs/") else (
+                (src.parent / target) if src.suffix == ".md" else REPO / "docs" / target)
+            if page.suffix == ".md" and page.is_file():
+                yield src, page, " ".join(section.split())
+
+
+def test_a_named_section_exists():
+    assert len(list(_section_refs())) > 20     # the check has work to do
+    missing = sorted({f"{_rel(src)} -> {_rel(page)} \"{section}\""
+                      for src, page, section in _section_refs()
+                      if not any(h.startswith(section) or h.startswith(f"`{section}`")
+                                 or section in h for h in _headings(page))})
+    assert not missing, "sections named but not found:\n" + "\n".join(missing)
