@@ -230,17 +230,22 @@ def test_the_tutorials_have_commands_to_check():
     assert _commands("peda check-config") and _commands("snakemake -n")
 
 
-@pytest.mark.parametrize(("page", "line"), _commands("peda check-config"),
+@pytest.mark.parametrize(("page", "line"), [c for c in _commands("peda check-config")
+                                            if c[0].name != "add-method.md"],
                          ids=lambda v: v if isinstance(v, str) else _rel(v))
 def test_a_tutorials_check_config_line_runs(page, line, monkeypatch, capsys):
     from peda.cli import main
 
     monkeypatch.chdir(REPO)
     args = shlex.split(line)[1:]
-    if not (REPO / args[args.index("--config") + 1]).is_file():
-        pytest.skip("a config the tutorial asks you to write")
+    assert (REPO / args[args.index("--config") + 1]).is_file(), \
+        "a config the tutorial asks you to write: test_the_add_method_tutorial_checks_out"
     assert main(args) == 0, capsys.readouterr().err
     assert ": valid;" in capsys.readouterr().out
+
+
+def _add_method_commands():
+    return [c for c in _commands("peda check-config") if c[0].name == "add-method.md"]
 
 
 @pytest.mark.slow
@@ -299,3 +304,40 @@ def test_a_named_section_exists():
                       if not any(h.startswith(section) or h.startswith(f"`{section}`")
                                  or section in h for h in _headings(page))})
     assert not missing, "sections named but not found:\n" + "\n".join(missing)
+
+
+def test_the_add_method_tutorial_checks_out(tmp_path, monkeypatch):
+    # Its module added to the package (as test_methods does), its overlay written next to a
+    # copy of the default config under the name its `peda check-config` line gives: the
+    # config is valid, the method's hyperparameters checked, and its jobs are in the plan.
+    # (check-config itself also wants the module's file under src/peda/methods.)
+    import peda.methods as pkg
+    from peda.methods import registry
+    from peda.workflow.plan import Plan
+
+    page = REPO / "docs/tutorials/add-method.md"
+    module = _blocks(page, "python")[0]
+    overlay = next(b for b in _blocks(page, "yaml") if b.startswith("# config/"))
+    [(_, line)] = _add_method_commands()
+    config = shlex.split(line)[shlex.split(line).index("--config") + 1]
+    assert overlay.startswith(f"# {config}\n")
+    (tmp_path / "methods").mkdir()
+    (tmp_path / "methods/linear_tutorial.py").write_text(module)
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config/config.yaml").write_text((REPO / "config/config.yaml").read_text())
+    (tmp_path / config).write_text(overlay)
+    monkeypatch.chdir(REPO)
+    pkg.__path__.append(str(tmp_path / "methods"))
+    try:
+        registry.discover(refresh=True)
+        plan = Plan.from_file(tmp_path / config, root=REPO)
+        mine = plan.train_jobs("linear_p")
+        args = plan.train_args("linear_p", mine[0][1])
+    finally:
+        pkg.__path__.remove(str(tmp_path / "methods"))
+        registry.METHODS.pop("linear_p", None)
+    base = _plan("config.yaml")
+    assert len(mine) == len(base.train_datasets())
+    assert len(plan.train_jobs()) == len(base.train_jobs()) + len(mine)
+    stated = yaml.safe_load(overlay)["method_params"]["linear_p"]
+    assert {k: args["overrides"][k] for k in stated} == stated   # the overlay's values
