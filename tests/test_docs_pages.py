@@ -11,7 +11,8 @@
 - No date and no commit hash outside docs/results.md (and a CHANGELOG.md).
 - The tutorials' short commands run as written: the Python snippet of "use the datasets in
   your own code" (at a toy size), every ``peda check-config`` line, every ``snakemake -n``
-  line.
+  line, and the module and overlay of "add a method".
+- A section a page or a docstring names (``page.md "Section"``) exists.
 """
 
 from __future__ import annotations
@@ -37,7 +38,7 @@ _RESULT_MARK = re.compile(r"<!--r-->(.+?)<!--/r-->", re.S)
 _ANY_MARK = re.compile(r"<!--n \S+ \S+-->\s*[0-9][0-9,.]*|<!--r-->.+?<!--/r-->", re.S)
 #: A count of one of the config's quantities, written in prose.
 _COUNTED = re.compile(r"(?<![\w.\-/`])([0-9][0-9,]*)(?: [a-z()-]+){0,2}? "
-                      r"(episodes?|trajectories|jobs|seeds|lattice points|preferences)\b")
+                      r"(episodes?|trajector(?:y|ies)|jobs?|seeds?|points?|preferences?)\b")
 _DATE = re.compile(r"\b20[0-9]{2}-[01][0-9]-[0-3][0-9]\b|\b(?:January|February|March|April|"
                    r"May|June|July|August|September|October|November|December) 20[0-9]{2}\b")
 #: A commit hash: 7-40 lowercase hex characters with a letter and a digit, or 7-12 hex
@@ -187,6 +188,7 @@ def test_the_stray_number_check_catches_one():
     text = "The default run has 255 jobs and <!--n config.yaml jobs-->255 jobs; `3 seeds`."
     assert [m.group(0) for m in _COUNTED.finditer(_prose(text))] == ["255 jobs"]
     assert [m.group(0) for m in _COUNTED.finditer("41 x 2 episodes")] == ["2 episodes"]
+    assert [m.group(0) for m in _COUNTED.finditer("toy size: 1 seed")] == ["1 seed"]
 
 
 def test_the_datasets_tutorial_uses_the_default_size():
