@@ -13,6 +13,7 @@
   your own code" (at a toy size), every ``peda check-config`` line, every ``snakemake -n``
   line, and the module and overlay of "add a method".
 - A section a page or a docstring names (``page.md "Section"``) exists.
+- A step count docs/decisions.md states is a budget of a shipped config or a study's rung.
 """
 
 from __future__ import annotations
@@ -343,3 +344,35 @@ def test_the_add_method_tutorial_checks_out(tmp_path, monkeypatch):
     assert len(plan.train_jobs()) == len(base.train_jobs()) + len(mine)
     stated = yaml.safe_load(overlay)["method_params"]["linear_p"]
     assert {k: args["overrides"][k] for k in stated} == stated   # the overlay's values
+
+
+# --- (6) the budgets decisions.md states -------------------------------------------------
+
+def _ints(node):
+    if isinstance(node, bool):
+        return
+    if isinstance(node, int):
+        yield node
+    elif isinstance(node, dict):
+        for v in node.values():
+            yield from _ints(v)
+    elif isinstance(node, list):
+        for v in node:
+            yield from _ints(v)
+
+
+def test_every_step_count_on_the_decisions_page_is_a_budget_or_a_rung():
+    # A number of steps the page states is a budget of a shipped config or a rung of a
+    # study's ladder, so the page cannot keep a budget the configs no longer have.
+    known = set()
+    for name in ("config.yaml", "prmorl.yaml"):
+        cfg = _config(name)
+        known |= set(_ints(cfg.get("method_params", {})))
+        known |= set(_ints(cfg.get("method_env_params", {})))
+    for study in (REPO / "studies").glob("*/study.yaml"):
+        known |= set(yaml.safe_load(study.read_text()).get("ladder", []))
+    text = _prose((REPO / "docs/decisions.md").read_text())
+    stated = [int(n.replace(",", "")) for n in re.findall(
+        r"\b([0-9][0-9,]*) (?:[A-Za-z()]+ ){0,2}steps\b(?! of context)", text)]
+    assert stated, "the page states no step counts: the check has no work"
+    assert not set(stated) - known, f"not a budget or a rung: {sorted(set(stated) - known)}"
