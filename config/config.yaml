@@ -29,54 +29,80 @@ rtg:
 
 methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql]
 
-# Per method, `peda train --set key=value` over its profile (keys: its config dataclass);
-# the steps are pinned to be visible. A 1-dim RTG twin trains with its method's values.
+# A training job's hyperparameters come from three layers, each winning over the one before:
+# the method's config dataclass (the paper's values, Appendix E), its `method_params` entry
+# here, and its `method_env_params` entry for the dataset's environment, whose `expert:` /
+# `amateur:` entry wins on that quality's data. A 1-dim RTG twin (modt_p_1d, ...) trains with
+# its vector-RTG method's entries. `peda check-config --show` prints every job's values and
+# the layer each comes from (docs/methods.md "Budgets" gives the studies behind them).
 method_params:
-  modt_p: {steps: 200}          # paper 20K-400K
-  modt: {steps: 200}
-  morvs_p: {steps: 1000}        # paper 200K
-  morvs: {steps: 1000}
-  bc_p: {steps: 1000}           # paper 200K
-  bc: {steps: 1000}
-  cql_p: {steps: 500}           # the first 250 clone the data actions
-  cql: {steps: 500}
-# Per environment, over method_params; an `expert:` / `amateur:` entry wins on that
-# quality's data (docs/methods.md "Budgets").
+  # A transformer step costs ~B*K*hidden^2: width 64 (n_inner 4x the width, as at 512),
+  # K = 10, a few hundred steps with a proportionally short warm-up and a larger lr, no
+  # dropout (short runs underfit, and dropout costs ~20 % of a step). Paper 20K-400K steps.
+  modt_p: {steps: 200, hidden: 64, n_inner: 256, context: 10, eval_context: 10, dropout: 0.0,
+           lr: 0.001, warmup_steps: 20}
+  modt: {steps: 200, hidden: 64, n_inner: 256, context: 10, eval_context: 10, dropout: 0.0,
+         lr: 0.001, warmup_steps: 20}
+  # Few steps need a larger lr; short runs underfit, so no dropout. Paper 200K steps.
+  morvs_p: {steps: 1000, hidden: 256, dropout: 0.0, lr: 0.001}
+  morvs: {steps: 1000, hidden: 256, dropout: 0.0, lr: 0.001}
+  bc_p: {steps: 1000, hidden: 256, dropout: 0.0, lr: 0.001, warmup_steps: 20}
+  bc: {steps: 1000, hidden: 256, dropout: 0.0, lr: 0.001, warmup_steps: 20}
+  # Q-learning cannot converge in a few hundred steps: the first half clone the data actions,
+  # and at lr 1e-3 the last iterate is noisy, so the artifact keeps a weight average (ema).
+  cql_p: {steps: 500, batch_size: 64, hidden: 128, lr: 0.001, critic_lr: 0.001,
+          alpha_lr: 0.0003, n_action_samples: 4, bc_steps: 250, ema: 0.999}
+  cql: {steps: 500, batch_size: 64, hidden: 128, lr: 0.001, critic_lr: 0.001,
+        alpha_lr: 0.0003, n_action_samples: 4, bc_steps: 250, ema: 0.999}
 method_env_params:
-  morvs_p: &morvs_budget
+  morvs_p:
     MO-Hopper-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
     MO-Hopper-v3: {steps: 10000, ema: 0.999}
     MO-Walker2d-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
-  morvs: *morvs_budget
-  bc_p: &bc_budget
+  morvs:
+    MO-Hopper-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
+    MO-Hopper-v3: {steps: 10000, ema: 0.999}
+    MO-Walker2d-v2: {steps: 30000, ema: 0.999, amateur: {steps: 10000}}
+  bc_p:
     MO-Hopper-v2: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
     MO-Hopper-v3: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
     MO-Walker2d-v2: {steps: 10000, ema: 0.999}
-  bc: *bc_budget
-  modt: &modt_budget
+  bc:
+    MO-Hopper-v2: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
+    MO-Hopper-v3: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
+    MO-Walker2d-v2: {steps: 10000, ema: 0.999}
+  # On the falling walkers: GPT-2's initialisation, the RTG / horizon and a weight average
+  # (the MODT recipe study); on the expert data the MODT(P) step study's budgets, and the
+  # paper's dropout on the expert Hopper-3obj data (the MODT dropout study).
+  modt_p:
     MO-Ant-v2: {steps: 1000}
     MO-HalfCheetah-v2: {steps: 500}
-    # GPT-2's initialisation, the RTG / horizon and a weight average (the MODT recipe
-    # study), 2,000 steps on the expert data (its 95 % rule)
-    MO-Hopper-v2: &modt_fall {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500,
-                              ema: 0.999, expert: {steps: 2000}}
-    MO-Hopper-v3: *modt_fall
-    MO-Walker2d-v2: *modt_fall
-  modt_p:                       # MODT's, with the MODT(P) step study's expert budgets
-    <<: *modt_budget
-    MO-Hopper-v2: {<<: *modt_fall, expert: {steps: 3500}}
-    # the paper's dropout on the expert Hopper-3obj data (the MODT dropout study)
-    MO-Hopper-v3: {<<: *modt_fall, expert: {steps: 3500, dropout: 0.1}}
-  cql_p:                        # the CQL budget studies (expert and amateur); on the amateur
-    # HalfCheetah, Hopper and Walker2d data without the backup's entropy term (cql_amateur_recipe)
-    MO-Ant-v2: &cql_ant {steps: 3000}
-    MO-HalfCheetah-v2: {expert: &cql_hc_expert {steps: 3000},
-                        amateur: &cql_amateur {steps: 3000, backup_entropy: false}}
-    MO-Hopper-v2: {amateur: *cql_amateur}
-    MO-Walker2d-v2: {amateur: *cql_amateur}
-  cql:                          # the same studies' choices for CQL
-    MO-Ant-v2: *cql_ant
-    MO-HalfCheetah-v2: {expert: *cql_hc_expert, amateur: {steps: 1500}}
+    MO-Hopper-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                   expert: {steps: 3500}}
+    MO-Hopper-v3: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                   expert: {steps: 3500, dropout: 0.1}}
+    MO-Walker2d-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                     expert: {steps: 2000}}
+  # MODT(P)'s recipe, 2,000 steps on the expert data (the MODT recipe study's 95 % rule).
+  modt:
+    MO-Ant-v2: {steps: 1000}
+    MO-HalfCheetah-v2: {steps: 500}
+    MO-Hopper-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                   expert: {steps: 2000}}
+    MO-Hopper-v3: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                   expert: {steps: 2000}}
+    MO-Walker2d-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                     expert: {steps: 2000}}
+  # The CQL budget studies (expert and amateur); on the amateur HalfCheetah, Hopper and
+  # Walker2d data without the backup's entropy term (the CQL amateur recipe study).
+  cql_p:
+    MO-Ant-v2: {steps: 3000}
+    MO-HalfCheetah-v2: {expert: {steps: 3000}, amateur: {steps: 3000, backup_entropy: false}}
+    MO-Hopper-v2: {amateur: {steps: 3000, backup_entropy: false}}
+    MO-Walker2d-v2: {amateur: {steps: 3000, backup_entropy: false}}
+  cql:
+    MO-Ant-v2: {steps: 3000}
+    MO-HalfCheetah-v2: {expert: {steps: 3000}, amateur: {steps: 1500}}
     MO-Swimmer-v2: {expert: {steps: 3000}}
 
 # The paper's ablation tables: `snakemake --cores 2 ablations` -> results/ablations/{name}/
@@ -104,7 +130,6 @@ ood:
 seeds: [0, 1, 2]
 
 train:
-  profile: default              # `default` (CPU) or `paper`
   device: cpu                   # cpu or cuda
   resume: false                 # continue from a run's checkpoint
   gpu: false                    # request a GPU for the methods that want one (cluster)

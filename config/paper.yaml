@@ -1,6 +1,6 @@
 # The paper's scale (for a GPU machine or a cluster: profiles/slurm):
 # 6 envs x {expert, amateur} x {High-H, Med-H, Low-H} = 36 datasets of 50,000 trajectories,
-# the eight methods with Appendix E's training steps (`--profile paper`), 3 seeds, the
+# the eight methods with Appendix E's sizes and training steps, 3 seeds, the
 # full evaluation lattice (501 points for 2 objectives, 325 for 3) with 5 episodes each.
 
 envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
@@ -28,10 +28,25 @@ rtg:
 
 methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql]
 
-# The `paper` profile is Appendix E: width 512, 3 layers, batch 64, the paper's steps per
-# environment (MODT 20K-400K, MORvS/BC 200K) and warm-ups.
+# The methods' config dataclass defaults are Appendix E's (width 512, 3 layers, batch 64,
+# MORvS / BC 200K steps, the warm-ups); only MODT's steps are per environment (Appendix E
+# "Training Steps"). A 1-dim RTG twin trains with its vector-RTG method's entries.
 method_params: {}
-method_env_params: {}
+method_env_params:
+  modt_p:
+    MO-Ant-v2: {steps: 20000}
+    MO-HalfCheetah-v2: {steps: 80000}
+    MO-Hopper-v2: {steps: 400000}
+    MO-Hopper-v3: {steps: 400000}
+    MO-Swimmer-v2: {steps: 260000}
+    MO-Walker2d-v2: {steps: 360000}
+  modt:
+    MO-Ant-v2: {steps: 20000}
+    MO-HalfCheetah-v2: {steps: 80000}
+    MO-Hopper-v2: {steps: 400000}
+    MO-Hopper-v3: {steps: 400000}
+    MO-Swimmer-v2: {steps: 260000}
+    MO-Walker2d-v2: {steps: 360000}
 
 # The paper's ablation tables (`snakemake ablations`, docs/workflow.md "Ablations"): the main
 # grid already has every dist, so only the 1-dim RTG twins train for them.
@@ -50,7 +65,6 @@ ablations:
 seeds: [0, 1, 2]
 
 train:
-  profile: paper
   device: auto
   resume: true                  # long jobs resume after a preemption or time limit
   gpu: true                     # the transformers (gpu=True in their rule files) ask for one

@@ -7,7 +7,12 @@ extends: config.yaml
 methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql,
           prmorl, prmorl_nofilter, prmorl_noadapt]
 
-method_params:                  # merged into config.yaml's, key by key
-  prmorl: &prmorl_budget {steps: 3000}   # the 95 % rule (studies/prmorl); paper 1M
-  prmorl_nofilter: *prmorl_budget
-  prmorl_noadapt: *prmorl_budget
+# Merged into config.yaml's, key by key. The steps are the PRMORL study's 95 % rule (paper
+# 1M); the rest is sized like CQL's.
+method_params:
+  prmorl: {steps: 3000, batch_size: 64, hidden: 128, lr: 0.001, critic_lr: 0.001,
+           adapt_rounds: 1}
+  prmorl_nofilter: {steps: 3000, batch_size: 64, hidden: 128, lr: 0.001, critic_lr: 0.001,
+                    adapt_rounds: 1}
+  prmorl_noadapt: {steps: 3000, batch_size: 64, hidden: 128, lr: 0.001, critic_lr: 0.001,
+                   adapt_rounds: 1}

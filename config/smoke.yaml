@@ -28,14 +28,13 @@ rtg:
 methods: [morvs_p, bc_p]
 
 method_params:
-  morvs_p: {steps: 20, log_every: 5}
-  bc_p: {steps: 20, log_every: 5, hidden: 64}
+  morvs_p: {steps: 20, hidden: 256, dropout: 0.0, lr: 0.001, log_every: 5}
+  bc_p: {steps: 20, hidden: 64, dropout: 0.0, lr: 0.001, warmup_steps: 20, log_every: 5}
 method_env_params: {}
 
 seeds: [0]
 
 train:
-  profile: default
   device: cpu
   resume: false
   gpu: false

@@ -27,6 +27,9 @@ from pathlib import Path
 import numpy as np
 
 SCHEMA = "workflow/schemas/budget.schema.yaml"
+#: The workflow config whose ``method_params`` give a study's runs their base values
+#: (the study key ``base_config``).
+DEFAULT_BASE_CONFIG = "config/config.yaml"
 #: Where the studies live, one folder each: ``study.yaml`` and its outputs (``out``).
 STUDIES = "studies"
 CSV_COLUMNS = ("env", "quality", "method", "arch", "seed", "steps", "train_cpu_s", "hv",
@@ -62,15 +65,40 @@ def load_study(path: str | os.PathLike) -> dict:
             get_task(env)
         except (KeyError, ValueError) as e:
             raise ConfigError(f"{path}: {e}") from None
+    from peda.workflow.config import read_config_file
+
+    cfg["ladder"] = sorted(set(int(k) for k in cfg["ladder"]))
+    base = Path(cfg.get("base_config", DEFAULT_BASE_CONFIG))
+    base = base if base.is_absolute() else repo_root() / base
+    try:
+        cfg["base_params"] = read_config_file(base).get("method_params", {})
+    except (OSError, ValueError) as e:
+        raise ConfigError(f"{path}: base_config: {e}") from None
     for m in cfg["methods"]:
-        spec = get_method(m)
-        for arch, sets in cfg["archs"].items():
+        get_method(m)
+        for arch in cfg["archs"]:
             try:
-                spec.make_config(cfg["envs"][0], "default", {**sets, "steps": max(cfg["ladder"])})
+                run_config(cfg, m, arch)
             except ValueError as e:
                 raise ConfigError(f"{path}: archs.{arch} for {m}: {e}") from None
-    cfg["ladder"] = sorted(set(int(k) for k in cfg["ladder"]))
     return cfg
+
+
+def run_overrides(cfg: dict, method: str, arch: str) -> dict:
+    """What a study's run of ``method`` with ``arch`` sets over the method's config
+    dataclass: the base config's ``method_params`` entry of the method (as a workflow job
+    without per-environment entries), ``archs.ARCH`` on top, trained to the top of the
+    ladder."""
+    top = max(cfg["ladder"])
+    return {**cfg["base_params"].get(method, {}), **cfg["archs"][arch], "steps": top,
+            "checkpoint_every": top}
+
+
+def run_config(cfg: dict, method: str, arch: str):
+    """The checked config a study's run trains with (:func:`run_overrides`)."""
+    from peda.methods import get_method
+
+    return get_method(method).make_config(run_overrides(cfg, method, arch))
 
 
 def runs(cfg: dict) -> list[tuple]:
@@ -202,10 +230,8 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
 
     with tempfile.TemporaryDirectory(prefix="peda-budget-") as tmp:
         trainer = Trainer(method, data, reg, seed, tmp,
-                          overrides={**cfg["archs"][arch], "steps": max(rungs),
-                                     "checkpoint_every": max(rungs)},
-                          profile="default", device="cpu", threads=1, progress=progress,
-                          resume=False)
+                          overrides=run_overrides(cfg, method, arch), device="cpu",
+                          threads=1, progress=progress, resume=False)
         trainer.run(on_step=on_step)
     write_json_atomic(path, {"identity": identity, "hv_b": hv_b,
                              "rows": rows,
@@ -305,7 +331,7 @@ def _table(cfg: dict, summary: list[dict]) -> str:
         + f", {e['episodes']} episodes per point "
         f"({e['aggregate']}). *budget* is the smallest rung whose mean is within "
         f"{cfg['plateau_fraction']:.0%} of the best rung's. Architectures: "
-        + "; ".join(f"`{a}` = {v or 'the default profile'}" for a, v in cfg["archs"].items())
+        + "; ".join(f"`{a}` = {v or 'the base values'}" for a, v in cfg["archs"].items())
         + ". Regenerate: `peda budget-study --config CONFIG`.",
         "",
         "| " + " | ".join(head) + " |",

@@ -59,7 +59,7 @@ class Trainer:
     """
 
     def __init__(self, method: str, dataset, rtg=None, seed: int = 0, out_dir=None,
-                 overrides=None, profile: str = "default", device: str = "auto",
+                 overrides=None, device: str = "auto",
                  threads: int | None = None, progress: bool = True, resume: bool = True):
         import torch
 
@@ -103,8 +103,7 @@ class Trainer:
             if rtg.n_obj != ds.n_obj:
                 raise ValueError(f"RTG regressor has {rtg.n_obj} objectives, dataset {ds.n_obj}")
         self.rtg = rtg
-        self.cfg = self.spec.make_config(ds.env_id, profile, overrides)
-        self.profile = profile
+        self.cfg = self.spec.make_config(overrides)
         low, high = env_action_bounds(ds.env_id)
         # The method's normalisation choices (BaseConfig.state_norm, reward_norm; docs/methods.md
         # "Normalisation"), recorded in the artifact with the statistics they gave.
@@ -209,7 +208,7 @@ class Trainer:
         return {
             "method": self.spec.name, "display": self.spec.display, "env_id": ds.env_id,
             "dims": {"obs_dim": ds.obs_dim, "act_dim": ds.act_dim, "n_obj": ds.n_obj},
-            "config": self.cfg.to_dict(), "profile": self.profile,
+            "config": self.cfg.to_dict(),
             "normalisation": self.norm.to_json(),
             "rtg": self.rtg.to_json() if self.rtg is not None else None,
             "data": {"name": ds.meta.get("name") or (self.dataset_path.stem if self.dataset_path
@@ -462,9 +461,8 @@ def add_cli(sub) -> None:
     p.add_argument("--out", required=True,
                    help="output directory (with --seeds: a pattern such as DIR/seed{seed})")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a config field (repeatable), e.g. --set steps=500")
-    p.add_argument("--profile", choices=("default", "paper"), default="default",
-                   help="default: CPU-sized budgets; paper: Appendix E sizes and steps")
+                   help="a config field over the method's dataclass default, the paper's "
+                        "value (repeatable), e.g. --set steps=500")
     p.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     p.add_argument("--no-progress", action="store_true")
@@ -475,7 +473,7 @@ def add_cli(sub) -> None:
 def _cli_train(args) -> int:
     seeds = args.seeds if args.seeds is not None else [args.seed]
     dirs = train_seeds(args.method, args.dataset, args.rtg, seeds, args.out,
-                       overrides=args.overrides, profile=args.profile, device=args.device,
+                       overrides=args.overrides, device=args.device,
                        threads=args.threads, progress=not args.no_progress,
                        resume=not args.no_resume)
     print(f"{', '.join(map(str, dirs))}: {args.method} trained, seed"

@@ -1,15 +1,16 @@
-# PRMORL's CPU budget: its default (CPU) profile on the expert data of the six
-# environments, two seeds (docs/methods.md "PRMORL").
+# PRMORL's CPU budget: its CPU sizes (config/prmorl.yaml's method_params) on the expert data
+# of the six environments, two seeds (docs/methods.md "PRMORL").
 #   peda budget-study prmorl --jobs 1
 # Schema: workflow/schemas/budget.schema.yaml.
 out: studies/prmorl
+base_config: config/prmorl.yaml
 reuse: [studies/cql_recipe_2, studies/modt, studies/modt_fall, studies/modt_recipe_fall,
         studies/mlp_fall, studies/arch, studies/walker_ema]
 envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
 qualities: [expert]
 methods: [prmorl]
 archs:
-  cpu: {}                                        # the method's default (CPU) profile
+  cpu: {}                                        # the base config's values
 ladder: [500, 1500, 3000]
 seeds: [0, 1]
 plateau_fraction: 0.95

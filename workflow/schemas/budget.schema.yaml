@@ -7,6 +7,9 @@ additionalProperties: false
 required: [out, envs, qualities, methods, archs, ladder, seeds, plateau_fraction, data, eval]
 properties:
   out: {type: string, description: "output directory (runs/, budget.csv/md/png)"}
+  base_config:
+    type: string
+    description: "the workflow config (a path from the repository root) whose method_params give each method's base values, under archs; default config/config.yaml"
   reuse:
     type: array
     uniqueItems: true
@@ -22,7 +25,7 @@ properties:
   archs:
     type: object
     minProperties: 1
-    description: "name -> method config overrides (--set values) on the default profile"
+    description: "name -> method config overrides (--set values) over the base config's method_params entry of the method"
     additionalProperties: {type: object}
   ladder:
     type: array

@@ -175,9 +175,10 @@ properties:
 
   method_params:
     description: >-
-      `peda train --set key=value` per method, {method: {key: value}}, winning over the
-      method's profile (`train.profile`); a 1-dim RTG twin trains with its vector-RTG
-      method's values
+      the second of a training job's three hyperparameter layers: per method, {method:
+      {key: value}} (keys: its config dataclass's fields), winning over the dataclass
+      defaults (the paper's values); a 1-dim RTG twin trains with its vector-RTG method's
+      values (`peda check-config --show` prints every job's values and their layers)
     type: object
     propertyNames: {$ref: "#/$defs/method_name"}
     properties:
@@ -189,9 +190,9 @@ properties:
 
   method_env_params:
     description: >-
-      per-environment `--set` values, {method: {env: {key: value}}}, winning over
-      method_params; an `expert:` / `amateur:` map in an env's entry wins for the datasets
-      of that quality
+      the third layer: per method and environment, {method: {env: {key: value}}}, winning
+      over method_params; an `expert:` / `amateur:` map in an env's entry wins for the
+      datasets of that quality
     type: object
     propertyNames: {$ref: "#/$defs/method_name"}
     properties:
@@ -228,10 +229,6 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      profile:
-        description: the methods' budget profile (`peda train --profile`); paper = Appendix E steps
-        enum: [default, paper]
-        default: default
       device: {enum: [auto, cpu, cuda], default: cpu}
       resume:
         description: >-

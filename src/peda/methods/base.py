@@ -4,9 +4,10 @@ optimiser, and the :class:`Learner` / :class:`Policy` base classes.
 Shared hyperparameters are the paper's Appendix E table (docs/methods.md, "Architectures
 and settings"): batch 64, hidden 512, 3 layers, dropout 0.1, ReLU, AdamW lr 1e-4,
 weight decay 1e-3, MSE on actions (tanh output scaled to the action range). A family's
-config subclass adds its own fields; the ``paper`` profile is the class defaults plus the
-paper's step table, the ``default`` profile is sized for this project's 2-core CPU budget
-(docs/methods.md, "Budgets", gives the measurements behind it).
+config subclass adds its own fields. The dataclass defaults are the paper's values, the
+first of a job's three hyperparameter layers; a workflow config's ``method_params`` and
+``method_env_params`` entries are the other two (:func:`peda.workflow.config.hyperparameter_layers`;
+config/config.yaml holds the CPU sizes, config/paper.yaml the paper's steps per environment).
 """
 
 from __future__ import annotations
@@ -23,8 +24,6 @@ from torch import nn
 from peda.errors import ConfigKeyError
 from peda.methods.data import REWARD_NORMS, STATE_NORMS
 
-PROFILES = ("default", "paper")
-
 #: Config fields that only steer the trainer's bookkeeping; changing them does not
 #: change the weights, so a checkpoint made with other values may still be resumed.
 BOOKKEEPING_FIELDS = frozenset({"log_every", "checkpoint_every"})
@@ -32,7 +31,7 @@ BOOKKEEPING_FIELDS = frozenset({"log_every", "checkpoint_every"})
 
 @dataclass
 class BaseConfig:
-    """Fields every method has (Appendix E). ``steps`` is per profile and environment."""
+    """Fields every method has (Appendix E)."""
 
     steps: int = 200_000
     batch_size: int = 64
@@ -64,33 +63,13 @@ class BaseConfig:
     #: Checkpoint every this many steps; 0 = five times per run.
     checkpoint_every: int = 0
 
-    #: Paper training steps per environment (Appendix E "Training Steps").
-    PAPER_STEPS: ClassVar[dict] = {}
-    #: Overrides of the ``default`` (CPU) profile.
-    CPU: ClassVar[dict] = {}
-    #: Values of fields added after artifacts were first written, for reading an artifact
-    #: whose config lacks them (what it was trained with); absent here: the field default.
-    BEFORE_FIELD_EXISTED: ClassVar[dict] = {}
-
-    @classmethod
-    def for_profile(cls, profile: str, env_id: str) -> "BaseConfig":
-        if profile not in PROFILES:
-            raise ValueError(f"unknown profile {profile!r}; expected one of {PROFILES}")
-        cfg = cls()
-        if profile == "paper":
-            if env_id in cls.PAPER_STEPS:
-                cfg.steps = int(cls.PAPER_STEPS[env_id])
-        else:
-            cfg = dataclasses.replace(cfg, **cls.CPU)
-        return cfg
-
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
 
     @classmethod
     def from_dict(cls, d: dict) -> "BaseConfig":
         names = {f.name for f in fields(cls)}
-        return cls(**{**cls.BEFORE_FIELD_EXISTED, **{k: v for k, v in d.items() if k in names}})
+        return cls(**{k: v for k, v in d.items() if k in names})
 
     def weights_dict(self) -> dict:
         """The fields that determine the weights (what a resumed run must match)."""

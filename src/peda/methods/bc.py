@@ -9,7 +9,6 @@ only. Neither conditions on returns, so the targets given to ``reset`` are ignor
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar
 
 import torch
 from torch import nn
@@ -25,12 +24,6 @@ class BCConfig(BaseConfig):
     warmup_steps: int = 4000
     #: Context length K: states stacked as input.
     context: int = 20
-
-    PAPER_STEPS: ClassVar[dict] = {}  # 200K for every environment (the class default)
-    # CPU profile (docs/methods.md "Budgets"): few steps need a larger lr; short runs
-    # underfit, so no dropout (it costs ~20 % of a step).
-    CPU: ClassVar[dict] = {"steps": 1000, "hidden": 256, "dropout": 0.0, "lr": 1e-3,
-                           "warmup_steps": 20}
 
     def check(self) -> None:
         super().check()

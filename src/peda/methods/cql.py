@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import ClassVar
 
 import torch
 from torch import nn
@@ -55,15 +54,6 @@ class CQLConfig(BaseConfig):
     #: with ``alpha`` near 1 and a weighted reward <= 1 per step the term can outweigh
     #: the reward.
     backup_entropy: bool = True
-
-    PAPER_STEPS: ClassVar[dict] = {}  # 200K, as the paper's MLP baselines (not given for CQL)
-    # CPU profile (docs/methods.md "Budgets"): Q-learning cannot converge in a few hundred
-    # steps, so half of them warm-start the actor by behaviour cloning, and at lr 1e-3 the
-    # last iterate is noisy, so the artifact stores a weight average of the actor (the CQL
-    # recipe study: HalfCheetah 44 -> 87 %, Hopper 0 -> 24 %, Ant 32 -> 62 % of B at 500 steps).
-    CPU: ClassVar[dict] = {"steps": 500, "batch_size": 64, "hidden": 128, "lr": 1e-3,
-                           "critic_lr": 1e-3, "alpha_lr": 3e-4, "n_action_samples": 4,
-                           "bc_steps": 250, "ema": 0.999}
 
     def check(self) -> None:
         super().check()

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import ClassVar
 
 import torch
 from torch import nn
@@ -64,17 +63,6 @@ class DTConfig(BaseConfig):
     #: where the authors' raw returns / 1000 are of order 1; the horizon, 500, brings it
     #: back to [0, 1] (docs/methods.md "Where we differ from the authors' code").
     rtg_scale: float = 1.0
-
-    PAPER_STEPS: ClassVar[dict] = {
-        "MO-Ant-v2": 20_000, "MO-HalfCheetah-v2": 80_000, "MO-Hopper-v2": 400_000,
-        "MO-Hopper-v3": 400_000, "MO-Swimmer-v2": 260_000, "MO-Walker2d-v2": 360_000}
-    # CPU profile (docs/methods.md "Budgets"): a step costs ~B*K*hidden^2, so width 64
-    # (n_inner 4x width as at 512), K = 10, a few hundred steps with a proportionally short
-    # warm-up, a larger lr, no dropout (short runs underfit; dropout is ~20 % of a step).
-    CPU: ClassVar[dict] = {"steps": 200, "hidden": 64, "n_inner": 256, "context": 10,
-                           "eval_context": 10, "dropout": 0.0, "lr": 1e-3, "warmup_steps": 20}
-    # Artifacts written before ``activation`` existed were trained with GELU.
-    BEFORE_FIELD_EXISTED: ClassVar[dict] = {"activation": "gelu"}
 
     def check(self) -> None:
         super().check()

@@ -39,7 +39,7 @@ Read top to bottom:
    centre of the initial distribution, ``(1 + reg_weight_min) / 2``.
 
 The class defaults are the settings of the authors' D4MORL TD3+BC runs (docs/methods.md
-"PRMORL" lists them with their source); the ``default`` profile is sized for a 2-core CPU.
+"PRMORL" lists them with their source); config/prmorl.yaml sizes them for a 2-core CPU.
 Returns are not an input, so the targets given to ``reset`` are ignored.
 """
 
@@ -47,7 +47,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 import torch
@@ -101,12 +100,6 @@ class PRMORLConfig(BaseConfig):
     #: Gradient steps on the weight's distribution after each round, and their Adam rate.
     adapt_updates: int = 20
     adapt_lr: float = 0.01
-
-    PAPER_STEPS: ClassVar[dict] = {}  # 1M on every environment (the class default)
-    # CPU profile: the steps are the budget study's choice (studies/prmorl, docs/methods.md
-    # "PRMORL"); the rest is sized like CQL's.
-    CPU: ClassVar[dict] = {"steps": 3000, "batch_size": 64, "hidden": 128, "lr": 1e-3,
-                           "critic_lr": 1e-3, "adapt_rounds": 1}
 
     def check(self) -> None:
         super().check()

@@ -4,7 +4,7 @@ Every module of the ``peda.methods`` package is imported once (``pkgutil``) and 
 its methods with :func:`register`, so a new method is one new module here plus its config
 line (docs/methods.md, "Adding a method"); nothing else is edited. What the workflow needs
 to know about a method comes from its registration: its display name (the tables), its
-config class and profiles, whether it wants a GPU, and its source files (the module and
+config class, whether it wants a GPU, and its source files (the module and
 the ``peda.methods`` modules it imports, :meth:`MethodSpec.source_modules`), whose edits
 rerun its jobs. The (P) and unconditioned twins are two registrations of one family
 differing only in ``fixed`` config values (docs/methods.md).
@@ -49,15 +49,16 @@ class MethodSpec:
     gpu: bool = False
     bf16_inference: bool = False
 
-    def make_config(self, env_id: str, profile: str = "default", overrides=None):
-        """The config for ``env_id`` under ``profile`` with the variant's fixed values and
-        the user's ``overrides`` (``--set key=value``) applied, checked."""
+    def make_config(self, overrides=None):
+        """The config a job trains with: the config class's defaults (the paper's values)
+        with the variant's fixed values, then ``overrides`` (a workflow config's layers,
+        :func:`peda.workflow.config.hyperparameter_layers`, or ``--set key=value``),
+        checked."""
         import dataclasses
 
         from peda.methods.base import apply_overrides
 
-        cfg = self.config_cls.for_profile(profile, env_id)
-        cfg = dataclasses.replace(cfg, **self.fixed)
+        cfg = dataclasses.replace(self.config_cls(), **self.fixed)
         cfg = apply_overrides(cfg, overrides, self.name, self.fixed)
         cfg.check()
         return cfg

@@ -16,7 +16,6 @@ with 1-dim RTG").
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar
 
 import torch
 from torch import nn
@@ -42,10 +41,6 @@ class RvSConfig(BaseConfig):
     avg_rtg_steps: str = AVG_RTG_STEPS[0]
     #: Feed the 1-dim RTG ``w . g`` instead of the vector ``w * g`` (the ablation).
     scalar_rtg: bool = False
-
-    PAPER_STEPS: ClassVar[dict] = {}  # 200K for every environment (the class default)
-    # CPU profile (docs/methods.md "Budgets"), as BC's.
-    CPU: ClassVar[dict] = {"steps": 1000, "hidden": 256, "dropout": 0.0, "lr": 1e-3}
 
     def check(self) -> None:
         super().check()

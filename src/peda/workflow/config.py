@@ -156,7 +156,7 @@ def _check_methods(cfg: dict) -> None:
         for env, quality in grid_of[m]:
             layers = hyperparameter_layers(cfg, m, env, quality)
             try:
-                spec.make_config(env, cfg["train"]["profile"], resolve_layers(layers))
+                spec.make_config(resolve_layers(layers))
             except ValueError as e:
                 key = e.key if isinstance(e, ConfigKeyError) else None
                 where = _culprit(layers, key) or layers[0][0]
@@ -183,18 +183,21 @@ def vector_rtg_base(method: str) -> str | None:
     return vector_rtg_method(method)
 
 
-#: The config keys of a method's hyperparameters, weakest first (after its profile).
+#: The config keys of a method's hyperparameters, weakest first (over its dataclass).
 HYPERPARAMETER_KEYS = ("method_params", "method_env_params")
+#: The layer a hyperparameter comes from when no config entry sets it: the method's config
+#: dataclass default (the paper's value).
+DATACLASS_LAYER = "dataclass"
 
 
 def hyperparameter_layers(cfg: dict, method: str, env: str,
                           quality: str | None = None) -> list[tuple[str, dict]]:
     """The config entries a training job's hyperparameters come from, weakest first, each
-    winning over the method's profile (its config class's ``train.profile``, which
-    ``make_config`` applies): ``method_params.M``, then ``method_env_params.M.ENV``, whose
-    ``expert:`` / ``amateur:`` entry (listed after the rest of it) wins for a dataset of
-    that quality (none when ``quality`` is None). ``M`` is the method, or for a 1-dim RTG
-    twin its vector-RTG method, so the ablation compares the two at the same budget."""
+    winning over the method's config dataclass defaults: ``method_params.M``, then
+    ``method_env_params.M.ENV``, whose ``expert:`` / ``amateur:`` entry (listed after the
+    rest of it, a part of the same layer) wins for a dataset of that quality (none when
+    ``quality`` is None). ``M`` is the method, or for a 1-dim RTG twin its vector-RTG
+    method, so the ablation compares the two at the same budget."""
     from peda.vocab import QUALITIES
 
     m = vector_rtg_base(method) or method
@@ -205,6 +208,25 @@ def hyperparameter_layers(cfg: dict, method: str, env: str,
     if quality is not None:
         layers.append((f"method_env_params.{m}.{env}.{quality}", entry.get(quality, {})))
     return layers
+
+
+def job_hyperparameters(cfg: dict, method: str, env: str, quality: str | None = None):
+    """What one training job trains with: ``(config, layer)``, the method's checked config
+    dataclass (:meth:`peda.methods.MethodSpec.make_config` of the resolved layers, as
+    ``peda train`` builds it) and, for each field not fixed by the method's registration,
+    the layer its value comes from (:data:`DATACLASS_LAYER` or a config entry of
+    :func:`hyperparameter_layers`); what ``peda check-config --show`` prints."""
+    from dataclasses import fields
+
+    from peda.methods import get_method
+
+    spec = get_method(method)
+    layers = hyperparameter_layers(cfg, method, env, quality)
+    conf = spec.make_config(resolve_layers(layers))
+    layer = {f.name: DATACLASS_LAYER for f in fields(conf) if f.name not in spec.fixed}
+    for where, entry in layers:
+        layer.update({k: where for k in entry if k in layer})
+    return conf, layer
 
 
 def resolve_layers(layers) -> dict:

@@ -427,8 +427,8 @@ class Plan:
 
     def set_params(self, method: str, env: str, quality: str | None = None) -> dict:
         """The config's hyperparameters of one training job (``--set``, over the method's
-        profile): ``method_params.M`` < ``method_env_params.M.ENV`` < that entry's map for
-        the quality (:func:`peda.workflow.config.hyperparameter_layers`)."""
+        config dataclass): ``method_params.M`` < ``method_env_params.M.ENV`` < that entry's
+        map for the quality (:func:`peda.workflow.config.hyperparameter_layers`)."""
         return resolve_layers(hyperparameter_layers(self.config, method, env, quality))
 
     def train_args(self, method: str, ds: DatasetId, seeds=None) -> dict:
@@ -438,7 +438,7 @@ class Plan:
         # run would otherwise be taken as the result of changed code (docs/workflow.md).
         # ``overrides``: the typed values (``--set KEY=VALUE`` on the full command line).
         return {"method": method, "dataset": ds.path, "rtg": self.rtg_path(ds), "seeds": seeds,
-                "out": self.model_dir(method, ds, "{seed}"), "profile": t["profile"],
+                "out": self.model_dir(method, ds, "{seed}"),
                 "overrides": self.set_params(method, ds.env, ds.quality),
                 "device": t["device"], "threads": self.threads("train"),
                 "no_resume": not t["resume"], "no_progress": True}

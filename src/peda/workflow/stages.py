@@ -214,7 +214,7 @@ def _none(plan, sel):
 _COLLECTED = layout.DATASET.format(env="{env}", dataset="{env}_{n_traj}_{quality}_{dist}")
 _REPORT_SELECTION = ("envs", "methods", "datasets.qualities", "datasets.dists")
 
-#: The config entries of a training job's hyperparameters (``{method}``'s, after its profile).
+#: The config entries of a training job's hyperparameters (``{method}``'s, over its dataclass).
 METHOD_PARAMS = ("method_params.{method}", "method_env_params.{method}")
 
 #: ``{quality}-{dist}[-{variant}]``, the last part of a Minari id (peda.minari_export.minari_id).
