@@ -115,35 +115,32 @@ def test_registry_has_the_papers_eight_methods():
         get_method("nope")
 
 
-def test_paper_profile_carries_appendix_e():
-    c = get_method("modt_p").make_config("MO-Hopper-v2", "paper")
+def test_config_dataclass_defaults_carry_appendix_e():
+    c = get_method("modt_p").make_config()
     assert (c.batch_size, c.hidden, c.n_layer, c.dropout, c.lr, c.weight_decay) == \
         (64, 512, 3, 0.1, 1e-4, 1e-3)
     assert (c.warmup_steps, c.n_head, c.n_inner, c.context, c.max_timestep, c.grad_clip) == \
         (10_000, 1, 2048, 20, 500, 0.25)
-    assert c.steps == 400_000
-    assert get_method("modt").make_config("MO-Ant-v2", "paper").steps == 20_000
-    assert get_method("modt").make_config("MO-Swimmer-v2", "paper").steps == 260_000
-    b = get_method("bc_p").make_config("MO-Ant-v2", "paper")
+    b = get_method("bc_p").make_config()
     assert (b.warmup_steps, b.context, b.steps) == (4000, 20, 200_000)
-    r = get_method("morvs").make_config("MO-Ant-v2", "paper")
+    r = get_method("morvs").make_config()
     assert (r.warmup_steps, r.steps, r.use_pref) == (0, 200_000, False)
 
 
 def test_overrides_are_typed_and_unknown_or_fixed_keys_are_errors():
     spec = get_method("modt_p")
-    c = spec.make_config("MO-Hopper-v2", "default", ["steps=2e3", "bf16=false", "lr=0.5"])
+    c = spec.make_config(["steps=2e3", "bf16=false", "lr=0.5"])
     assert c.steps == 2000 and c.bf16 is False and c.lr == 0.5
     with pytest.raises(ValueError, match="unknown config key 'hiden'.*valid keys:.*hidden"):
-        spec.make_config("MO-Hopper-v2", "default", ["hiden=3"])
+        spec.make_config(["hiden=3"])
     with pytest.raises(ValueError, match="cannot read 'maybe' as bool"):
-        spec.make_config("MO-Hopper-v2", "default", ["bf16=maybe"])
+        spec.make_config(["bf16=maybe"])
     with pytest.raises(ValueError, match="fixed"):
-        spec.make_config("MO-Hopper-v2", "default", ["use_pref=false"])
+        spec.make_config(["use_pref=false"])
     with pytest.raises(ValueError, match="eval_context"):
-        spec.make_config("MO-Hopper-v2", "default", ["eval_context=50"])
+        spec.make_config(["eval_context=50"])
     with pytest.raises(ValueError, match="key=value"):
-        spec.make_config("MO-Hopper-v2", "default", ["steps"])
+        spec.make_config(["steps"])
 
 
 @pytest.mark.parametrize("method,overrides,key,message", [
@@ -160,13 +157,13 @@ def test_a_bad_config_value_carries_its_key(method, overrides, key, message):
     from peda.errors import ConfigKeyError
 
     with pytest.raises(ConfigKeyError) as e:
-        get_method(method).make_config("MO-Hopper-v2", "default", overrides)
+        get_method(method).make_config(overrides)
     assert e.value.key == key and str(e.value).startswith(message)
     assert isinstance(e.value, ValueError)          # what `peda train` reports in one line
 
 
-@pytest.mark.parametrize("profile", ["paper", "default"])
-def test_modt_activation_is_relu_by_default_and_a_validated_field(profile, ds):
+@pytest.mark.parametrize("sets", [{}, {"hidden": 64, "n_inner": 256}])
+def test_modt_activation_is_relu_by_default_and_a_validated_field(sets, ds):
     from peda.methods.dt import DecisionTransformer, DTConfig
 
     spec = get_method("modt_p")
@@ -176,24 +173,21 @@ def test_modt_activation_is_relu_by_default_and_a_validated_field(profile, ds):
         return {type(m) for blk in net.blocks for m in blk.mlp if not isinstance(
             m, (torch.nn.Linear, torch.nn.Dropout))}
 
-    cfg = spec.make_config("MO-Hopper-v2", profile)
+    cfg = spec.make_config(sets)
     assert cfg.activation == "relu"
     assert block_activations(cfg) == {torch.nn.ReLU}
-    gelu = spec.make_config("MO-Hopper-v2", profile, ["activation=gelu"])
+    gelu = spec.make_config({**sets, "activation": "gelu"})
     assert block_activations(gelu) == {torch.nn.GELU}
     with pytest.raises(ValueError, match="config activation must be one of relu, gelu; got 'tanh'"):
-        spec.make_config("MO-Hopper-v2", profile, ["activation=tanh"])
-    # An artifact written before the field existed was trained with GELU, and reads so.
-    old = {k: v for k, v in cfg.to_dict().items() if k != "activation"}
-    assert DTConfig.from_dict(old).activation == "gelu"
-    assert DTConfig.from_dict(cfg.to_dict()).activation == "relu"
+        spec.make_config({**sets, "activation": "tanh"})
+    assert DTConfig.from_dict(gelu.to_dict()) == gelu
 
 
 def test_rvs_orthogonal_init_is_the_authors_and_default_is_torchs():
     spec = get_method("morvs_p")
     from peda.methods.rvs import rvs_net
 
-    cfg = spec.make_config("MO-Hopper-v2", "default", ["init=orthogonal"])
+    cfg = spec.make_config(["init=orthogonal"])
     net = rvs_net(cfg, 11, 3, 2)
     linears = [m for m in net if isinstance(m, torch.nn.Linear)]
     for lin in linears[:-1]:  # hidden layers: orthogonal with gain sqrt 2, zero bias
@@ -204,15 +198,15 @@ def test_rvs_orthogonal_init_is_the_authors_and_default_is_torchs():
                                    atol=1e-5, rtol=0)
         assert (lin.bias == 0).all()
     assert (linears[-1].bias != 0).any()  # the output layer keeps PyTorch's default
-    default = rvs_net(spec.make_config("MO-Hopper-v2", "default"), 11, 3, 2)
+    default = rvs_net(spec.make_config(), 11, 3, 2)
     assert all((m.bias != 0).any() for m in default if isinstance(m, torch.nn.Linear))
     with pytest.raises(ValueError, match="config init must be one of default, orthogonal"):
-        spec.make_config("MO-Hopper-v2", "default", ["init=xavier"])
+        spec.make_config(["init=xavier"])
     with pytest.raises(ValueError, match="config avg_rtg_steps must be one of horizon, remaining"):
-        spec.make_config("MO-Hopper-v2", "default", ["avg_rtg_steps=500"])
+        spec.make_config(["avg_rtg_steps=500"])
     for key in ("state_norm", "reward_norm"):
         with pytest.raises(ValueError, match=f"config {key} must be one of"):
-            get_method("bc_p").make_config("MO-Hopper-v2", "default", [f"{key}=none"])
+            get_method("bc_p").make_config([f"{key}=none"])
 
 
 def test_rvs_training_average_over_the_horizon_or_the_steps_left(ds, rtg, tmp_path):
@@ -602,9 +596,9 @@ def test_modt_recipe_fields_change_what_they_say_and_default_to_the_old_weights(
                      ("timestep_std=0", "config timestep_std must be > 0"),
                      ("rtg_scale=-1", "config rtg_scale must be > 0")):
         with pytest.raises(ValueError, match=msg):
-            spec.make_config("MO-Hopper-v2", "default", [bad])
+            spec.make_config([bad])
     # An artifact written before the fields existed reads as the recipe it was trained with.
-    cfg = spec.make_config("MO-Hopper-v2", "default")
+    cfg = spec.make_config()
     legacy = {k: v for k, v in cfg.to_dict().items()
               if k not in ("init", "timestep_std", "rtg_scale")}
     back = DTConfig.from_dict(legacy)
@@ -651,4 +645,4 @@ def test_cql_backup_entropy_switch_removes_the_entropy_term_from_the_target(ds, 
         losses[on] = float(learner.update(batch)["bellman"])
     # alpha = e^2 and log pi of a fresh tanh-Gaussian are large: the targets differ a lot.
     assert abs(losses[True] - losses[False]) > 1.0
-    assert get_method("cql_p").make_config("MO-Hopper-v2", "default").backup_entropy is True
+    assert get_method("cql_p").make_config().backup_entropy is True

@@ -23,7 +23,7 @@ def _learner(ds, method="prmorl", **overrides):
     from peda.methods.data import Normaliser, TrainData, env_action_bounds
 
     low, high = env_action_bounds(ds.env_id)
-    cfg = get_method(method).make_config(ds.env_id, "default", overrides)
+    cfg = get_method(method).make_config(overrides)
     return P.PRMORLLearner(cfg, TrainData(ds, Normaliser.from_dataset(ds, low, high)), "cpu")
 
 
@@ -236,12 +236,12 @@ def test_training_reduces_the_critic_loss_and_the_artifact_keeps_the_config(ds, 
 ])
 def test_bad_config_values_are_one_line_errors_naming_the_key(key, value, message):
     with pytest.raises(ValueError) as e:
-        get_method("prmorl").make_config("MO-Hopper-v2", "default", {key: value})
+        get_method("prmorl").make_config({key: value})
     assert str(e.value) == message
 
 
-def test_paper_profile_is_the_authors_td3bc_setting():
-    c = get_method("prmorl").make_config("MO-Hopper-v2", "paper")
+def test_config_dataclass_defaults_are_the_authors_td3bc_setting():
+    c = get_method("prmorl").make_config()
     assert (c.steps, c.batch_size, c.hidden, c.lr, c.critic_lr, c.gamma, c.tau) == \
         (1_000_000, 256, 400, 3e-4, 3e-4, 0.995, 0.005)
     assert (c.policy_noise, c.noise_clip, c.policy_freq, c.bc_weight, c.reg_weight_min) == \

@@ -46,11 +46,11 @@ def test_prmorl_config_is_the_default_plus_prmorl():
     assert rest == default
 
 
-def test_prmorl_config_pins_the_cpu_profile_steps():
-    # The config shows the budget the CPU profile already has (as for the other methods),
-    # so the two must agree, and the ablations train at the full method's budget.
+def test_prmorl_ablations_train_with_the_full_methods_values():
+    # The ablations differ from PRMORL only in their registration's fixed values.
     params = _load("prmorl.yaml")["method_params"]
-    assert {params[m]["steps"] for m in PRMORL_METHODS} == {PRMORLConfig.CPU["steps"]}
+    assert all(params[m] == params["prmorl"] for m in PRMORL_METHODS)
+    assert params["prmorl"]["steps"] < PRMORLConfig().steps   # CPU-sized, not the paper's
 
 
 def test_prmorl_config_is_valid(plans):

@@ -36,10 +36,10 @@ def test_twins_differ_from_their_base_only_in_scalar_rtg():
                                                                b.policy_cls)
         assert t.fixed == {**b.fixed, "scalar_rtg": True}
         assert t.display == f"{b.display} 1-dim"
-        assert t.make_config("MO-Hopper-v2").scalar_rtg is True
-        assert b.make_config("MO-Hopper-v2").scalar_rtg is False
+        assert t.make_config().scalar_rtg is True
+        assert b.make_config().scalar_rtg is False
     with pytest.raises(ValueError, match="scalar_rtg"):
-        get_method("morvs_1d").make_config("MO-Hopper-v2", "default", ["scalar_rtg=false"])
+        get_method("morvs_1d").make_config(["scalar_rtg=false"])
 
 
 def test_scalar_rtg_is_the_weighted_sum():
@@ -70,7 +70,7 @@ def test_network_input_width(name):
     from peda.methods.dt import DecisionTransformer
     from peda.methods.rvs import rvs_net
 
-    cfg = get_method(name).make_config("MO-Hopper-v2")
+    cfg = get_method(name).make_config()
     if name.startswith("modt"):
         width = DecisionTransformer(cfg, 11, 3, 2).embed_g.in_features
     else:

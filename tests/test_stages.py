@@ -267,10 +267,9 @@ def _same_arguments(plan, st, values, parser) -> None:
     if st.name == "train":
         from peda.methods import get_method
 
-        spec, env = get_method(values["method"]), plan.dataset(values["dataset"]).env
+        spec = get_method(values["method"])
         assert isinstance(typed.overrides, dict)
-        assert spec.make_config(env, typed.profile, typed.overrides) == \
-            spec.make_config(env, parsed.profile, parsed.overrides)
+        assert spec.make_config(typed.overrides) == spec.make_config(parsed.overrides)
         typed.overrides = parsed.overrides
     assert vars(typed) == vars(parsed), st.name
 

@@ -61,12 +61,9 @@ def test_per_environment_tables_cover_exactly_the_vocabulary():
     from peda import anchors
     from peda.behavior.report import TARGET_SHARE
     from peda.envs.models import BASE_ASSETS
-    from peda.methods.dt import DTConfig
-
     envs = set(vocab.ENV_IDS)
     for name, table in [("HV_SCALE", anchors.HV_SCALE), ("SPARSITY_SCALE", anchors.SPARSITY_SCALE),
-                        ("TARGET_SHARE", TARGET_SHARE), ("BASE_ASSETS", BASE_ASSETS),
-                        ("DTConfig.PAPER_STEPS", DTConfig.PAPER_STEPS)]:
+                        ("TARGET_SHARE", TARGET_SHARE), ("BASE_ASSETS", BASE_ASSETS)]:
         assert set(table) == envs, name
     for q in vocab.QUALITIES:
         for env in vocab.ENV_IDS:

@@ -175,7 +175,8 @@ def test_default_smoke_and_paper_sizes():
     assert len(paper.train_datasets()) == 36
     assert paper.divisions("MO-Hopper-v2") == 500 and paper.divisions("MO-Hopper-v3") == 24
     assert paper.config["eval"]["episodes"] == 5
-    assert paper.train_args("modt_p", paper.train_datasets()[0])["profile"] == "paper"
+    modt = paper.train_args("modt_p", paper.dataset("MO-Hopper-v2_50000_expert_uniform"))
+    assert modt["overrides"] == {"steps": 400_000}    # Appendix E; the rest is the dataclass's
     assert paper.resources("train", "modt_p").get("gpu") == 1
     assert "gpu" not in paper.resources("train", "bc_p")
     assert "gpu" not in default.resources("train", "modt_p")
@@ -553,7 +554,7 @@ def test_a_value_edit_changes_no_line_of_dvc_yaml():
                  lambda c: c["datasets"].update(n_traj=300, seed=4),
                  lambda c: c.update(seeds=[0, 1, 2, 3, 4]),
                  lambda c: c["eval"].update(episodes=5, divisions_2obj=500),
-                 lambda c: c["train"].update(profile="paper")):
+                 lambda c: c["train"].update(device="cuda")):
         assert texts(plan_with(edit)) == base
 
 

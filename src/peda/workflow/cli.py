@@ -26,6 +26,14 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
                                    "the registered methods and their hyperparameters; print "
                                    "the jobs per stage.")
     c.add_argument("--config", default=DEFAULT_CONFIG, help="workflow config (YAML)")
+    c.add_argument("--show", action="store_true",
+                   help="also print, for every training job (main grid, ablations, ood), each "
+                        "hyperparameter's final value and the layer it comes from: "
+                        "dataclass, method_params.M or method_env_params.M.ENV[.QUALITY]")
+    c.add_argument("--method", action="append", default=None, metavar="M",
+                   help="with --show: only this method's jobs (repeatable)")
+    c.add_argument("--env", action="append", default=None, metavar="ENV",
+                   help="with --show: only this environment's jobs (repeatable)")
     c.set_defaults(func=_check_config_cmd)
 
 
@@ -86,4 +94,47 @@ def _check_config_cmd(args) -> int:
                 + ", ".join(f"{k} {v}" for k, v in ood.items()) if plan.ood else "")
     print(f"{args.config}: valid; {total} jobs: "
           + ", ".join(f"{k} {v}" for k, v in counts.items()) + ablations + ood_text)
+    if args.show:
+        sys.stdout.write(show_hyperparameters(plan, args.method, args.env))
+    elif args.method or args.env:
+        print("peda check-config: --method and --env select what --show prints",
+              file=sys.stderr)
+        return 2
     return 0
+
+
+def training_jobs(plan) -> list[tuple[str, object, str]]:
+    """Every training job of ``plan`` as ``(method, dataset, target)``: the main grid's
+    (``all``), then those only the ablations or ``ood`` add, each once."""
+    jobs = [(m, ds, "all") for m, ds in plan.train_jobs()]
+    jobs += [(m, ds, f"ablations ({name})") for (m, ds), name in plan.extra_train_jobs().items()]
+    return jobs + [(m, ds, "ood") for m, ds in plan.ood_train_jobs()]
+
+
+def _value_text(v) -> str:
+    """A value as the config's YAML writes it."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return "null" if v is None else str(v)
+
+
+def show_hyperparameters(plan, methods=None, envs=None) -> str:
+    """``peda check-config --show``: per training job, each hyperparameter's final value and
+    its layer (:func:`peda.workflow.config.job_hyperparameters`), one table per job."""
+    from peda.methods import get_method
+    from peda.workflow.config import job_hyperparameters
+
+    out = []
+    for m, ds, target in training_jobs(plan):
+        if (methods and m not in methods) or (envs and ds.env not in envs):
+            continue
+        conf, layer = job_hyperparameters(plan.config, m, ds.env, ds.quality)
+        fixed = get_method(m).fixed
+        values = conf.to_dict()
+        out.append(f"\n{m} on {ds.name} (target {target}; fixed by the method: "
+                   + ", ".join(f"{k}={_value_text(v)}" for k, v in fixed.items()) + ")")
+        width = max(map(len, layer))
+        vwidth = max(len(_value_text(values[k])) for k in layer)
+        out += [f"  {k:<{width}}  {_value_text(values[k]):<{vwidth}}  {where}"
+                for k, where in layer.items()]
+    return "\n".join(out) + "\n" if out else ""
