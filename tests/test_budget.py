@@ -45,6 +45,13 @@ def study(cwd: Path, config: Path, *args, check=True):
     return p
 
 
+def workspace(tmp: Path) -> None:
+    """What a study reads besides its config: the schemas and the workflow configs (its
+    runs' base values are config/config.yaml's method_params)."""
+    shutil.copytree(REPO / "workflow" / "schemas", tmp / "workflow" / "schemas")
+    shutil.copytree(REPO / "config", tmp / "config")
+
+
 def hv_table(md: str) -> str:
     """The share table of budget.md (the CPU-seconds table below it is timing)."""
     return md.split("## Training CPU-seconds")[0]
@@ -56,7 +63,7 @@ def toy(tmp_path_factory):
 
     tmp = tmp_path_factory.mktemp("budget")
     make_tiny_ensemble(ENV, 3, 0, episodes=1).save(tmp / "behavior" / ENV)
-    shutil.copytree(REPO / "workflow" / "schemas", tmp / "workflow" / "schemas")
+    workspace(tmp)
     config = toy_config(tmp, tmp / "behavior")
     study(tmp, config)
     return tmp, config
@@ -135,8 +142,11 @@ def test_a_rung_is_a_run_of_that_many_steps(toy):
         reg = RTGRegressor.fit_dataset(
             __import__("peda.datasets", fromlist=["load"]).load(
                 tmp / f"data/d4morl/{ENV}/{ENV}_6_expert_uniform.h5"), None)
-        out = train("morvs_p", data, reg, 1, tmp / "solo", overrides={"hidden": 16, "steps": 3},
-                    device="cpu", threads=1, progress=False)
+        cfg["archs"] = {"small": rec["identity"]["sets"]}    # the run's arch
+        sets = {**budget.run_overrides(cfg, "morvs_p", "small"), "steps": 3}
+        assert sets["hidden"] == 16 and sets["lr"] == 0.001    # the arch over the base values
+        out = train("morvs_p", data, reg, 1, tmp / "solo", overrides=sets, device="cpu",
+                    threads=1, progress=False)
         prefs = budget.lattice_for(cfg, ENV)
         res = evaluate_policy(load_policy(out), ENV, prefs, reg.predict(prefs), 1, 0, "median",
                               progress=False)
@@ -181,9 +191,11 @@ def test_divisions_by_env_redoes_only_that_envs_runs(toy):
     ({"archs": {"cpu": {"hidden": "wide"}}}, "hidden"),
     ({"envs": ["MO-Nope-v1"]}, "MO-Nope-v1"),
     ({"methods": ["nope"]}, "nope"),
+    ({"base_config": "config/nope.yaml"}, "base_config"),
+    ({"base_config": "config/smoke.yaml", "archs": {"cpu": {"hidden": 0}}}, "hidden"),
 ])
 def test_bad_study_config_is_one_line(tmp_path, change, named):
-    shutil.copytree(REPO / "workflow" / "schemas", tmp_path / "workflow" / "schemas")
+    workspace(tmp_path)
     config = toy_config(tmp_path, tmp_path / "behavior", **change)
     p = study(tmp_path, config, check=False)
     assert p.returncode == 2, p.stderr
@@ -209,3 +221,29 @@ def test_a_study_is_found_by_its_name_in_studies(tmp_path, monkeypatch):
     assert len(studies) >= 10
     for path in studies:
         assert load_study(path)["out"] == path.parent.as_posix(), path
+
+
+def test_a_studys_runs_start_from_its_base_configs_method_params(tmp_path, monkeypatch):
+    """A run's values: the base config's ``method_params`` entry of its method (default
+    config/config.yaml; no per-environment entries), its arch on top, the ladder's top steps."""
+    from peda import budget
+    from peda.methods import get_method
+    from peda.workflow.config import read_config_file
+
+    workspace(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    cfg = budget.load_study(toy_config(tmp_path, tmp_path / "behavior"))
+    base = read_config_file(REPO / "config/config.yaml")["method_params"]["morvs_p"]
+    small = budget.run_config(cfg, "morvs_p", "small")
+    assert small == get_method("morvs_p").make_config(
+        {**base, "hidden": 16, "steps": 6, "checkpoint_every": 6})
+    assert budget.run_config(cfg, "morvs_p", "cpu").hidden == base["hidden"] != 16
+    smoke = budget.load_study(toy_config(tmp_path, tmp_path / "behavior",
+                                         base_config="config/smoke.yaml"))
+    assert budget.run_config(smoke, "morvs_p", "cpu").log_every == 5   # smoke.yaml's entry
+    assert budget.run_config(cfg, "morvs_p", "cpu").log_every == 50     # the dataclass's
+    # The committed PRMORL study starts from the PRMORL overlay's values.
+    monkeypatch.chdir(REPO)
+    prmorl = budget.load_study("studies/prmorl/study.yaml")
+    assert budget.run_config(prmorl, "prmorl", "cpu").hidden == \
+        read_config_file(REPO / "config/prmorl.yaml")["method_params"]["prmorl"]["hidden"]
