@@ -164,7 +164,7 @@ def test_adaptation_step_hand_computed(scores, want):
 
 def test_adaptation_moves_towards_the_better_weight_and_then_acts_with_the_mean(ds, rtg,
                                                                                 tmp_path):
-    _train("prmorl", ds, rtg, tmp_path / "m", steps=5)
+    _train("prmorl", ds, rtg, tmp_path / "m", steps=5, adapt_rounds=1)
     pol = load_policy(tmp_path / "m")
     assert pol.adaptation_rounds == 1 and not pol.conditions_on_return
     w = np.repeat([[0.2, 0.8], [0.7, 0.3]], 6, axis=0)
@@ -257,7 +257,7 @@ def test_seeds_evaluated_together_adapt_as_each_alone(ds, rtg, tmp_path):
     from peda.evaluate import StackedPolicies, evaluate_policy
 
     for s in (0, 1):
-        _train("prmorl", ds, rtg, tmp_path / f"s{s}", steps=5, seed=s)
+        _train("prmorl", ds, rtg, tmp_path / f"s{s}", steps=5, seed=s, adapt_rounds=1)
     prefs, E, kw = np.array([[0.3, 0.7], [0.9, 0.1]]), 2, dict(progress=False, max_episode_steps=4)
     alone = [evaluate_policy(load_policy(tmp_path / f"s{s}"), ds.env_id, prefs, episodes=E, **kw)
              for s in (0, 1)]

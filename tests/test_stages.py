@@ -314,7 +314,8 @@ def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):
     (args,) = got
     assert {k: getattr(args, k) for k in want} == want
     assert args.overrides == plan.set_params("bc_p", ds.env, ds.quality) == {
-        "steps": 20, "log_every": 5, "hidden": 64}
+        "steps": 20, "hidden": 64, "dropout": 0.0, "lr": 0.001, "warmup_steps": 20,
+        "log_every": 5}
     assert args.seeds == [0] and args.threads == plan.threads("train")
     assert args.command == "train" and args.seed == 0    # the defaults of the flags left out
 
