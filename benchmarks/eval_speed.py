@@ -15,7 +15,8 @@ Env steps are the steps actually taken (finished episodes are not counted). Targ
 MLP evaluation at >= 50 % of raw on one core.
 
     python benchmarks/eval_speed.py [--envs MO-HalfCheetah-v2 MO-Hopper-v2] [--points 51]
-        [--episodes 5] [--max-steps 200] [--methods modt_p morvs_p] [--profile default]
+        [--episodes 5] [--max-steps 200] [--methods modt_p morvs_p]
+        [--config config/config.yaml]
 """
 
 from __future__ import annotations
@@ -36,13 +37,15 @@ from _raw import PAPER_ENSEMBLE, random_ensemble, raw_rate  # noqa: E402  (bench
 
 
 
-def method_policy(method: str, env_id: str, profile: str, tmp: str):
-    """A real policy artifact of ``method`` after one training step (the real network; its
-    speed does not depend on the weights)."""
+def method_policy(method: str, env_id: str, config: str, tmp: str):
+    """A real policy artifact of ``method`` after one training step (the real network, with
+    the workflow config ``config``'s values for the expert data of ``env_id``; its speed does
+    not depend on the weights)."""
     from peda.datasets import Dataset
     from peda.methods import load_policy
     from peda.methods.data import env_action_bounds
     from peda.train import Trainer
+    from peda.workflow.config import hyperparameter_layers, read_config_file, resolve_layers
 
     task = get_task(env_id)
     low, high = env_action_bounds(env_id)
@@ -60,7 +63,9 @@ def method_policy(method: str, env_id: str, profile: str, tmp: str):
                  np.zeros(n_traj, np.int64), np.arange(n_traj, dtype=np.int64),
                  np.zeros((n_traj, task.obs_dim), np.float32), {"name": "synthetic"})
     out = os.path.join(tmp, method)
-    tr = Trainer(method, ds, None, 0, out, ["steps=1"], profile, "cpu", 1, False, False)
+    sets = resolve_layers(hyperparameter_layers(read_config_file(config), method, env_id,
+                                                "expert"))
+    tr = Trainer(method, ds, None, 0, out, {**sets, "steps": 1}, "cpu", 1, False, False)
     tr.run()
     return load_policy(out), tr.cfg
 
@@ -88,7 +93,8 @@ def main() -> None:
     ap.add_argument("--max-steps", type=int, default=200, help="episode cap (speed only)")
     ap.add_argument("--methods", nargs="*", default=["modt_p"],
                     help="policy-artifact methods to time besides the MLP ensemble")
-    ap.add_argument("--profile", default="default", help="method config profile")
+    ap.add_argument("--config", default="config/config.yaml",
+                    help="the workflow config whose method values the policies have")
     ap.add_argument("--raw-seconds", type=float, default=3.0)
     args = ap.parse_args()
     import torch
@@ -108,13 +114,13 @@ def main() -> None:
         for method in args.methods:
             try:
                 with tempfile.TemporaryDirectory() as tmp:
-                    pol, cfg = method_policy(method, env_id, args.profile, tmp)
+                    pol, cfg = method_policy(method, env_id, args.config, tmp)
                     rate, steps, _ = eval_rate(pol, env_id, args.points, args.episodes,
                                                args.max_steps)
             except ImportError as e:
                 print(f"| {env_id} | {method} | - | skipped ({e}) | - | - |")
                 continue
-            print(f"| {env_id} | {method} ({args.profile}, hidden {cfg.hidden}) | {raw:,.0f} | "
+            print(f"| {env_id} | {method} ({args.config}, hidden {cfg.hidden}) | {raw:,.0f} | "
                   f"{rate:,.0f} | {rate / raw:.0%} | {steps:,} |", flush=True)
 
 

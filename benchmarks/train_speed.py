@@ -1,7 +1,7 @@
-"""Training speed of every PEDA method: steps/s and samples/s per method and profile.
+"""Training speed of every PEDA method: steps/s and samples/s per method and config.
 
-    python benchmarks/train_speed.py                       # default (CPU) profile, 1 thread
-    python benchmarks/train_speed.py --profile paper       # the paper's sizes (batch 64)
+    python benchmarks/train_speed.py                       # config/config.yaml's sizes, 1 thread
+    python benchmarks/train_speed.py --config config/paper.yaml   # the paper's sizes (batch 64)
     python benchmarks/train_speed.py --methods morvs_p --set bf16=true --threads 1
     python benchmarks/train_speed.py --dataset data/d4morl/ENV/NAME.h5
     python benchmarks/train_speed.py --jobs --dataset data/d4morl/ENV/NAME.h5   # whole jobs
@@ -63,7 +63,18 @@ def synthetic_dataset(env_id: str, n_traj: int = 200, length: int = 200, seed: i
                    np.zeros((n_traj, task.obs_dim), np.float32), {"name": "synthetic"})
 
 
-def measure(method: str, ds, profile: str, overrides: list, steps: int, warmup: int,
+def config_sets(args, method: str) -> list[str]:
+    """``KEY=VALUE`` of ``method``'s values in the workflow config ``args.config`` (its
+    layers for the expert data of ``args.env``, peda.workflow.config.hyperparameter_layers),
+    then ``--set``."""
+    from peda.workflow.config import hyperparameter_layers, read_config_file, resolve_layers
+
+    cfg = read_config_file(args.config)
+    sets = resolve_layers(hyperparameter_layers(cfg, method, args.env, "expert"))
+    return [f"{k}={v}" for k, v in sets.items()] + list(args.overrides)
+
+
+def measure(method: str, ds, config: str, overrides: list, steps: int, warmup: int,
             device: str, seed: int = 0, act_rows: int = 0) -> dict:
     import tempfile
 
@@ -72,7 +83,7 @@ def measure(method: str, ds, profile: str, overrides: list, steps: int, warmup: 
     from peda.train import Trainer
 
     with tempfile.TemporaryDirectory() as tmp:
-        tr = Trainer(method, ds, None, seed, tmp, overrides, profile, device, None, False, False)
+        tr = Trainer(method, ds, None, seed, tmp, overrides, device, None, False, False)
     cfg = tr.cfg
     torch.manual_seed(seed)
     gen = torch.Generator().manual_seed(seed)
@@ -93,7 +104,7 @@ def measure(method: str, ds, profile: str, overrides: list, steps: int, warmup: 
     sync()
     ds_t = time.perf_counter() - t0
     act_ms = measure_act(tr, learner, act_rows) if act_rows else None
-    return {"method": method, "profile": profile, "hidden": cfg.hidden, "batch": cfg.batch_size,
+    return {"method": method, "config": config, "hidden": cfg.hidden, "batch": cfg.batch_size,
             "bf16": cfg.bf16, "steps_per_s": steps / dt, "samples_per_s": steps * cfg.batch_size / dt,
             "sample_share": ds_t / dt, "run_steps": cfg.steps,
             "est_run_s": cfg.steps / (steps / dt), "optimizer": learner.optimizer_kind,
@@ -159,7 +170,7 @@ def bf16_ab(args, ds) -> int:
     print("| method | overrides | fp32 ms/step | bf16 ms/step | bf16 speed-up |\n|---|---|---:|---:|---:|")
     for m in args.methods or ["modt_p", "morvs_p", "bc_p", "cql_p"]:
         runs = {bf: _warm_learner(Trainer(m, ds, None, 0, "/nonexistent",
-                                          [*args.overrides, f"bf16={bf}"], args.profile,
+                                          [*config_sets(args, m), f"bf16={bf}"],
                                           args.device, None, False, False), args.warmup)
                 for bf in ("false", "true")}
         ms = _interleaved(runs, args.steps or 10, 3)
@@ -184,7 +195,7 @@ def queries_ab(args, ds) -> int:
         return self.head(self.ln_f(x).reshape(B, L, 3, -1)[:, :, 1])
 
     forwards = {"every token": every_token, "state tokens": DecisionTransformer.forward}
-    print("| method | profile | every token ms/step | last block state tokens ms/step | "
+    print("| method | config | every token ms/step | last block state tokens ms/step | "
           "speed-up |\n|---|---|---:|---:|---:|")
 
     def use(name):
@@ -196,12 +207,12 @@ def queries_ab(args, ds) -> int:
             for name in forwards:
                 use(name)
                 runs[name] = _warm_learner(Trainer(m, ds, None, 0, "/nonexistent",
-                                                   args.overrides, args.profile, args.device,
+                                                   config_sets(args, m), args.device,
                                                    None, False, False), args.warmup)
-            ms = _interleaved(runs, args.steps or (2 if args.profile == "paper" else 20), 5,
-                              use)
+            big = runs[name][0].cfg.hidden >= 512
+            ms = _interleaved(runs, args.steps or (2 if big else 20), 5, use)
             old, new = (ms[k] for k in forwards)
-            print(f"| {m} | {args.profile} | {old:.1f} | {new:.1f} | {old / new:.2f}x |",
+            print(f"| {m} | {args.config} | {old:.1f} | {new:.1f} | {old / new:.2f}x |",
                   flush=True)
     finally:
         DecisionTransformer.forward = forwards["state tokens"]
@@ -220,7 +231,7 @@ def stack_ab(args, ds) -> int:
     print(f"| method | overrides | alone ms/seed-step | stacked ({S}) ms/seed-step | speed-up |\n"
           "|---|---|---:|---:|---:|")
     for m in args.methods or ["morvs_p", "bc_p"]:
-        tr = Trainer(m, ds, None, 0, "/nonexistent", args.overrides, args.profile, args.device,
+        tr = Trainer(m, ds, None, 0, "/nonexistent", config_sets(args, m), args.device,
                      None, False, False)
         if not getattr(tr.spec.learner_cls, "stackable", False):
             print(f"| {m} | not stackable | | | |")
@@ -301,7 +312,7 @@ def jobs(args) -> int:
             base = py + ["train", "--method", m, "--dataset", args.dataset, "--rtg", str(rtg),
                          "--threads", "1", "--no-progress", "--set",
                          f"steps={BASELINE_STEPS.get(m, 1000)}", *sum((["--set", o] for o in
-                                                              args.overrides), [])]
+                                                              config_sets(args, m)), [])]
             solo = [_timed(base + ["--seed", s, "--out", str(tmp / "solo" / m / f"seed{s}")])
                     for s in seeds]
             solo_cpu, solo_wall = (sum(x[i] for x in solo) / len(seeds) for i in (0, 1))
@@ -334,7 +345,8 @@ def main(argv=None) -> int:
     ap.add_argument("--env", default="MO-Hopper-v2")
     ap.add_argument("--dataset", default=None, help="a real dataset .h5 instead of synthetic")
     ap.add_argument("--methods", nargs="*", default=None)
-    ap.add_argument("--profile", choices=("default", "paper"), default="default")
+    ap.add_argument("--config", default="config/config.yaml",
+                    help="the workflow config whose method values are timed")
     ap.add_argument("--set", dest="overrides", action="append", default=[])
     ap.add_argument("--steps", type=int, default=None, help="timed steps (default: per method)")
     ap.add_argument("--warmup", type=int, default=3)
@@ -373,7 +385,7 @@ def main(argv=None) -> int:
         return queries_ab(args, ds)
     methods = args.methods or ["modt_p", "modt", "morvs_p", "morvs", "bc_p", "bc", "cql_p", "cql"]
     rows = []
-    print(f"# {ds.env_id}, profile {args.profile}, {args.threads} thread(s), {args.device}, "
+    print(f"# {ds.env_id}, {args.config}, {args.threads} thread(s), {args.device}, "
           f"torch {torch.__version__}, {platform.processor() or platform.machine()}")
     print("| method | hidden | batch | bf16 | steps/s | samples/s | sampling | run steps | est. run s "
           f"| act ms ({args.act_rows} rows) |")
@@ -381,9 +393,12 @@ def main(argv=None) -> int:
     for m in methods:
         if m not in METHODS:
             raise SystemExit(f"unknown method {m!r}; known: {', '.join(sorted(METHODS))}")
-        slow = m.startswith("modt") or args.profile == "paper" and m.startswith("cql")
-        n = args.steps or (10 if slow and args.profile == "paper" else 30 if slow else 200)
-        r = measure(m, ds, args.profile, args.overrides, n, args.warmup, args.device,
+        from peda.methods import get_method
+
+        big = get_method(m).make_config(config_sets(args, m)).hidden >= 512
+        slow = m.startswith("modt") or big and m.startswith("cql")
+        n = args.steps or (10 if slow and big else 30 if slow else 200)
+        r = measure(m, ds, args.config, config_sets(args, m), n, args.warmup, args.device,
                     act_rows=args.act_rows)
         rows.append(r)
         print(f"| {m} | {r['hidden']} | {r['batch']} | {r['bf16']} | {r['steps_per_s']:.1f} | "

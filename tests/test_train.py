@@ -231,7 +231,7 @@ def test_weight_average_is_what_the_policy_stores_and_resumes(method, ds, rtg, t
     Trainer(method, ds, rtg, 3, tmp_path / "cut", o, progress=False).run()
     assert _weights(tmp_path / "full") == _weights(tmp_path / "cut")
     Trainer(method, ds, rtg, 3, tmp_path / "plain", tiny(method, N, ema=0),
-            progress=False).run()  # no average (CQL's CPU profile has one)
+            progress=False).run()  # without the average
     assert _weights(tmp_path / "full") != _weights(tmp_path / "plain")
 
 

@@ -882,7 +882,7 @@ def test_report_lists_every_table_and_plot(smoke_ws, tmp_path):
 def test_throwaway_method_appears_in_the_tables(smoke_ws):
     throwaway_method(smoke_ws)
     try:
-        # at the smoke config's budget (a method without an entry trains at its profile's)
+        # at the smoke config's budget (a method without an entry trains with its dataclass's)
         path = write_config(smoke_ws, "new.yaml", lambda c: (
             c["methods"].append("throwaway"),
             c["method_params"].update(throwaway={"steps": 20, "log_every": 5})))
