@@ -1,7 +1,7 @@
 # The amateur side of the budget study: `peda budget-study --config studies/amateur/study.yaml`
 # (docs/methods.md "Budgets"). The default config's budgets on the fall environments come
 # from the expert data (studies/arch/study.yaml, arch `cpu_ema`); this asks whether the
-# amateur data reach their plateau sooner, with the same recipe (the CPU profile + ema).
+# amateur data reach their plateau sooner, with the same recipe (the CPU config + ema).
 # Schema: workflow/schemas/budget.schema.yaml.
 out: studies/amateur
 reuse: [studies/mlp_fall]                  # the behaviour results (B) of the amateur data

@@ -1,5 +1,5 @@
 # The architecture side of the budget study: `peda budget-study --config studies/arch/study.yaml`
-# (docs/methods.md "Budgets"). The CPU profile against the same with a moving average of the
+# (docs/methods.md "Budgets"). The CPU config against the same with a moving average of the
 # weights (`ema`) and against the paper's network (width 512, dropout 0.1, lr 1e-4), on the
 # expert data of the environments whose episodes end on a fall.
 # Schema: workflow/schemas/budget.schema.yaml.
@@ -9,7 +9,7 @@ envs: [MO-Hopper-v2, MO-Walker2d-v2, MO-Hopper-v3]
 qualities: [expert]
 methods: [morvs_p, bc_p]
 archs:
-  cpu: {}                                        # the methods' default (CPU) profile
+  cpu: {}                                        # config/config.yaml's method_params
   cpu_ema: {ema: 0.999}                          # + a moving average of the weights
   paper: {hidden: 512, dropout: 0.1, lr: 1.0e-4} # the paper's network and learning rate
 ladder: [1000, 3000, 10000, 30000]

@@ -1,4 +1,4 @@
-# CQL(P) steps on the amateur data at the CPU profile, where 500 steps leave it furthest
+# CQL(P) steps on the amateur data at the CPU config, where 500 steps leave it furthest
 # below the paper, two seeds (docs/methods.md "Budgets").
 #   peda budget-study --config studies/cql_amateur/study.yaml --jobs 2
 # Schema: workflow/schemas/budget.schema.yaml.
@@ -7,7 +7,7 @@ envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2]
 qualities: [amateur]
 methods: [cql_p]
 archs:
-  cpu: {}                                   # the CPU profile as it is
+  cpu: {}                                   # config/config.yaml's method_params
 ladder: [500, 1500, 3000]
 seeds: [0, 1]
 plateau_fraction: 0.95

@@ -1,4 +1,4 @@
-# CQL(P) and CQL at the CPU profile (weight average of the actor) on the environments where
+# CQL(P) and CQL at the CPU config (weight average of the actor) on the environments where
 # more steps are the open question, two seeds, at the default run's lattice and episodes
 # (docs/methods.md "Budgets").
 #   peda budget-study --config studies/cql_budget/study.yaml --jobs 2
@@ -8,7 +8,7 @@ envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Swimmer-v2]
 qualities: [expert]
 methods: [cql_p, cql]
 archs:
-  cpu: {}                                                   # the CPU profile as it is
+  cpu: {}                                                   # config/config.yaml's method_params
 ladder: [500, 1500, 3000]
 seeds: [0, 1]
 plateau_fraction: 0.95

@@ -8,7 +8,7 @@ envs: [MO-HalfCheetah-v2, MO-Hopper-v2]
 qualities: [expert]
 methods: [cql_p]
 archs:
-  cpu: {}                                                   # the default (CPU) profile
+  cpu: {}                                                   # config/config.yaml's method_params
   noent: {backup_entropy: false}                            # the CQL authors' backup
   alpha01_noent: {init_log_alpha: -4.6, backup_entropy: false}   # temperature from 0.01
   ema: {ema: 0.999}                                         # a weight average of the actor

@@ -1,6 +1,6 @@
 # CQL(P) on the amateur Hopper data, as the default run trains it (the backup without the
 # entropy term), with the CQL authors' 10 sampled actions in the conservative term where the
-# CPU profile samples 4; two seeds (docs/methods.md "Budgets").
+# CPU config samples 4; two seeds (docs/methods.md "Budgets").
 #   peda budget-study --config studies/cql_samples_hopper/study.yaml --jobs 2
 # Schema: workflow/schemas/budget.schema.yaml.
 out: studies/cql_samples_hopper

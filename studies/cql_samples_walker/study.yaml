@@ -1,5 +1,5 @@
 # CQL(P) on the expert Walker2d data with the CQL authors' 10 sampled actions in the
-# conservative term where the CPU profile samples 4; two seeds (docs/methods.md "Budgets").
+# conservative term where the CPU config samples 4; two seeds (docs/methods.md "Budgets").
 #   peda budget-study --config studies/cql_samples_walker/study.yaml --jobs 2
 # Schema: workflow/schemas/budget.schema.yaml.
 out: studies/cql_samples_walker

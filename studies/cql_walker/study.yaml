@@ -1,4 +1,4 @@
-# CQL(P) on Walker2d, where more steps at the CPU profile do not help (studies/cql_recipe_2):
+# CQL(P) on Walker2d, where more steps at the CPU config do not help (studies/cql_recipe_2):
 # the recipe's conservatism, its entropy backup, and pure cloning as the reference, two
 # seeds (docs/methods.md "Budgets").
 #   peda budget-study --config studies/cql_walker/study.yaml --jobs 2
@@ -8,7 +8,7 @@ envs: [MO-Walker2d-v2]
 qualities: [expert]
 methods: [cql_p]
 archs:
-  cpu: {}                                   # the CPU profile as it is
+  cpu: {}                                   # config/config.yaml's method_params
   no_entropy: {backup_entropy: false}       # the CQL authors' backup
   conservative: {cql_alpha: 20.0}           # 4x the penalty on out-of-data actions
   clone: {bc_steps: 3000}                   # the actor only clones (critics still learn)

@@ -1,4 +1,4 @@
-# CQL(P) on Walker2d: is the CPU profile's 128-wide network what holds it at ~35 % of B?
+# CQL(P) on Walker2d: is the CPU config's 128-wide network what holds it at ~35 % of B?
 # Pure cloning in that actor reaches only 36 % by 3,000 steps (studies/cql_walker), where
 # BC(P) (256 wide) reaches ~70 %: the twice-wider network of the paper, with and without
 # the actor cloning throughout, two seeds (docs/methods.md "Budgets").
@@ -9,7 +9,7 @@ envs: [MO-Walker2d-v2]
 qualities: [expert]
 methods: [cql_p]
 archs:
-  clone: {bc_steps: 6000}                   # the CPU profile's actor, cloning throughout
+  clone: {bc_steps: 6000}                   # the CPU config's actor, cloning throughout
   wide: {hidden: 256}                       # the paper's width, actor and critics
   wide_clone: {hidden: 256, bc_steps: 6000} # that width, cloning throughout
 ladder: [1500, 3000, 6000]

@@ -7,7 +7,7 @@ envs: [MO-Hopper-v2, MO-Walker2d-v2, MO-Hopper-v3]
 qualities: [expert, amateur]
 methods: [morvs_p, bc_p]
 archs:
-  cpu: {}                                        # the methods' default (CPU) profile
+  cpu: {}                                        # config/config.yaml's method_params
 ladder: [1000, 3000, 10000, 30000]
 seeds: [0, 1]
 plateau_fraction: 0.95

@@ -6,7 +6,7 @@ envs: [MO-Ant-v2, MO-HalfCheetah-v2]
 qualities: [expert]
 methods: [modt_p]
 archs:
-  cpu: {}                                        # the method's default (CPU) profile
+  cpu: {}                                        # config/config.yaml's method_params
 ladder: [200, 500, 1000]
 seeds: [0]
 plateau_fraction: 0.95

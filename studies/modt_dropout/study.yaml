@@ -1,5 +1,5 @@
 # MODT(P) where it misses the paper most (expert Hopper-3obj and Walker2d): the fall recipe
-# with the paper's dropout 0.1 (the CPU profile trains without), against the same recipe
+# with the paper's dropout 0.1 (the CPU config trains without), against the same recipe
 # without it (studies/modt_fall_long's runs, read through `reuse:`). 200 trajectories are
 # ~50 passes of the data at 8,000 steps, where a regulariser may matter (docs/methods.md "Budgets").
 #   peda budget-study --config studies/modt_dropout/study.yaml --jobs 2

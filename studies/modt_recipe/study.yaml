@@ -7,7 +7,7 @@ envs: [MO-Hopper-v2, MO-Walker2d-v2]
 qualities: [expert]
 methods: [modt_p]
 archs:
-  cpu: {}                                                   # the default (CPU) profile
+  cpu: {}                                                   # config/config.yaml's method_params
   rtg: {rtg_scale: 500}                                     # return condition / horizon
   gpt2: {init: gpt2, timestep_std: 0.02}                    # GPT-2 initialisation
   gpt2_rtg: {init: gpt2, timestep_std: 0.02, rtg_scale: 500}

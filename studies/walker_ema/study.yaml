@@ -13,7 +13,7 @@ methods: [morvs_p, bc_p]
 archs:
   cpu_ema: {ema: 0.999}                          # the default run's choice on this env
   cpu_ema_slow: {ema: 0.9998}                    # a ~5,000-step average instead of ~1,000
-  cpu_ema_lr: {ema: 0.999, lr: 0.0005}           # half the CPU profile's lr
+  cpu_ema_lr: {ema: 0.999, lr: 0.0005}           # half the CPU config's lr
 ladder: [10000, 30000]
 seeds: [3, 4, 5]
 plateau_fraction: 0.95
