@@ -5,7 +5,8 @@ differ from the authors' code"), at the default (CPU) budget, with the project's
 
 Collects one expert High-H dataset of ``--n-traj`` trajectories (config/config.yaml's size),
 fits its RTG regressor, evaluates the behaviour ensemble (B) and then, per variant and seed,
-``peda train`` (the method's default profile plus the variant's ``--set``) and
+``peda train`` (config/config.yaml's ``method_params`` entry of the method, then the variant's
+``--set``) and
 ``peda evaluate`` on the default protocol (config/config.yaml ``eval``). Prints the
 hypervolume, mean +- standard error over seeds, and its share of B. Every command's output
 stays in ``--work``; finished runs are reused, so a rerun only adds what is missing.
@@ -87,8 +88,12 @@ def main(argv=None) -> int:
     print(f"| variant | HV (mean +- s.e., {len(args.seeds)} seeds) | share of B | per seed | "
           "train+eval s |")
     print("|---|---:|---:|---|---:|")
+    from peda.workflow.config import read_config_file
+
+    base = read_config_file(Path(__file__).resolve().parents[1] / "config/config.yaml")
     for name in args.only or VARIANTS:
         method, sets = VARIANTS[name]
+        sets = [f"{k}={v}" for k, v in base["method_params"].get(method, {}).items()] + sets
         tag = name.replace(" ", "_").replace("=", "-").replace("'", "")
         hvs, secs = [], 0.0
         for seed in args.seeds:
