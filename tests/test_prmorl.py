@@ -23,7 +23,7 @@ def _learner(ds, method="prmorl", **overrides):
     from peda.methods.data import Normaliser, TrainData, env_action_bounds
 
     low, high = env_action_bounds(ds.env_id)
-    cfg = get_method(method).make_config(ds.env_id, "default", overrides)
+    cfg = get_method(method).make_config(overrides)
     return P.PRMORLLearner(cfg, TrainData(ds, Normaliser.from_dataset(ds, low, high)), "cpu")
 
 
@@ -164,7 +164,7 @@ def test_adaptation_step_hand_computed(scores, want):
 
 def test_adaptation_moves_towards_the_better_weight_and_then_acts_with_the_mean(ds, rtg,
                                                                                 tmp_path):
-    _train("prmorl", ds, rtg, tmp_path / "m", steps=5)
+    _train("prmorl", ds, rtg, tmp_path / "m", steps=5, adapt_rounds=1)
     pol = load_policy(tmp_path / "m")
     assert pol.adaptation_rounds == 1 and not pol.conditions_on_return
     w = np.repeat([[0.2, 0.8], [0.7, 0.3]], 6, axis=0)
@@ -236,12 +236,12 @@ def test_training_reduces_the_critic_loss_and_the_artifact_keeps_the_config(ds, 
 ])
 def test_bad_config_values_are_one_line_errors_naming_the_key(key, value, message):
     with pytest.raises(ValueError) as e:
-        get_method("prmorl").make_config("MO-Hopper-v2", "default", {key: value})
+        get_method("prmorl").make_config({key: value})
     assert str(e.value) == message
 
 
-def test_paper_profile_is_the_authors_td3bc_setting():
-    c = get_method("prmorl").make_config("MO-Hopper-v2", "paper")
+def test_config_dataclass_defaults_are_the_authors_td3bc_setting():
+    c = get_method("prmorl").make_config()
     assert (c.steps, c.batch_size, c.hidden, c.lr, c.critic_lr, c.gamma, c.tau) == \
         (1_000_000, 256, 400, 3e-4, 3e-4, 0.995, 0.005)
     assert (c.policy_noise, c.noise_clip, c.policy_freq, c.bc_weight, c.reg_weight_min) == \
@@ -257,7 +257,7 @@ def test_seeds_evaluated_together_adapt_as_each_alone(ds, rtg, tmp_path):
     from peda.evaluate import StackedPolicies, evaluate_policy
 
     for s in (0, 1):
-        _train("prmorl", ds, rtg, tmp_path / f"s{s}", steps=5, seed=s)
+        _train("prmorl", ds, rtg, tmp_path / f"s{s}", steps=5, seed=s, adapt_rounds=1)
     prefs, E, kw = np.array([[0.3, 0.7], [0.9, 0.1]]), 2, dict(progress=False, max_episode_steps=4)
     alone = [evaluate_policy(load_policy(tmp_path / f"s{s}"), ds.env_id, prefs, episodes=E, **kw)
              for s in (0, 1)]

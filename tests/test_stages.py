@@ -267,10 +267,9 @@ def _same_arguments(plan, st, values, parser) -> None:
     if st.name == "train":
         from peda.methods import get_method
 
-        spec, env = get_method(values["method"]), plan.dataset(values["dataset"]).env
+        spec = get_method(values["method"])
         assert isinstance(typed.overrides, dict)
-        assert spec.make_config(env, typed.profile, typed.overrides) == \
-            spec.make_config(env, parsed.profile, parsed.overrides)
+        assert spec.make_config(typed.overrides) == spec.make_config(parsed.overrides)
         typed.overrides = parsed.overrides
     assert vars(typed) == vars(parsed), st.name
 
@@ -315,7 +314,8 @@ def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):
     (args,) = got
     assert {k: getattr(args, k) for k in want} == want
     assert args.overrides == plan.set_params("bc_p", ds.env, ds.quality) == {
-        "steps": 20, "log_every": 5, "hidden": 64}
+        "steps": 20, "hidden": 64, "dropout": 0.0, "lr": 0.001, "warmup_steps": 20,
+        "log_every": 5}
     assert args.seeds == [0] and args.threads == plan.threads("train")
     assert args.command == "train" and args.seed == 0    # the defaults of the flags left out
 
