@@ -17,6 +17,17 @@ from peda.metrics import hypervolume
 ROOT = Path(__file__).resolve().parents[1] / "data" / "behavior"
 
 
+def set_extra_runs(monkeypatch, env_id: str, runs: dict) -> None:
+    """Give ``env_id`` these extra behaviour-training runs for one test (its registration's
+    ``behavior_runs``)."""
+    import dataclasses
+
+    from peda.envs import registry
+
+    monkeypatch.setitem(registry.ENVS, env_id,
+                        dataclasses.replace(registry.ENVS[env_id], behavior_runs=runs))
+
+
 @pytest.mark.parametrize("env_id", ENV_IDS)
 def test_shipped_ensemble_loads_and_is_documented(env_id):
     ens = load_ensemble(env_id, root=ROOT)
@@ -206,12 +217,12 @@ def test_cross_env_warm_start_without_source_names_it(tmp_path):
 
 def test_report_marks_targets_and_draws_the_training_curve(tiny_behavior_root, tmp_path):
     from peda.anchors import paper_hypervolume
-    from peda.behavior.report import TARGET_SHARE, training_curve, write_report
+    from peda.behavior.report import target_share, training_curve, write_report
 
     root = tiny_behavior_root("MO-Swimmer-v2", 3)
     ens = load_ensemble("MO-Swimmer-v2", root=root)
     share = hypervolume(ens.G) / paper_hypervolume("MO-Swimmer-v2", "expert", "B")
-    assert share < TARGET_SHARE["MO-Swimmer-v2"]  # random policies do not swim
+    assert share < target_share("MO-Swimmer-v2")  # random policies do not swim
 
     work = tmp_path / "work"
     archive = [{"weight_index": 0, "steps": 100, "G": [10.0, 100.0]},
@@ -271,7 +282,7 @@ def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
             seen.update(progress=progress, build=build)
 
     monkeypatch.setattr(tr, "BehaviorTrainer", Recorder)
-    monkeypatch.setitem(tr.EXTRA_RUNS, "MO-Walker2d-v2", {})
+    set_extra_runs(monkeypatch, "MO-Walker2d-v2", {})
     assert main(["train-behavior", "--env", "MO-Walker2d-v2", "--no-progress", "--work-dir",
                  str(tmp_path), "--n-epochs", "20", "--learning-rate", "5e-5", "--clip-range",
                  "0.1", "--ent-coef", "0.001", "--max-grad-norm", "1", "--vf-coef", "0.9",
@@ -283,7 +294,7 @@ def test_train_behavior_cli_passes_ppo_settings(monkeypatch, tmp_path):
             cfg.vf_coef, cfg.log_std_init) == (20, 5e-5, 0.1, 0.001, 1.0, 0.9, -1.0)
     assert cfg.weights == [[1.0, 0.0], [0.5, 0.5]]
     # Flags left out keep the environment's own settings.
-    assert cfg.start_weight == tr.ENV_OVERRIDES["MO-Walker2d-v2"]["start_weight"]
+    assert cfg.start_weight == tr.env_settings("MO-Walker2d-v2")["start_weight"] == [1.0, 0.0]
 
 
 def test_every_behavior_setting_is_a_train_behavior_flag(monkeypatch, tmp_path):
@@ -304,7 +315,7 @@ def test_every_behavior_setting_is_a_train_behavior_flag(monkeypatch, tmp_path):
             pass
 
     monkeypatch.setattr(tr, "BehaviorTrainer", Recorder)
-    monkeypatch.setitem(tr.EXTRA_RUNS, "MO-Swimmer-v2", {})
+    set_extra_runs(monkeypatch, "MO-Swimmer-v2", {})
     values = {"norm_reward": (["--no-norm-reward"], False),
               "hidden": (["--hidden", "32", "16"], (32, 16)),
               "weights": (["--weights", "1,0", "0.5,0.5"], [[1.0, 0.0], [0.5, 0.5]]),
@@ -392,9 +403,9 @@ def test_extra_run_joins_the_main_runs_ensemble(tmp_path, monkeypatch):
 
     tiny = dict(snapshot_every=128, n_envs=2, n_steps=64, batch_size=64, n_epochs=1,
                 eval_episodes=1)
-    monkeypatch.setitem(tr.EXTRA_RUNS, "MO-Swimmer-v2",
-                        {"mid": dict(weights=[[0.5, 0.5]], steps_per_weight=256,
-                                     log_std_init=-1.0, **tiny)})
+    set_extra_runs(monkeypatch, "MO-Swimmer-v2",
+                   {"mid": dict(weights=[[0.5, 0.5]], steps_per_weight=256,
+                                log_std_init=-1.0, **tiny)})
     work, out = tmp_path / "work", tmp_path / "out"
     common = ["train-behavior", "--env", "MO-Swimmer-v2", "--work-dir", str(work), "--out",
               str(out), "--no-progress"]

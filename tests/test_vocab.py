@@ -30,8 +30,10 @@ def _enums(node, where="$"):
             yield from _enums(v, f"{where}[{i}]")
 
 
-VOCABULARIES = {"ENV_IDS": vocab.ENV_IDS, "QUALITIES": vocab.QUALITIES,
-                "DISTRIBUTIONS": vocab.DISTRIBUTIONS, "VARIANTS": vocab.VARIANTS}
+# Not ENV_IDS: an environment is a module (peda.envs.registry), so the schema lists none and
+# the config check looks every id up in the registry (tests/test_workflow.py).
+VOCABULARIES = {"QUALITIES": vocab.QUALITIES, "DISTRIBUTIONS": vocab.DISTRIBUTIONS,
+                "VARIANTS": vocab.VARIANTS}
 
 
 def test_schema_enums_are_the_vocabulary():
@@ -48,29 +50,35 @@ def test_schema_enums_are_the_vocabulary():
     assert seen == set(VOCABULARIES)  # the main schema names every one of them
 
 
-def test_environment_tables_use_the_vocabulary():
-    from peda.envs import ENV_IDS, MAX_EPISODE_STEPS, TASKS
-    from peda.envs.models import build_model  # noqa: F401  (imports the model table)
+def test_environment_ids_come_from_the_registry():
+    from peda.envs import ENV_IDS, MAX_EPISODE_STEPS, TASKS, registry
     from peda.methods.data import HORIZON
 
-    assert tuple(TASKS) == vocab.ENV_IDS == ENV_IDS
+    # The six D4MORL environments, in the paper's table order.
+    assert vocab.ENV_IDS[:6] == ("MO-Ant-v2", "MO-HalfCheetah-v2", "MO-Hopper-v2",
+                                 "MO-Hopper-v3", "MO-Swimmer-v2", "MO-Walker2d-v2")
+    assert tuple(TASKS) == vocab.ENV_IDS == ENV_IDS == tuple(registry.ENVS)
+    assert vocab.ENV_LABELS == {e: s.label for e, s in registry.ENVS.items()}
+    assert vocab.ENV_LABELS["MO-Hopper-v3"] == "Hopper-3obj"
     assert MAX_EPISODE_STEPS == HORIZON == vocab.MAX_EPISODE_STEPS
 
 
-def test_per_environment_tables_cover_exactly_the_vocabulary():
+def test_every_d4morl_environment_declares_the_papers_numbers():
     from peda import anchors
-    from peda.behavior.report import TARGET_SHARE
-    from peda.envs.models import BASE_ASSETS
+    from peda.behavior.report import target_share
+    from peda.envs.models import asset_path
     from peda.methods.dt import DTConfig
 
-    envs = set(vocab.ENV_IDS)
-    for name, table in [("HV_SCALE", anchors.HV_SCALE), ("SPARSITY_SCALE", anchors.SPARSITY_SCALE),
-                        ("TARGET_SHARE", TARGET_SHARE), ("BASE_ASSETS", BASE_ASSETS),
-                        ("DTConfig.PAPER_STEPS", DTConfig.PAPER_STEPS)]:
-        assert set(table) == envs, name
-    for q in vocab.QUALITIES:
-        for env in vocab.ENV_IDS:
+    d4morl = [e for e, s in anchors.ENVS.items() if s.module.startswith("peda.envs.d4morl.")]
+    assert len(d4morl) == 6
+    assert set(DTConfig.PAPER_STEPS) == set(d4morl)
+    assert anchors.HV_SCALE["MO-Hopper-v3"] == 1e10 and anchors.SPARSITY_SCALE["MO-Swimmer-v2"] == 1
+    for env in d4morl:
+        assert 0 < target_share(env) < 1
+        assert asset_path(env).endswith(".xml")
+        for q in vocab.QUALITIES:
             assert anchors.paper_hypervolume(env, q) > 0
+    assert anchors.paper_hypervolume("MO-Hopper-v2", "amateur", "MODT(P)") == 1.81e7
 
 
 @pytest.mark.parametrize("parts", [

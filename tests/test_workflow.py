@@ -265,11 +265,29 @@ def test_schema_defaults_are_filled():
     assert cfg["rtg"] == {}  # the caller's dict is left alone
 
 
-def test_schema_envs_are_the_package_envs():
+def test_config_envs_are_checked_against_the_registry():
+    """The schema lists no environments (a module of one's own adds one); the config check
+    refuses an unregistered id in one line naming the key and the registered ones."""
     from peda.envs import ENV_IDS
+    from peda.workflow.config import check_semantics
 
     schema = pw.load_schema(REPO)
-    assert set(schema["$defs"]["env_id"]["enum"]) == set(ENV_IDS)
+    assert "enum" not in schema["$defs"]["env_id"]
+    for mutate, key in [(lambda c: c["envs"].append("MO-Foo-v0"), "envs[6]"),
+                        (lambda c: c["eval"]["divisions_by_env"].update({"MO-Foo-v0": 4}),
+                         "eval.divisions_by_env.MO-Foo-v0"),
+                        (lambda c: c["method_env_params"].update(
+                            {"bc": {"MO-Foo-v0": {"steps": 1}}}),
+                         "method_env_params.bc.MO-Foo-v0")]:
+        cfg = pw.load_config(REPO / "config/config.yaml", REPO)
+        assert tuple(cfg["envs"]) == ENV_IDS
+        mutate(cfg)
+        with pytest.raises(pw.ConfigError) as e:
+            check_semantics(cfg, methods=False)
+        msg = str(e.value)
+        assert len(msg.splitlines()) == 1
+        assert f"config key {key}: 'MO-Foo-v0' is not a registered environment" in msg
+        assert ", ".join(ENV_IDS) in msg
 
 
 # --- the plan ---------------------------------------------------------------------------

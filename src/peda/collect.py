@@ -27,8 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
-from peda.behavior.policy import (P_FIRST_BRANCH, SCALE_HIGH, SCALE_LOW, SWIMMER, ActionRule,
-                                 rowwise_act)
+from peda.behavior.policy import (P_FIRST_BRANCH, SCALE_HIGH, SCALE_LOW, ActionRule,
+                                 random_first_branch, rowwise_act)
 from peda.datasets import DatasetWriter
 from peda.vocab import DIST_LABELS, DISTRIBUTIONS, ENV_IDS, MAX_EPISODE_STEPS, QUALITIES, dataset_name
 
@@ -246,7 +246,8 @@ def _meta(cfg: CollectConfig, ens, writer: DatasetWriter, stats: dict, command) 
         "seeding": "per trajectory i: numpy SeedSequence(seed, spawn_key=(i, k)); k=0 "
                    "preference, k=1 reset seed (63-bit), k=2 action-rule noise",
         "action_rule": {"p_first": P_FIRST_BRANCH, "scale": [SCALE_LOW, SCALE_HIGH],
-                        "random_first_branch": cfg.quality == "amateur" and cfg.env_id == SWIMMER},
+                        "random_first_branch": (cfg.quality == "amateur"
+                                                and random_first_branch(cfg.env_id))},
         "behavior": {"policies_sha256": ens.meta.get("policies_sha256"),
                      "n_policies": ens.n_policies, "region_lo": lo.tolist(),
                      "region_hi": hi.tolist()},

@@ -1,7 +1,8 @@
 """The benchmark's vocabulary, declared once: everything else imports it.
 
-* environments: the six D4MORL environment ids and their short display names
-  (``docs/datasets.md``); every episode is cut at :data:`MAX_EPISODE_STEPS` steps;
+* environments: the registered environment ids (the six D4MORL ones, ``docs/datasets.md``,
+  and any added one: :mod:`peda.envs.registry`) and their short display names; every
+  episode is cut at :data:`MAX_EPISODE_STEPS` steps;
 * dataset qualities (``expert``, ``amateur``: the behaviour rule that collected them);
 * preference distributions by their D4MORL names (``uniform``, ``wide``, ``narrow``) with
   the paper's labels (High-H, Med-H, Low-H; paper Section 4.1);
@@ -9,8 +10,9 @@
 * the dataset name ``{env}_{n_traj}_{quality}_{dist}[_{variant}]``: :func:`dataset_name`
   builds it, :func:`parse_dataset_name` reads it, :data:`DATASET_NAME_PATTERN` matches it.
 
-This module imports nothing heavy, so the CLI's ``choices=``, the Snakemake
-``wildcard_constraints``, the report and the tests can all derive from it.
+This module imports nothing heavier than the environment registry (gymnasium and numpy, no
+MuJoCo model), so the CLI's ``choices=``, the Snakemake ``wildcard_constraints``, the
+report and the tests can all derive from it.
 """
 
 from __future__ import annotations
@@ -18,16 +20,13 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-#: The six D4MORL environments, in the paper's table order.
-ENV_IDS: tuple[str, ...] = ("MO-Ant-v2", "MO-HalfCheetah-v2", "MO-Hopper-v2", "MO-Hopper-v3",
-                            "MO-Swimmer-v2", "MO-Walker2d-v2")
+from peda.envs import registry as _registry
+from peda.envs.registry import MAX_EPISODE_STEPS  # noqa: F401  (every episode's limit)
+
+#: The registered environments, in table order (the paper's for the six D4MORL ones).
+ENV_IDS: tuple[str, ...] = _registry.env_ids()
 #: Short names for tables and plots (Hopper-v3 is the 3-objective Hopper).
-ENV_LABELS: dict[str, str] = {
-    "MO-Ant-v2": "Ant", "MO-HalfCheetah-v2": "HalfCheetah", "MO-Hopper-v2": "Hopper",
-    "MO-Hopper-v3": "Hopper-3obj", "MO-Swimmer-v2": "Swimmer", "MO-Walker2d-v2": "Walker2d",
-}
-#: Every episode (collection, evaluation) is cut after this many steps.
-MAX_EPISODE_STEPS = 500
+ENV_LABELS: dict[str, str] = {e: _registry.get_spec(e).label for e in ENV_IDS}
 #: Divisions of the evaluation's preference lattice per number of objectives (paper
 #: Section 6: 501 points for two objectives, 325 for three).
 EVAL_LATTICE_DIVISIONS: dict[int, int] = {2: 500, 3: 24}

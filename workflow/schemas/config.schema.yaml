@@ -17,7 +17,11 @@ $defs:
     type: [integer, "null"]
     minimum: 1
   env_id:
-    enum: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
+    description: >-
+      a registered environment id (the six D4MORL ones, or one added as a module:
+      docs/tutorials/add-environment.md); peda.workflow.config checks it against the registry
+    type: string
+    minLength: 1
   envs:
     type: array
     minItems: 1
@@ -67,7 +71,7 @@ $defs:
 
 properties:
   envs:
-    description: D4MORL environment ids
+    description: registered environment ids (the six D4MORL ones by default)
     $ref: "#/$defs/envs"
 
   behavior:

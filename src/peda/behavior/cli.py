@@ -14,13 +14,13 @@ def add_cli(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train-behavior", help="train (or resume) a PPO behaviour ensemble",
                        description="Train, or resume, the PGMORL-style PPO ensemble of one "
                                    "environment and write it to OUT/ENV. A setting left out "
-                                   "keeps the environment's own (peda.behavior.settings).")
+                                   "keeps the environment's own (its module's behavior=).")
     p.add_argument("--env", required=True, choices=ENV_IDS, metavar="ENV",
                    help=f"environment id: {', '.join(ENV_IDS)}")
     _config_flags(p)
     p.add_argument("--run", default=None, metavar="NAME",
-                   help="train only this extra run of the env (WORK/ENV@NAME; see EXTRA_RUNS in "
-                        "peda.behavior.settings); default: the main run, then every extra run")
+                   help="train only this extra run of the env (WORK/ENV@NAME; its module's "
+                        "behavior_runs=); default: the main run, then every extra run")
     p.add_argument("--work-dir", default="data/behavior_train",
                    help="checkpoints and the archive (resumable)")
     p.add_argument("--out", default="data/behavior", help="ensembles are written to OUT/ENV")
@@ -120,7 +120,7 @@ def _train(args) -> int:
     The flags set the run being trained: the main run by default (after which every extra
     run resumes at its own declared settings), or the extra run named by ``--run``.
     """
-    from peda.behavior.train import EXTRA_RUNS, BehaviorConfig, BehaviorTrainer, main_trainer
+    from peda.behavior.train import BehaviorConfig, BehaviorTrainer, extra_runs, main_trainer
 
     flags = {}
     for f in dataclasses.fields(BehaviorConfig):
@@ -142,7 +142,7 @@ def _train(args) -> int:
         main_trainer(args.env, args.work_dir, args.out).build_ensemble()
         return 0
     trainer = BehaviorTrainer(BehaviorConfig.for_env(args.env, **flags), args.work_dir, args.out)
-    extra = list(EXTRA_RUNS.get(args.env, {}))
+    extra = list(extra_runs(args.env))
     trainer.train(progress, build=not extra)
     for run in extra:
         BehaviorTrainer(BehaviorConfig.for_env(args.env, run=run), args.work_dir, args.out,

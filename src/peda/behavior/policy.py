@@ -22,8 +22,15 @@ from peda.vocab import QUALITIES
 #: Swimmer) or of a uniform random action (Swimmer), and the range of the one scale factor.
 P_FIRST_BRANCH = 0.35
 SCALE_LOW, SCALE_HIGH = 0.35, 1.65
-#: The environment whose amateur rule replaces the kept-expert branch by random actions.
-SWIMMER = "MO-Swimmer-v2"
+
+
+def random_first_branch(env_id: str) -> bool:
+    """Whether ``env_id``'s amateur rule replaces the kept-expert branch by a uniform random
+    action (D4MORL's Swimmer; ``amateur_random_actions`` of its registration)."""
+    from peda.envs import get_spec
+
+    return get_spec(env_id).amateur_random_actions
+
 
 #: Branch codes returned by :meth:`ActionRule.branches`.
 BRANCH_EXPERT, BRANCH_SCALED, BRANCH_RANDOM = 0, 1, 2
@@ -70,7 +77,7 @@ class ActionRule:
         self.act_dim = int(self.low.shape[0])
         self.p_first = float(p_first)
         self.scale_low, self.scale_high = float(scale_low), float(scale_high)
-        self.random_branch = quality == "amateur" and env_id == SWIMMER
+        self.random_branch = quality == "amateur" and random_first_branch(env_id)
 
     @property
     def n_uniforms(self) -> int:

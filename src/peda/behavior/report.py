@@ -13,22 +13,24 @@ from pathlib import Path
 
 import numpy as np
 
-from peda.anchors import HV_SCALE, paper_hypervolume
+from peda.anchors import has_paper_numbers, paper_hypervolume
 from peda.behavior.ensemble import EnsembleError, load_ensemble
-from peda.envs import ENV_IDS, get_task
+from peda.envs import ENV_IDS, get_spec, get_task
 from peda.metrics import hypervolume, pareto_mask
 from peda.provenance import read_json, write_text_atomic
 
-#: Ensemble hypervolume targets as a share of the paper's expert B (the project's goal for
-#: its own behaviour policies; the paper's PGMORL ensembles are 100 % by definition).
-TARGET_SHARE = {"MO-Ant-v2": 0.50, "MO-HalfCheetah-v2": 0.75, "MO-Hopper-v2": 0.75,
-                "MO-Hopper-v3": 0.50, "MO-Swimmer-v2": 0.50, "MO-Walker2d-v2": 0.75}
+
+def target_share(env_id: str) -> float | None:
+    """The ensemble's hypervolume target as a share of the paper's expert B (the project's
+    goal for its own behaviour policies, declared with the environment; the paper's PGMORL
+    ensembles are 100 % by definition), or None."""
+    return get_spec(env_id).behavior_target
 
 
 def ensemble_summary(env_id: str, root) -> dict:
     ens = load_ensemble(env_id, root=root)
     hv = hypervolume(ens.G)
-    paper = paper_hypervolume(env_id, "expert", "B")
+    paper = paper_hypervolume(env_id, "expert", "B") if has_paper_numbers(env_id) else None
     train_steps = [r["train_steps"] for r in ens.records if "train_steps" in r]
     return {
         "env_id": env_id, "n_policies": ens.n_policies,
@@ -36,7 +38,7 @@ def ensemble_summary(env_id: str, root) -> dict:
         "total_env_steps": ens.meta.get("total_env_steps"),
         "training_wall_s": ens.meta.get("training_wall_s"),
         "steps_per_weight": ens.meta.get("config", {}).get("steps_per_weight"),
-        "hypervolume": hv, "paper_B": paper, "share_of_paper_B": hv / paper,
+        "hypervolume": hv, "paper_B": paper, "share_of_paper_B": None if paper is None else hv / paper,
         "G": ens.G, "max_train_steps": max(train_steps, default=None),
         "config": ens.meta.get("config"),
         "extra_runs": ens.meta.get("extra_runs"),
@@ -91,9 +93,12 @@ def plot_training_curves(curves: dict[str, tuple[np.ndarray, np.ndarray]], path:
 
     fig, ax = plt.subplots(figsize=(6, 4))
     for env_id, (steps, hv) in curves.items():
+        if not has_paper_numbers(env_id):
+            continue
         share = 100 * hv / paper_hypervolume(env_id, "expert", "B")
         (line,) = ax.plot(steps / 1e6, share, lw=1.2, label=env_id)
-        ax.axhline(100 * TARGET_SHARE[env_id], color=line.get_color(), lw=0.6, ls=":")
+        if target_share(env_id) is not None:
+            ax.axhline(100 * target_share(env_id), color=line.get_color(), lw=0.6, ls=":")
     ax.set_xlabel("training env steps (millions)")
     ax.set_ylabel("archive hypervolume, % of paper B")
     ax.set_title("Behaviour training (dotted: targets)", fontsize=9)
@@ -124,8 +129,9 @@ def plot_front(summary: dict, path: Path) -> None:
         ax.set_xlabel(names[0])
         ax.set_ylabel(names[1])
         ax.set_zlabel(names[2])
-    ax.set_title(f"{summary['env_id']}: {summary['n_policies']} policies, "
-                 f"{100 * summary['share_of_paper_B']:.0f}% of paper B", fontsize=9)
+    share = summary["share_of_paper_B"]
+    ax.set_title(f"{summary['env_id']}: {summary['n_policies']} policies"
+                 + ("" if share is None else f", {100 * share:.0f}% of paper B"), fontsize=9)
     fig.tight_layout()
     _save_png(fig, path)
     plt.close(fig)
@@ -160,14 +166,16 @@ def write_report(root="data/behavior", envs=None, work_dir="data/behavior_train"
     ]
     notes = []
     for s in rows:
-        sc = HV_SCALE[s["env_id"]]
+        sc = get_spec(s["env_id"]).hv_scale
         wall = (s["training_wall_s"] or 0) / 3600
+        share, target = s["share_of_paper_B"], target_share(s["env_id"])
+        paper = "- | -" if share is None else f"{s['paper_B'] / sc:.2f} | {100 * share:.0f}%"
+        goal = ("-" if share is None or target is None else
+                f"{100 * target:.0f}% ({'met' if share >= target else 'not met'})")
         lines.append(
             f"| {s['env_id']} | {s['n_policies']} | {_count(s['n_archived'])} | "
             f"{_count(s['max_train_steps'])} | {_count(s['total_env_steps'])} | {wall:.2f} | {s['hypervolume'] / sc:.2f} | x{sc:.0e} | "
-            f"{s['paper_B'] / sc:.2f} | {100 * s['share_of_paper_B']:.0f}% | "
-            f"{100 * TARGET_SHARE[s['env_id']]:.0f}% "
-            f"({'met' if s['share_of_paper_B'] >= TARGET_SHARE[s['env_id']] else 'not met'}) | "
+            f"{paper} | {goal} | "
             f"![front](front_{s['env_id']}.png) |")
         init_from = (s["config"] or {}).get("init_from")
         if init_from:

@@ -12,7 +12,7 @@ Choice: one scalar value head (SB3's) on the normalised scalarised reward, not P
 vector value head: with a fixed weight per run the scalar critic is the same estimator, and
 it keeps the trainer a stock SB3 PPO.
 
-An environment may add extra runs (``EXTRA_RUNS``: a few weights with other settings,
+An environment may add extra runs (``extra_runs``: a few weights with other settings,
 trained after the grid run in ``WORK/ENV@NAME``); the ensemble is the non-dominated set of
 the pooled archives.
 
@@ -31,8 +31,8 @@ import numpy as np
 
 from peda.behavior.ensemble import Ensemble, pareto_thin
 # The settings live in peda.behavior.settings; re-exported for the trainer's users.
-from peda.behavior.settings import (ENV_OVERRIDES, EXTRA_RUNS, RUN_SEPARATOR,  # noqa: F401
-                                    BehaviorConfig)
+from peda.behavior.settings import (RUN_SEPARATOR, BehaviorConfig, env_settings,  # noqa: F401
+                                    extra_runs)
 from peda.envs import BatchedEnv, get_task
 from peda.metrics import pareto_mask
 from peda.provenance import provenance, read_json, write_json_atomic
@@ -131,12 +131,12 @@ def run_dir_name(env_id: str, run: str | None = None) -> str:
 
 
 def extra_run_states(env_id: str, work_root: str | Path, log=None) -> dict[str, dict]:
-    """Training states of the env's extra runs (``EXTRA_RUNS``) present under ``work_root``.
+    """Training states of the env's extra runs (``extra_runs``) present under ``work_root``.
 
     ``log``, if given, is told about each declared run that has no state yet.
     """
     out = {}
-    for run in EXTRA_RUNS.get(env_id, {}):
+    for run in extra_runs(env_id):
         path = Path(work_root) / run_dir_name(env_id, run) / "state.json"
         if path.exists():
             out[run] = read_json(path, "behaviour training state")
@@ -392,7 +392,7 @@ class BehaviorTrainer:
         """Keep the non-dominated archive members (thinned to ``max_policies``) and ship them.
 
         Called on the main run, the archive is its own plus those of the env's trained extra
-        runs (``EXTRA_RUNS``). The candidates are re-evaluated together (same seeds,
+        runs (``extra_runs``). The candidates are re-evaluated together (same seeds,
         row-independent acting) and filtered again, so the shipped G and per-episode returns
         are exactly what a replay of the shipped files gives.
         """
@@ -432,7 +432,7 @@ class BehaviorTrainer:
                     and all(v["steps"] >= steps_per_weight for v in state["weights"].values()))
 
         complete = (finished(self.state, self.cfg.steps_per_weight, len(self.weights))
-                    and len(runs) == len(EXTRA_RUNS.get(self.cfg.env_id, {})) + 1
+                    and len(runs) == len(extra_runs(self.cfg.env_id)) + 1
                     and all(finished(st, st["config"]["steps_per_weight"],
                                      len(st["config"]["weights"]))
                             for run, st in runs.items() if run is not None))

@@ -1,4 +1,5 @@
-"""The six D4MORL environments (``docs/environments.md``), registered with gymnasium.
+"""The registered environments (the six D4MORL ones: ``docs/environments.md``), registered
+with gymnasium on import.
 
 >>> import peda.envs
 >>> env = peda.envs.make("MO-Hopper-v2")
@@ -6,7 +7,11 @@
 >>> obs, reward_vector, terminated, truncated, info = env.step(env.action_space.sample())
 
 ``make`` returns the environment wrapped in gymnasium's 500-step ``TimeLimit``;
-:class:`BatchedEnv` steps many copies at once for collection and evaluation.
+:class:`BatchedEnv` steps many copies at once for collection and evaluation. One module per
+environment declares it (:mod:`peda.envs.registry`, ``docs/tutorials/add-environment.md``).
+
+This package imports only gymnasium and the registry (``peda.vocab`` reads the ids from it);
+the MuJoCo side (:class:`BatchedEnv`, the models) loads on first use.
 """
 
 from __future__ import annotations
@@ -15,16 +20,17 @@ import warnings
 
 import gymnasium
 
-from peda.envs.batched import BatchedEnv
-from peda.envs.tasks import ENV_IDS, MAX_EPISODE_STEPS, TASKS, Task, UnknownEnvError, get_task
+from peda.envs.registry import (ENVS, MAX_EPISODE_STEPS, UnknownEnvError, env_ids, get_spec,
+                                get_task)
+from peda.envs.tasks import Task
 
 __all__ = ["ENV_IDS", "MAX_EPISODE_STEPS", "TASKS", "Task", "BatchedEnv", "UnknownEnvError",
-           "get_task", "make", "register_all"]
+           "get_spec", "get_task", "make", "register_all"]
 
 
 def register_all() -> None:
-    """Register the six ids with gymnasium (idempotent)."""
-    for env_id in ENV_IDS:
+    """Register every environment's id with gymnasium (idempotent)."""
+    for env_id in env_ids():
         if env_id not in gymnasium.registry:
             gymnasium.register(id=env_id, entry_point="peda.envs.mo_env:MOMujocoEnv",
                                max_episode_steps=MAX_EPISODE_STEPS,
@@ -32,7 +38,7 @@ def register_all() -> None:
 
 
 def make(env_id: str, **kwargs) -> gymnasium.Env:
-    """Make one D4MORL environment (with the 500-step time limit).
+    """Make one environment (with the 500-step time limit).
 
     Keyword arguments go to :class:`peda.envs.mo_env.MOMujocoEnv` (``reset_noise_scale``,
     ``render_mode``) or to ``gymnasium.make`` (``max_episode_steps``).
@@ -46,4 +52,16 @@ def make(env_id: str, **kwargs) -> gymnasium.Env:
         return gymnasium.make(env_id, **kwargs)
 
 
+def __getattr__(name):
+    # The MuJoCo-backed stepper loads on first use, not on ``import peda.envs``.
+    if name == "BatchedEnv":
+        from peda.envs.batched import BatchedEnv
+
+        return BatchedEnv
+    raise AttributeError(f"module 'peda.envs' has no attribute {name!r}")
+
+
 register_all()
+#: The registered ids and their tasks, in registration (table) order.
+ENV_IDS: tuple[str, ...] = env_ids()
+TASKS = {env_id: spec.task for env_id, spec in ENVS.items()}

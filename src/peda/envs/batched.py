@@ -1,4 +1,4 @@
-"""Many copies of one D4MORL environment stepped in lockstep.
+"""Many copies of one environment stepped in lockstep.
 
 The collector and the evaluator roll out hundreds of episodes at once with one batched
 policy call per step. gymnasium's vector envs refuse vector rewards and add a per-env
@@ -13,8 +13,8 @@ import mujoco
 import numpy as np
 
 from peda.envs.models import build_model
-from peda.envs.tasks import (MAX_EPISODE_STEPS, RESET_NOISE, PositionReader, get_task,
-                             reset_noise)
+from peda.envs.registry import MAX_EPISODE_STEPS, get_task
+from peda.envs.tasks import RESET_NOISE, PositionReader, reset_noise
 
 
 class BatchedEnv:

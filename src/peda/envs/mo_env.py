@@ -1,4 +1,4 @@
-"""The gymnasium environment class shared by the six D4MORL environments."""
+"""The gymnasium environment class shared by every registered environment."""
 
 from __future__ import annotations
 
@@ -7,8 +7,9 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
-from peda.envs.models import BASE_ASSETS, build_model, gymnasium_asset_path
-from peda.envs.tasks import RESET_NOISE, PositionReader, get_task, reset_noise
+from peda.envs.models import asset_path, build_model
+from peda.envs.registry import get_task
+from peda.envs.tasks import RESET_NOISE, PositionReader, reset_noise
 
 
 class MOMujocoEnv(MujocoEnv):
@@ -30,7 +31,7 @@ class MOMujocoEnv(MujocoEnv):
         obs_space = spaces.Box(-np.inf, np.inf, shape=(self.task.obs_dim,), dtype=np.float64)
         # MujocoEnv checks a declared render_fps against dt; ours is set once dt is known.
         self.metadata = {k: v for k, v in self.metadata.items() if k != "render_fps"}
-        super().__init__(gymnasium_asset_path(BASE_ASSETS[env_id]), self.task.frame_skip,
+        super().__init__(asset_path(env_id), self.task.frame_skip,
                          observation_space=obs_space, render_mode=render_mode, **kwargs)
         self.metadata["render_fps"] = int(np.round(1.0 / self.dt))
         self.reward_dim = self.task.n_obj

@@ -1,9 +1,10 @@
-"""MuJoCo models of the six D4MORL environments.
+"""MuJoCo models of the registered environments.
 
 Gymnasium ships the same bodies as PGMORL (Xu et al. 2020) in local coordinates; PGMORL's
-models differ in a handful of physical parameters only. We start from gymnasium's bundled
-MJCF and apply exactly those changes (``docs/environments.md``, "The models"), by editing the
-XML tree before compiling it, so the differences are explicit, reviewable and tested.
+models differ in a handful of physical parameters only. Each environment names the MJCF it
+starts from (``asset``: one of gymnasium's bundled files, or a file of its own) and the
+changes it makes (``edit_model``, ``docs/environments.md`` "The models"), applied to the XML
+tree before it is compiled, so the differences are explicit, reviewable and tested.
 """
 
 from __future__ import annotations
@@ -14,15 +15,7 @@ import xml.etree.ElementTree as ET
 
 import mujoco
 
-#: The gymnasium asset each environment starts from (walker2d.xml, NOT walker2d_v5.xml).
-BASE_ASSETS = {
-    "MO-Ant-v2": "ant.xml",
-    "MO-HalfCheetah-v2": "half_cheetah.xml",
-    "MO-Hopper-v2": "hopper.xml",
-    "MO-Hopper-v3": "hopper.xml",
-    "MO-Swimmer-v2": "swimmer.xml",
-    "MO-Walker2d-v2": "walker2d.xml",
-}
+from peda.envs.registry import get_spec
 
 
 def gymnasium_asset_path(name: str) -> str:
@@ -35,74 +28,27 @@ def gymnasium_asset_path(name: str) -> str:
     return path
 
 
-def _hopper(root: ET.Element) -> None:
-    # PGMORL hopper: damping 40 on the three leg hinges, no joint limits, wider control
-    # ranges and a stronger foot motor.
-    for name in ("thigh_joint", "leg_joint", "foot_joint"):
-        joint = root.find(f".//joint[@name='{name}']")
-        joint.set("damping", "40")
-        joint.set("limited", "false")
-        joint.attrib.pop("range", None)
-    ranges = {"thigh_joint": ("-2 2", "200"), "leg_joint": ("-2 2", "200"), "foot_joint": ("-4 4", "300")}
-    for motor in root.iter("motor"):
-        if motor.get("joint") in ranges:
-            ctrlrange, gear = ranges[motor.get("joint")]
-            motor.set("ctrlrange", ctrlrange)
-            motor.set("gear", gear)
-    root.find("option").set("integrator", "RK4")
-    root.find("option").set("timestep", "0.002")
-
-
-def _walker2d(root: ET.Element) -> None:
-    # PGMORL walker: default joint damping 3.0 and default geom density 1500. Joints that set
-    # their own damping (the three root joints, damping 0) keep it, as in PGMORL's XML.
-    default = root.find("default")
-    default.find("joint").set("damping", "3.0")
-    default.find("geom").set("density", "1500")
-
-
-def _ant(root: ET.Element) -> None:
-    for motor in root.iter("motor"):
-        motor.set("gear", "100")
-
-
-def _swimmer(root: ET.Element) -> None:
-    for motor in root.iter("motor"):
-        motor.set("gear", "300")
-    # PGMORL's swimmer declared collision="predefined" with no pairs: nothing collides.
-    for geom in root.iter("geom"):
-        geom.set("contype", "0")
-        geom.set("conaffinity", "0")
-
-
-def _half_cheetah(root: ET.Element) -> None:
-    """Physically identical to PGMORL's model: nothing to change."""
-
-
-_EDITS = {
-    "MO-Ant-v2": _ant,
-    "MO-HalfCheetah-v2": _half_cheetah,
-    "MO-Hopper-v2": _hopper,
-    "MO-Hopper-v3": _hopper,
-    "MO-Swimmer-v2": _swimmer,
-    "MO-Walker2d-v2": _walker2d,
-}
+def asset_path(env_id: str) -> str:
+    """Absolute path of the MJCF file ``env_id``'s model starts from."""
+    asset = get_spec(env_id).asset
+    if os.path.isabs(asset):
+        if not os.path.exists(asset):
+            raise FileNotFoundError(f"{env_id}: model file {asset} not found")
+        return asset
+    return gymnasium_asset_path(asset)
 
 
 def model_xml(env_id: str) -> str:
-    """The MJCF text of ``env_id``'s PGMORL-faithful model (see :func:`build_model`)."""
-    if env_id not in BASE_ASSETS:
-        from peda.envs.tasks import unknown_env_error
-
-        raise unknown_env_error(env_id)
+    """The MJCF text of ``env_id``'s model, edited (see :func:`build_model`)."""
     return _edited_xml(env_id)[0]
 
 
 @functools.lru_cache(maxsize=None)
 def _edited_xml(env_id: str) -> tuple[str, float | None]:
-    tree = ET.parse(gymnasium_asset_path(BASE_ASSETS[env_id]))
-    root = tree.getroot()
-    _EDITS[env_id](root)
+    spec = get_spec(env_id)
+    root = ET.parse(asset_path(env_id)).getroot()
+    if spec.edit_model is not None:
+        spec.edit_model(root)
     # MuJoCo 4 deprecates compiler/settotalmass (HalfCheetah: 14); applying it after
     # compilation with mj_setTotalmass gives bit-identical masses and inertias (checked in
     # tests) without the deprecation warning and its MUJOCO_LOG.TXT.

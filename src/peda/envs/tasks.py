@@ -1,6 +1,8 @@
-"""Observations, objectives and termination of the six D4MORL environments.
+"""What turns MuJoCo state into an MO-RL environment: the :class:`Task` that each
+environment module declares (``peda.envs.d4morl``, :func:`peda.envs.registry.register_env`),
+the reset noise, and the positions the objectives difference.
 
-Every function here works on a *batch* of states (arrays with a leading batch axis) so the
+Every function of a task works on a *batch* of states (arrays with a leading batch axis) so the
 single gymnasium environment and the batched stepper share one implementation: a reward
 computed for a batch of 1 is by construction the reward computed for a batch of 512.
 
@@ -23,8 +25,6 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-
-from peda.vocab import ENV_IDS, MAX_EPISODE_STEPS  # noqa: F401  (declared once there)
 
 #: Reset-noise scale of the paper's data-collection convention.
 RESET_NOISE = 1e-3
@@ -61,146 +61,9 @@ class Task:
     reward_high: float = np.inf
 
 
-def _all_finite(qpos: Array, qvel: Array) -> Array:
+def all_finite(qpos: Array, qvel: Array) -> Array:
+    """Per row: is the whole state finite? (every task ends an episode on a non-finite one)"""
     return np.isfinite(qpos).all(axis=1) & np.isfinite(qvel).all(axis=1)
-
-
-# --- Ant -------------------------------------------------------------------------------
-def _ant_obs(qpos, qvel):
-    return np.concatenate([qpos[:, 2:], qvel], axis=1)
-
-
-def _ant_obj(xpos0, xpos1, action, dt):
-    # xpos of the torso as MuJoCo leaves it after mj_step (Task.velocity_body), not qpos[0:2]:
-    # this is what PGMORL's Ant read, and so what the paper's data hold.
-    alive_minus_ctrl = 1.0 - 0.5 * np.sum(action**2, axis=1)
-    vx = (xpos1[:, 0] - xpos0[:, 0]) / dt
-    vy = (xpos1[:, 1] - xpos0[:, 1]) / dt
-    return np.stack([vx + alive_minus_ctrl, vy + alive_minus_ctrl], axis=1)
-
-
-def _ant_done(qpos, qvel):
-    # PGMORL's Ant has no height check: only a non-finite state ends the episode.
-    return ~_all_finite(qpos, qvel)
-
-
-# --- HalfCheetah -----------------------------------------------------------------------
-def _cheetah_obs(qpos, qvel):
-    return np.concatenate([qpos[:, 1:], qvel], axis=1)
-
-
-def _cheetah_obj(qpos0, qpos1, action, dt):
-    vx = (qpos1[:, 0] - qpos0[:, 0]) / dt
-    speed = np.minimum(4.0, vx) + 1.0
-    energy = 4.0 - np.sum(action**2, axis=1) + 1.0
-    return np.stack([speed, energy], axis=1)
-
-
-def _cheetah_done(qpos, qvel):
-    flipped = np.abs(qpos[:, 2]) >= np.deg2rad(50.0)
-    return flipped | ~_all_finite(qpos, qvel)
-
-
-# --- Hopper (2 and 3 objectives) -------------------------------------------------------
-def _hopper_obs(qpos, qvel):
-    return np.concatenate([qpos[:, 1:], np.clip(qvel, -10.0, 10.0)], axis=1)
-
-
-def _hopper_obj2(qpos0, qpos1, action, dt):
-    # The jump objective is 12 * (z - 1.25), NOT divided by dt as the paper's appendix
-    # formula reads: PGMORL's code (which produced the paper's numbers) does this.
-    o = 1.0 - 2e-4 * np.sum(action**2, axis=1)
-    vx = (qpos1[:, 0] - qpos0[:, 0]) / dt
-    jump = 12.0 * (qpos1[:, 1] - 1.25)
-    return np.stack([1.5 * vx + o, jump + o], axis=1)
-
-
-def _hopper_obj3(qpos0, qpos1, action, dt):
-    vx = (qpos1[:, 0] - qpos0[:, 0]) / dt
-    jump = 12.0 * (qpos1[:, 1] - 1.25)
-    energy = 4.0 - np.sum(action**2, axis=1)
-    return np.stack([1.5 * vx + 1.0, jump + 1.0, energy + 1.0], axis=1)
-
-
-def _hopper_done(qpos, qvel):
-    healthy = (qpos[:, 1] > 0.4) & (np.abs(qpos[:, 2:6]) < np.pi / 2).all(axis=1)
-    return ~healthy | ~_all_finite(qpos, qvel)
-
-
-# --- Swimmer ---------------------------------------------------------------------------
-def _swimmer_obs(qpos, qvel):
-    return np.concatenate([qpos[:, 2:], qvel], axis=1)
-
-
-def _swimmer_obj(qpos0, qpos1, action, dt):
-    vx = (qpos1[:, 0] - qpos0[:, 0]) / dt
-    energy = 0.3 - 0.15 * np.sum(action**2, axis=1)
-    return np.stack([vx, energy], axis=1)
-
-
-def _swimmer_done(qpos, qvel):
-    # Never terminates (a non-finite state aside, which would poison the data).
-    return ~_all_finite(qpos, qvel)
-
-
-# --- Walker2d --------------------------------------------------------------------------
-def _walker_obs(qpos, qvel):
-    return np.concatenate([qpos[:, 1:], np.clip(qvel, -10.0, 10.0)], axis=1)
-
-
-def _walker_obj(qpos0, qpos1, action, dt):
-    vx = (qpos1[:, 0] - qpos0[:, 0]) / dt
-    energy = 4.0 - np.sum(action**2, axis=1) + 1.0
-    return np.stack([vx + 1.0, energy], axis=1)
-
-
-def _walker_done(qpos, qvel):
-    z, angle = qpos[:, 1], qpos[:, 2]
-    healthy = (z > 0.8) & (z < 2.0) & (angle > -1.0) & (angle < 1.0)
-    return ~healthy | ~_all_finite(qpos, qvel)
-
-
-TASKS: dict[str, Task] = {
-    t.env_id: t
-    for t in (
-        Task("MO-Ant-v2", 5, 27, 2, ("x_velocity", "y_velocity"), _ant_obs, _ant_obj, _ant_done,
-             reset_qvel="normal", velocity_body="torso"),
-        Task("MO-HalfCheetah-v2", 5, 17, 2, ("speed", "energy"), _cheetah_obs, _cheetah_obj,
-             _cheetah_done, reset_qvel="normal"),
-        Task("MO-Hopper-v2", 5, 11, 2, ("speed", "jump"), _hopper_obs, _hopper_obj2, _hopper_done,
-             keep_height=True),
-        Task("MO-Hopper-v3", 5, 11, 3, ("speed", "jump", "energy"), _hopper_obs, _hopper_obj3,
-             _hopper_done, keep_height=True),
-        Task("MO-Swimmer-v2", 4, 8, 2, ("speed", "energy"), _swimmer_obs, _swimmer_obj,
-             _swimmer_done),
-        Task("MO-Walker2d-v2", 4, 17, 2, ("speed", "energy"), _walker_obs, _walker_obj,
-             _walker_done),
-    )
-}
-
-if tuple(TASKS) != ENV_IDS:  # the tasks must be exactly the vocabulary's environments
-    raise ImportError(f"peda.envs.tasks defines {tuple(TASKS)}, peda.vocab.ENV_IDS is {ENV_IDS}")
-
-
-class UnknownEnvError(KeyError):
-    """An environment id that is not one of the six D4MORL environments."""
-
-    def __str__(self) -> str:  # KeyError quotes its message; we want a readable line
-        return self.args[0]
-
-
-def unknown_env_error(env_id: str) -> UnknownEnvError:
-    return UnknownEnvError(
-        f"unknown environment {env_id!r}; known D4MORL environments: {', '.join(ENV_IDS)}"
-    )
-
-
-def get_task(env_id: str) -> Task:
-    """The :class:`Task` of ``env_id``, or a clear error naming the bad id."""
-    try:
-        return TASKS[env_id]
-    except KeyError:
-        raise unknown_env_error(env_id) from None
 
 
 def reset_noise(task: Task, init_qpos: Array, init_qvel: Array, rng: np.random.Generator,

@@ -93,11 +93,14 @@ def dataset_label(quality: str, dist: str) -> str:
 
 
 def row_scale(metric: str, env_id: str) -> float:
-    """The paper's per-row scale (``docs/evaluation.md``): HV 1e6/1e7/1e10/1e4, sparsity 1e4/1e5/1."""
-    from peda.anchors import HV_SCALE, SPARSITY_SCALE
+    """The paper's per-row scale (``docs/evaluation.md``), declared with the environment:
+    HV 1e6/1e7/1e10/1e4, sparsity 1e4/1e5/1 for the six D4MORL ones."""
+    from peda.envs import ENVS
 
-    table = {"hypervolume": HV_SCALE, "sparsity": SPARSITY_SCALE}.get(metric, {})
-    return float(table.get(env_id, 1.0))
+    spec = ENVS.get(env_id)
+    if spec is None or metric not in ("hypervolume", "sparsity"):
+        return 1.0
+    return spec.hv_scale if metric == "hypervolume" else spec.sparsity_scale
 
 
 # --- collecting results --------------------------------------------------------------------

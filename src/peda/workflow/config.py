@@ -105,6 +105,7 @@ def check_semantics(cfg: dict, methods: bool = True) -> None:
     ~1.4 s): the stages that train or evaluate no method (collect, fit-rtg, ...) run
     without them, since Snakemake and ``peda dvc-yaml`` check the whole config up front
     and ``peda train`` / ``peda evaluate`` check it again (docs/workflow.md)."""
+    _check_envs(cfg)
     _check_behavior(cfg)
     if methods:
         _check_methods(cfg)
@@ -163,6 +164,33 @@ def _check_methods(cfg: dict) -> None:
                 by_quality = len(layers) == 3 and where.startswith(f"{layers[2][0]}.")
                 on = f"{m} on {env}" + (f", {quality} data" if by_quality else "")
                 raise ConfigError(f"config key {where} ({on}): {e}") from None
+
+
+def _check_envs(cfg: dict) -> None:
+    """Every environment the config names is registered (:mod:`peda.envs.registry`): the
+    schema cannot list them, since a module of one's own adds one."""
+    from peda.envs.registry import env_ids
+
+    known = env_ids()
+
+    def check(key: str, env) -> None:
+        if env not in known:
+            raise ConfigError(f"config key {key}: {env!r} is not a registered environment "
+                              f"(known: {', '.join(known)}; an environment is a module, "
+                              f"docs/tutorials/add-environment.md)")
+
+    for i, env in enumerate(cfg["envs"]):
+        check(f"envs[{i}]", env)
+    for name, ablation in cfg.get("ablations", {}).items():
+        for i, env in enumerate(ablation["envs"]):
+            check(f"ablations.{name}.envs[{i}]", env)
+    for i, env in enumerate((cfg.get("ood") or {}).get("envs", [])):
+        check(f"ood.envs[{i}]", env)
+    for m, by_env in cfg.get("method_env_params", {}).items():
+        for env in by_env:
+            check(f"method_env_params.{m}.{env}", env)
+    for env in cfg["eval"].get("divisions_by_env", {}):
+        check(f"eval.divisions_by_env.{env}", env)
 
 
 def _check_behavior(cfg: dict) -> None:

@@ -509,9 +509,9 @@ class Plan:
 
     def train_behavior_sources(self, env: str) -> list[str]:
         """Ensembles another environment's retraining must finish first (``init_from``)."""
-        from peda.behavior.settings import ENV_OVERRIDES
+        from peda.behavior.settings import env_settings
 
-        source = ENV_OVERRIDES.get(env, {}).get("init_from")
+        source = env_settings(env).get("init_from")
         if source is None:
             return []
         out = self.config["behavior"].get("retrain", {}).get("out", "data/behavior_retrained")

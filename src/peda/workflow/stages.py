@@ -249,10 +249,13 @@ def _report(caption, category, *patterns, **more):
     return {"caption": caption, "category": category, "patterns": list(patterns), **more}
 
 
+#: The environments' code: the package and one module per environment (peda.envs.registry).
+_ENV_SOURCES = ("envs/*.py", "envs/d4morl/*.py")
+
 _STAGE_LIST = [
     Stage("train_behavior", ("env",), _env, lambda p, env: p.train_behavior_args(env),
           ("behavior/train.py", "behavior/settings.py", "behavior/vecenv.py",
-           "behavior/ensemble.py", "behavior/cli.py", "envs/*.py", "preferences.py",
+           "behavior/ensemble.py", "behavior/cli.py", *_ENV_SOURCES, "preferences.py",
            "metrics.py", "vocab.py"),
           params=("behavior.retrain",),
           # The `train_behavior` target asks for every configured env's (workflow/rules/targets.smk).
@@ -265,7 +268,7 @@ _STAGE_LIST = [
                           wc["env"])}),)),
     Stage("collect", ("dataset",), _dataset(("collect",)), lambda p, ds: p.collect_args(ds),
           ("collect.py", "datasets.py", "preferences.py", "behavior/ensemble.py",
-           "behavior/policy.py", "envs/*.py", "vocab.py"),
+           "behavior/policy.py", *_ENV_SOURCES, "vocab.py"),
           params=("behavior.dir", "datasets.seed", "datasets.batch_size"),
           outputs=(_COLLECTED,),
           rules=(Rule("collect", "One dataset: n_traj preferences drawn from the dist, each "
@@ -285,7 +288,7 @@ _STAGE_LIST = [
                       wildcard_constraints={"base": vocab.BASE_DATASET_PATTERN}),)),
     Stage("export_minari", ("dataset",), _dataset(("collect", "variant")),
           lambda p, ds: p.export_minari_args(ds),
-          ("minari_export.py", "datasets.py", "envs/*.py", "vocab.py"),
+          ("minari_export.py", "datasets.py", *_ENV_SOURCES, "vocab.py"),
           outputs=(f"{layout.MINARI_ROOT}/d4morl/{{env}}/{{minari_name}}-v0",),
           rules=(Rule("export_minari", "One dataset as the Minari dataset "
                       "d4morl/{env}/{quality}-{dist}[-{variant}]-v0.",
@@ -295,7 +298,7 @@ _STAGE_LIST = [
                       wildcard_constraints={"minari_name": MINARI_NAME_PATTERN}),)),
     # Its datasets are literal dependencies: the shape of the grid decides them.
     Stage("dataset_stats", (), _none, lambda p: p.dataset_stats_args(),
-          ("report/dataset_stats.py", "datasets.py", "envs/tasks.py", "vocab.py"),
+          ("report/dataset_stats.py", "datasets.py", *_ENV_SOURCES, "vocab.py"),
           params=("datasets.variants",),
           shape=("envs", "datasets.qualities", "datasets.dists", "datasets.n_traj",
                  "rtg.fit_on"),
@@ -315,7 +318,7 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"dataset": lambda wc: p.rtg_source(_parse(wc)).path}),)),
     Stage("train", ("method", "dataset", "seeds"), _method_dataset,
           lambda p, method, ds, seeds=None: p.train_args(method, ds, seeds),
-          ("train.py", "datasets.py", "rtg.py", "envs/*.py", "vocab.py", "methods/__init__.py",
+          ("train.py", "datasets.py", "rtg.py", *_ENV_SOURCES, "vocab.py", "methods/__init__.py",
            "methods/artifact.py"),
           params=("seeds", "train", "threads.train", *METHOD_PARAMS), method=True,
           # One job per dataset trains every configured seed.
@@ -325,7 +328,7 @@ _STAGE_LIST = [
                                            "rtg": layout.RTG}),)),
     Stage("evaluate", ("method", "dataset", "seeds"), _method_dataset,
           lambda p, method, ds, seeds=None: p.evaluate_args(method, ds, seeds),
-          ("evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py", "envs/*.py",
+          ("evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py", *_ENV_SOURCES,
            "vocab.py", "methods/__init__.py", "methods/artifact.py"),
           params=("seeds", "eval"), method=True,
           rules=(Rule("evaluate_{method}", "", log="evaluate/{method}/{dataset}",
@@ -336,7 +339,7 @@ _STAGE_LIST = [
     Stage("evaluate_behavior", ("dataset",), _dataset(("train",)),
           lambda p, ds: p.evaluate_behavior_args(ds),
           ("evaluate.py", "results.py", "behavior/policy.py", "metrics.py", "preferences.py",
-           "datasets.py", "behavior/ensemble.py", "envs/*.py", "vocab.py"),
+           "datasets.py", "behavior/ensemble.py", *_ENV_SOURCES, "vocab.py"),
           params=("behavior.dir", "eval"),
           outputs=(layout.BEHAVIOR_EVAL + ".json", layout.BEHAVIOR_EVAL + ".npz"),
           rules=(Rule("evaluate_behavior", "The behaviour ensemble with the dataset's action "
@@ -346,7 +349,8 @@ _STAGE_LIST = [
                           "dataset": lambda wc: _parse(wc).path}),)),
     Stage("tables", ("ablation",), _ablation,
           lambda p, ablation=None: p.tables_args(ablation),
-          ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py"),
+          ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py",
+           *_ENV_SOURCES),
           params=("seeds", "datasets.n_traj"), shape=(*_REPORT_SELECTION, "ablations"),
           outputs=(layout.TABLES,),
           rules=(Rule("tables", "Hypervolume, sparsity, ... tables (md/tex/csv): methods x "
