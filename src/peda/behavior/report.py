@@ -93,8 +93,6 @@ def plot_training_curves(curves: dict[str, tuple[np.ndarray, np.ndarray]], path:
 
     fig, ax = plt.subplots(figsize=(6, 4))
     for env_id, (steps, hv) in curves.items():
-        if not has_paper_numbers(env_id):
-            continue
         share = 100 * hv / paper_hypervolume(env_id, "expert", "B")
         (line,) = ax.plot(steps / 1e6, share, lw=1.2, label=env_id)
         if target_share(env_id) is not None:
@@ -152,8 +150,8 @@ def write_report(root="data/behavior", envs=None, work_dir="data/behavior_train"
             continue
         plot_front(s, root / f"front_{env_id}.png")
         rows.append(s)
-        curve = training_curve(env_id, work_dir)
-        if curve is not None:
+        curve = training_curve(env_id, work_dir) if has_paper_numbers(env_id) else None
+        if curve is not None:  # drawn as a share of the paper's B
             curves[env_id] = curve
     lines = [
         "# Behaviour ensembles", "",
