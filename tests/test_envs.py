@@ -66,6 +66,41 @@ def test_spaces_dt_and_registration(env_id):
     assert gymnasium.make(env_id).unwrapped.env_id == env_id
 
 
+def test_gymnasium_makes_every_environment_by_its_module_prefixed_id_without_a_warning():
+    """``gymnasium.make("peda.envs:ID")`` in a fresh interpreter that never imported the
+    package (gymnasium imports the module named before the colon), then the plain ids: no
+    warning at all, in particular not gymnasium's "MO-Hopper-v2 is out of date" (D4MORL's
+    MO-Hopper-v3 is a different task, not a newer version). Another package's versions
+    still get their warning."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = f"""
+import sys, warnings
+import gymnasium as gym
+warnings.simplefilter("error")
+assert "peda" not in sys.modules
+for env_id in {list(E.ENV_IDS)!r}:
+    env = gym.make("peda.envs:" + env_id)
+    assert env.unwrapped.env_id == env_id and env.spec.max_episode_steps == 500
+    assert gym.make(env_id).unwrapped.reward_dim == (3 if env_id == "MO-Hopper-v3" else 2)
+gym.register("Other-v1", entry_point="peda.envs.mo_env:MOMujocoEnv")
+gym.register("Other-v2", entry_point="peda.envs.mo_env:MOMujocoEnv")
+try:
+    gym.make("Other-v1", env_id="MO-Swimmer-v2")
+except DeprecationWarning as e:
+    print("warned:", "Other-v1 is out of date" in str(e))
+"""
+    env = {k: v for k, v in os.environ.items() if k != "PEDA_ENV_MODULES"}
+    env["PYTHONPATH"] = str(Path(E.__file__).resolve().parents[2])
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                       timeout=300)
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert p.stdout.strip() == "warned: True"
+
+
 @pytest.mark.parametrize("env_id", E.ENV_IDS)
 def test_objectives_recomputed_from_mujoco_state(env_id):
     env = E.make(env_id)

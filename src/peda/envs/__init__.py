@@ -16,6 +16,7 @@ the MuJoCo side (:class:`BatchedEnv`, the models) loads on first use.
 
 from __future__ import annotations
 
+import re
 import warnings
 
 import gymnasium
@@ -29,27 +30,42 @@ __all__ = ["ENV_IDS", "MAX_EPISODE_STEPS", "TASKS", "Task", "BatchedEnv", "Unkno
 
 
 def register_all() -> None:
-    """Register every environment's id with gymnasium (idempotent)."""
-    for env_id in env_ids():
+    """Register every environment's id with gymnasium (idempotent), so that
+    ``gymnasium.make(ID)`` works once this package is imported, and ``gymnasium.make(
+    "peda.envs:ID")`` (gymnasium imports the module before the id) works without importing it.
+
+    The ids are D4MORL's (its datasets and ours are named by them). D4MORL's
+    3-objective Hopper is ``MO-Hopper-v3``, which gymnasium's version scheme reads as a newer
+    ``MO-Hopper-v2`` and so warns "out of date" on every make of the 2-objective one; that
+    one warning is silenced for any registered id that another registered id outranks this
+    way (they are different tasks, not versions).
+    """
+    from gymnasium.envs.registration import parse_env_id
+
+    ids = env_ids()
+    for env_id in ids:
         if env_id not in gymnasium.registry:
             gymnasium.register(id=env_id, entry_point="peda.envs.mo_env:MOMujocoEnv",
                                max_episode_steps=MAX_EPISODE_STEPS,
                                kwargs={"env_id": env_id}, disable_env_checker=True)
+    parsed = [parse_env_id(e) for e in ids]
+    for env_id, (ns, name, version) in zip(ids, parsed):
+        if version is not None and any(n == ns and m == name and v is not None and v > version
+                                       for n, m, v in parsed):
+            warnings.filterwarnings("ignore", message=rf".*The environment {re.escape(env_id)} "
+                                    r"is out of date", category=DeprecationWarning)
 
 
 def make(env_id: str, **kwargs) -> gymnasium.Env:
-    """Make one environment (with the 500-step time limit).
+    """Make one environment (with the 500-step time limit): ``gymnasium.make(env_id)``
+    after a clear error for an id that is not registered.
 
     Keyword arguments go to :class:`peda.envs.mo_env.MOMujocoEnv` (``reset_noise_scale``,
     ``render_mode``) or to ``gymnasium.make`` (``max_episode_steps``).
     """
     get_task(env_id)  # a clear error for an unknown id, before gymnasium's own
     register_all()
-    with warnings.catch_warnings():
-        # gymnasium warns that "MO-Hopper-v2 is out of date" because MO-Hopper-v3 exists;
-        # here v3 is a different task (3 objectives), not a newer version.
-        warnings.filterwarnings("ignore", message=".*out of date.*")
-        return gymnasium.make(env_id, **kwargs)
+    return gymnasium.make(env_id, **kwargs)
 
 
 def __getattr__(name):
