@@ -8,8 +8,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda collect --config config/config.yaml --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/collect.py, src/peda/datasets.py, src/peda/preferences.py, src/peda/behavior/ensemble.py, src/peda/behavior/policy.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, '${behavior.dir}/${item.env}/ensemble.json', '${behavior.dir}/${item.env}/policies.npz']
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      '${behavior.dir}/${item.env}/ensemble.json', '${behavior.dir}/${item.env}/policies.npz']
     params:
     - config/config.yaml: [behavior.dir, datasets.seed, datasets.batch_size]
     outs: ['data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5']
@@ -20,25 +22,28 @@ stages:
     outs: ['data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.h5']
   dataset_stats:
     cmd: peda dataset-stats --config config/config.yaml
-    deps: [src/peda/report/dataset_stats.py, src/peda/datasets.py, src/peda/envs/tasks.py, src/peda/vocab.py, 'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_expert_uniform.h5',
+    deps: [src/peda/report/dataset_stats.py, src/peda/datasets.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, 'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_expert_uniform.h5',
       'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_amateur_uniform.h5', 'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.h5',
       'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.h5', 'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_expert_uniform.h5',
       'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform.h5', 'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_expert_uniform.h5',
       'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform.h5', 'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform.h5',
       'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform.h5', 'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform.h5',
       'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform.h5', 'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_expert_uniform_narrow.h5', 'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
-      'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_amateur_uniform_narrow.h5', 'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_narrow.h5', 'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
-      'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform_narrow.h5', 'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_expert_uniform_narrow.h5', 'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
-      'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform_narrow.h5', 'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_expert_uniform_narrow.h5', 'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform_shattered.h5',
-      'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform_narrow.h5', 'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_narrow.h5', 'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
-      'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform_narrow.h5', 'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform_narrow.h5', 'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
-      'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform_narrow.h5']
+      'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_expert_uniform_trimmed.h5', 'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
+      'data/d4morl/MO-Ant-v2/MO-Ant-v2_${datasets.n_traj}_amateur_uniform_trimmed.h5', 'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
+      'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_trimmed.h5', 'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
+      'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform_trimmed.h5', 'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
+      'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_expert_uniform_trimmed.h5', 'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
+      'data/d4morl/MO-Hopper-v2/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform_trimmed.h5', 'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_expert_uniform_shattered.h5',
+      'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_expert_uniform_trimmed.h5', 'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform_shattered.h5',
+      'data/d4morl/MO-Hopper-v3/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform_trimmed.h5', 'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
+      'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_trimmed.h5', 'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
+      'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform_trimmed.h5', 'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
+      'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform_trimmed.h5', 'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform_shattered.h5',
+      'data/d4morl/MO-Walker2d-v2/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform_trimmed.h5']
     params:
     - config/config.yaml: [datasets.variants]
     outs: [results/dataset_stats]
@@ -53,9 +58,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method modt_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p]
@@ -65,8 +72,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method modt_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/modt_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -76,9 +85,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method modt --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt, method_env_params.modt]
@@ -88,8 +99,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method modt --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/modt/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -99,9 +112,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py,
-      src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p]
@@ -111,8 +126,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method morvs_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
       'results/models/morvs_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -122,9 +139,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py,
-      src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs, method_env_params.morvs]
@@ -134,8 +153,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method morvs --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
       'results/models/morvs/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -145,9 +166,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p]
@@ -157,8 +180,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method bc_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -168,9 +193,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc, method_env_params.bc]
@@ -180,8 +207,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method bc --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/bc/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -191,9 +220,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.cql_p, method_env_params.cql_p]
@@ -203,8 +234,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method cql_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py,
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/cql_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -214,9 +247,11 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.cql, method_env_params.cql]
@@ -226,8 +261,10 @@ stages:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda evaluate --config config/config.yaml --method cql --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py,
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/cql/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -238,68 +275,73 @@ stages:
     cmd: peda evaluate-behavior --config config/config.yaml --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/behavior/policy.py, src/peda/metrics.py, src/peda/preferences.py,
       src/peda/datasets.py, src/peda/behavior/ensemble.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, '${behavior.dir}/${item.env}/ensemble.json',
-      '${behavior.dir}/${item.env}/policies.npz', 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5']
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, '${behavior.dir}/${item.env}/ensemble.json', '${behavior.dir}/${item.env}/policies.npz',
+      'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5']
     params:
     - config/config.yaml: [behavior.dir, eval]
     outs: ['results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.npz', 'results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
   tables:
     cmd: peda tables --config config/config.yaml
     deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/vocab.py,
-      'results/eval/modt_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/modt/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/bc_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/bc/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/cql_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/eval/cql/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/cql/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/eval/cql/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/behavior/MO-Ant-v2_${datasets.n_traj}_expert_uniform.json', 'results/eval/behavior/MO-Ant-v2_${datasets.n_traj}_amateur_uniform.json',
-      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.json', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.json',
-      'results/eval/behavior/MO-Hopper-v2_${datasets.n_traj}_expert_uniform.json', 'results/eval/behavior/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform.json',
-      'results/eval/behavior/MO-Hopper-v3_${datasets.n_traj}_expert_uniform.json', 'results/eval/behavior/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform.json',
-      'results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform.json', 'results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform.json',
-      'results/eval/behavior/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform.json', 'results/eval/behavior/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform.json']
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, 'results/eval/modt_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/modt_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/modt/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/cql_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/eval/cql/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/cql/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/cql/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/behavior/MO-Ant-v2_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/behavior/MO-Ant-v2_${datasets.n_traj}_amateur_uniform.json', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.json', 'results/eval/behavior/MO-Hopper-v2_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/behavior/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform.json', 'results/eval/behavior/MO-Hopper-v3_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/behavior/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform.json', 'results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform.json', 'results/eval/behavior/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/behavior/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform.json']
     params:
     - config/config.yaml: [seeds, datasets.n_traj]
     outs: [results/tables]

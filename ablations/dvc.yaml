@@ -8,8 +8,10 @@ stages:
     wdir: ..
     cmd: peda collect --config config/config.yaml --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/collect.py, src/peda/datasets.py, src/peda/preferences.py, src/peda/behavior/ensemble.py, src/peda/behavior/policy.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, '${behavior.dir}/${item.env}/ensemble.json', '${behavior.dir}/${item.env}/policies.npz']
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      '${behavior.dir}/${item.env}/ensemble.json', '${behavior.dir}/${item.env}/policies.npz']
     params:
     - config/config.yaml: [behavior.dir, datasets.seed, datasets.batch_size]
     outs: ['data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5']
@@ -27,8 +29,10 @@ stages:
     cmd: peda evaluate-behavior --config config/config.yaml --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/behavior/policy.py, src/peda/metrics.py, src/peda/preferences.py,
       src/peda/datasets.py, src/peda/behavior/ensemble.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, '${behavior.dir}/${item.env}/ensemble.json',
-      '${behavior.dir}/${item.env}/policies.npz', 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5']
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, '${behavior.dir}/${item.env}/ensemble.json', '${behavior.dir}/${item.env}/policies.npz',
+      'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5']
     params:
     - config/config.yaml: [behavior.dir, eval]
     outs: ['results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.npz', 'results/eval/behavior/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
@@ -37,9 +41,11 @@ stages:
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p, method_params.modt,
@@ -51,8 +57,10 @@ stages:
     wdir: ..
     cmd: peda evaluate --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -63,9 +71,11 @@ stages:
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p, method_params.modt,
@@ -77,8 +87,10 @@ stages:
     wdir: ..
     cmd: peda evaluate --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -89,9 +101,11 @@ stages:
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py,
-      src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p, method_params.morvs,
@@ -103,8 +117,10 @@ stages:
     wdir: ..
     cmd: peda evaluate --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
       'results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -115,9 +131,11 @@ stages:
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py,
-      src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p, method_params.morvs,
@@ -129,8 +147,10 @@ stages:
     wdir: ..
     cmd: peda evaluate --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
       'results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -141,9 +161,11 @@ stages:
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p, method_params.bc,
@@ -155,8 +177,10 @@ stages:
     wdir: ..
     cmd: peda evaluate --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}']
     params:
@@ -166,17 +190,19 @@ stages:
     wdir: ..
     cmd: peda tables --config config/config.yaml --ablation dists
     deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/vocab.py,
-      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
-      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
-      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
-      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
-      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
-      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
-      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide.json', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow.json',
-      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.json']
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
+      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
+      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
+      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
+      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
+      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide.json',
+      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow.json', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.json']
     params:
     - config/config.yaml: [seeds, datasets.n_traj]
     outs: [results/ablations/dists]
@@ -184,11 +210,13 @@ stages:
     wdir: ..
     cmd: peda tables --config config/config.yaml --ablation rtg_1dim
     deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/vocab.py,
-      'results/eval/modt_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/modt_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.json']
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, 'results/eval/modt_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.json']
     params:
     - config/config.yaml: [seeds, datasets.n_traj]
     outs: [results/ablations/rtg_1dim]

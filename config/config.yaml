@@ -19,7 +19,7 @@ datasets:
   n_traj: 200                   # trajectories per dataset (paper 50,000)
   qualities: [expert, amateur]
   dists: [uniform]              # High-H; `wide` / `narrow` are Med-H / Low-H
-  variants: [shattered, narrow] # MODULI's variants (data and dataset table; `ood` below)
+  variants: [shattered, trimmed] # MODULI's Shattered / Narrow (data, dataset table; `ood` below)
   seed: 0                       # collection seed
   batch_size: 64                # episodes stepped together while collecting
 
@@ -94,12 +94,12 @@ ablations:
     methods: [modt_p_1d, morvs_p_1d, modt_1d, morvs_1d]
 
 # Out-of-distribution preferences: `snakemake --cores 2 ood` -> results/ood/ (not part of
-# `all`): methods trained on the Shattered / Narrow variants, evaluated on the full lattice.
+# `all`): methods trained on the shattered / trimmed variants, evaluated on the full lattice.
 ood:
   envs: [MO-Swimmer-v2, MO-HalfCheetah-v2]
   qualities: [expert]
   methods: [morvs_p, bc_p]
-  variants: [shattered, narrow]
+  variants: [shattered, trimmed]
 
 seeds: [0, 1, 2]
 

@@ -1,10 +1,10 @@
 # The OOD stages (`dvc repro ood/dvc.yaml`), the jobs of `snakemake ood`: the config's
-# `ood:` methods on the Shattered / Narrow variants; generated with ../dvc.yaml.
+# `ood:` methods on the shattered / trimmed variants; generated with ../dvc.yaml.
 # Each stage runs from the repository root (wdir), as ../dvc.yaml's do.
 vars: [../config/config.yaml]
 stages:
   ood_fit_rtg:
-    matrix: {env: [MO-Swimmer-v2, MO-HalfCheetah-v2], quality: [expert], dist: [uniform], kind: [shattered, narrow]}
+    matrix: {env: [MO-Swimmer-v2, MO-HalfCheetah-v2], quality: [expert], dist: [uniform], kind: [shattered, trimmed]}
     wdir: ..
     cmd: peda fit-rtg --config config/config.yaml --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}
     deps: [src/peda/rtg.py, src/peda/datasets.py, src/peda/vocab.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_expert_${item.dist}_${item.kind}.h5']
@@ -13,13 +13,15 @@ stages:
     outs: ['results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.json']
   ood_train_rvs:
     matrix: {method: [morvs_p], env: [MO-Swimmer-v2, MO-HalfCheetah-v2], quality: [expert], dist: [uniform], kind: [
-        shattered, narrow]}
+        shattered, trimmed]}
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py,
-      src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p]
@@ -28,12 +30,14 @@ stages:
         persist: true}
   ood_evaluate_rvs:
     matrix: {method: [morvs_p], env: [MO-Swimmer-v2, MO-HalfCheetah-v2], quality: [expert], dist: [uniform], kind: [
-        shattered, narrow]}
+        shattered, trimmed]}
     wdir: ..
     cmd: peda evaluate --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
       src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
       'results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}']
     params:
@@ -41,13 +45,15 @@ stages:
     outs: ['results/eval/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}']
   ood_train_bc:
     matrix: {method: [bc_p], env: [MO-Swimmer-v2, MO-HalfCheetah-v2], quality: [expert], dist: [uniform], kind: [
-        shattered, narrow]}
+        shattered, trimmed]}
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}
     deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py,
-      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py,
-      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.h5',
+      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
+      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
+      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
+      src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
+      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p]
@@ -56,12 +62,14 @@ stages:
         persist: true}
   ood_evaluate_bc:
     matrix: {method: [bc_p], env: [MO-Swimmer-v2, MO-HalfCheetah-v2], quality: [expert], dist: [uniform], kind: [
-        shattered, narrow]}
+        shattered, trimmed]}
     wdir: ..
     cmd: peda evaluate --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}
     deps: [src/peda/evaluate.py, src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/rtg.py,
-      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py,
-      src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
+      src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py,
+      src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py,
+      src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
       src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'results/models/${item.method}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}_${item.kind}']
     params:
@@ -72,16 +80,16 @@ stages:
     cmd: peda ood-report --config config/config.yaml
     deps: [src/peda/ood.py, src/peda/variants.py, src/peda/report/plots.py, src/peda/report/tables.py, src/peda/results.py,
       src/peda/datasets.py, src/peda/vocab.py, 'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_shattered', 'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_narrow',
+      'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_shattered', 'results/eval/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_trimmed',
       'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_shattered',
-      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_narrow', 'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_shattered', 'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_narrow',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_trimmed', 'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_shattered', 'results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_trimmed',
       'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_shattered',
-      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_narrow', 'results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_trimmed', 'results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform.json',
       'results/eval/behavior/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform.npz', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.json',
       'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.npz', 'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_narrow.h5', 'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
-      'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_narrow.h5']
+      'data/d4morl/MO-Swimmer-v2/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform_trimmed.h5', 'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_shattered.h5',
+      'data/d4morl/MO-HalfCheetah-v2/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform_trimmed.h5']
     params:
     - config/config.yaml: [seeds, datasets.n_traj, ood]
     outs: [results/ood]

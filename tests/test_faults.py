@@ -56,7 +56,7 @@ def _stage_argv(stage: str, dataset: Path, out: Path) -> list[str]:
     return {
         "fit-rtg": ["fit-rtg", "--dataset", str(dataset), "--out", str(out / "rtg.json")],
         "dataset-stats": ["dataset-stats", "--datasets", str(dataset), "--out-dir", str(out)],
-        "variant": ["variant", "--kind", "narrow", "--dataset", str(dataset), "--out",
+        "variant": ["variant", "--kind", "trimmed", "--dataset", str(dataset), "--out",
                     str(out / "v.h5")],
         "export-d4morl": ["export-d4morl", str(dataset), "--out", str(out / "d.pkl")],
         "train": ["train", "--method", "bc_p", "--dataset", str(dataset), "--out",

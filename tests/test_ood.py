@@ -43,17 +43,17 @@ def test_removed_bands_from_a_variant_of_a_tiny_dataset():
     w0 = (np.arange(n) / (n - 1))[np.random.default_rng(0).permutation(n)]   # 0, 1/19, ...
     prefs = np.stack([w0, 1 - w0], 1)
     s = np.sort(w0)
-    # the variant's own cuts (not retyped here): narrow 3 at each end, shattered 3 x 2
-    nr, sr = removed_ranges("narrow", n), removed_ranges("shattered", n)
+    # the variant's own cuts (not retyped here): trimmed 3 at each end, shattered 3 x 2
+    nr, sr = removed_ranges("trimmed", n), removed_ranges("shattered", n)
     assert nr == [(0, 3), (17, 20)] and len(sr) == 3
-    narrow = ood.removed_bands("narrow", prefs)
+    trimmed = ood.removed_bands("trimmed", prefs)
     # by hand: up to the midpoint of sorted positions 2 and 3, from that of 16 and 17
-    assert narrow == [(0.0, pytest.approx(2.5 / 19)), (pytest.approx(16.5 / 19), 1.0)]
+    assert trimmed == [(0.0, pytest.approx(2.5 / 19)), (pytest.approx(16.5 / 19), 1.0)]
     shattered = ood.removed_bands("shattered", prefs)
     assert shattered == [(pytest.approx((a - 0.5) / 19), pytest.approx((b - 0.5) / 19))
                          for a, b in sr]
     # every removed trajectory's preference lies in a band, no kept one does
-    for kind, bands in (("narrow", narrow), ("shattered", shattered)):
+    for kind, bands in (("trimmed", trimmed), ("shattered", shattered)):
         kept, _ = variant_indices(kind, prefs)
         mask = ood.in_band(prefs, bands)
         assert not mask[kept].any()
@@ -67,7 +67,7 @@ def test_bands_of_a_variant_file_come_from_its_construction(tmp_path):
 
     ds = synthetic(20, seed=1)
     save(ds, tmp_path / "full.h5")
-    for kind in ("shattered", "narrow"):
+    for kind in ("shattered", "trimmed"):
         v = make_variant(ds, kind, source=str(tmp_path / "full.h5"))
         bands = ood.bands_for_variant(v.meta, ds.preferences)
         assert bands == ood.removed_bands(kind, ds.preferences)
@@ -77,7 +77,7 @@ def test_bands_of_a_variant_file_come_from_its_construction(tmp_path):
     with pytest.raises(ood.OODError, match="no removed bands"):
         ood.bands_for_variant({"name": "x"}, ds.preferences, "some.h5")
     # a variant made from other data than the complete dataset given: one-line refusal
-    other = make_variant(synthetic(30, seed=2), "narrow")
+    other = make_variant(synthetic(30, seed=2), "trimmed")
     with pytest.raises(ood.OODError, match="regenerate the variant") as e:
         ood.bands_for_variant(other.meta, ds.preferences, "v.h5")
     assert "\n" not in str(e.value)
@@ -87,9 +87,9 @@ def test_bands_of_a_variant_file_come_from_its_construction(tmp_path):
 ENV, N = "MO-Swimmer-v2", 10
 PREFS = np.stack([np.linspace(0, 1, 5), 1 - np.linspace(0, 1, 5)], 1)
 B_RET = np.array([[0.0, 10.0], [2.0, 8.0], [4.0, 6.0], [6.0, 4.0], [8.0, 2.0]])
-HV = {None: 50.0, "shattered": 40.0, "narrow": 30.0}
+HV = {None: 50.0, "shattered": 40.0, "trimmed": 30.0}
 BANDS = {f"{ENV}_{N}_expert_uniform_shattered": [[0.2, 0.3]],
-         f"{ENV}_{N}_expert_uniform_narrow": [[0.0, 0.1], [0.9, 1.0]]}
+         f"{ENV}_{N}_expert_uniform_trimmed": [[0.0, 0.1], [0.9, 1.0]]}
 
 
 def _write(path: Path, method, hv, agg):
@@ -109,7 +109,7 @@ def _results(root: Path):
         agg = B_RET.copy()
         if v == "shattered":
             agg[1] += [4.0, 0.0]            # point w0 = 0.25 in its band: RD 0.5
-        if v == "narrow":
+        if v == "trimmed":
             agg[0] += [0.0, -8.0]           # w0 = 0 in its band: 1.0; w0 = 1 exact: 0
         name = f"{ENV}_{N}_expert_uniform" + (f"_{v}" if v else "")
         _write(root / "bc_p" / name / "seed0.json", "bc_p", hv, agg)
@@ -120,7 +120,7 @@ def test_ood_table_from_hand_made_results(tmp_path):
 
     _results(tmp_path / "eval")
     sel = Selection(tmp_path / "eval", [ENV], ["bc_p"], ["expert"], ["uniform"], N, [0])
-    written = ood.write_report(sel, ["shattered", "narrow"], tmp_path / "out", bands=BANDS)
+    written = ood.write_report(sel, ["shattered", "trimmed"], tmp_path / "out", bands=BANDS)
     names = {p.name for p in written}
     assert {"ood_hv_expert.csv", "ood_rd_expert.md", "ood_sp_expert.tex", "bands.json",
             f"ood_{ENV}_expert.png"} <= names
@@ -129,12 +129,12 @@ def test_ood_table_from_hand_made_results(tmp_path):
     rows = list(csv.DictReader((tmp_path / "out" / "ood_rd_expert.csv").open()))
     assert len(rows) == 1 and rows[0]["environment / method"].endswith("BC(P)")
     assert float(rows[0]["shattered mean"]) == pytest.approx(0.5)
-    assert float(rows[0]["narrow mean"]) == pytest.approx((1.0 + 0.0) / 2)
+    assert float(rows[0]["trimmed mean"]) == pytest.approx((1.0 + 0.0) / 2)
     assert float(rows[0]["complete mean"]) == pytest.approx(0.0)   # the complete run is B
     hv = list(csv.DictReader((tmp_path / "out" / "ood_hv_expert.csv").open()))[0]
-    assert [float(hv[f"{c} mean"]) for c in ("complete", "shattered", "narrow")] == [50, 40, 30]
+    assert [float(hv[f"{c} mean"]) for c in ("complete", "shattered", "trimmed")] == [50, 40, 30]
     md = (tmp_path / "out" / "ood_hv_expert.md").read_text()
-    assert "| complete | shattered | narrow |" in md
+    assert "| complete | shattered | trimmed |" in md
     assert json.loads((tmp_path / "out" / "bands.json").read_text()) == BANDS
 
 
@@ -142,11 +142,11 @@ def test_ood_table_notes_a_missing_run(tmp_path):
     from peda.report.tables import Selection
 
     _results(tmp_path / "eval")
-    (tmp_path / "eval/bc_p" / f"{ENV}_{N}_expert_uniform_narrow/seed0.json").unlink()
+    (tmp_path / "eval/bc_p" / f"{ENV}_{N}_expert_uniform_trimmed/seed0.json").unlink()
     sel = Selection(tmp_path / "eval", [ENV], ["bc_p"], ["expert"], ["uniform"], N, [0])
-    ood.write_report(sel, ["shattered", "narrow"], tmp_path / "out", bands=BANDS)
+    ood.write_report(sel, ["shattered", "trimmed"], tmp_path / "out", bands=BANDS)
     md = (tmp_path / "out" / "ood_hv_expert.md").read_text()
-    assert "missing" in md and "narrow: seed 0: no result" in md
+    assert "missing" in md and "trimmed: seed 0: no result" in md
 
 
 # --- config -----------------------------------------------------------------------------
@@ -179,11 +179,11 @@ def test_ood_jobs_reuse_the_main_grid():
     full = DatasetId("MO-Swimmer-v2", 10, "expert", "uniform")
     assert plan.ood_datasets() == [full,
                                    DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "shattered"),
-                                   DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "narrow")]
+                                   DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "trimmed")]
     # bc_p on the complete Swimmer data is a main-grid run: only the variants are new
     assert plan.ood_train_jobs() == [("bc_p", ds) for ds in plan.ood_datasets()[1:]]
-    assert "--variants shattered narrow --n-traj 10 --seeds 0" in pw.flags(plan.ood_report_args())
-    assert plan.dataset(f"{full.name}_narrow", ("train",)).variant == "narrow"
+    assert "--variants shattered trimmed --n-traj 10 --seeds 0" in pw.flags(plan.ood_report_args())
+    assert plan.dataset(f"{full.name}_trimmed", ("train",)).variant == "trimmed"
 
 
 # --- Snakemake --------------------------------------------------------------------------
@@ -238,13 +238,13 @@ def test_dvc_repro_runs_the_ood_stages_only_when_asked(tmp_path):
     assert not any("ood" in s for s in main)
     ran = ran_stages(dvc(ws, "repro", "--dry", "--force-downstream", "ood/dvc.yaml").stdout)
     ood_stages = {s for s in ran if s.startswith("ood/dvc.yaml:")}
-    # smoke makes only the shattered variant: narrow comes from ood/dvc.yaml, and the RTG
+    # smoke makes only the shattered variant: trimmed comes from ood/dvc.yaml, and the RTG
     # fits, bc_p training and evaluation on both variants, and the report
     assert ood_stages == {
-        "ood/dvc.yaml:ood_variant@MO-Swimmer-v2-expert-uniform-narrow",
+        "ood/dvc.yaml:ood_variant@MO-Swimmer-v2-expert-uniform-trimmed",
         *{f"ood/dvc.yaml:ood_{st}@{pre}MO-Swimmer-v2-expert-uniform-{k}"
           for st, pre in (("fit_rtg", ""), ("train_bc", "bc_p-"), ("evaluate_bc", "bc_p-"))
-          for k in ("shattered", "narrow")},
+          for k in ("shattered", "trimmed")},
         "ood/dvc.yaml:ood_report"}, sorted(ood_stages)
     # a config without ood: the generated file goes
     write_config(ws, "ood.yaml", lambda c: None)
@@ -267,8 +267,8 @@ def test_toy_ood_end_to_end(tmp_path):
         assert (out / name).is_file(), name
     bands = json.loads((out / "bands.json").read_text())
     assert set(bands) == {"MO-Swimmer-v2_10_expert_uniform_shattered",
-                          "MO-Swimmer-v2_10_expert_uniform_narrow"}
-    assert bands["MO-Swimmer-v2_10_expert_uniform_narrow"][0][0] == 0.0
+                          "MO-Swimmer-v2_10_expert_uniform_trimmed"}
+    assert bands["MO-Swimmer-v2_10_expert_uniform_trimmed"][0][0] == 0.0
     assert len(bands["MO-Swimmer-v2_10_expert_uniform_shattered"]) == 3
     for name in ("ood_hv_expert.md", "ood_rd_expert.md"):
         text = (out / name).read_text()
@@ -282,14 +282,14 @@ def test_toy_ood_end_to_end(tmp_path):
 
 
 def test_ood_figure_shades_each_removed_band():
-    series = {"complete": (PREFS, B_RET), "shattered": (PREFS, B_RET + 1), "narrow": None}
-    bands = {"shattered": [(0.2, 0.3)], "narrow": [(0.0, 0.1), (0.9, 1.0)]}
+    series = {"complete": (PREFS, B_RET), "shattered": (PREFS, B_RET + 1), "trimmed": None}
+    bands = {"shattered": [(0.2, 0.3)], "trimmed": [(0.0, 0.1), (0.9, 1.0)]}
     fig = ood.ood_figure("t", [{"name": "BC(P)", "series": series}], (PREFS, B_RET), bands)
     top, bottom = fig.axes[:2]
     spans = [p for p in top.patches]
     assert len(spans) == 3
     labels = [line.get_label() for line in top.get_lines()]
-    assert labels == ["B", "complete", "shattered"]       # the missing narrow run: no line
+    assert labels == ["B", "complete", "shattered"]       # the missing trimmed run: no line
     # the shattered run's point at w_1 = 0.25 lies in its band: drawn as a cross
     crosses = [c for c in bottom.collections if c.get_label() == "shattered: in a removed band"]
     assert len(crosses) == 1 and np.allclose(crosses[0].get_offsets(), [B_RET[1] + 1])

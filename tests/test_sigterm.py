@@ -100,7 +100,7 @@ def _cmds(root: Path) -> dict[str, tuple[list[str], Path]]:
     return {
         "fit-rtg": (["fit-rtg", "--dataset", ds, "--out", o["fit-rtg"] / "rtg.json"],
                     o["fit-rtg"]),
-        "variant": (["variant", "--kind", "narrow", "--dataset", ds, "--out",
+        "variant": (["variant", "--kind", "trimmed", "--dataset", ds, "--out",
                      o["variant"] / "v.h5"], o["variant"]),
         "evaluate-behavior": (["evaluate-behavior", "--env", HOPPER, "--quality", "expert",
                                "--behavior-dir", root / "behavior", "--dataset", ds, "--out",
@@ -310,7 +310,7 @@ def _ood_report(root: Path) -> Case:
     name = f"{SWIMMER}_10_expert_uniform"
     full = D.save(synthetic_dataset(SWIMMER, n_traj=10, T=20, seed=1),
                   root / "data" / "d4morl" / SWIMMER / f"{name}.h5")
-    for kind in ("shattered", "narrow"):
+    for kind in ("shattered", "trimmed"):
         write_variant(kind, full, full.with_name(f"{name}_{kind}.h5"))
     _results(root / "eval")
     return Case(["ood-report", "--eval-dir", root / "eval", "--out-dir", root / "out",

@@ -39,7 +39,7 @@ def test_removed_ranges_sizes(n):
     bounds = [0] + [x for r in sh for x in r] + [n]
     kept = [bounds[2 * k + 1] - bounds[2 * k] for k in range(4)]
     assert sum(kept) == n - 3 * hole and max(kept) - min(kept) <= 1
-    nar = removed_ranges("narrow", n)
+    nar = removed_ranges("trimmed", n)
     cut = int(np.floor(0.15 * n + 0.5))
     assert nar == [(0, cut), (n - cut, n)]
 
@@ -48,16 +48,16 @@ def test_removed_ranges_paper_scale_fractions():
     n = 50000
     assert sum(b - a for a, b in removed_ranges("shattered", n)) == 15000
     assert removed_ranges("shattered", n) == [(8750, 13750), (22500, 27500), (36250, 41250)]
-    assert sum(b - a for a, b in removed_ranges("narrow", n)) == 15000
+    assert sum(b - a for a, b in removed_ranges("trimmed", n)) == 15000
 
 
-def test_narrow_keeps_the_middle_of_the_first_preference():
+def test_trimmed_keeps_the_middle_of_the_first_preference():
     ds = synthetic(200)
-    v = make_variant(ds, "narrow")
+    v = make_variant(ds, "trimmed")
     w = np.sort(ds.preferences[:, 0])
     assert v.n_traj == 140
     assert v.preferences[:, 0].min() == w[30] and v.preferences[:, 0].max() == w[169]
-    assert v.meta["variant"] == "narrow"
+    assert v.meta["variant"] == "trimmed"
 
 
 def test_shattered_cuts_three_preference_holes_and_keeps_order():
@@ -104,7 +104,7 @@ def test_variant_cli(tmp_path, capsys):
     assert "argument --kind: invalid choice: 'holey'" in err and len(err.strip().splitlines()) == 1
     bad = tmp_path / "bad.h5"
     bad.write_bytes((tmp_path / "in.h5").read_bytes()[:500])
-    assert main(["variant", "--kind", "narrow", "--dataset", str(bad), "--out",
+    assert main(["variant", "--kind", "trimmed", "--dataset", str(bad), "--out",
                  str(tmp_path / "y.h5")]) == 2
     err = capsys.readouterr().err
     assert "bad.h5" in err and len(err.strip().splitlines()) == 1

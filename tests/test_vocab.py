@@ -84,7 +84,7 @@ def test_every_d4morl_environment_declares_the_papers_numbers():
 @pytest.mark.parametrize("parts", [
     ("MO-Hopper-v2", 50000, "expert", "uniform", None),
     ("MO-Ant-v2", 300, "amateur", "narrow", None),
-    ("MO-Hopper-v3", 10, "expert", "narrow", "narrow"),
+    ("MO-Hopper-v3", 10, "expert", "narrow", "trimmed"),
     ("MO-Swimmer-v2", 10, "expert", "wide", "shattered"),
 ])
 def test_dataset_names_round_trip(parts):

@@ -293,7 +293,7 @@ def test_config_envs_are_checked_against_the_registry():
 # --- the plan ---------------------------------------------------------------------------
 def test_dataset_names_round_trip_and_reject_garbage():
     for name in ["MO-Hopper-v2_50000_expert_uniform", "MO-Ant-v2_300_amateur_narrow",
-                 "MO-Hopper-v3_10_expert_narrow_narrow", "MO-Swimmer-v2_10_expert_wide_shattered"]:
+                 "MO-Hopper-v3_10_expert_narrow_trimmed", "MO-Swimmer-v2_10_expert_wide_shattered"]:
         assert DatasetId.parse(name).name == name
     ds = DatasetId.parse("MO-Hopper-v3_10_expert_narrow_shattered")
     assert (ds.env, ds.n_traj, ds.quality, ds.dist, ds.variant) == \

@@ -1,4 +1,4 @@
-"""Out-of-distribution evaluation on the Shattered and Narrow variants (``docs/evaluation.md``
+"""Out-of-distribution evaluation on the shattered and trimmed variants (``docs/evaluation.md``
 "Out-of-distribution preferences"; the workflow target ``ood``, ``docs/workflow.md``).
 
 A method trained on a variant is evaluated on the full lattice like any other; this module
@@ -17,7 +17,7 @@ scores them:
   same preference, each objective divided by the behaviour returns' range on the lattice.
 * :func:`write_report` -- tables ``ood_{hv,sp,rd}_{quality}`` (md/tex/csv, the layout of
   :mod:`peda.report.tables`: rows environment x method, columns complete / shattered /
-  narrow), ``bands.json`` (every variant's bands) and figures ``ood_{env}_{quality}``
+  trimmed), ``bands.json`` (every variant's bands) and figures ``ood_{env}_{quality}``
   (per method the weighted return ``w . G`` over ``w_1``, bands shaded).
 """
 
@@ -237,7 +237,7 @@ def ood_figure(title: str, panels: list[dict], behavior, bands: dict[str, list])
     variant's lattice points in its removed bands drawn as crosses."""
     from matplotlib.figure import Figure
 
-    colours = {COMPLETE: "tab:blue", "shattered": "tab:orange", "narrow": "tab:green"}
+    colours = {COMPLETE: "tab:blue", "shattered": "tab:orange", "trimmed": "tab:green"}
     n = max(len(panels), 1)
     fig = Figure(figsize=(4.2 * n, 7.0), layout="constrained")
     axes = fig.subplots(2, n, squeeze=False)
@@ -333,9 +333,9 @@ def write_report(sel, variants, out_dir, bands: dict | None = None) -> list[Path
 
 # --- CLI -------------------------------------------------------------------------------
 def add_cli(sub) -> None:
-    p = sub.add_parser("ood-report", help="complete vs shattered vs narrow: HV, sparsity, RD",
+    p = sub.add_parser("ood-report", help="complete vs shattered vs trimmed: HV, sparsity, RD",
                        description="Tables and figures of the methods trained on the complete "
-                                   "datasets and on their Shattered / Narrow variants, "
+                                   "datasets and on their shattered / trimmed variants, "
                                    "evaluated on the full lattice (docs/evaluation.md).")
     p.add_argument("--eval-dir", default="results/eval")
     p.add_argument("--out-dir", default="results/ood")

@@ -1,9 +1,11 @@
-"""Shattered and Narrow variants of a dataset (``docs/datasets.md``; MODULI 2024).
+"""Shattered and trimmed variants of a dataset (``docs/datasets.md``; MODULI 2024, whose
+Shattered and Narrow datasets they are).
 
 Trajectories are ordered by the first component of their preference (a stable sort, ties
 kept in index order). **Shattered** deletes 30 % of them as 3 holes of 10 % each, evenly
 spaced so that the four kept pieces are equal (17.5 % each): kept | hole | kept | hole |
-kept | hole | kept. **Narrow** deletes 15 % at each end and keeps the middle 70 %.
+kept | hole | kept. **Trimmed** (MODULI's Narrow) deletes 15 % at each end and keeps the
+middle 70 %.
 The kept trajectories stay in their original order. Evaluation still covers the whole
 simplex, so these datasets measure generalisation to preferences the data lacks.
 """
@@ -21,7 +23,7 @@ GENERATOR = "peda.variants"
 GENERATOR_VERSION = 1
 SHATTERED_HOLES = 3
 SHATTERED_HOLE_FRACTION = 0.10
-NARROW_END_FRACTION = 0.15
+TRIMMED_END_FRACTION = 0.15
 
 
 def _round(x: float) -> int:
@@ -32,8 +34,8 @@ def removed_ranges(kind: str, n: int) -> list[tuple[int, int]]:
     """Half-open ranges of sorted positions that ``kind`` deletes from ``n`` trajectories."""
     if kind not in VARIANTS:
         raise ValueError(f"unknown variant {kind!r}; expected one of {', '.join(VARIANTS)}")
-    if kind == "narrow":
-        cut = _round(NARROW_END_FRACTION * n)
+    if kind == "trimmed":
+        cut = _round(TRIMMED_END_FRACTION * n)
         return [(0, cut), (n - cut, n)] if cut else []
     hole = _round(SHATTERED_HOLE_FRACTION * n)
     kept_total = n - SHATTERED_HOLES * hole
@@ -111,9 +113,9 @@ def write_variant(kind: str, dataset: str | os.PathLike, out: str | os.PathLike,
 
 
 def add_cli(sub) -> None:
-    p = sub.add_parser("variant", help="derive the Shattered or Narrow variant of a dataset",
+    p = sub.add_parser("variant", help="derive the shattered or trimmed variant of a dataset",
                        description="Sort by the first preference component and delete "
-                                   "3 x 10 %% (shattered) or 15 %% at each end (narrow).")
+                                   "3 x 10 %% (shattered) or 15 %% at each end (trimmed).")
     p.add_argument("--kind", required=True, choices=VARIANTS)
     p.add_argument("--dataset", required=True, help="input .h5")
     p.add_argument("--out", required=True, help="output .h5")

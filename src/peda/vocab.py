@@ -6,7 +6,8 @@
 * dataset qualities (``expert``, ``amateur``: the behaviour rule that collected them);
 * preference distributions by their D4MORL names (``uniform``, ``wide``, ``narrow``) with
   the paper's labels (High-H, Med-H, Low-H; paper Section 4.1);
-* dataset variants (``shattered``, ``narrow``: paper Section 5.4, ``docs/datasets.md``);
+* dataset variants (``shattered``, ``trimmed``: MODULI's Shattered and Narrow, paper Section
+  5.4, ``docs/datasets.md``; ``narrow`` is only ever the Low-H distribution);
 * the dataset name ``{env}_{n_traj}_{quality}_{dist}[_{variant}]``: :func:`dataset_name`
   builds it, :func:`parse_dataset_name` reads it, :data:`DATASET_NAME_PATTERN` matches it.
 
@@ -42,7 +43,7 @@ DIST_LABELS: dict[str, str] = {"uniform": "High-H", "wide": "Med-H", "narrow": "
 MAIN_DISTRIBUTION = "uniform"
 
 #: Dataset variants derived from a collected dataset (paper Section 5.4).
-VARIANTS: tuple[str, ...] = ("shattered", "narrow")
+VARIANTS: tuple[str, ...] = ("shattered", "trimmed")
 
 
 def _alternatives(words) -> str:

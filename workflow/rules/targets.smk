@@ -32,7 +32,7 @@ rule minari:
 
 
 rule ood:
-    """The OOD tables (complete vs shattered vs narrow: HV, sparsity, RD) and figures."""
+    """The OOD tables (complete vs shattered vs trimmed: HV, sparsity, RD) and figures."""
     input:
         [OOD] if PLAN.ood else [],
     localrule: True

@@ -38,6 +38,13 @@ $defs:
     minItems: 1
     uniqueItems: true
     items: {enum: [uniform, wide, narrow]}
+  variant:
+    description: shattered = MODULI's Shattered, trimmed = MODULI's Narrow (15 % cut at each end)
+    if: {const: narrow}
+    then:
+      not: {}
+      instead: the variant `narrow` is called `trimmed` (`narrow` is the Low-H distribution)
+    else: {enum: [shattered, trimmed]}
   methods:
     type: array
     minItems: 1
@@ -110,7 +117,7 @@ properties:
         description: MODULI variants made from every dataset (data + statistics only)
         type: array
         uniqueItems: true
-        items: {enum: [shattered, narrow]}
+        items: {$ref: "#/$defs/variant"}
         default: []
       seed: {type: integer, minimum: 0}
       batch_size: {description: environments stepped in lockstep, $ref: "#/$defs/count", default: 64}
@@ -175,7 +182,7 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [shattered, narrow]}
+        items: {$ref: "#/$defs/variant"}
 
   method_params:
     description: >-

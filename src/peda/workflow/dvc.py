@@ -39,7 +39,7 @@ ABLATIONS_DVC = "ablations/dvc.yaml"
 
 OOD_HEADER = (
     "# The OOD stages (`dvc repro ood/dvc.yaml`), the jobs of `snakemake ood`: the config's\n"
-    "# `ood:` methods on the Shattered / Narrow variants; generated with ../dvc.yaml.\n"
+    "# `ood:` methods on the shattered / trimmed variants; generated with ../dvc.yaml.\n"
     "# Each stage runs from the repository root (wdir), as ../dvc.yaml's do.\n")
 #: Where the ``ood`` target's stages live (as :data:`ABLATIONS_DVC`).
 OOD_DVC = "ood/dvc.yaml"

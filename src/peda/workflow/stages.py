@@ -279,7 +279,7 @@ _STAGE_LIST = [
     Stage("variant", ("dataset",), _dataset(("variant",)), lambda p, ds: p.variant_args(ds),
           ("variants.py", "datasets.py", "vocab.py"),
           outputs=(layout.DATASET.format(env="{env}", dataset="{base}_{kind}"),),
-          rules=(Rule("variant", "Shattered (three 10 % holes) or Narrow (15 % cut at each "
+          rules=(Rule("variant", "Shattered (three 10 % holes) or trimmed (15 % cut at each "
                       "end) copy of a dataset.",
                       log="variant/{env}/{base}_{kind}",
                       inputs=lambda p, m: {"dataset": lambda wc: layout.DatasetId.parse(
