@@ -157,6 +157,22 @@ def test_the_toy_environment_is_a_gymnasium_environment_like_the_others(toy_ws):
     assert p.stdout.split() == ["500", "(2,)"]
 
 
+def test_a_module_that_fails_to_import_is_named_and_the_others_stay_usable(toy_ws, tmp_path):
+    ws, plugins = toy_ws
+    (tmp_path / "broken_env.py").write_text("raise RuntimeError('no such body')\n")
+    env = toy_env(ws, plugins)
+    env.update(PYTHONPATH=f"{env['PYTHONPATH']}{os.pathsep}{tmp_path}",
+               PEDA_ENV_MODULES="broken_env,toy_env")
+    import subprocess
+
+    p = subprocess.run(["peda", "check-config", "--config", "config/toy.yaml"], cwd=ws, env=env,
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    warnings = [line for line in p.stderr.splitlines() if "broken_env" in line]
+    assert warnings == ["peda: warning: environment module skipped: broken_env: "
+                        "RuntimeError: no such body"], p.stderr
+
+
 def test_the_dag_has_the_toy_environments_jobs(toy_ws):
     ws, plugins = toy_ws
     p = run_in(ws, plugins, "python", "-m", "snakemake", "--profile", "profiles/smoke", "-n",

@@ -9,7 +9,7 @@ this module reads them.
 
 from __future__ import annotations
 
-from peda.envs.registry import PAPER_COLUMNS, ENVS, discover, get_spec
+from peda.envs.registry import ENVS, PAPER_COLUMNS, discover, get_spec
 
 discover()
 #: Row scales the paper prints its hypervolumes with.

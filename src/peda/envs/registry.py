@@ -13,8 +13,8 @@ lists (``peda.vocab.ENV_IDS``), the config check, the DAG and the tables read th
 * the modules named in the environment variable ``PEDA_ENV_MODULES`` (comma-separated
   importable names: a module of your own, without packaging it).
 
-Registration order is table order. This module imports nothing heavy (``peda.vocab``, and so
-the Snakemake wildcard constraints, derive from it).
+Registration order is table order. Nothing here loads MuJoCo: ``peda.vocab``, and through
+it the Snakemake wildcard constraints and the CLI's choices, read the ids from this module.
 """
 
 from __future__ import annotations
