@@ -5,8 +5,8 @@
 #
 # Two queues (one per core), niced so interactive work keeps priority. Each call of
 # train-behavior resumes from data/behavior_train/{env}/ (checkpoints + archive, in git),
-# trains every weight up to the next round, then the env's extra runs (EXTRA_RUNS in
-# peda/behavior/train.py, data/behavior_train/{env}@{run}/) to their declared budgets, and
+# trains every weight up to the next round, then the env's extra runs (behavior_runs= in
+# its module, src/peda/envs/d4morl/; data/behavior_train/{env}@{run}/) to their budgets, and
 # rewrites data/behavior/{env}/ at the end from the pooled archives.
 # Commit data/behavior and data/behavior_train as rounds finish; rerun this script after an
 # interruption: nothing is lost but the last < 50k steps of the weight in progress.
