@@ -195,3 +195,20 @@ def test_the_tables_have_a_row_for_the_toy_environment(toy_ws):
         rows = [line for line in table.splitlines() if line.startswith("| Toy (×10^3) |")]
         assert len(rows) == 1, table
         assert len(rows[0].strip("|").split("|")) == 3, rows
+
+
+@pytest.mark.parametrize("change,msg", [
+    ({"n_obj": 3}, "3 objectives but 2 objective_names"),
+    ({"reset_qvel": "gaussian"}, "reset_qvel must be 'uniform' or 'normal'"),
+    ({"env_id": "MO-Hopper-v2"}, "'MO-Hopper-v2' is registered twice"),
+])
+def test_a_registration_that_cannot_work_is_refused_in_one_line(change, msg):
+    import dataclasses
+
+    from peda.envs import registry
+
+    task = dataclasses.replace(registry.get_task("MO-Swimmer-v2"), env_id="MO-Bad-v0")
+    with pytest.raises(ValueError, match=msg) as e:
+        registry.register_env(dataclasses.replace(task, **change), label="Bad", asset="x.xml")
+    assert len(str(e.value).splitlines()) == 1
+    assert "MO-Bad-v0" not in registry.ENVS

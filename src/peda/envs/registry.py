@@ -99,6 +99,15 @@ def register_env(task: Task, *, label: str, asset: str, edit_model: Callable | N
     """
     if not isinstance(task, Task):
         raise TypeError(f"register_env needs a peda.envs.tasks.Task, got {type(task).__name__}")
+    where = f"register_env({task.env_id!r})"
+    if len(task.objective_names) != task.n_obj:
+        raise ValueError(f"{where}: {task.n_obj} objectives but {len(task.objective_names)} "
+                         f"objective_names")
+    if task.reset_qvel not in ("uniform", "normal"):
+        raise ValueError(f"{where}: reset_qvel must be 'uniform' or 'normal', got "
+                         f"{task.reset_qvel!r}")
+    if not label:
+        raise ValueError(f"{where}: label must be a non-empty string")
     if task.env_id in ENVS:
         raise ValueError(f"environment {task.env_id!r} is registered twice "
                          f"({ENVS[task.env_id].module} and {_caller_module()})")
