@@ -6,8 +6,8 @@
 # Two queues (one per core), niced so interactive work keeps priority. Each call of
 # train-behavior resumes from data/behavior_train/{env}/ (checkpoints + archive; unpacked
 # first from data/behavior_train.tar.gz, the shipped state, where the folder is absent),
-# trains every weight up to the next round, then the env's extra runs (EXTRA_RUNS in
-# peda/behavior/train.py, data/behavior_train/{env}@{run}/) to their declared budgets, and
+# trains every weight up to the next round, then the env's extra runs (behavior_runs= in
+# its module, src/peda/envs/d4morl/; data/behavior_train/{env}@{run}/) to their budgets, and
 # rewrites data/behavior/{env}/ at the end from the pooled archives.
 # At the end the work directory is packed again into data/behavior_train.tar.gz (peda
 # behavior-pack); commit it and data/behavior. Rerun this script after an interruption:

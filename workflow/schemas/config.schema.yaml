@@ -17,7 +17,11 @@ $defs:
     type: [integer, "null"]
     minimum: 1
   env_id:
-    enum: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
+    description: >-
+      a registered environment id (the six D4MORL ones, or one added as a module:
+      docs/tutorials/add-environment.md); peda.workflow.config checks it against the registry
+    type: string
+    minLength: 1
   envs:
     type: array
     minItems: 1
@@ -34,6 +38,13 @@ $defs:
     minItems: 1
     uniqueItems: true
     items: {enum: [uniform, wide, narrow]}
+  variant:
+    description: shattered = MODULI's Shattered, trimmed = MODULI's Narrow (15 % cut at each end)
+    if: {const: narrow}
+    then:
+      not: {}
+      instead: the variant `narrow` is called `trimmed` (`narrow` is the Low-H distribution)
+    else: {enum: [shattered, trimmed]}
   methods:
     type: array
     minItems: 1
@@ -67,7 +78,7 @@ $defs:
 
 properties:
   envs:
-    description: D4MORL environment ids
+    description: registered environment ids (the six D4MORL ones by default)
     $ref: "#/$defs/envs"
 
   behavior:
@@ -106,7 +117,7 @@ properties:
         description: MODULI variants made from every dataset (data + statistics only)
         type: array
         uniqueItems: true
-        items: {enum: [shattered, narrow]}
+        items: {$ref: "#/$defs/variant"}
         default: []
       seed: {type: integer, minimum: 0}
       batch_size: {description: environments stepped in lockstep, $ref: "#/$defs/count", default: 64}
@@ -171,7 +182,7 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [shattered, narrow]}
+        items: {$ref: "#/$defs/variant"}
 
   method_params:
     description: >-
