@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from peda.metrics import (all_metrics, cardinality, default_weights, expected_utility,
-                          hypervolume, non_dominated, pareto_mask, sparsity)
+                          hypervolume, igd, maximum_utility_loss, non_dominated, pareto_mask,
+                          reference_scale, sparsity)
 from peda.preferences import simplex_grid
 
 
@@ -213,3 +214,124 @@ def test_all_metrics():
     assert len(default_weights(2)) == 501 and len(default_weights(3)) == 325
     W = [[0.0, 1.0]]
     assert all_metrics(P, weights=W)["expected_utility"] == pytest.approx(3.0)
+
+
+def test_pareto_mask_3d_front_with_copies():
+    """Three objectives, every point on the front, each one twice: all copies kept."""
+    rng = np.random.default_rng(3)
+    Q = rng.exponential(size=(2_000, 3))
+    Q /= np.linalg.norm(Q, axis=1, keepdims=True)
+    P = np.vstack([Q, Q[::-1], 0.9 * Q[:5]])
+    mask = pareto_mask(P)
+    assert mask[:4_000].all() and not mask[4_000:].any()
+    small = P[::37]
+    assert mask[::37].tolist() == brute_mask(small).tolist()
+
+
+# --- IGD and maximum utility loss against a reference front -------------------------------
+
+def _front_set(P):
+    """Distinct non-dominated rows, by plain loops (brute_mask and a list of tuples)."""
+    out = []
+    for row, keep in zip(np.asarray(P, dtype=float).tolist(), brute_mask(P)):
+        if keep and tuple(row) not in out:
+            out.append(tuple(row))
+    return out
+
+
+def _scale(R):
+    F = _front_set(R)
+    out = []
+    for j in range(len(F[0])):
+        col = [f[j] for f in F]
+        out.append((max(col) - min(col)) or 1.0)
+    return out
+
+
+def loop_igd(P, R, normalize):
+    F, G = _front_set(P), _front_set(R)
+    s = _scale(R) if normalize else [1.0] * len(G[0])
+    total = 0.0
+    for r in G:
+        total += min(sum(((r[j] - p[j]) / s[j]) ** 2 for j in range(len(s))) ** 0.5 for p in F)
+    return total / len(G)
+
+
+def loop_mul(P, R, W, normalize):
+    F, G = _front_set(P), _front_set(R)
+    s = _scale(R) if normalize else [1.0] * len(G[0])
+    loss = -np.inf
+    for w in np.asarray(W, dtype=float).tolist():
+        best_r = max(sum(w[j] * r[j] / s[j] for j in range(len(s))) for r in G)
+        best_p = max(sum(w[j] * p[j] / s[j] for j in range(len(s))) for p in F)
+        loss = max(loss, best_r - best_p)
+    return loss
+
+
+def test_igd_mul_hand_front():
+    R = [[0, 2], [2, 0]]
+    P = [[1, 1]]
+    W = [[1, 0], [0, 1], [0.5, 0.5]]
+    assert igd(P, R, normalize=False) == pytest.approx(np.sqrt(2))
+    assert maximum_utility_loss(P, R, W, normalize=False) == pytest.approx(1.0)
+    # both objectives span 2 on the reference front: half the raw numbers
+    assert reference_scale(R).tolist() == [2.0, 2.0]
+    assert igd(P, R) == pytest.approx(np.sqrt(0.5))
+    assert maximum_utility_loss(P, R, W) == pytest.approx(0.5)
+
+
+@pytest.mark.parametrize("n_obj", [2, 3])
+@pytest.mark.parametrize("normalize", [True, False])
+def test_igd_mul_match_loops(n_obj, normalize):
+    rng = np.random.default_rng(10 + n_obj)
+    W = simplex_grid(n_obj, 6)
+    for _ in range(15):
+        # objectives on different scales, integer-valued: ties, copies, dominated points
+        scale = np.array([1.0, 100.0, 7.0][:n_obj])
+        R = rng.integers(0, 6, size=(int(rng.integers(1, 25)), n_obj)) * scale
+        P = rng.integers(0, 6, size=(int(rng.integers(1, 25)), n_obj)) * scale
+        assert igd(P, R, normalize) == pytest.approx(loop_igd(P, R, normalize), rel=1e-12)
+        assert maximum_utility_loss(P, R, W, normalize) == pytest.approx(
+            loop_mul(P, R, W, normalize), rel=1e-12, abs=1e-12)
+
+
+def test_igd_normalisation_is_pymoos_zero_to_one():
+    from pymoo.indicators.igd import IGD
+
+    rng = np.random.default_rng(5)
+    R = non_dominated(rng.random((40, 3)) * [1, 50, 3000], unique=True)
+    P = rng.random((30, 3)) * [1, 50, 3000]
+    assert igd(P, R) == pytest.approx(IGD(R, zero_to_one=True)(non_dominated(P)), rel=1e-12)
+
+
+def test_igd_mul_edge_cases():
+    rng = np.random.default_rng(7)
+    R = non_dominated(rng.random((30, 2)) * [10, 1000])
+    W = simplex_grid(2, 20)
+    # the reference front itself: no distance, no loss
+    assert igd(R, R) == 0.0 and maximum_utility_loss(R, R, W) == 0.0
+    # dominated points and copies change neither
+    more = np.vstack([R, R[:5], 0.5 * R, np.zeros((3, 2))])
+    assert igd(more, R) == 0.0 and maximum_utility_loss(more, R, W) == 0.0
+    P = rng.random((20, 2)) * [10, 1000]
+    for f in (igd, lambda a, b: maximum_utility_loss(a, b, W)):
+        assert f(np.vstack([P, P, 0.1 * P]), R) == pytest.approx(f(P, R), rel=1e-12)
+        assert f(P, np.vstack([R, R[:7], 0.2 * R])) == pytest.approx(f(P, R), rel=1e-12)
+    # a front beating the reference everywhere: positive distance, negative loss
+    better = R + [1.0, 100.0]
+    assert igd(better, R) > 0 and maximum_utility_loss(better, R, W) < 0
+    # an objective constant on the reference front keeps its raw unit
+    flat = [[1.0, 5.0], [1.0, 5.0]]
+    assert reference_scale(flat).tolist() == [1.0, 1.0]
+    assert igd([[0.0, 2.0]], flat) == pytest.approx(np.hypot(1, 3))
+
+
+def test_igd_mul_bad_input():
+    with pytest.raises(ValueError, match="objectives"):
+        igd([[1.0, 2.0]], [[1.0, 2.0, 3.0]])
+    with pytest.raises(ValueError, match="empty"):
+        igd(np.zeros((0, 2)), [[1.0, 2.0]])
+    with pytest.raises(ValueError, match="empty"):
+        maximum_utility_loss([[1.0, 2.0]], np.zeros((0, 2)), [[0.5, 0.5]])
+    with pytest.raises(ValueError):
+        maximum_utility_loss([[1.0, 2.0]], [[2.0, 1.0]], [[0.7, 0.7]])  # not on the simplex

@@ -6,10 +6,14 @@
 * :func:`expected_utility`, :func:`cardinality` -- standard MORL metrics beyond the
   paper's two (``docs/evaluation.md``; EUM = mean over w of max over the evaluated points
   v of w . v).
-* :func:`pareto_mask`, :func:`non_dominated` -- non-dominated filtering.
+* :func:`igd`, :func:`maximum_utility_loss` -- distance and utility loss to a reference
+  front (the behaviour policy's, ``docs/evaluation.md``), as MORL-Baselines reports them
+  whenever a reference front exists; lower is better.
+* :func:`pareto_mask`, :func:`non_dominated` -- non-dominated filtering (moocore).
 
 All functions take the raw (unnormalised) return vectors, shape ``(n, n_obj)``, larger is
-better in every objective.
+better in every objective; the two reference-front metrics rescale each objective by the
+reference front's range before comparing (:func:`reference_scale`).
 """
 
 from __future__ import annotations
@@ -22,11 +26,6 @@ from peda.vocab import EVAL_LATTICE_DIVISIONS
 #: are given: the paper's evaluation grids (peda.vocab.EVAL_LATTICE_DIVISIONS).
 DEFAULT_EU_DIVISIONS = {1: 1, **EVAL_LATTICE_DIVISIONS}
 _FALLBACK_EU_DIVISIONS = 10
-
-# Bound on the boolean elements of one pairwise-comparison block in pareto_mask (memory).
-_BLOCK_ELEMENTS = 1 << 22
-_ND_BLOCK = 256
-
 
 def _as_points(points, allow_empty: bool = True) -> np.ndarray:
     """``points`` as a float64 ``(n, n_obj)`` array; one-line ``ValueError`` otherwise."""
@@ -46,92 +45,20 @@ def _as_points(points, allow_empty: bool = True) -> np.ndarray:
     return P
 
 
-def _mask_1d(P: np.ndarray) -> np.ndarray:
-    return P[:, 0] == P[:, 0].max()
-
-
-def _mask_2d(P: np.ndarray) -> np.ndarray:
-    """Sort-based O(n log n) mask for two objectives.
-
-    Sorted by x descending then y descending, a point is non-dominated iff it has the
-    largest y among the points sharing its x and that y beats every point of strictly
-    larger x (an equal y there would dominate it through the larger x).
-    """
-    x, y = P[:, 0], P[:, 1]
-    order = np.lexsort((-y, -x))
-    xs, ys = x[order], y[order]
-    new_group = np.r_[True, xs[1:] != xs[:-1]]
-    group = np.cumsum(new_group) - 1
-    group_best = ys[new_group]  # first of each group has its largest y
-    best_before = np.r_[-np.inf, np.maximum.accumulate(group_best)[:-1]]
-    keep_sorted = (ys == group_best[group]) & (ys > best_before[group])
-    mask = np.empty(len(P), dtype=bool)
-    mask[order] = keep_sorted
-    return mask
-
-
-def _dominates_any(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """For each row of ``B``: is it dominated by some row of ``A``? (blocked over ``B``)."""
-    out = np.zeros(len(B), dtype=bool)
-    if len(A) == 0:
-        return out
-    step = max(1, _BLOCK_ELEMENTS // len(A))
-    for s in range(0, len(B), step):
-        b = B[s:s + step]
-        # One objective at a time: numpy reduces a short trailing axis slowly.
-        ge = A[None, :, 0] >= b[:, None, 0]
-        gt = A[None, :, 0] > b[:, None, 0]
-        for j in range(1, B.shape[1]):
-            ge &= A[None, :, j] >= b[:, None, j]
-            gt |= A[None, :, j] > b[:, None, j]
-        out[s:s + step] = (ge & gt).any(axis=1)
-    return out
-
-
-def _mask_nd(P: np.ndarray) -> np.ndarray:
-    """Blocked mask for three or more objectives.
-
-    Points are visited in lexicographically decreasing order, in which a dominator always
-    comes before the points it dominates; each block is compared with the front found so
-    far (enough by transitivity: whoever dominates a dominated point dominates what it
-    dominates) and with itself. Small blocks keep the cost near ``n * |front|``.
-    """
-    n, m = P.shape
-    order = np.lexsort(tuple(-P[:, j] for j in reversed(range(m))))
-    S = P[order]
-    keep = np.zeros(n, dtype=bool)
-    front = np.empty((0, m))
-    for s in range(0, n, _ND_BLOCK):
-        B = S[s:s + _ND_BLOCK]
-        dominated = _dominates_any(front, B)
-        rest = ~dominated
-        dominated[rest] = _dominates_any(B[rest], B[rest])
-        keep[s:s + _ND_BLOCK] = ~dominated
-        front = np.concatenate([front, B[~dominated]])
-    mask = np.empty(n, dtype=bool)
-    mask[order] = keep
-    return mask
-
-
 def pareto_mask(points) -> np.ndarray:
     """Boolean mask of the non-dominated rows of ``points`` (maximisation).
 
     A row is dominated when another row is >= in every objective and > in at least one.
-    Exact duplicates do not dominate each other: all copies are kept. Sort-based for one
-    and two objectives (milliseconds for 10^4 points), blocked pairwise comparison against
-    the running front otherwise (milliseconds for 10^4 random 3-D points, about 0.5 s when
-    all 10^4 lie on the front).
+    Exact duplicates do not dominate each other: all copies are kept. Computed by moocore's
+    ``is_nondominated`` (``keep_weakly=True`` keeps the copies; a dimension sweep in
+    O(n log n) for up to three objectives).
     """
+    import moocore
+
     P = _as_points(points)
-    n = P.shape[0]
-    if n == 0:
+    if P.shape[0] == 0:
         return np.zeros(0, dtype=bool)
-    m = P.shape[1]
-    if m == 1:
-        return _mask_1d(P)
-    if m == 2:
-        return _mask_2d(P)
-    return _mask_nd(P)
+    return np.asarray(moocore.is_nondominated(P, maximise=True, keep_weakly=True), dtype=bool)
 
 
 def non_dominated(points, unique: bool = False) -> np.ndarray:
@@ -216,6 +143,69 @@ def expected_utility(points, weights) -> float:
 def cardinality(points) -> int:
     """Number of distinct non-dominated points."""
     return int(len(non_dominated(points, unique=True)))
+
+
+def reference_scale(reference) -> np.ndarray:
+    """Per objective, the range (max - min) of the reference front's non-dominated points:
+    the unit :func:`igd` and :func:`maximum_utility_loss` measure in, so that no objective
+    counts more for its larger returns. An objective on which the front is constant keeps
+    its raw unit (scale 1)."""
+    F = non_dominated(_as_points(reference, allow_empty=False), unique=True)
+    scale = F.max(axis=0) - F.min(axis=0)
+    return np.where(scale > 0, scale, 1.0)
+
+
+def _against_reference(points, reference, normalize: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct non-dominated rows of ``points`` and of ``reference``, each objective
+    divided by :func:`reference_scale` when ``normalize``."""
+    P = _as_points(points, allow_empty=False)
+    R = _as_points(reference, allow_empty=False)
+    if P.shape[1] != R.shape[1]:
+        raise ValueError(f"points have {P.shape[1]} objectives, the reference front "
+                         f"{R.shape[1]}")
+    F, G = non_dominated(P, unique=True), non_dominated(R, unique=True)
+    if normalize:
+        s = reference_scale(G)
+        F, G = F / s, G / s
+    return F, G
+
+
+def igd(points, reference, normalize: bool = True) -> float:
+    """Inverted generational distance to the reference front (lower is better; 0 when the
+    front of ``points`` covers every reference point).
+
+    ``mean_{r in R} min_{p in P} ||r - p||``, R the distinct non-dominated reference
+    points, P the non-dominated rows of ``points`` (MORL-Baselines filters the evaluated
+    front first, too); computed by pymoo's ``IGD(R)``. With ``normalize`` (the tables) each
+    objective is divided by :func:`reference_scale`, so the distance is in units of the
+    reference front's extent, pymoo's ``zero_to_one`` normalisation; ``normalize=False`` is
+    MORL-Baselines' raw-return IGD. ``docs/evaluation.md``, "Metrics".
+    """
+    from pymoo.indicators.igd import IGD
+
+    F, G = _against_reference(points, reference, normalize)
+    return float(IGD(G)(F))
+
+
+def maximum_utility_loss(points, reference, weights, normalize: bool = True) -> float:
+    """Maximum utility loss against the reference front (lower is better).
+
+    ``max_w (max_{r in R} w . r - max_{p in P} w . p)`` over the preference rows
+    ``weights`` (linear utilities, MORL-Baselines' ``maximum_utility_loss``): the largest
+    shortfall of the best point of ``points`` behind the best reference point, over the
+    weights. 0 when ``points`` hold the reference front; negative when they beat it at
+    every weight. The tables use the evaluation lattice as the weights (the same as
+    :func:`expected_utility`). With ``normalize`` each objective is first divided by
+    :func:`reference_scale` (the unit :func:`igd` uses); ``normalize=False`` is in raw
+    returns. ``docs/evaluation.md``, "Metrics".
+    """
+    from peda.preferences import check_preferences
+
+    F, G = _against_reference(points, reference, normalize)
+    W = check_preferences(weights, n_obj=F.shape[1])
+    if len(W) == 0:
+        raise ValueError("weights is empty: maximum utility loss needs at least one weight")
+    return float(((W @ G.T).max(axis=1) - (W @ F.T).max(axis=1)).max())
 
 
 def default_weights(n_obj: int) -> np.ndarray:
