@@ -286,7 +286,8 @@ def test_cli_tables(results, tmp_path, capsys, tables_cli):
                     got = metrics["hv_share_expert_uniform"][row["environment"]].get(col[:-5])
                     assert got == (float(value) if value else None), (row["environment"], col)
     prov = json.loads((out / "provenance.json").read_text())
-    assert len(prov["inputs"]) == 2 * (1 + 4 * 3) - 1  # one bc_p seed is absent
+    # each result's .json and .npz; one bc_p seed is absent
+    assert len(prov["inputs"]) == 2 * (2 * (1 + 4 * 3) - 1)
     before = _tree(out)  # the tables of the good run above: an error must not touch them
     capsys.readouterr()
     rc = tables_cli(tmp_path / "none", out, "--methods", "modt_p")
@@ -340,6 +341,17 @@ def _write_hv(eval_dir: Path, env: str, quality: str, dist: str, method: str, hv
             "episodes": episodes, "aggregate": "median",
             "metrics": {"hypervolume": hv * (1 + (seed or 0) / 100), "sparsity": 1.0,
                         "return_following_corr": 1.0}}))
+        _write_arrays(path, _front(env, hv * (1 + (seed or 0) / 100), n_points))
+
+
+def _write_arrays(path: Path, agg: np.ndarray) -> None:
+    """The ``.npz`` next to a hand-made record (what the IGD and MUL tables read)."""
+    from peda.results import npz_bytes
+
+    w = np.linspace(0, 1, len(agg))
+    path.with_suffix(".npz").write_bytes(npz_bytes({
+        "prefs": np.stack([w, 1 - w], 1), "targets": agg, "returns": agg[:, None, :],
+        "aggregated": agg, "lengths": np.full((len(agg), 1), 500)}))
 
 
 #: HalfCheetah High-H expert hypervolumes of the 1-dim RTG table (x 10^6 scale).
@@ -448,3 +460,59 @@ def test_return_following_table_lists_the_return_conditioned_methods(results, tm
     assert "**0.80 ± 0.06**" in hopper and "| Hopper (r) |" in hopper
     assert tb.return_following_table(_selection(results, methods=["bc_p"]), "expert",
                                      "uniform") is None
+
+
+# --- IGD and maximum utility loss against B's front ---------------------------------------
+
+def test_igd_and_mul_tables_against_b(results, tmp_path):
+    """Per seed against B's front on the same lattice, by the plain loops of test_metrics;
+    B missing -> missing cells; the hypervolume tables' bytes are those of the golden files."""
+    from tests.test_metrics import loop_igd, loop_mul
+
+    out = tmp_path / "tables"
+    tb.write_tables(_selection(results, ("uniform", "narrow")), out)
+    _compare_golden(out, [f"{t}.{ext}" for t in GOLDEN_TABLES for ext in ("tex", "md", "csv")])
+    prefs = np.stack([np.linspace(0, 1, 5), 1 - np.linspace(0, 1, 5)], 1)
+    for key, loop in (("igd", lambda p, r: loop_igd(p, r, True)),
+                      ("mul", lambda p, r: loop_mul(p, r, prefs, True))):
+        for quality in ("expert", "amateur"):
+            rows = _csv_rows(out / f"{key}_{quality}_uniform.csv")
+            assert "B mean" not in rows["Hopper"]
+            for env, label in (("MO-Hopper-v2", "Hopper"), ("MO-Swimmer-v2", "Swimmer")):
+                b = _front(env, hv_value(env, quality, "uniform", "behavior", None))
+                for m, col in (("modt_p", "MODT(P)"), ("morvs_p", "MORvS(P)")):
+                    vals = [loop(_front(env, hv_value(env, quality, "uniform", m, s)), b)
+                            for s in SEEDS]
+                    assert float(rows[label][f"{col} mean"]) == pytest.approx(np.mean(vals))
+                    assert float(rows[label][f"{col} se"]) == pytest.approx(
+                        np.std(vals, ddof=1) / math.sqrt(3))
+        # the seeds found are used and the absent one named; ahead of B: negative MUL
+        ex = (out / f"{key}_expert_uniform.md").read_text()
+        assert "no result for seed 2" in ex and "lower is better" in ex
+        assert _csv_rows(out / f"{key}_expert_uniform.csv")["Swimmer"]["BC(P) n"] == "2"
+        low = (out / f"{key}_amateur_narrow.md").read_text()
+        swim = next(line for line in low.splitlines() if line.startswith("| Swimmer"))
+        assert swim.count("missing") == 4 and "no behaviour result" in low
+    am = _csv_rows(out / "mul_amateur_uniform.csv")["Swimmer"]
+    assert float(am["MORvS(P) mean"]) < 0 < float(am["MODT(P) mean"])
+    means = json.loads((out / "metrics.json").read_text())
+    assert set(means["igd_expert_uniform"]["Hopper"]) == {"MODT(P)", "MORvS(P)", "BC(P)",
+                                                          "my_method"}
+
+
+def test_igd_needs_the_arrays_and_one_lattice(results, tmp_path, capsys, tables_cli):
+    path = results / "modt_p" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform" / "seed1.json"
+    z = path.with_suffix(".npz")
+    good = z.read_bytes()
+    z.unlink()
+    assert tables_cli(results, tmp_path / "t", *FULL_SELECTION) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "evaluation arrays missing" in err[0] and str(z) in err[0]
+    z.write_bytes(good)
+    from peda.results import load_result, npz_bytes
+
+    _, arrays = load_result(path)
+    arrays["prefs"] = arrays["prefs"][::-1].copy()
+    z.write_bytes(npz_bytes(arrays))
+    with pytest.raises(ValueError, match="another preference lattice"):
+        tb.reference_table(_selection(results), "igd", "expert", "uniform")

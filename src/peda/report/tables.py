@@ -9,6 +9,9 @@ Tables (``{q}`` quality, ``{d}`` preference distribution), each as ``.tex`` (boo
 * ``sp_{q}_{d}`` -- sparsity (lower is better), same layout;
 * ``hv_share_{q}_{d}`` -- each method's hypervolume as a percentage of B's (the figure that
   carries over between behaviour policies, ``docs/evaluation.md``);
+* ``igd_{q}_{d}``, ``mul_{q}_{d}`` -- inverted generational distance and maximum utility
+  loss of each method's front against B's (lower is better; :func:`reference_table`),
+  from the result arrays (``.npz``), which these two tables need;
 * ``rf_{q}_{d}`` -- return following: per objective the correlation over the lattice of the
   conditioned and the achieved returns, averaged (``return_following_corr``, what paper
   Figure 3 shows), for the methods whose policies condition on the return target;
@@ -274,14 +277,20 @@ def method_cell(sel: Selection, method: str, env_id: str, quality: str, dist: st
         else:
             values.append(v)
             present.append(s)
-    missing = []
-    if absent:
-        pattern = sel.result_path(method, ds, "{S}")
-        where = f"{env_label(env_id)} {dataset_label(quality, dist)}"
-        plural = "s" if len(absent) > 1 else ""
-        missing.append(f"{display_name(method)}, {where}: no result for seed{plural} "
-                       f"{_seed_list(absent)} ({pattern})")
-    return Cell(values, len(sel.seeds), missing, present)
+    return Cell(values, len(sel.seeds), _missing_seeds(sel, method, env_id, quality, dist, absent),
+                present)
+
+
+def _missing_seeds(sel: Selection, method: str, env_id: str, quality: str, dist: str,
+                   absent: list[int]) -> list[str]:
+    """The note of a cell whose seeds ``absent`` have no result (none when all are there)."""
+    if not absent:
+        return []
+    pattern = sel.result_path(method, sel.dataset(env_id, quality, dist), "{S}")
+    where = f"{env_label(env_id)} {dataset_label(quality, dist)}"
+    plural = "s" if len(absent) > 1 else ""
+    return [f"{display_name(method)}, {where}: no result for seed{plural} "
+            f"{_seed_list(absent)} ({pattern})"]
 
 
 def behavior_cell(sel: Selection, env_id: str, quality: str, dist: str, metric: str) -> Cell:
@@ -300,6 +309,89 @@ def share_cell(method: Cell, b: Cell) -> Cell:
         return Cell([], method.expected, method.missing + why)  # no seeds: nothing shown
     return Cell([100.0 * v / b.mean for v in method.values], method.expected, list(method.missing),
                 list(method.seeds))
+
+
+#: The tables against B's front: metric -> (table key, title, caption's definition), each
+#: a function ``f(points, reference, weights)`` of :mod:`peda.metrics` (:func:`_reference_fn`).
+REFERENCE_METRICS = {
+    "igd": ("igd", "Inverted generational distance to B",
+            "inverted generational distance (IGD) to the behaviour policy's (B) front, the mean "
+            "over B's non-dominated points of the distance to the method's nearest "
+            "non-dominated point"),
+    "maximum_utility_loss": ("mul", "Maximum utility loss against B",
+                             "maximum utility loss (MUL) against the behaviour policy (B), the "
+                             "largest shortfall over the lattice's preferences w of the "
+                             "method's best w . G behind B's (negative: ahead of B at every w)"),
+}
+
+
+def _reference_fn(metric: str):
+    from peda.metrics import igd, maximum_utility_loss
+
+    if metric == "igd":
+        return lambda points, reference, weights: igd(points, reference)
+    return maximum_utility_loss
+
+
+def _front_arrays(path: Path, env_id: str):
+    """``(prefs, aggregated)`` of a result, or None when its record is absent."""
+    from peda.results import load_result
+
+    if not path.is_file():
+        return None
+    rec, arrays = load_result(path)
+    if rec.get("env_id") != env_id:
+        raise ValueError(f"{path} holds a result for {rec.get('env_id')}, expected {env_id}")
+    return arrays["prefs"], arrays["aggregated"]
+
+
+def reference_cell(sel: Selection, method: str, env_id: str, quality: str, dist: str,
+                   metric: str) -> Cell:
+    """Per seed, ``metric`` (:data:`REFERENCE_METRICS`) of the method's aggregated returns
+    against B's on the same lattice, the lattice as the weights; missing when B is."""
+    ds = sel.dataset(env_id, quality, dist)
+    b_path = sel.result_path(BEHAVIOR, ds)
+    b = _front_arrays(b_path, env_id)
+    fn = _reference_fn(metric)
+    values, absent, present = [], [], []
+    for s in sel.seeds:
+        path = sel.result_path(method, ds, s)
+        run = _front_arrays(path, env_id)
+        if run is None:
+            absent.append(s)
+            continue
+        present.append(s)
+        if b is None:
+            continue
+        prefs, points = run
+        if prefs.shape != b[0].shape or not np.allclose(prefs, b[0]):
+            raise ValueError(f"{path} was evaluated on another preference lattice than {b_path}")
+        values.append(fn(points, b[1], prefs))
+    missing = _missing_seeds(sel, method, env_id, quality, dist, absent)
+    if b is None:
+        missing.append(f"B, {env_label(env_id)} {dataset_label(quality, dist)}: no behaviour "
+                       f"result ({b_path})")
+        present = []
+    return Cell(values, len(sel.seeds), missing, present)
+
+
+def reference_table(sel: Selection, metric: str, quality: str, dist: str) -> Table:
+    """IGD or MUL (:data:`REFERENCE_METRICS`) of every environment and method against B's
+    front, each objective in units of the range of B's front (:func:`peda.metrics.igd`)."""
+    key, title, definition = REFERENCE_METRICS[metric]
+    cols = _columns(sel, with_b=False)
+    rows = []
+    for env in sel.envs:
+        cells = {display_name(m): reference_cell(sel, m, env, quality, dist, metric)
+                 for m in sel.methods}
+        rows.append(Row(env_label(env), 1.0, *_scale_labels(1.0), cells))
+    label = dataset_label(quality, dist)
+    caption = (f"{definition[0].upper()}{definition[1:]}, on the {label} datasets, each "
+               f"objective in units of the range of B's front (lower is better): mean $\\pm$ "
+               f"standard error over {_seeds_shown(sel, rows)}; best method in bold."
+               + lattice_note(sel, [quality], [dist]))
+    return Table(f"{key}_{quality}_{dist}", f"{title}, {label}", caption, ENV_ROW_HEADER, cols,
+                 rows, "min", has_b=False, decimals=3)
 
 
 # --- the table model -----------------------------------------------------------------------
@@ -497,6 +589,7 @@ def build_tables(sel: Selection) -> list[Table]:
         for q in sel.qualities:
             tables += [metric_table(sel, "hypervolume", q, d), metric_table(sel, "sparsity", q, d),
                        share_table(sel, q, d)]
+            tables += [reference_table(sel, m, q, d) for m in REFERENCE_METRICS]
             rf = return_following_table(sel, q, d)
             if rf is not None:
                 tables.append(rf)
@@ -700,6 +793,9 @@ def write_tables(sel: Selection, out_dir: str | os.PathLike) -> list[Path]:
         raise FileNotFoundError(f"no evaluation results under {sel.eval_dir} for the selection "
                                 f"(e.g. {sel.expected_files()[0]})")
     tables = build_tables(sel)
+    from peda.results import npz_path
+
+    read = [q for p in found for q in (p, npz_path(p))]   # the IGD and MUL tables read both
     out = Path(out_dir)
     written = []
     for t in tables:
@@ -714,6 +810,6 @@ def write_tables(sel: Selection, out_dir: str | os.PathLike) -> list[Path]:
               "seeds": sel.seeds}
     missing = [str(p) for p in sel.expected_files() if not p.is_file()]
     written.append(write_json_atomic(out / "provenance.json", provenance(
-        inputs={str(p): p for p in found}, config=config, missing=missing,
+        inputs={str(p): p for p in read}, config=config, missing=missing,
         tables=[t.name for t in tables])))
     return written

@@ -174,7 +174,8 @@ def dvc_stages(plan: Plan) -> dict:
     behavior = [f"results/eval/behavior/{literal_name(ds)}" for ds in plan.train_datasets()]
     report = record("tables")
     stages["tables"] = stage(short_command("tables", cfg_path),
-                             plan.sources("tables") + evals + [b + ".json" for b in behavior],
+                             plan.sources("tables") + evals
+                             + [b + x for b in behavior for x in (".json", ".npz")],
                              params_=report, outs=[TABLES])
     stages["plots"] = stage(short_command("plots", cfg_path),
                             plan.sources("plots") + evals
@@ -320,8 +321,8 @@ def _ablation_stages(plan: Plan, stage, record) -> dict:
 
     for ablation in plan.ablation_names:
         evals = [f"results/eval/{m}/{literal_name(ds)}" for m, ds in plan.ablation_runs(ablation)]
-        behavior = [f"results/eval/behavior/{literal_name(ds)}.json"
-                    for ds in plan.ablation_datasets(ablation)]
+        behavior = [f"results/eval/behavior/{literal_name(ds)}{x}"
+                    for ds in plan.ablation_datasets(ablation) for x in (".json", ".npz")]
         stages[f"ablation_{ablation}_tables"] = stage(
             short_command("tables", cfg_path, ablation=ablation),
             plan.sources("tables") + evals + behavior,

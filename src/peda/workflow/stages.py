@@ -346,12 +346,13 @@ _STAGE_LIST = [
                           "dataset": lambda wc: _parse(wc).path}),)),
     Stage("tables", ("ablation",), _ablation,
           lambda p, ablation=None: p.tables_args(ablation),
-          ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py"),
+          ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "metrics.py",
+           "preferences.py", "vocab.py"),
           params=("seeds", "datasets.n_traj"), shape=(*_REPORT_SELECTION, "ablations"),
           outputs=(layout.TABLES,),
-          rules=(Rule("tables", "Hypervolume, sparsity, ... tables (md/tex/csv): methods x "
+          rules=(Rule("tables", "Hypervolume, sparsity, IGD, ... tables (md/tex/csv): methods x "
                       "datasets, mean +- s.e.", log="report/tables", selection={},
-                      inputs=lambda p, m: {"results": p.eval_results((".json",))},
+                      inputs=lambda p, m: {"results": p.eval_results((".json", ".npz"))},
                       directory=True, local=True,
                       report=_report("tables", "Tables", "{name}.csv")),
                  # The `ablations` target asks for every configured ablation's.
@@ -361,7 +362,7 @@ _STAGE_LIST = [
                       log="ablation_tables/{ablation}",
                       outputs=(layout.ablation_dir("{ablation}"),),
                       inputs=lambda p, m: {"results": lambda wc: p.ablation_eval_results(
-                          wc["ablation"])},
+                          wc["ablation"], (".json", ".npz"))},
                       selection={"ablation": "{ablation}"}, directory=True, local=True,
                       report=_report("ablations", "Ablations", "{name}.csv",
                                      subcategory="{ablation}"),
