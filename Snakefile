@@ -40,10 +40,12 @@ include: "workflow/rules/targets.smk"
 
 
 rule all:
-    """Everything the config asks for: the paper's tables, the plots, the dataset table."""
+    """Everything the config asks for: the paper's tables, the plots, the training curves,
+    the dataset table."""
     input:
         TABLES,
         PLOTS,
+        CURVES,
         DATASET_STATS,
     default_target: True
     localrule: True

@@ -165,30 +165,33 @@ stages:
   ablation_dists_tables:
     wdir: ..
     cmd: peda tables --config config/config.yaml --ablation dists
-    deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/vocab.py,
-      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
-      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
-      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
-      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
-      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
-      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
-      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
-      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide.json', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow.json',
-      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.json']
+    deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/metrics.py,
+      src/peda/preferences.py, src/peda/vocab.py, 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
+      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
+      'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
+      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
+      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
+      'results/eval/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide.json',
+      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide.npz', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow.json',
+      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow.npz', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.json',
+      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform.npz']
     params:
     - config/config.yaml: [seeds, datasets.n_traj]
     outs: [results/ablations/dists]
   ablation_rtg_1dim_tables:
     wdir: ..
     cmd: peda tables --config config/config.yaml --ablation rtg_1dim
-    deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/vocab.py,
-      'results/eval/modt_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/modt_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.json']
+    deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/metrics.py,
+      src/peda/preferences.py, src/peda/vocab.py, 'results/eval/modt_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+      'results/eval/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.json',
+      'results/eval/behavior/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform.npz']
     params:
     - config/config.yaml: [seeds, datasets.n_traj]
     outs: [results/ablations/rtg_1dim]

@@ -616,9 +616,16 @@ def test_dvc_stages_mirror_the_plan():
     assert len(images) == 2 * len(plan.train_datasets()) + len(plan.envs)
     assert all(p.startswith((pw.PLOTS + "/", pw.DATASET_STATS + "/")) and p.endswith(".png")
                for p in images)
-    bars = [p for p in plots if isinstance(p, dict)]
+    bars = [p for p in plots if isinstance(p, dict) and next(iter(p)).startswith("hv_share_")]
     d = plan.config["datasets"]
     assert len(bars) == len(d["qualities"]) * len(d["dists"]) * len(plan.method_names)
+    # every run's training curves: one directory of series per y axis, in the curves stage
+    curves = [p for p in plots if isinstance(p, dict) and p not in bars]
+    assert [next(iter(p)) for p in curves] == [f"{pw.CURVES}/loss", f"{pw.CURVES}/lr"]
+    assert all(list(p.values())[0]["x"] == "step" for p in curves)
+    assert stages["curves"]["outs"] == [pw.CURVES]
+    assert len([d for d in stages["curves"]["deps"] if d.startswith("results/models/")]) == \
+        len(plan.train_jobs())
 
 
 def ran_stages(out: str) -> list[str]:
@@ -761,7 +768,7 @@ def test_hyperparameter_change_reruns_that_method_only(smoke_ws):
     path = write_config(smoke_ws, "hp.yaml",
                         lambda c: c["method_params"]["bc_p"].update(hidden=48))
     assert scheduled(smoke_ws, "--configfile", path) == {
-        "train_bc_p": 4, "evaluate_bc_p": 4, "tables": 1, "plots": 1}
+        "train_bc_p": 4, "evaluate_bc_p": 4, "tables": 1, "plots": 1, "curves": 1}
 
 
 @pytest.mark.slow
@@ -771,7 +778,8 @@ def test_collection_change_reruns_everything_downstream(smoke_ws):
     jobs = scheduled(smoke_ws, "--configfile", path)
     assert jobs == {"collect": 4, "variant": 4, "dataset_stats": 1, "fit_rtg": 4,
                     "train_morvs_p": 4, "train_bc_p": 4, "evaluate_morvs_p": 4,
-                    "evaluate_bc_p": 4, "evaluate_behavior": 4, "tables": 1, "plots": 1}
+                    "evaluate_bc_p": 4, "evaluate_behavior": 4, "tables": 1, "plots": 1,
+                    "curves": 1}
 
 
 @pytest.mark.slow
@@ -782,7 +790,7 @@ def test_source_edit_reruns_its_rules_jobs(smoke_ws):
     rvs.write_text(original + "\n# an edit\n")
     try:
         assert scheduled(smoke_ws) == {"train_morvs_p": 4, "evaluate_morvs_p": 4,
-                                       "tables": 1, "plots": 1}
+                                       "tables": 1, "plots": 1, "curves": 1}
     finally:
         rvs.write_text(original)
     anchors = smoke_ws / "src/peda/anchors.py"       # the paper's numbers: tables only
@@ -855,7 +863,7 @@ def test_killed_job_is_not_taken_as_complete(smoke_ws, tmp_path):
     assert p.returncode != 0 and "IncompleteFilesException" in p.stdout + p.stderr
     # ... and with the profiles it reruns the job and everything after it.
     assert scheduled(smoke_ws) == {"train_bc_p": 1, "evaluate_bc_p": 1, "tables": 1,
-                                   "plots": 1}
+                                   "plots": 1, "curves": 1}
     smk(smoke_ws)
     assert scheduled(smoke_ws) == {}
 
@@ -866,14 +874,16 @@ def test_report_lists_every_table_and_plot(smoke_ws, tmp_path):
     html = tmp_path / "report.html"
     smk(smoke_ws, "--report", str(html))
     text = html.read_text()
-    expected = [f for d, ext in ((pw.TABLES, ".csv"), (pw.PLOTS, ".png"),
+    expected = [f for d, ext in ((pw.TABLES, ".csv"), (pw.PLOTS, ".png"), (pw.CURVES, ".png"),
                                  (pw.DATASET_STATS, ".csv"), (pw.DATASET_STATS, ".png"))
                 for f in sorted((smoke_ws / d).glob("*" + ext))]
     assert len(expected) >= 4
     missing = [f.name for f in expected if f.name not in text]
     assert not missing, missing
-    for category in ("Tables", "Plots", "Datasets"):
+    for category in ("Tables", "Plots", "Training", "Datasets"):
         assert category in text
+    plan = Plan.from_file(smoke_ws / "config/smoke.yaml", smoke_ws)
+    assert len(list((smoke_ws / pw.CURVES).glob("*.png"))) == len(plan.train_jobs())
 
 
 @pytest.mark.slow
@@ -886,7 +896,8 @@ def test_throwaway_method_appears_in_the_tables(smoke_ws):
             c["methods"].append("throwaway"),
             c["method_params"].update(throwaway={"steps": 20, "log_every": 5})))
         assert scheduled(smoke_ws, "--configfile", path) == {
-            "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1}
+            "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1,
+            "curves": 1}
         smk(smoke_ws, "--configfile", path)
         assert "Throwaway(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
         assert scheduled(smoke_ws, "--configfile", path) == {}
@@ -933,7 +944,13 @@ def test_dvc_repro_end_to_end(tmp_path):
     assert share["Swimmer"]["BC(P)"] > 0
     shown = json.loads(dvc(ws, "plots", "show", "--json", "-o", str(tmp_path / "p")).stdout)
     assert "errors" not in shown, shown["errors"]
-    declared = [p if isinstance(p, str) else next(iter(p)) for p in dvc_plots(plan)]
+    declared = []
+    for p in dvc_plots(plan):
+        name = p if isinstance(p, str) else next(iter(p))
+        where = ws / name     # a directory (the training curves): each file is a plot
+        declared += ([f.relative_to(ws).as_posix() for f in where.iterdir()]
+                     if where.is_dir() else [name])
+    assert any(name.startswith(f"{pw.CURVES}/loss/") for name in declared)
     assert sorted(shown["data"]) == sorted(declared)
     for name, rendered in shown["data"].items():
         assert rendered and rendered[0]["type"] == ("image" if name.endswith(".png") else "vega")
@@ -966,11 +983,11 @@ def test_dvc_repro_end_to_end(tmp_path):
     # report built on them.
     dry = ran_stages(dvc(ws, "repro", "--dry", "--force-downstream").stdout)
     assert dry == sorted(j for j in dvc_jobs(plan) if j.split("@")[0] in
-                         ("train_bc_p", "evaluate_bc_p", "tables", "plots"))
+                         ("train_bc_p", "evaluate_bc_p", "tables", "plots", "curves"))
     assert ran_stages(dvc(ws, "repro").stdout) == dry
     assert changed() == []
     diff = json.loads(dvc(ws, "metrics", "diff", "--json").stdout)
     assert any("BC(P)" in key for key in diff[f"{pw.TABLES}/metrics.json"]), diff
     tables = ws / "src/peda/report/tables.py"
     tables.write_text(tables.read_text() + "\n# an edit\n")
-    assert changed() == ["plots", "tables"]     # plots draw on the tables' helpers
+    assert changed() == ["curves", "plots", "tables"]   # both draw on the tables' helpers

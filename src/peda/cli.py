@@ -22,6 +22,7 @@ STAGE_MODULES = [
     "peda.variants",
     "peda.d4morl_io",
     "peda.report.dataset_stats",
+    "peda.report.curves",
     "peda.evaluate",
     "peda.report.cli",
     "peda.workflow.cli",

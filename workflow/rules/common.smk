@@ -63,6 +63,7 @@ CONFIG = _Unrecorded(PLAN.config_path)
 
 TABLES = pw.TABLES
 PLOTS = pw.PLOTS
+CURVES = pw.CURVES
 DATASET_STATS = pw.DATASET_STATS
 ABLATION_DIR = _ablation_dir
 OOD = pw.OOD

@@ -20,7 +20,7 @@ from peda import vocab
 from peda.workflow import layout
 from peda.workflow.commands import short_command
 from peda.workflow.config import EXTENDS, ConfigError
-from peda.workflow.layout import DATASET_STATS, OOD, PLOTS, TABLES, ablation_dir
+from peda.workflow.layout import CURVES, DATASET_STATS, OOD, PLOTS, TABLES, ablation_dir
 from peda.workflow.plan import Plan
 from peda.workflow.stages import STAGES
 
@@ -181,6 +181,9 @@ def dvc_stages(plan: Plan) -> dict:
                             plan.sources("plots") + evals
                             + [b + x for b in behavior for x in (".json", ".npz")],
                             params_=record("plots"), outs=[PLOTS])
+    models = [f"results/models/{m}/{literal_name(ds)}" for m, ds in plan.train_jobs()]
+    stages["curves"] = stage(short_command("curves", cfg_path), plan.sources("curves") + models,
+                             params_=record("curves"), outs=[CURVES])
     for st in STAGES.values():
         if st.name not in OWN_BUILDERS:
             stages[st.name] = _generic_stage(plan, st, stage, record, train_axes)
@@ -193,7 +196,7 @@ def dvc_stages(plan: Plan) -> dict:
 #: :func:`_generic_stage` in the main file.
 OWN_BUILDERS = frozenset({"train_behavior", "collect", "variant", "export_minari",
                           "dataset_stats", "fit_rtg", "train", "evaluate", "evaluate_behavior",
-                          "tables", "plots", "ood_report"})
+                          "tables", "plots", "curves", "ood_report"})
 
 
 def _generic_stage(plan: Plan, st, stage, record, train_axes) -> dict:
@@ -425,9 +428,12 @@ def dvc_metrics(plan: Plan) -> list[str]:
 
 def dvc_plots(plan: Plan) -> list:
     """Top-level ``plots:`` (``dvc plots show`` / ``diff``): the figures the plots and dataset
-    statistics stages draw, and per method a bar chart of its hypervolume as a share of B
-    per environment, from the share tables' ``.csv``. Named by the report's own helpers, so
-    the paths are the files the stages write."""
+    statistics stages draw, per method a bar chart of its hypervolume as a share of B
+    per environment, from the share tables' ``.csv``, and every run's training loss and
+    learning rate over the steps (:mod:`peda.report.curves`: one directory per series).
+    Named by the report's own helpers, so the paths are the files the stages write.
+    """
+    from peda.report.curves import SERIES, STEP
     from peda.report.dataset_stats import returns_figure_stem
     from peda.report.plots import figure_stems
     from peda.report.tables import (ENV_ROW_HEADER, csv_label_column, csv_mean_column,
@@ -448,7 +454,10 @@ def dvc_plots(plan: Plan) -> list:
                     "title": f"{display_name(m)}: hypervolume, % of B, {dataset_label(q, dist)}",
                     "x": csv_mean_column(display_name(m)),
                     "y": {table: csv_label_column(ENV_ROW_HEADER)}, "x_label": "% of B"})})
-    return FlowList(images + bars)
+    # Every run's loss and learning rate: each CSV under these directories is one plot.
+    curves = [{f"{CURVES}/{y}": FlowMap({"x": STEP, "y": y, "x_label": "step", "y_label": y})}
+              for y in SERIES]
+    return FlowList(images + bars + curves)
 
 
 def dvc_yaml(plan: Plan) -> str:

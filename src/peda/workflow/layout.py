@@ -20,6 +20,7 @@ TABLES = "results/tables"
 ABLATIONS = "results/ablations"                            # + /{ablation}: its tables
 OOD = "results/ood"                                        # the ood target's report
 PLOTS = "results/plots"
+CURVES = "results/curves"                                  # training curves of every run
 DATASET_STATS = "results/dataset_stats"
 LOGS = "logs"
 BENCHMARKS = "logs/benchmarks"

@@ -22,8 +22,8 @@ from peda.workflow import layout
 from peda.workflow.config import (DEFAULT_CONFIG, ConfigError, check_semantics,
                                   hyperparameter_layers, load_config, repo_root,
                                   resolve_layers)
-from peda.workflow.layout import (DATASET_STATS, MINARI_ROOT, OOD, PLOTS, TABLES, DatasetId,
-                                  ablation_dir)
+from peda.workflow.layout import (CURVES, DATASET_STATS, MINARI_ROOT, OOD, PLOTS, TABLES,
+                                  DatasetId, ablation_dir)
 from peda.workflow.stages import STAGES
 
 
@@ -498,6 +498,14 @@ class Plan:
     def plots_args(self) -> dict:
         return {"eval_dir": "results/eval", "out_dir": PLOTS, **self._selection()}
 
+    def curves_args(self) -> dict:
+        return {"models_dir": "results/models", "out_dir": CURVES, **self._selection()}
+
+    def train_logs(self) -> list[str]:
+        """The loss log of every run of the main grid (what ``peda curves`` draws)."""
+        return [f for m, ds in self.train_jobs() for f in self.model_files(m, ds)
+                if f.endswith("/" + layout.MODEL_FILES[-1])]
+
     def train_behavior_args(self, env: str) -> dict:
         r = self.config["behavior"].get("retrain", {})
         args = {"env": env}
@@ -529,6 +537,7 @@ class Plan:
             "evaluate_behavior": len(self.train_datasets()),
             "tables": 1,
             "plots": 1,
+            "curves": 1,
         }
 
     def ablation_summary(self) -> dict:
