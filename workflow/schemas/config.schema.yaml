@@ -289,6 +289,7 @@ properties:
       evaluate_behavior: {$ref: "#/$defs/count", default: 1}
       tables: {$ref: "#/$defs/count", default: 1}
       plots: {$ref: "#/$defs/count", default: 1}
+      curves: {$ref: "#/$defs/count", default: 1}
       export_minari: {$ref: "#/$defs/count", default: 1}
       ood_report: {$ref: "#/$defs/count", default: 1}
 
@@ -311,6 +312,7 @@ properties:
       evaluate_behavior: {$ref: "#/$defs/stage_resources"}
       tables: {$ref: "#/$defs/stage_resources"}
       plots: {$ref: "#/$defs/stage_resources"}
+      curves: {$ref: "#/$defs/stage_resources"}
       export_minari: {$ref: "#/$defs/stage_resources"}
       ood_report: {$ref: "#/$defs/stage_resources"}
 
