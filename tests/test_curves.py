@@ -150,3 +150,65 @@ def test_dvc_plots_show_renders_every_run(runs, tmp_path):
                                    [float(r[y]) for r in _log(root, name, seed)], rtol=1e-5)
     assert yaml.safe_load((repo / "dvc.yaml").read_text())["plots"][0] == {
         f"{CURVES}/loss": {"x": "step", "y": "loss", "x_label": "step", "y_label": "loss"}}
+
+
+# --- the TensorBoard switch ----------------------------------------------------------------
+
+def _has_tensorboard() -> bool:
+    try:
+        import torch.utils.tensorboard  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _tiny_trainer(out, **kw):
+    from peda.rtg import RTGRegressor
+
+    ds = synthetic_dataset(n_traj=N_TRAJ, T=30, seed=7)
+    rtg = RTGRegressor.fit(ds.preferences, ds.returns, env_id=ds.env_id)
+    return Trainer("bc_p", ds, rtg, 0, out, tiny("bc_p", 6, log_every=2), progress=False, **kw)
+
+
+def test_tensorboard_is_off_by_default(tmp_path):
+    from peda.train import TENSORBOARD_DIR
+    from peda.workflow import Plan, flags
+    from peda.workflow.commands import resolved_args
+
+    out = _tiny_trainer(tmp_path / "r").run()
+    assert (out / LOG).is_file() and not (out / TENSORBOARD_DIR).exists()
+    repo = Path(__file__).parents[1]
+    plan = Plan.from_file(repo / "config/config.yaml", repo)
+    m, ds = plan.train_jobs()[0]
+    args = plan.train_args(m, ds)
+    assert args["tensorboard"] is False
+    assert "--tensorboard" not in flags(args)     # the recorded command line is as before
+    assert "--tensorboard" not in resolved_args("train", plan, method=m, dataset=ds.name)
+    on = Plan(dict(plan.config, train={**plan.config["train"], "tensorboard": True}), repo,
+              plan.config_path)
+    assert flags(on.train_args(m, ds)).endswith(" --tensorboard")
+
+
+@pytest.mark.skipif(_has_tensorboard(), reason="tensorboard is installed")
+def test_tensorboard_without_the_package_is_one_line(tmp_path):
+    with pytest.raises(ValueError, match="needs the tensorboard package"):
+        _tiny_trainer(tmp_path / "r", tensorboard=True)
+    assert not (tmp_path / "r").exists()      # refused before any training
+
+
+@pytest.mark.skipif(not _has_tensorboard(), reason="tensorboard is not installed")
+def test_tensorboard_scalars_are_the_log(tmp_path):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    from peda.train import TENSORBOARD_DIR
+
+    out = _tiny_trainer(tmp_path / "r", tensorboard=True).run()
+    with open(out / LOG) as f:
+        rows = list(csv.DictReader(f))
+    acc = EventAccumulator(str(out / TENSORBOARD_DIR))
+    acc.Reload()
+    for tag in ("loss", "lr"):
+        events = acc.Scalars(f"train/{tag}")
+        assert [e.step for e in events] == [int(r["step"]) for r in rows]
+        np.testing.assert_allclose([e.value for e in events], [float(r[tag]) for r in rows],
+                                   rtol=1e-5)

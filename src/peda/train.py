@@ -7,8 +7,10 @@ warm-up); the methods themselves live in :mod:`peda.methods`. The trainer adds:
   a separate CPU ``torch.Generator`` for batch indices; same inputs + seed + thread count
   -> bit-identical ``model.safetensors`` on CPU;
 * device ``auto`` (CUDA when present), a configurable number of torch threads;
-* a tqdm progress bar and a loss log ``train_log.csv`` (``step,loss,lr,...,time_s``;
-  ``dvc plots`` reads it with ``x: step``);
+* a tqdm progress bar and a loss log ``train_log.csv`` (``step,loss,lr,...,time_s``; the
+  record, which ``peda curves`` draws, :mod:`peda.report.curves`), and with ``tensorboard``
+  the same rows as TensorBoard scalars in ``OUT/tensorboard/`` (when the ``tensorboard``
+  package is installed);
 * checkpoints in ``OUT/checkpoint/state.pt`` every ``checkpoint_every`` steps holding the
   networks, optimisers, schedulers, both RNG states and the log so far (loaded with
   ``torch.load(weights_only=True)``); a run started again on the same inputs resumes from
@@ -36,6 +38,8 @@ import numpy as np
 CHECKPOINT_DIR = "checkpoint"
 CHECKPOINT = f"{CHECKPOINT_DIR}/state.pt"
 LOG = "train_log.csv"
+#: The TensorBoard event directory of a run trained with ``tensorboard=True``.
+TENSORBOARD_DIR = "tensorboard"
 
 
 def resolve_device(device: str = "auto"):
@@ -60,7 +64,8 @@ class Trainer:
 
     def __init__(self, method: str, dataset, rtg=None, seed: int = 0, out_dir=None,
                  overrides=None, profile: str = "default", device: str = "auto",
-                 threads: int | None = None, progress: bool = True, resume: bool = True):
+                 threads: int | None = None, progress: bool = True, resume: bool = True,
+                 tensorboard: bool = False):
         import torch
 
         from peda import datasets
@@ -74,6 +79,9 @@ class Trainer:
         self.out = Path(out_dir)
         self.seed = int(seed)
         self.progress, self.resume = progress, resume
+        self.tensorboard = bool(tensorboard)
+        if self.tensorboard:
+            _tensorboard_writer()   # a missing package is one line before any training
         if threads is not None:
             if threads < 1:
                 raise ValueError(f"threads must be >= 1, got {threads}")
@@ -181,6 +189,8 @@ class Trainer:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) and k != "time_s" else v)
                         for k, v in row.items()})
         write_text_atomic(self.out / LOG, buf.getvalue())
+        if self.tensorboard:
+            _write_tensorboard(self.out / TENSORBOARD_DIR, log)
 
     def for_seed(self, seed: int, out_dir) -> "Trainer":
         """A trainer of another seed sharing this one's loaded dataset, regressor and config."""
@@ -278,6 +288,28 @@ def _train_loop(first: "Trainer", update, step: int, stop_at: int | None, logs: 
     finally:
         bar.close()
     return step
+
+
+def _tensorboard_writer():
+    """``torch.utils.tensorboard.SummaryWriter``; one-line error without the package."""
+    try:
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError:
+        raise ValueError("TensorBoard logging needs the tensorboard package "
+                         "(pip install tensorboard); train_log.csv is written without it") from None
+    return SummaryWriter
+
+
+def _write_tensorboard(directory: Path, log: list) -> None:
+    """Every logged row as scalars (tag = column, global step = ``step``), in a fresh event
+    directory: the whole log each time, so a resumed run holds each step once."""
+    SummaryWriter = _tensorboard_writer()
+    shutil.rmtree(directory, ignore_errors=True)
+    with SummaryWriter(log_dir=str(directory)) as w:
+        for row in log:
+            for k, v in row.items():
+                if k != "step" and isinstance(v, (int, float)):
+                    w.add_scalar(f"train/{k}", float(v), int(row["step"]))
 
 
 def _rng_state(device) -> dict:
@@ -469,6 +501,9 @@ def add_cli(sub) -> None:
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint")
+    p.add_argument("--tensorboard", action="store_true",
+                   help="also write the logged rows as TensorBoard scalars to OUT/tensorboard/ "
+                        "(needs the tensorboard package; train_log.csv stays the record)")
     p.set_defaults(func=_cli_train)
 
 
@@ -477,7 +512,7 @@ def _cli_train(args) -> int:
     dirs = train_seeds(args.method, args.dataset, args.rtg, seeds, args.out,
                        overrides=args.overrides, profile=args.profile, device=args.device,
                        threads=args.threads, progress=not args.no_progress,
-                       resume=not args.no_resume)
+                       resume=not args.no_resume, tensorboard=args.tensorboard)
     print(f"{', '.join(map(str, dirs))}: {args.method} trained, seed"
           f"{'s' if len(seeds) > 1 else ''} {' '.join(map(str, seeds))}", file=sys.stderr)
     return 0

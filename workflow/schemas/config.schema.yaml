@@ -245,6 +245,13 @@ properties:
           transformers); the slurm profile turns it into --gpus
         type: boolean
         default: false
+      tensorboard:
+        description: >-
+          also write each run's logged losses and learning rate as TensorBoard scalars to
+          OUT/tensorboard/ (`peda train --tensorboard`; needs the tensorboard package);
+          train_log.csv stays the record
+        type: boolean
+        default: false
 
   eval:
     type: object

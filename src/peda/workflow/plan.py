@@ -441,7 +441,8 @@ class Plan:
                 "out": self.model_dir(method, ds, "{seed}"), "profile": t["profile"],
                 "overrides": self.set_params(method, ds.env, ds.quality),
                 "device": t["device"], "threads": self.threads("train"),
-                "no_resume": not t["resume"], "no_progress": True}
+                "no_resume": not t["resume"], "no_progress": True,
+                "tensorboard": t["tensorboard"]}
 
     def divisions(self, env: str) -> int:
         """The lattice step 1/N of ``env``'s evaluations (``peda.evaluate.config_divisions``)."""
