@@ -67,7 +67,8 @@ def _cmd_plots(args) -> int:
 
 def add_cli(sub: argparse._SubParsersAction) -> None:
     t = sub.add_parser("tables", help="the paper's result tables (LaTeX, Markdown, CSV)",
-                       description="Hypervolume, sparsity, share-of-B, (with wide/narrow) "
+                       description="Hypervolume, sparsity, share-of-B, IGD and maximum "
+                                   "utility loss against B, (with wide/narrow) "
                                    "distribution-ablation and (with a method and its 1-dim "
                                    "RTG twin, e.g. morvs_p morvs_p_1d) 1-dim RTG tables from "
                                    "the evaluation results.")
