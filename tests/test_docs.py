@@ -16,9 +16,9 @@ _LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 _BACKTICKED = re.compile(r"`([^`\s]+)`")
 #: A path with a placeholder or a pattern in it names a family of files, not one file.
 _PLACEHOLDER = re.compile(r"[{}*<>\[\]|]|\.\.\.|/[A-Z][A-Z_]*(/|\.|$)")
-#: The docs' names for a method the reader adds (docs/methods.md, "Adding a method", and
-#: its worked example).
-_EXAMPLE = re.compile(r"/(mymethod[a-z_]*|linear)\.")
+#: The docs' names for what the reader adds: a method (docs/tutorials/add-method.md and its
+#: worked example) and an environment (docs/tutorials/add-environment.md).
+_EXAMPLE = re.compile(r"/(mymethod[a-z_]*|linear|toy)\.|/MO-Toy-v0/")
 
 
 _CODE = re.compile(r"```.*?```|`[^`]*`", re.S)

@@ -253,6 +253,13 @@ properties:
           transformers); the slurm profile turns it into --gpus
         type: boolean
         default: false
+      tensorboard:
+        description: >-
+          also write each run's logged losses and learning rate as TensorBoard scalars to
+          OUT/tensorboard/ (`peda train --tensorboard`; needs the tensorboard package);
+          train_log.csv stays the record
+        type: boolean
+        default: false
 
   eval:
     type: object
@@ -297,6 +304,7 @@ properties:
       evaluate_behavior: {$ref: "#/$defs/count", default: 1}
       tables: {$ref: "#/$defs/count", default: 1}
       plots: {$ref: "#/$defs/count", default: 1}
+      curves: {$ref: "#/$defs/count", default: 1}
       export_minari: {$ref: "#/$defs/count", default: 1}
       ood_report: {$ref: "#/$defs/count", default: 1}
 
@@ -319,6 +327,7 @@ properties:
       evaluate_behavior: {$ref: "#/$defs/stage_resources"}
       tables: {$ref: "#/$defs/stage_resources"}
       plots: {$ref: "#/$defs/stage_resources"}
+      curves: {$ref: "#/$defs/stage_resources"}
       export_minari: {$ref: "#/$defs/stage_resources"}
       ood_report: {$ref: "#/$defs/stage_resources"}
 

@@ -349,13 +349,13 @@ _STAGE_LIST = [
                           "dataset": lambda wc: _parse(wc).path}),)),
     Stage("tables", ("ablation",), _ablation,
           lambda p, ablation=None: p.tables_args(ablation),
-          ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py",
-           *_ENV_SOURCES),
+          ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "metrics.py",
+           "preferences.py", "vocab.py", *_ENV_SOURCES),
           params=("seeds", "datasets.n_traj"), shape=(*_REPORT_SELECTION, "ablations"),
           outputs=(layout.TABLES,),
-          rules=(Rule("tables", "Hypervolume, sparsity, ... tables (md/tex/csv): methods x "
+          rules=(Rule("tables", "Hypervolume, sparsity, IGD, ... tables (md/tex/csv): methods x "
                       "datasets, mean +- s.e.", log="report/tables", selection={},
-                      inputs=lambda p, m: {"results": p.eval_results((".json",))},
+                      inputs=lambda p, m: {"results": p.eval_results((".json", ".npz"))},
                       directory=True, local=True,
                       report=_report("tables", "Tables", "{name}.csv")),
                  # The `ablations` target asks for every configured ablation's.
@@ -365,7 +365,7 @@ _STAGE_LIST = [
                       log="ablation_tables/{ablation}",
                       outputs=(layout.ablation_dir("{ablation}"),),
                       inputs=lambda p, m: {"results": lambda wc: p.ablation_eval_results(
-                          wc["ablation"])},
+                          wc["ablation"], (".json", ".npz"))},
                       selection={"ablation": "{ablation}"}, directory=True, local=True,
                       report=_report("ablations", "Ablations", "{name}.csv",
                                      subcategory="{ablation}"),
@@ -380,6 +380,15 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"results": p.eval_results((".json", ".npz"))},
                       directory=True, local=True,
                       report=_report("plots", "Plots", "{name}.png")),)),
+    Stage("curves", (), _none, lambda p: p.curves_args(),
+          ("report/curves.py", "report/tables.py", "vocab.py", "train.py"),
+          params=("seeds", "datasets.n_traj"), shape=_REPORT_SELECTION,
+          outputs=(layout.CURVES,),
+          rules=(Rule("curves", "Training loss and learning rate of every run (png; the "
+                      "series dvc plots draws, csv).", log="report/curves",
+                      inputs=lambda p, m: {"logs": p.train_logs()},
+                      directory=True, local=True,
+                      report=_report("curves", "Training", "{name}.png")),)),
     Stage("ood_report", (), _none, lambda p: p.ood_report_args(),
           ("ood.py", "variants.py", "report/plots.py", "report/tables.py", "results.py",
            "datasets.py", "vocab.py"),
