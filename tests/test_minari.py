@@ -18,8 +18,8 @@ from peda.datasets import ALL_FIELDS, Dataset, DatasetError, content_hash
 
 REPO = Path(__file__).resolve().parents[1]
 ENV = "MO-Swimmer-v2"
-MINARI_ID = f"d4morl/{ENV}/expert-uniform-v0"
-NO_MINARI = "minari is an optional dependency (pip install 'peda[minari]'; Python >= 3.11)"
+MINARI_ID = f"d4morl-peda/{ENV}/expert-uniform-3traj-v0"    # toy_dataset()
+NO_MINARI = "minari is an optional dependency (pip install 'd4morl-peda[minari]')"
 
 
 @pytest.fixture(scope="module")
@@ -67,14 +67,20 @@ def exported(minari, tmp_path, monkeypatch):
     return ds, tmp_path / "minari", path
 
 
-def test_minari_id_names_quality_dist_and_variant():
+def test_minari_id_names_quality_dist_variant_and_count():
     from peda.minari_export import minari_id
 
-    assert minari_id("MO-Hopper-v2", "expert", "uniform") == "d4morl/MO-Hopper-v2/expert-uniform-v0"
-    assert minari_id("MO-Hopper-v2", "amateur", "wide", "shattered") == \
-        "d4morl/MO-Hopper-v2/amateur-wide-shattered-v0"
+    assert minari_id("MO-Hopper-v2", "expert", "uniform", 200) == \
+        "d4morl-peda/MO-Hopper-v2/expert-uniform-200traj-v0"
+    # a 50,000-trajectory export does not collide with a 200-trajectory one
+    assert minari_id("MO-Hopper-v2", "expert", "uniform", 50000) == \
+        "d4morl-peda/MO-Hopper-v2/expert-uniform-50000traj-v0"
+    assert minari_id("MO-Hopper-v2", "amateur", "wide", 10, "shattered") == \
+        "d4morl-peda/MO-Hopper-v2/amateur-wide-shattered-10traj-v0"
     with pytest.raises(ValueError, match="unknown quality 'pro'"):
-        minari_id("MO-Hopper-v2", "pro", "uniform")
+        minari_id("MO-Hopper-v2", "pro", "uniform", 200)
+    with pytest.raises(ValueError, match="n_traj must be a positive integer, got 0"):
+        minari_id("MO-Hopper-v2", "expert", "uniform", 0)
 
 
 def test_round_trip_gives_the_same_arrays_and_metadata(exported):
@@ -86,7 +92,7 @@ def test_round_trip_gives_the_same_arrays_and_metadata(exported):
     # nothing under ~/.minari, MINARI_DATASETS_PATH left as it was, no temporary root left
     assert not (root.parent / "home").exists()
     assert "MINARI_DATASETS_PATH" not in os.environ
-    assert sorted(p.name for p in root.iterdir()) == ["d4morl"]
+    assert sorted(p.name for p in root.iterdir()) == ["d4morl-peda"]
 
     mds = minari_export.load(MINARI_ID, root)
     assert (mds.total_episodes, mds.total_steps) == (ds.n_traj, ds.n_steps)
@@ -119,6 +125,70 @@ def test_round_trip_gives_the_same_arrays_and_metadata(exported):
         a, b = getattr(back, name), getattr(ds, name)
         assert a.dtype == b.dtype and np.array_equal(a, b), name
     assert content_hash(back) == ds.meta["content_hash"]
+
+
+def test_the_export_names_its_package_card_and_namespaces(exported):
+    """Ready to share: requirements that name this package (and mujoco), a card that says
+    the data is a regeneration and how to cite it, namespace descriptions."""
+    import gymnasium
+    import mujoco
+
+    from peda import minari_export
+    from peda.version import DISTRIBUTION, __version__
+
+    ds, root, path = exported
+    meta = minari_export.load(MINARI_ID, root).storage.metadata
+    assert meta["requirements"] == [f"{DISTRIBUTION}=={__version__}",
+                                    f"mujoco=={mujoco.__version__}",
+                                    f"gymnasium=={gymnasium.__version__}"]
+    card = meta["description"]
+    for words in [f"{ENV}_3_expert_uniform", "3 trajectories", "not the files the D4MORL "
+                  "authors released", "own behaviour ensemble", "Licence: MIT",
+                  "arXiv:2305.00567", "speed, energy"]:
+        assert words in card, words
+    # the toy data names no ensemble that exists: no share is claimed
+    assert meta["behavior_share_of_paper_B"] is None and "REPORT.md" in card
+    cff = yaml.safe_load((REPO / "CITATION.cff").read_text())["preferred-citation"]
+    assert cff["title"] in minari_export.CITATION and str(cff["year"]) in minari_export.CITATION
+    assert (REPO / "LICENSE").read_text().startswith(f"{minari_export.LICENSE} License")
+    for ns in ("d4morl-peda", f"d4morl-peda/{ENV}"):
+        desc = json.loads((root / ns / "namespace_metadata.json").read_text())["description"]
+        assert desc == minari_export.namespace_descriptions(ENV)[ns]
+    assert "not the datasets the paper's authors released" in \
+        minari_export.namespace_descriptions(ENV)["d4morl-peda"]
+
+
+def test_recover_environment_without_the_package_names_it(exported):
+    # A fresh process in which the package is not installed: Minari's requirement check
+    # names the distribution and the pip line before the entry point's import fails.
+    _, root, _ = exported
+    code = (
+        "import importlib.metadata as md, sys, warnings, minari\n"
+        "sys.modules['peda'] = None\n"          # the import fails as if not installed
+        "real = md.version\n"
+        "def version(name):\n"
+        "    if name == 'd4morl-peda':\n"
+        "        raise md.PackageNotFoundError(name)\n"
+        "    return real(name)\n"
+        "md.version = version\n"
+        f"d = minari.load_dataset({MINARI_ID!r})\n"
+        "with warnings.catch_warnings(record=True) as w:\n"
+        "    warnings.simplefilter('always')\n"
+        "    try:\n"
+        "        d.recover_environment()\n"
+        "    except ModuleNotFoundError as e:\n"
+        "        print('error:', e)\n"
+        "print('\\n'.join(str(x.message) for x in w))\n")
+    env = {**os.environ, "MINARI_DATASETS_PATH": str(root), "OMP_NUM_THREADS": "1",
+           "PYTHONPATH": str(REPO / "src")}
+    p = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                       timeout=300)
+    assert p.returncode == 0, p.stderr[-2000:]
+    from peda.version import __version__
+
+    assert "error: No module named 'peda" in p.stdout, p.stdout
+    assert (f'Package d4morl-peda is not installed. Install it with `pip install '
+            f'"d4morl-peda=={__version__}"`') in p.stdout, p.stdout
 
 
 @pytest.mark.parametrize("version", [2, 0, "1"])
@@ -196,9 +266,9 @@ def test_export_refuses_an_existing_dataset_and_changed_arrays(exported):
     changed = toy_dataset()
     changed.actions[0, 0] = 0.5
     with pytest.raises(DatasetError, match="changed after loading"):
-        minari_export.export(changed, root, "d4morl/MO-Swimmer-v2/other-v0")
-    assert not (root / "d4morl/MO-Swimmer-v2/other-v0").exists()
-    assert sorted(p.name for p in root.iterdir()) == ["d4morl"]
+        minari_export.export(changed, root, "d4morl-peda/MO-Swimmer-v2/other-v0")
+    assert not (root / "d4morl-peda/MO-Swimmer-v2/other-v0").exists()
+    assert sorted(p.name for p in root.iterdir()) == ["d4morl-peda"]
 
 
 def test_export_minari_command(minari, tmp_path, capsys):
@@ -288,8 +358,15 @@ def test_export_minari_job_round_trips_a_collected_dataset(minari, workflow_run,
     tmp, config, workflow_file = workflow_run
     monkeypatch.chdir(tmp / "workflow")
     assert main(["export-minari", "--config", str(config), "--dataset", TINY]) == 0
-    assert capsys.readouterr().out.strip() == f"data/minari/{MINARI_ID}"
-    back = minari_export.to_dataset(minari_export.load(MINARI_ID, "data/minari"))
+    tiny_id = f"d4morl-peda/{ENV}/expert-uniform-2traj-v0"
+    assert capsys.readouterr().out.strip() == f"data/minari/{tiny_id}"
+    mds = minari_export.load(tiny_id, "data/minari")
+    # the data was collected with the shipped ensemble: the card says how good it is
+    share = mds.storage.metadata["behavior_share_of_paper_B"]
+    assert share == pytest.approx(minari_export.behavior_share(workflow_file)) and 0.5 < share < 1
+    assert f"{100 * share:.0f} % of the paper's behaviour-policy B" in mds.storage.metadata[
+        "description"]
+    back = minari_export.to_dataset(mds)
     assert back.meta == workflow_file.meta
     for name in ALL_FIELDS:
         assert np.array_equal(getattr(back, name), getattr(workflow_file, name)), name

@@ -299,7 +299,7 @@ def _export_minari(root: Path) -> Case:
     ds = D.save(toy_dataset(), root / "data" / f"{SWIMMER}_3_expert_uniform.h5")
     # The previous export lies in the same namespace: Minari's namespace files are there.
     return Case(["export-minari", "--dataset", ds, "--out", root / "minari", "--id",
-                 f"d4morl/{SWIMMER}/other-v0"], [root / "minari"],
+                 f"d4morl-peda/{SWIMMER}/other-v0"], [root / "minari"],
                 before=["export-minari", "--dataset", ds, "--out", root / "minari"])
 
 

@@ -23,10 +23,15 @@ def load_d4morl(env_id: str, quality: str = "expert", dist: str = "uniform", n_t
 
     ``quality`` is ``expert`` or ``amateur``, ``dist`` ``uniform`` / ``wide`` / ``narrow``
     (High-H / Med-H / Low-H, paper Section 4.1); ``n_traj=200`` is the default workflow's
-    size (the paper's is 50000). ``workdir`` is the workflow directory the file lives under
-    (default: the working directory or the parent holding the workflow, else this package's
-    checkout); ``config`` the workflow config whose collection settings apply (default
-    ``config/config.yaml`` there). A missing file is collected (minutes at n_traj=200).
+    size (the paper's is 50000). ``workdir`` is the directory the file lives under, at
+    ``data/d4morl/{env}/{name}.h5``; by default the directory named by the environment
+    variable ``PEDA_DATA``, else the workflow checkout holding the working directory (or
+    this package's checkout, for an editable install), else the user cache directory
+    ``$XDG_CACHE_HOME/d4morl-peda`` (``~/.cache/d4morl-peda``). ``config`` is the workflow
+    config whose collection settings apply: by default ``config/config.yaml`` under
+    ``workdir``, else the default config (the checkout's, or the copy an installed wheel
+    carries, read with its shipped behaviour ensembles), so that the file equals the one
+    the default workflow collects. A missing file is collected (minutes at n_traj=200).
     Unknown words are a one-line ``ValueError``.
     """
     from peda import vocab
@@ -45,18 +50,37 @@ def load_d4morl(env_id: str, quality: str = "expert", dist: str = "uniform", n_t
     return datasets.load(path), env_id
 
 
-def _workflow_dir() -> Path:
-    from peda.workflow.config import repo_root
+#: The environment variable naming the directory datasets are read from and collected into.
+DATA_ENV = "PEDA_DATA"
 
-    return repo_root()
+
+def _workflow_dir() -> Path:
+    """``$PEDA_DATA``, else the checkout, else the user cache directory."""
+    from peda.version import DISTRIBUTION
+    from peda.workflow.config import ConfigError, repo_root
+
+    if os.environ.get(DATA_ENV):
+        return Path(os.environ[DATA_ENV])
+    try:
+        return repo_root()
+    except ConfigError:
+        cache = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+        return Path(cache) / DISTRIBUTION
 
 
 def _collect(ds_id, path: Path, workdir: Path, config, progress: bool) -> None:
     """Collect ``ds_id`` as the workflow's ``collect`` job does (``Plan.collect_args``)."""
     from peda.collect import CollectConfig, collect
-    from peda.workflow.config import DEFAULT_CONFIG, read_config_file
+    from peda.workflow.config import DEFAULT_CONFIG, read_config_file, resource_root
 
-    config = Path(config) if config is not None else workdir / DEFAULT_CONFIG
+    # Relative paths of a config (behavior.dir) are read from the tree the config is in.
+    base = workdir
+    if config is None:
+        config = workdir / DEFAULT_CONFIG
+        if not config.is_file():
+            base = resource_root()
+            config = base / DEFAULT_CONFIG
+    config = Path(config)
     if not config.is_file():
         raise FileNotFoundError(f"workflow config not found: {config} (pass config=)")
     cfg = read_config_file(config)
@@ -68,7 +92,7 @@ def _collect(ds_id, path: Path, workdir: Path, config, progress: bool) -> None:
                          f"behavior.dir ({e})") from None
     behavior_dir = Path(behavior_dir)
     if not behavior_dir.is_absolute():
-        behavior_dir = workdir / behavior_dir
+        behavior_dir = base / behavior_dir
     collect(CollectConfig(ds_id.env, ds_id.quality, ds_id.dist, ds_id.n_traj, seed,
                           batch_size=batch_size, behavior_dir=str(behavior_dir)),
             path, progress=progress)

@@ -1,8 +1,11 @@
 """D4MORL datasets as Minari datasets (HDF5 storage), and back (docs/datasets.md, "Using the
 datasets in your own code").
 
-One of our dataset files becomes the Minari dataset ``d4morl/{env}/{quality}-{dist}-v0``
-(``-{variant}`` before the version for a variant): one Minari episode per trajectory, with
+One of our dataset files becomes the Minari dataset
+``d4morl-peda/{env}/{quality}-{dist}-{n_traj}traj-v0`` (``-{variant}`` before the count for
+a variant): the namespace says the data is this package's regeneration, not the files the
+D4MORL authors released, and the count keeps a 200- and a 50,000-trajectory export apart.
+One Minari episode per trajectory, with
 
 * ``observations`` ``(T + 1, obs_dim)``: the trajectory's observations and its final one;
 * ``actions`` ``(T, act_dim)``, ``rewards`` ``(T, n_obj)``: the objective vectors, not a
@@ -17,10 +20,17 @@ like Minari's own spaces), ``objective_names``, ``n_obj``, ``max_episode_steps``
 horizon), ``content_hash`` (this project's hash of the arrays, ``meta["content_hash"]`` of
 the source file), ``content_hash_version`` (the definition of that hash it was made with;
 :func:`to_dataset` refuses one it does not know), ``peda_version`` and ``peda_meta`` (the
-source file's metadata: how it was collected, with which ensemble and seed).
+source file's metadata: how it was collected, with which ensemble and seed),
+``behavior_share_of_paper_B`` (the behaviour ensemble's hypervolume over the paper's B, when
+the ensemble is at hand). Minari's ``description`` is the dataset card (:func:`dataset_card`:
+what the data is, how it was made, the behaviour policy's quality, licence, citation), its
+``requirements`` name this package, mujoco and gymnasium at the versions that made it, so
+that ``recover_environment`` in an environment without them warns with the ``pip install``
+line before the import fails; the namespaces ``d4morl-peda`` and ``d4morl-peda/{env}`` carry
+a description of their own (Minari's ``namespace_metadata.json``).
 
-Minari is an optional dependency (``pip install peda[minari]``); it is imported only when
-an export or an import runs.
+Minari is an optional dependency (``pip install 'd4morl-peda[minari]'``); it is imported
+only when an export or an import runs.
 """
 
 from __future__ import annotations
@@ -34,8 +44,10 @@ from pathlib import Path
 import numpy as np
 
 from peda.provenance import json_default
+from peda.version import DISTRIBUTION
 
-NAMESPACE = "d4morl"
+#: The datasets are named after the package that regenerates them.
+NAMESPACE = DISTRIBUTION
 #: The Minari version suffix of every exported dataset; bump it when the export's content
 #: changes for the same source file.
 EXPORT_VERSION = 0
@@ -48,17 +60,18 @@ def _require_minari():
         import minari
     except ImportError:
         raise ImportError("the Minari export needs the optional dependency minari: "
-                          "pip install 'peda[minari]'") from None
+                          f"pip install '{DISTRIBUTION}[minari]'") from None
     return minari
 
 
-def minari_id(env_id: str, quality: str, dist: str, variant: str | None = None,
+def minari_id(env_id: str, quality: str, dist: str, n_traj: int, variant: str | None = None,
               version: int = EXPORT_VERSION) -> str:
-    """The Minari id of a D4MORL dataset, e.g. ``d4morl/MO-Hopper-v2/expert-uniform-v0``."""
+    """The Minari id of a D4MORL dataset, e.g.
+    ``d4morl-peda/MO-Hopper-v2/expert-uniform-200traj-v0``."""
     from peda import vocab
 
-    vocab.dataset_name(env_id, 1, quality, dist, variant)   # one-line error for bad words
-    name = f"{quality}-{dist}" + (f"-{variant}" if variant else "")
+    vocab.dataset_name(env_id, n_traj, quality, dist, variant)   # one-line error for bad words
+    name = f"{quality}-{dist}" + (f"-{variant}" if variant else "") + f"-{int(n_traj)}traj"
     return f"{NAMESPACE}/{env_id}/{name}-v{int(version)}"
 
 
@@ -69,7 +82,85 @@ def dataset_minari_id(ds) -> str:
     if missing:
         raise ValueError(f"dataset of {ds.env_id} has no {' or '.join(missing)} in its metadata; "
                          f"pass the Minari id explicitly")
-    return minari_id(ds.env_id, meta["quality"], meta["dist"], meta.get("variant"))
+    return minari_id(ds.env_id, meta["quality"], meta["dist"], ds.n_traj, meta.get("variant"))
+
+
+#: How to cite the data: the paper whose benchmark it regenerates (CITATION.cff
+#: ``preferred-citation``) and this package.
+CITATION = ("Zhu, Dang and Grover, \"Scaling Pareto-Efficient Decision Making via Offline "
+            "Multi-Objective RL\", ICLR 2023 (arXiv:2305.00567); and the d4morl-peda software "
+            "(its CITATION.cff)")
+#: The licence of the exported data: that of the package that generates it.
+LICENSE = "MIT"
+
+
+def behavior_share(ds) -> float | None:
+    """The hypervolume of the behaviour ensemble ``ds`` was collected with (its evaluated
+    return vectors, reference 0) over the paper's expert B for the environment (its Table 1;
+    ``data/behavior/REPORT.md``); None when that ensemble (the same ``policies_sha256``) is
+    found neither where the dataset's config says nor among the copies a wheel carries."""
+    from peda.anchors import paper_hypervolume
+    from peda.behavior.ensemble import load_ensemble
+    from peda.metrics import hypervolume
+    from peda.resources import PACKAGE_DATA
+
+    want = (ds.meta.get("behavior") or {}).get("policies_sha256")
+    configured = (ds.meta.get("config") or {}).get("behavior_dir")
+    for root in [configured, PACKAGE_DATA / "data" / "behavior"]:
+        path = Path(root) / ds.env_id / "ensemble.json" if root else None
+        if want and path is not None and path.is_file():
+            try:
+                if json.loads(path.read_text()).get("policies_sha256") != want:
+                    continue
+            except ValueError:
+                continue
+            ens = load_ensemble(ds.env_id, root=root)
+            return float(hypervolume(ens.G) / paper_hypervolume(ds.env_id, "expert", "B"))
+    return None
+
+
+def dataset_card(ds, share: float | None) -> str:
+    """Minari's ``description`` of an export: what the data is, how it was made, how good its
+    behaviour policy is against the paper's B (``share``, :func:`behavior_share`), licence
+    and citation."""
+    from peda.envs import get_task
+    from peda.version import __version__
+    from peda.vocab import DIST_LABELS
+
+    task, meta = get_task(ds.env_id), ds.meta
+    dist = meta.get("dist")
+    variant = f", variant {meta['variant']}" if meta.get("variant") else ""
+    n_pol = (meta.get("behavior") or {}).get("n_policies")
+    ensemble = f"{n_pol} PPO policies" if n_pol else "PPO policies"
+    quality = (f"its hypervolume is {100 * share:.0f} % of the paper's behaviour-policy B for "
+               f"this environment (Table 1)" if share is not None else
+               "its hypervolume against the paper's B is in the package's "
+               "data/behavior/REPORT.md")
+    return (
+        f"D4MORL dataset {meta.get('name', ds.env_id)} regenerated by {DISTRIBUTION} "
+        f"{__version__}: {ds.n_traj} trajectories of {ds.env_id} ({task.n_obj} objectives: "
+        f"{', '.join(task.objective_names)}), {meta.get('quality')} action rule, "
+        f"{dist} preferences ({DIST_LABELS.get(dist, dist)}){variant}. "
+        f"These are not the files the D4MORL authors released: the data is collected with "
+        f"D4MORL's Algorithm 1 (peda.collect) from this project's own behaviour ensemble "
+        f"({ensemble} trained by peda.behavior, not the paper's PGMORL policies); {quality}. "
+        f"Rewards are {task.n_obj}-objective vectors; each episode's preference, return and "
+        f"behaviour policy id are episode metadata. Licence: {LICENSE}. Cite: {CITATION}.")
+
+
+def namespace_descriptions(env_id: str) -> dict[str, str]:
+    """The descriptions of the namespaces an export of ``env_id`` lives in."""
+    from peda.envs import get_task
+
+    task = get_task(env_id)
+    return {
+        NAMESPACE: (f"D4MORL (Zhu et al., ICLR 2023) regenerated by {DISTRIBUTION} from its own "
+                    f"behaviour ensembles: not the datasets the paper's authors released. One "
+                    f"dataset per environment, quality, preference distribution and trajectory "
+                    f"count; rewards are objective vectors."),
+        f"{NAMESPACE}/{env_id}": (f"{env_id}: {task.n_obj} objectives "
+                                  f"({', '.join(task.objective_names)})."),
+    }
 
 
 @contextlib.contextmanager
@@ -99,6 +190,7 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
     import warnings
 
     import gymnasium
+    import mujoco
     from minari.data_collector import EpisodeBuffer
     from minari.serialization import serialize_space
 
@@ -124,6 +216,7 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
     root.mkdir(parents=True, exist_ok=True)
     # Absolute: Minari joins a relative root into its paths twice.
     tmp_root = root.resolve() / f".minari-export.{os.getpid()}.tmp"
+    share = behavior_share(ds)
     env = make(ds.env_id)
     try:
         buffers = []
@@ -144,12 +237,10 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
             mds = minari.create_dataset_from_buffers(
                 dataset_id, buffers, env=ds.env_id, eval_env=ds.env_id,
                 algorithm_name="D4MORL Algorithm 1 (peda.collect; docs/datasets.md)",
-                author="peda",
-                description=(f"D4MORL {ds.meta.get('name', ds.env_id)} regenerated by peda: "
-                             f"rewards are {task.n_obj}-objective vectors "
-                             f"({', '.join(task.objective_names)}); each episode's "
-                             f"preference is in its episode metadata"),
-                requirements=[f"gymnasium=={gymnasium.__version__}"])
+                author=DISTRIBUTION, description=dataset_card(ds, share),
+                requirements=[f"{DISTRIBUTION}=={__version__}",
+                              f"mujoco=={mujoco.__version__}",
+                              f"gymnasium=={gymnasium.__version__}"])
             mds.storage.update_metadata({
                 "reward_space": serialize_space(env.unwrapped.reward_space),
                 "objective_names": list(task.objective_names),
@@ -159,13 +250,14 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
                 "content_hash_version": CONTENT_HASH_VERSION,
                 "peda_version": __version__,
                 "peda_meta": json.loads(json.dumps(ds.meta, default=json_default)),
+                "behavior_share_of_paper_B": share,
             })
             mds.storage.update_episode_metadata(
                 [{"preference": ds.preferences[i], "return": ds.returns[i],
                   "policy_id": int(ds.policy_ids[i])} for i in range(ds.n_traj)])
         built = tmp_root / dataset_id
         final.parent.mkdir(parents=True, exist_ok=True)
-        _copy_namespace_metadata(tmp_root, root.resolve())
+        _write_namespace_metadata(root.resolve(), ds.env_id)
         os.replace(built, final)
     finally:
         env.close()
@@ -173,16 +265,21 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
     return final
 
 
-def _copy_namespace_metadata(tmp_root: Path, root: Path) -> None:
-    """Minari's namespace files (``d4morl/``, ``d4morl/{env}/``), where ``root`` lacks them;
-    written by rename, so concurrent exports of one namespace do not tear them."""
-    for src in tmp_root.rglob("namespace_metadata.json"):
-        dst = root / src.relative_to(tmp_root)
-        if not dst.exists():
-            dst.parent.mkdir(parents=True, exist_ok=True)
-            tmp = dst.with_name(f".{dst.name}.{os.getpid()}.tmp")
-            shutil.copyfile(src, tmp)
-            os.replace(tmp, dst)
+def _write_namespace_metadata(root: Path, env_id: str) -> None:
+    """Minari's namespace files (``d4morl-peda/``, ``d4morl-peda/{env}/``) with their
+    descriptions (:func:`namespace_descriptions`); written by rename, so concurrent exports
+    of one namespace do not tear them."""
+    from minari.namespace import NAMESPACE_METADATA_FILENAME
+
+    for namespace, description in namespace_descriptions(env_id).items():
+        dst = root / namespace / NAMESPACE_METADATA_FILENAME
+        text = json.dumps({"description": description}, sort_keys=True)
+        if dst.is_file() and dst.read_text() == text:
+            continue
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        tmp = dst.with_name(f".{dst.name}.{os.getpid()}.tmp")
+        tmp.write_text(text)
+        os.replace(tmp, dst)
 
 
 def load(dataset_id: str, root: str | os.PathLike):
@@ -236,15 +333,16 @@ def to_dataset(mds):
 def add_cli(sub) -> None:
     p = sub.add_parser("export-minari", help="write a D4MORL dataset as a Minari dataset",
                        description="Write a dataset file as the Minari dataset "
-                                   "d4morl/ENV/QUALITY-DIST-v0 (HDF5 storage) under a Minari "
+                                   "d4morl-peda/ENV/QUALITY-DIST-Ntraj-v0 (N trajectories; "
+                                   "HDF5 storage) under a Minari "
                                    "root; load it with MINARI_DATASETS_PATH=ROOT and "
                                    "minari.load_dataset(ID) (docs/datasets.md).")
     p.add_argument("--dataset", required=True, help="dataset .h5, e.g. data/d4morl/ENV/NAME.h5")
     p.add_argument("--out", required=True, metavar="ROOT",
                    help="Minari root (what MINARI_DATASETS_PATH names), e.g. data/minari")
     p.add_argument("--id", default=None, dest="dataset_id",
-                   help="Minari id (default: d4morl/ENV/QUALITY-DIST[-VARIANT]-v0 from the "
-                        "dataset's metadata)")
+                   help="Minari id (default: d4morl-peda/ENV/QUALITY-DIST[-VARIANT]-Ntraj-v0 "
+                        "from the dataset's metadata)")
     p.set_defaults(func=_export_cmd)
 
 

@@ -3,3 +3,7 @@
 whose ``load_d4morl`` sits above the workflow layer (docs/architecture.md, "Layers")."""
 
 __version__ = "0.1.0"
+
+#: The distribution name on the package index (``pip install d4morl-peda``; pyproject.toml
+#: ``[project] name``): the import name ``peda`` is an unrelated project there.
+DISTRIBUTION = "d4morl-peda"

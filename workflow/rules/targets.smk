@@ -4,13 +4,13 @@
 # submitting machine rather than wait in the queue.
 #
 #     snakemake --cores 2 ablations        # results/ablations/{name}/, the paper's ablation tables
-#     snakemake --cores 2 minari           # data/minari/d4morl/{env}/{quality}-{dist}[-{variant}]-v0
+#     snakemake --cores 2 minari           # data/minari/d4morl-peda/{env}/{quality}-{dist}[-{variant}]-{n_traj}traj-v0
 #     snakemake --cores 2 ood              # results/ood/: OOD preferences on the variants
 #     snakemake --profile profiles/default train_behavior   # retrain the ensembles (hours)
 #
 # The ablations' and OOD jobs beyond the main grid's (datasets of other dists, the 1-dim RTG
 # twins, the variants) are the same stages' rules on other wildcards; a run the main grid
-# has is reused. Minari needs the optional dependency (pip install 'peda[minari]'; read
+# has is reused. Minari needs the optional dependency (pip install 'd4morl-peda[minari]'; read
 # them with MINARI_DATASETS_PATH=data/minari, docs/datasets.md). Retraining writes
 # behavior.retrain.out/{env}/ (never behavior.dir, which the plan enforces; data/behavior/
 # is shipped in git and is the DAG's source): point behavior.dir at it to build everything

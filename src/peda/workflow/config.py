@@ -32,10 +32,24 @@ def repo_root(start: str | Path | None = None) -> Path:
     raise ConfigError(f"cannot find {SCHEMA_PATH} above {here}; run from the repository root")
 
 
+def resource_root() -> Path:
+    """Where the schema, the default config and the shipped ensembles are read from: the
+    checkout (:func:`repo_root`), else an installed wheel's copies of them
+    (:data:`peda.resources.PACKAGE_DATA`)."""
+    from peda.resources import PACKAGE_DATA
+
+    try:
+        return repo_root()
+    except ConfigError:
+        if (PACKAGE_DATA / SCHEMA_PATH).is_file():
+            return PACKAGE_DATA
+        raise
+
+
 def load_schema(root: str | Path | None = None) -> dict:
     import yaml
 
-    path = Path(root or repo_root()) / SCHEMA_PATH
+    path = Path(root or resource_root()) / SCHEMA_PATH
     with open(path) as f:
         return yaml.safe_load(f)
 

@@ -80,7 +80,7 @@ def minari_dir(ds: DatasetId) -> str:
     :func:`peda.minari_export.minari_id`)."""
     from peda.minari_export import minari_id
 
-    return f"{MINARI_ROOT}/{minari_id(ds.env, ds.quality, ds.dist, ds.variant)}"
+    return f"{MINARI_ROOT}/{minari_id(ds.env, ds.quality, ds.dist, ds.n_traj, ds.variant)}"
 
 
 def ablation_dir(name: str) -> str:

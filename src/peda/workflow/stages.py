@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from peda import vocab
+from peda.minari_export import NAMESPACE as MINARI_NAMESPACE
 from peda.workflow import layout
 
 
@@ -217,9 +218,10 @@ _REPORT_SELECTION = ("envs", "methods", "datasets.qualities", "datasets.dists")
 #: The config entries of a training job's hyperparameters (``{method}``'s, after its profile).
 METHOD_PARAMS = ("method_params.{method}", "method_env_params.{method}")
 
-#: ``{quality}-{dist}[-{variant}]``, the last part of a Minari id (peda.minari_export.minari_id).
+#: ``{quality}-{dist}[-{variant}]-{n_traj}traj``, the last part of a Minari id
+#: (peda.minari_export.minari_id).
 MINARI_NAME_PATTERN = (f"(?:{vocab.QUALITY_PATTERN})-(?:{vocab.DIST_PATTERN})"
-                       f"(?:-(?:{vocab.VARIANT_PATTERN}))?")
+                       f"(?:-(?:{vocab.VARIANT_PATTERN}))?-\\d+traj")
 
 
 # What the rules read besides the code, from a job's wildcards (a dict) and the config.
@@ -236,7 +238,7 @@ def _collected_name(plan, wc):
 def minari_source(plan, wc):
     """The configured dataset (collected or a variant) that the Minari directory of these
     wildcards is exported from."""
-    return plan.minari_datasets[f"{layout.MINARI_ROOT}/d4morl/{wc['env']}/"
+    return plan.minari_datasets[f"{layout.MINARI_ROOT}/{MINARI_NAMESPACE}/{wc['env']}/"
                                 f"{wc['minari_name']}-v0"]
 
 
@@ -286,9 +288,10 @@ _STAGE_LIST = [
     Stage("export_minari", ("dataset",), _dataset(("collect", "variant")),
           lambda p, ds: p.export_minari_args(ds),
           ("minari_export.py", "datasets.py", "envs/*.py", "vocab.py"),
-          outputs=(f"{layout.MINARI_ROOT}/d4morl/{{env}}/{{minari_name}}-v0",),
+          outputs=(f"{layout.MINARI_ROOT}/{MINARI_NAMESPACE}/{{env}}/{{minari_name}}-v0",),
           rules=(Rule("export_minari", "One dataset as the Minari dataset "
-                      "d4morl/{env}/{quality}-{dist}[-{variant}]-v0.",
+                      f"{MINARI_NAMESPACE}/{{env}}/{{quality}}-{{dist}}[-{{variant}}]-"
+                      "{n_traj}traj-v0.",
                       log="export_minari/{env}/{minari_name}", directory=True,
                       inputs=lambda p, m: {"dataset": lambda wc: minari_source(p, wc).path},
                       selection={"dataset": lambda p, wc: minari_source(p, wc).name},
