@@ -51,4 +51,5 @@ class SdistWithData(sdist):
         copy_files(Path(base_dir))
 
 
-setup(cmdclass={"build_py": BuildPyWithData, "sdist": SdistWithData})
+if __name__ == "__main__":      # as setuptools runs it; tests import package_files
+    setup(cmdclass={"build_py": BuildPyWithData, "sdist": SdistWithData})
