@@ -35,11 +35,22 @@ def test_the_distribution_name_is_declared_once_and_used_in_messages():
 
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory):
-    out = tmp_path_factory.mktemp("wheel")
+    """The wheel built from a copy of the checkout's files (as .ci/wheel_check.sh builds it:
+    an in-place build would leave build/ and an egg-info in the checkout)."""
+    import shutil
+
+    tmp = tmp_path_factory.mktemp("wheel")
+    listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others",
+                             "--exclude-standard"], cwd=REPO, check=True, capture_output=True,
+                            text=True).stdout.split("\0")
+    for rel in filter(None, listed):
+        if (REPO / rel).is_file():
+            (tmp / "src" / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(REPO / rel, tmp / "src" / rel)
     subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps",
-                    "--no-build-isolation", str(REPO), "-w", str(out)], check=True,
-                   capture_output=True, timeout=300)
-    (path,) = out.glob("*.whl")
+                    "--no-build-isolation", str(tmp / "src"), "-w", str(tmp / "dist")],
+                   check=True, capture_output=True, timeout=300)
+    (path,) = (tmp / "dist").glob("*.whl")
     return path
 
 
