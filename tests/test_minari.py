@@ -364,7 +364,7 @@ def test_export_minari_job_round_trips_a_collected_dataset(minari, workflow_run,
     # the data was collected with the shipped ensemble: the card says how good it is
     share = mds.storage.metadata["behavior_share_of_paper_B"]
     assert share == pytest.approx(minari_export.behavior_share(workflow_file)) and 0.5 < share < 1
-    assert f"{100 * share:.0f} % of the paper's behaviour-policy B" in mds.storage.metadata[
+    assert f"{100 * share:.0f} % of the paper's expert behaviour-policy B" in mds.storage.metadata[
         "description"]
     back = minari_export.to_dataset(mds)
     assert back.meta == workflow_file.meta
