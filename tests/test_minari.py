@@ -349,6 +349,24 @@ def test_loader_collects_the_workflows_file(workflow_run):
     assert again.meta == ds.meta
 
 
+def test_loader_without_a_config_uses_the_default_one_and_the_shipped_ensembles(
+        workflow_run, tmp_path):
+    # A directory of one's own, no config there: the default config (in a wheel: its copy)
+    # gives the workflow's arrays.
+    import peda
+
+    _, _, workflow_file = workflow_run
+    ds, _ = peda.load_d4morl(ENV, n_traj=2, workdir=tmp_path)
+    assert (tmp_path / f"data/d4morl/{ENV}/{TINY}.h5").is_file()
+    assert ds.meta["content_hash"] == workflow_file.meta["content_hash"]
+    assert ds.meta["config"]["behavior_dir"] == str(REPO / "data/behavior")
+    # the ensemble it names is the shipped one: the card's share is data/behavior/REPORT.md's
+    from peda.behavior.report import ensemble_summary
+    from peda.minari_export import behavior_share
+
+    assert behavior_share(ds) == ensemble_summary(ENV, REPO / "data/behavior")["share_of_paper_B"]
+
+
 def test_export_minari_job_round_trips_a_collected_dataset(minari, workflow_run, monkeypatch,
                                                            capsys):
     # The target's job (`peda export-minari --config C --dataset NAME`) on real data.

@@ -30,8 +30,9 @@ def load_d4morl(env_id: str, quality: str = "expert", dist: str = "uniform", n_t
     ``$XDG_CACHE_HOME/d4morl-peda`` (``~/.cache/d4morl-peda``). ``config`` is the workflow
     config whose collection settings apply: by default ``config/config.yaml`` under
     ``workdir``, else the default config (the checkout's, or the copy an installed wheel
-    carries, read with its shipped behaviour ensembles), so that the file equals the one
-    the default workflow collects. A missing file is collected (minutes at n_traj=200).
+    carries, read with its shipped behaviour ensembles), so that the arrays (and
+    ``meta["content_hash"]``) equal those of the file the default workflow collects. A
+    missing file is collected (minutes at n_traj=200).
     Unknown words are a one-line ``ValueError``.
     """
     from peda import vocab

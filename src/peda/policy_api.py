@@ -28,7 +28,7 @@ def load_policy(path: str | os.PathLike, device: str = "cpu"):
 
     policy = _load(path, device=device)
     path = Path(path)
-    #: Where the artifact was read from: a regressor it names by a relative path is there.
+    # Where the artifact was read from: a regressor it names by a relative path is there.
     policy.path = path if path.is_dir() else path.parent
     return policy
 
