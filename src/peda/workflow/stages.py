@@ -287,7 +287,9 @@ _STAGE_LIST = [
                       wildcard_constraints={"base": vocab.BASE_DATASET_PATTERN}),)),
     Stage("export_minari", ("dataset",), _dataset(("collect", "variant")),
           lambda p, ds: p.export_minari_args(ds),
-          ("minari_export.py", "datasets.py", "envs/*.py", "vocab.py"),
+          # the card's share of B: the ensemble, its hypervolume, the paper's B
+          ("minari_export.py", "datasets.py", "envs/*.py", "vocab.py", "behavior/ensemble.py",
+           "metrics.py", "anchors.py"),
           outputs=(f"{layout.MINARI_ROOT}/{MINARI_NAMESPACE}/{{env}}/{{minari_name}}-v0",),
           rules=(Rule("export_minari", "One dataset as the Minari dataset "
                       f"{MINARI_NAMESPACE}/{{env}}/{{quality}}-{{dist}}[-{{variant}}]-"
