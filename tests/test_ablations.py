@@ -15,7 +15,9 @@ import pytest
 import yaml
 
 from peda import workflow as pw
-from peda.workflow import ConfigError, DatasetId, Plan
+from peda.workflow.config import ConfigError
+from peda.workflow.layout import DatasetId
+from peda.workflow.plan import Plan
 from tests.test_workflow import (REPO, dvc_jobs, make_workspace, scheduled, shell_commands, smk,
                                  write_config)
 

@@ -1,7 +1,10 @@
 """The import graph of ``src/peda``: no cycle, and every arrow points down the layers of
 docs/architecture.md ("Layers"). Imports are read from the source with ``ast`` at every
 depth of a file (module level and inside functions alike), so an import moved into a
-function still counts."""
+function still counts. ``from P import x`` reads ``x`` from package ``P``'s namespace (what
+its ``__init__`` re-exports, or a lazy module ``__getattr__``), so it is an arrow to ``P``
+as well as to the module ``P.x``: a package whose ``__init__`` re-exports a module that
+imports from the package is a cycle."""
 
 from __future__ import annotations
 
@@ -37,8 +40,8 @@ def modules(root: Path) -> dict[str, Path]:
 
 def import_graph(root: Path) -> dict[str, set[str]]:
     """Module -> the modules of the package it imports. ``from a import b`` is an arrow to
-    ``a.b`` when that is a module, else to ``a``; an import of a name below a module (``a.b.c``
-    where ``c`` is not a module) is an arrow to the module."""
+    ``a`` and, when that is a module, to ``a.b``; an import of a name below a module
+    (``a.b.c`` where ``c`` is not a module) is an arrow to the module."""
     mods = modules(root)
     graph = {}
     for name, path in mods.items():
@@ -53,9 +56,9 @@ def import_graph(root: Path) -> dict[str, set[str]]:
                 if node.level:
                     up = here[:len(here) - (node.level - 1)]
                     base = ".".join(up + ([node.module] if node.module else []))
-                for a in node.names:
-                    full = f"{base}.{a.name}"
-                    targets.add(full if full in mods else base)
+                targets.add(base)
+                targets.update(f"{base}.{a.name}" for a in node.names
+                               if f"{base}.{a.name}" in mods)
         arrows = set()
         for t in targets:
             while t and t not in mods:
@@ -168,9 +171,35 @@ def test_a_cycle_through_a_function_level_import_is_found(tmp_path):
         "d.py": "import pkg.a\n",
     })
     graph = import_graph(root)
-    assert graph["pkg.c"] == {"pkg.a"} and graph["pkg.d"] == {"pkg.a"}
+    assert graph["pkg.c"] == {"pkg", "pkg.a"} and graph["pkg.d"] == {"pkg.a"}
     assert cycles(graph) == [["pkg.a", "pkg.b", "pkg.c"]]
     (root / "b.py").write_text("def f():\n    pass\n")
+    assert cycles(import_graph(root)) == []
+
+
+def test_a_cycle_through_a_package_reexport_is_found(tmp_path):
+    # sub/__init__ re-exports sub.x, and sub.x takes its sibling through the package.
+    root = _package(tmp_path, {
+        "sub/__init__.py": "from pkg.sub.x import f\n",
+        "sub/x.py": "from pkg.sub import y\n",
+        "sub/y.py": "",
+    })
+    graph = import_graph(root)
+    assert graph["pkg.sub.x"] == {"pkg.sub", "pkg.sub.y"}
+    assert cycles(graph) == [["pkg.sub", "pkg.sub.x"]]
+    (root / "sub/x.py").write_text("from pkg.sub.y import *\n")
+    assert cycles(import_graph(root)) == []
+
+
+def test_a_cycle_through_a_lazy_package_getattr_is_found(tmp_path):
+    root = _package(tmp_path, {
+        "__init__.py": "def __getattr__(name):\n    from pkg.api import load\n    return load\n",
+        "api.py": "from pkg.lib import g\n",
+        "lib.py": "from pkg import util\n",
+        "util.py": "",
+    })
+    assert cycles(import_graph(root)) == [["pkg", "pkg.api", "pkg.lib"]]
+    (root / "lib.py").write_text("import pkg.util\n")
     assert cycles(import_graph(root)) == []
 
 
@@ -183,5 +212,5 @@ def test_an_arrow_from_the_library_to_an_upper_layer_is_found(tmp_path, text):
     layers = [("entry", ["pkg", "pkg.cli"]), ("report", ["pkg.report", "pkg.report.*"]),
               ("library", ["pkg.*"])]
     found = upward_arrows(import_graph(root), layers)
-    assert len(found) == 1 and found[0].startswith("pkg.lib -> pkg.")
-    assert found[0].endswith("(library -> entry)" if "cli" in text else "(library -> report)")
+    want = "(library -> entry)" if "cli" in text else "(library -> report)"
+    assert found and all(f.startswith("pkg.lib -> pkg.") and f.endswith(want) for f in found)

@@ -296,7 +296,7 @@ def test_export_minari_job_round_trips_a_collected_dataset(minari, workflow_run,
 
 
 def test_minari_target_exports_every_configured_dataset(tmp_path):
-    from peda.workflow import Plan
+    from peda.workflow.plan import Plan
     from tests.test_workflow import make_workspace, scheduled, shell_commands, smk
 
     ws = make_workspace(tmp_path / "ws")

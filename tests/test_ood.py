@@ -14,7 +14,9 @@ import yaml
 
 from peda import ood
 from peda import workflow as pw
-from peda.workflow import ConfigError, DatasetId, Plan
+from peda.workflow.config import ConfigError
+from peda.workflow.layout import DatasetId
+from peda.workflow.plan import Plan
 from tests.test_workflow import REPO, make_workspace, scheduled, write_config
 
 TOY_OOD = {"envs": ["MO-Swimmer-v2"], "qualities": ["expert"], "methods": ["bc_p"]}

@@ -13,7 +13,7 @@ import yaml
 
 from peda import workflow as pw
 from peda.methods.prmorl import PRMORLConfig
-from peda.workflow import Plan
+from peda.workflow.plan import Plan
 from peda.workflow.commands import resolved_args
 
 REPO = Path(__file__).resolve().parents[1]

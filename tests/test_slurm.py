@@ -27,7 +27,7 @@ import pytest
 import yaml
 
 from peda import workflow as pw
-from peda.workflow import Plan
+from peda.workflow.plan import Plan
 from tests.test_workflow import REPO, make_workspace, scheduled, ws_env
 
 SCRIPT = REPO / "scripts" / "slurm_local.sh"

@@ -337,7 +337,7 @@ def test_a_value_outside_a_flags_choices_is_one_line():
 def test_every_stage_has_its_threads_and_resources_keys():
     # A rule takes its stage's `threads:` / `resources:` entries; the schema offers exactly
     # the stages there are (plus `default`), so none is missing and none is stale.
-    from peda.workflow import load_schema
+    from peda.workflow.config import load_schema
 
     props = load_schema(ROOT)["properties"]
     assert set(props["threads"]["properties"]) == set(stages.STAGES)

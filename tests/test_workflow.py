@@ -24,7 +24,9 @@ import pytest
 import yaml
 
 from peda import workflow as pw
-from peda.workflow import ConfigError, DatasetId, Plan
+from peda.workflow.config import ConfigError
+from peda.workflow.layout import DatasetId
+from peda.workflow.plan import Plan
 from peda.workflow.dvc import dvc_metrics, dvc_plots
 
 REPO = Path(__file__).resolve().parents[1]
@@ -406,7 +408,7 @@ def test_stages_without_a_method_do_not_import_torch(tmp_path):
     code = f"""
 import sys
 from peda.workflow.commands import short_call
-from peda.workflow import Plan
+from peda.workflow.plan import Plan
 from peda.provenance import provenance
 plan = Plan.from_file({str(REPO / 'config/smoke.yaml')!r}, {str(REPO)!r}, check_methods=False)
 ds, base = plan.train_datasets()[0], plan.collect_datasets()[0]

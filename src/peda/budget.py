@@ -161,7 +161,7 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
     from peda.provenance import provenance, write_json_atomic
     from peda.rtg import DEFAULT_BINS, RTGRegressor, dataset_hash
     from peda.train import Trainer
-    from peda import datasets
+    import peda.datasets as datasets
 
     identity = run_identity(cfg, env, quality, method, arch, seed)
     path = run_path(out, env, quality, method, arch, seed)

@@ -29,10 +29,10 @@ def load_d4morl(env_id: str, quality: str = "expert", dist: str = "uniform", n_t
     ``config/config.yaml`` there). A missing file is collected (minutes at n_traj=200).
     Unknown words are a one-line ``ValueError``.
     """
-    from peda import vocab
+    import peda.vocab as vocab
 
     name = vocab.dataset_name(env_id, n_traj, quality, dist)   # one-line error for bad words
-    from peda import datasets
+    import peda.datasets as datasets
     from peda.envs import register_all
     from peda.workflow.layout import DatasetId
 

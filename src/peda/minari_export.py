@@ -55,7 +55,7 @@ def _require_minari():
 def minari_id(env_id: str, quality: str, dist: str, variant: str | None = None,
               version: int = EXPORT_VERSION) -> str:
     """The Minari id of a D4MORL dataset, e.g. ``d4morl/MO-Hopper-v2/expert-uniform-v0``."""
-    from peda import vocab
+    import peda.vocab as vocab
 
     vocab.dataset_name(env_id, 1, quality, dist, variant)   # one-line error for bad words
     name = f"{quality}-{dist}" + (f"-{variant}" if variant else "")
@@ -249,7 +249,7 @@ def add_cli(sub) -> None:
 
 
 def _export_cmd(args) -> int:
-    from peda import datasets
+    import peda.datasets as datasets
     from peda.errors import CLIError
 
     try:

@@ -220,7 +220,7 @@ def add_cli(sub) -> None:
 
 
 def _cli_fit(args) -> int:
-    from peda import datasets
+    import peda.datasets as datasets
     from peda.provenance import provenance
 
     ds = datasets.load(args.dataset)

@@ -63,7 +63,7 @@ class Trainer:
                  threads: int | None = None, progress: bool = True, resume: bool = True):
         import torch
 
-        from peda import datasets
+        import peda.datasets as datasets
         from peda.methods import get_method
         from peda.methods.data import Normaliser, TrainData, check_dataset_env, env_action_bounds
         from peda.rtg import RTGRegressor, dataset_hash

@@ -6,8 +6,10 @@
 
 from pathlib import Path as _Path
 
-import peda.workflow as pw
-from peda import vocab as _vocab
+import peda.vocab as _vocab
+import peda.workflow.config as _wconfig
+import peda.workflow.layout as _layout
+from peda.workflow.plan import Plan as _Plan
 from peda.workflow.commands import resolved_args
 from peda.workflow.layout import ablation_dir as _ablation_dir
 from peda.workflow.stages import STAGES
@@ -25,7 +27,7 @@ def _config_path():
     # Relative to the working directory when it is below it: it is part of every command.
     files = list(workflow.overwrite_configfiles or [])
     if not files:
-        return pw.DEFAULT_CONFIG
+        return _wconfig.DEFAULT_CONFIG
     path = _Path(files[-1]).resolve()
     try:
         return path.relative_to(_Path.cwd().resolve()).as_posix()
@@ -38,10 +40,10 @@ def _make_plan():
     # DAG is built; its message names the offending key on one line.
     try:
         # An overlay (`extends: config.yaml`) is merged over its base here, as `peda` does.
-        cfg = pw.resolve_extends(dict(config), _config_path())
-        cfg = pw.validate_config(cfg, pw.load_schema(workflow.basedir))
-        return pw.Plan(cfg, _Path("."), _config_path())
-    except pw.ConfigError as e:
+        cfg = _wconfig.resolve_extends(dict(config), _config_path())
+        cfg = _wconfig.validate_config(cfg, _wconfig.load_schema(workflow.basedir))
+        return _Plan(cfg, _Path("."), _config_path())
+    except _wconfig.ConfigError as e:
         raise WorkflowError(f"{_config_path()}: {e}") from None
 
 
@@ -61,11 +63,11 @@ PLAN = _make_plan()
 #: The config file every job reads (`params.config` of every rule).
 CONFIG = _Unrecorded(PLAN.config_path)
 
-TABLES = pw.TABLES
-PLOTS = pw.PLOTS
-DATASET_STATS = pw.DATASET_STATS
+TABLES = _layout.TABLES
+PLOTS = _layout.PLOTS
+DATASET_STATS = _layout.DATASET_STATS
 ABLATION_DIR = _ablation_dir
-OOD = pw.OOD
+OOD = _layout.OOD
 
 # Every job runs the `peda` CLI from the environment peda is installed in; this file pins
 # the same software for `--sdm conda`.
@@ -84,11 +86,11 @@ wildcard_constraints:
 
 
 def log_path(name):
-    return f"{pw.LOGS}/{name}.log"
+    return f"{_layout.LOGS}/{name}.log"
 
 
 def benchmark_path(name):
-    return f"{pw.BENCHMARKS}/{name}.tsv"
+    return f"{_layout.BENCHMARKS}/{name}.tsv"
 
 
 def caption(name):

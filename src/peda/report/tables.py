@@ -41,7 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
-from peda import vocab
+import peda.vocab as vocab
 from peda.vocab import (DIST_LABELS, DISTRIBUTIONS, ENV_IDS, ENV_LABELS, MAIN_DISTRIBUTION,
                         QUALITIES)
 

@@ -15,21 +15,3 @@
 * :mod:`peda.workflow.scheduler`: a workaround for Snakemake's rate-limiter timers,
   installed when the config asks for it (the workflow profile does).
 """
-
-from peda.workflow.config import (DEFAULT_CONFIG, SCHEMA_PATH, ConfigError, load_config,
-                                  load_schema, read_config_file, repo_root, resolve_extends,
-                                  validate_config)
-from peda.workflow.dvc import (ABLATIONS_DVC, OOD_DVC, dvc_ablation_stages,
-                               dvc_ablations_yaml, dvc_ood_stages, dvc_ood_yaml, dvc_stages,
-                               dvc_yaml)
-from peda.workflow.layout import (BENCHMARKS, DATASET_STATS, LOGS, MINARI_ROOT, MODEL_DIR,
-                                  MODEL_FILES, OOD, PLOTS, TABLES, DatasetId)
-from peda.workflow.plan import METHOD_STAGES, STAGE_SOURCES, Plan
-from peda.workflow.stages import flags
-
-__all__ = ["ABLATIONS_DVC", "BENCHMARKS", "DATASET_STATS", "DEFAULT_CONFIG", "LOGS",
-           "METHOD_STAGES", "MINARI_ROOT", "MODEL_DIR", "MODEL_FILES", "OOD", "OOD_DVC", "PLOTS", "SCHEMA_PATH",
-           "STAGE_SOURCES", "TABLES", "ConfigError", "DatasetId", "Plan",
-           "dvc_ablation_stages", "dvc_ablations_yaml", "dvc_ood_stages", "dvc_ood_yaml", "dvc_stages", "dvc_yaml",
-           "flags", "load_config", "read_config_file", "resolve_extends",
-           "load_schema", "repo_root", "validate_config"]

@@ -2,7 +2,7 @@
 
 ``peda STAGE --config C [--method M] [--dataset NAME] [--env ENV] [--seeds S ...]`` reads
 the workflow config and calls the stage with the typed arguments that its record in
-:mod:`peda.workflow.stages` resolves through :class:`peda.workflow.Plan` (paths, the
+:mod:`peda.workflow.stages` resolves through :class:`peda.workflow.plan.Plan` (paths, the
 protocol, a method's layered hyperparameters): :func:`short_call` gives them to
 ``peda.cli.main``, which calls the stage's function with them; no command line is written
 and parsed again. Snakemake and DVC both run this short form, so a config edit changes no

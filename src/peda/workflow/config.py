@@ -287,7 +287,7 @@ def read_config_file(path: str | Path, _chain: tuple = ()) -> dict:
 
 def load_config(path: str | Path, root: str | Path | None = None) -> dict:
     """The config at ``path`` (``extends:`` resolved, :func:`read_config_file`), checked
-    against the schema with its defaults filled in (:class:`peda.workflow.Plan` adds
+    against the schema with its defaults filled in (:class:`peda.workflow.plan.Plan` adds
     :func:`check_semantics`)."""
     cfg = read_config_file(path)
     try:

@@ -16,7 +16,7 @@ the datasets made, which keys the config sets), never when a value does
 
 from __future__ import annotations
 
-from peda import vocab
+import peda.vocab as vocab
 from peda.workflow import layout
 from peda.workflow.commands import short_command
 from peda.workflow.config import EXTENDS, ConfigError

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from peda import vocab
+import peda.vocab as vocab
 
 DATASET = "data/d4morl/{env}/{dataset}.h5"
 #: The Minari root of ``peda export-minari`` (``MINARI_DATASETS_PATH=data/minari``).

@@ -4,7 +4,7 @@ arguments. The Snakefile and the DVC generator (``peda dvc-yaml``) both build on
 calls the stage with the same typed arguments through this class
 (:mod:`peda.workflow.commands`).
 
->>> from peda.workflow import Plan
+>>> from peda.workflow.plan import Plan
 >>> plan = Plan.from_file("config/smoke.yaml")
 >>> [d.name for d in plan.train_datasets()]
 >>> plan.train_args("bc_p", plan.train_datasets()[0])

@@ -30,7 +30,7 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Callable
 
-from peda import vocab
+import peda.vocab as vocab
 from peda.workflow import layout
 
 
