@@ -34,7 +34,7 @@ def main(argv=None) -> int:
     from peda.behavior.ensemble import load_ensemble
     from peda.evaluate import evaluate_behavior, evaluate_seeds, lattice, load_result
     from peda.rtg import RTGRegressor
-    from peda.train import train_seeds
+    from peda.training.seeds import train_seeds
 
     torch.set_num_threads(1)
     ds = datasets.load(a.dataset)

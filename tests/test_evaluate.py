@@ -510,7 +510,7 @@ def test_seeds_evaluated_together_give_each_seed_its_solo_result(tmp_path, capsy
     from peda import results
     from peda.datasets import load
     from peda.rtg import RTGRegressor
-    from peda.train import train_seeds
+    from peda.training.seeds import train_seeds
 
     h5 = tmp_path / "MO-Swimmer-v2_4_expert_uniform.h5"
     _tiny_dataset(h5)
@@ -540,7 +540,7 @@ def _tiny_modt_p(tmp_path, seeds):
     """MODT(P) artifacts of ``seeds``, trained 2 steps on a tiny Swimmer dataset."""
     from peda.datasets import load
     from peda.rtg import RTGRegressor
-    from peda.train import train_seeds
+    from peda.training.seeds import train_seeds
 
     h5 = tmp_path / "MO-Swimmer-v2_4_expert_uniform.h5"
     _tiny_dataset(h5)

@@ -291,13 +291,13 @@ def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):
     """`peda train --config C ...` hands the train command the values the resolver made
     (the hyperparameters as a typed mapping): no command line is written and parsed."""
     import peda.cli
-    import peda.train
+    import peda.training.cli
 
     plan = Plan.from_file(ROOT / "config/smoke.yaml", ROOT)
     ds = plan.train_datasets()[0]
     want = plan.train_args("bc_p", ds)
     got = []
-    monkeypatch.setattr(peda.train, "_cli_train", lambda args: got.append(args) or 0)
+    monkeypatch.setattr(peda.training.cli, "_cli_train", lambda args: got.append(args) or 0)
     built = peda.cli.build_parser
 
     def no_reparse(*a, **k):

@@ -97,6 +97,26 @@ def test_policy_json_records_the_contract_fields(ds, rtg, tmp_path):
     assert header[:3] == ["step", "loss", "lr"] and header[-1] == "time_s"
 
 
+def test_the_dataset_identity_is_one_definition_for_a_file_and_for_arrays(ds, rtg, tmp_path):
+    # policy.json's data.hash is datasets.identity: a file's recorded content hash, the
+    # content hash of arrays given in memory, and a subset's own (not its source's).
+    import peda.datasets as datasets
+
+    path = datasets.save(ds, tmp_path / "MO-Hopper-v2_12_expert_uniform.h5")
+    loaded = datasets.load(path)
+    part = loaded.subset([0, 2, 5])
+    o = tiny("bc_p", 2)
+    hashes = {}
+    for name, data in (("file", path), ("arrays", ds), ("subset", part)):
+        Trainer("bc_p", data, rtg, 0, tmp_path / name, o, progress=False).run()
+        meta = json.loads((tmp_path / name / "policy.json").read_text())
+        hashes[name] = meta["data"]["hash"]
+    assert hashes["file"] == hashes["arrays"] == datasets.content_hash(ds) == \
+        loaded.meta["content_hash"] == datasets.identity(loaded)
+    assert hashes["subset"] == datasets.content_hash(part) == datasets.identity(part)
+    assert hashes["subset"] != hashes["file"] and "content_hash" not in part.meta
+
+
 def test_warmup_schedule_follows_appendix_e(ds, rtg, tmp_path):
     o = tiny("bc_p", 8, warmup_steps=4, log_every=1, lr=0.01)
     Trainer("bc_p", ds, rtg, 0, tmp_path / "w", o, progress=False).run()
@@ -247,7 +267,7 @@ def test_stacked_seeds_train_like_each_seed_alone(method, ema, ds, rtg, tmp_path
     """Seed-stacked training keeps each seed's own initialisation and batch stream (and
     weight average): seed k of the stack ends where seed k trained alone ends (up to matmul
     rounding), not elsewhere."""
-    from peda.train import train_seeds
+    from peda.training.seeds import train_seeds
 
     o = tiny(method, 20, dropout="0", ema=ema)
     dirs = train_seeds(method, ds, rtg, [4, 5, 6], str(tmp_path / "st" / "seed{seed}"),
@@ -273,7 +293,7 @@ def test_stacked_seeds_train_like_each_seed_alone(method, ema, ds, rtg, tmp_path
 @pytest.mark.parametrize("method,ema", [("morvs_p", 0), ("bc_p", 0), ("modt", 0), ("morvs", 0.9)])
 def test_train_seeds_is_deterministic_and_resumes_to_the_same_bytes(method, ema, ds, rtg,
                                                                    tmp_path):
-    from peda.train import train_seeds
+    from peda.training.seeds import train_seeds
 
     N = 24
     o = tiny(method, N, checkpoint_every=5, log_every=4, dropout="0.1", ema=ema)
@@ -296,7 +316,7 @@ def test_train_seeds_is_deterministic_and_resumes_to_the_same_bytes(method, ema,
 
 
 def test_stacked_checkpoint_of_other_seeds_is_refused(ds, rtg, tmp_path):
-    from peda.train import train_seeds
+    from peda.training.seeds import train_seeds
 
     o = tiny("morvs_p", 10, checkpoint_every=2)
     kw = dict(overrides=o, progress=False, device="cpu")

@@ -159,8 +159,9 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
     from peda.evaluate import evaluate_policy, return_following_corr
     from peda.metrics import hypervolume, sparsity
     from peda.provenance import provenance, write_json_atomic
-    from peda.rtg import DEFAULT_BINS, RTGRegressor, dataset_hash
+    from peda.rtg import DEFAULT_BINS, RTGRegressor
     from peda.train import Trainer
+    from peda.training.export import policy_meta
     import peda.datasets as datasets
 
     identity = run_identity(cfg, env, quality, method, arch, seed)
@@ -169,7 +170,7 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
     expert = dataset(cfg, env, "expert", progress)
     data = expert if quality == "expert" else dataset(cfg, env, quality, progress)
     eds = datasets.load(expert)
-    reg = RTGRegressor.fit_dataset(eds, None, DEFAULT_BINS, data_hash=dataset_hash(eds, expert),
+    reg = RTGRegressor.fit_dataset(eds, None, DEFAULT_BINS, data_hash=datasets.identity(eds),
                                    dataset=expert.stem)
     hv_b = behavior_hv(cfg, out, env, quality, progress)
     prefs = lattice_for(cfg, env)
@@ -184,7 +185,7 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
             return
         clock["cpu"] += time.process_time() - clock["since"]
         with torch.random.fork_rng():      # building the policy must not move the stream
-            meta = trainer.policy_meta(learner, step, [])
+            meta = policy_meta(trainer, learner, step, [])
             meta["config"] = {**meta["config"], "steps": step}
             learner.train(False)
             policy = trainer.spec.policy_cls(meta, learner.export(), "cpu")

@@ -17,7 +17,8 @@ from peda.errors import CLIError, import_failure
 #: Modules that define ``add_cli(subparsers)``; each registers one or more subcommands.
 STAGE_MODULES = [
     "peda.behavior.cli",
-    "peda.train",
+    "peda.rtg",
+    "peda.training.cli",
     "peda.collect",
     "peda.variants",
     "peda.d4morl_io",

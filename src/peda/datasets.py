@@ -110,8 +110,11 @@ class Dataset:
         }
 
     def subset(self, traj_indices) -> "Dataset":
-        """A new dataset with only the given trajectories (in the given order)."""
+        """A new dataset with only the given trajectories (in the given order); the
+        metadata without the recorded ``content_hash``, which was the whole dataset's."""
         idx = np.asarray(traj_indices, dtype=np.int64)
+        meta = {k: v for k, v in self.meta.items()
+                if k not in ("content_hash", "content_hash_version")}
         steps = np.concatenate([np.arange(self.starts[i], self.starts[i] + self.lengths[i])
                                 for i in idx]) if idx.size else np.zeros(0, np.int64)
         lengths = self.lengths[idx]
@@ -121,7 +124,7 @@ class Dataset:
             self.env_id, self.observations[steps], self.actions[steps], self.raw_rewards[steps],
             self.terminals[steps], self.timeouts[steps], self.preferences[idx], self.returns[idx],
             lengths, starts, self.policy_ids[idx], self.reset_seeds[idx],
-            self.final_observations[idx], dict(self.meta))
+            self.final_observations[idx], meta)
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {k: getattr(self, k) for k in (*STEP_FIELDS, *TRAJ_FIELDS)}
@@ -427,6 +430,14 @@ def content_hash(ds: "Dataset | dict[str, np.ndarray]") -> str:
     for name in ALL_FIELDS:
         h.update(name, arrays[name])
     return h.hexdigest()
+
+
+def identity(ds: Dataset) -> str:
+    """The one identity of a dataset, recorded by every artifact made from it (the RTG
+    regressor's ``data_hash``, the policy's ``data.hash``, the trainer's checkpoints): its
+    :func:`content_hash`. A loaded file's recorded ``meta["content_hash"]`` is that hash
+    (:func:`load` checked it against the arrays), so it is not computed again."""
+    return str(ds.meta.get("content_hash") or content_hash(ds))
 
 
 class DatasetWriter:

@@ -197,14 +197,6 @@ def best_per_bin(prefs: np.ndarray, returns: np.ndarray, fraction: float,
     return np.sort(order[rank < np.repeat(keep_n, counts)])
 
 
-def dataset_hash(ds, path: str | os.PathLike) -> str:
-    """The dataset's recorded content hash, else the sha256 of its file."""
-    from peda.provenance import sha256_file
-
-    h = ds.meta.get("content_hash") if isinstance(ds.meta, dict) else None
-    return str(h) if h else sha256_file(path)
-
-
 # --- CLI -------------------------------------------------------------------------------
 def add_cli(sub) -> None:
     p = sub.add_parser("fit-rtg", help="fit the linear return regressor G = f(w) on a dataset",
@@ -224,8 +216,8 @@ def _cli_fit(args) -> int:
     from peda.provenance import provenance
 
     ds = datasets.load(args.dataset)
-    h = dataset_hash(ds, args.dataset)
-    reg = RTGRegressor.fit_dataset(ds, args.best_fraction, args.n_bins, data_hash=h,
+    reg = RTGRegressor.fit_dataset(ds, args.best_fraction, args.n_bins,
+                                   data_hash=datasets.identity(ds),
                                    dataset=Path(args.dataset).stem)
     prov = provenance(inputs={"dataset": args.dataset},
                       config={"best_fraction": args.best_fraction, "n_bins": args.n_bins})

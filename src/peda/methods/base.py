@@ -269,7 +269,7 @@ class Learner:
     vectorised) and either :meth:`loss` (supervised methods) or :meth:`update`.
     """
 
-    #: Whether the trainer may train several seeds as one (peda.train.train_seeds): the
+    #: Whether the trainer may train several seeds as one (peda.training.seeds.train_seeds): the
     #: supervised :meth:`update`, an ``"actor"`` that :class:`peda.methods.nets.StackedMLP`
     #: can stack, and a :meth:`loss` that reduces only the last two dims of the actor's
     #: output (so a seed-stacked batch gives one loss per seed).

@@ -96,7 +96,7 @@ class Block(nn.Module):
 
 def action_mse(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """Mean squared action error over the batch and action dims (the last two): a scalar
-    for ``(B, act)``, one loss per seed for seed-stacked ``(S, B, act)`` (peda.train)."""
+    for ``(B, act)``, one loss per seed for seed-stacked ``(S, B, act)`` (peda.training.seeds)."""
     return ((pred.float() - target) ** 2).mean(dim=(-2, -1))
 
 

@@ -1,0 +1,43 @@
+"""``peda train``: one method on one dataset, one seed or several (paper sections 5-6)."""
+
+from __future__ import annotations
+
+import sys
+
+
+def add_cli(sub) -> None:
+    p = sub.add_parser("train", help="train one PEDA method on one dataset",
+                       description="Train a PEDA method (paper sections 5-6) and write "
+                                   "OUT/policy.json, OUT/model.safetensors, OUT/train_log.csv.")
+    p.add_argument("--method", required=True,
+                   help="modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql (or a discovered one)")
+    p.add_argument("--dataset", required=True, help="dataset .h5")
+    p.add_argument("--rtg", default=None, help="RTG regressor JSON (peda fit-rtg)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seeds", type=int, nargs="+", default=None,
+                   help="train these seeds in one process (stacked where the method allows; "
+                        "--out then needs a {seed} placeholder)")
+    p.add_argument("--out", required=True,
+                   help="output directory (with --seeds: a pattern such as DIR/seed{seed})")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config field (repeatable), e.g. --set steps=500")
+    p.add_argument("--profile", choices=("default", "paper"), default="default",
+                   help="default: CPU-sized budgets; paper: Appendix E sizes and steps")
+    p.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
+    p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint")
+    p.set_defaults(func=_cli_train)
+
+
+def _cli_train(args) -> int:
+    from peda.training.seeds import train_seeds
+
+    seeds = args.seeds if args.seeds is not None else [args.seed]
+    dirs = train_seeds(args.method, args.dataset, args.rtg, seeds, args.out,
+                       overrides=args.overrides, profile=args.profile, device=args.device,
+                       threads=args.threads, progress=not args.no_progress,
+                       resume=not args.no_resume)
+    print(f"{', '.join(map(str, dirs))}: {args.method} trained, seed"
+          f"{'s' if len(seeds) > 1 else ''} {' '.join(map(str, seeds))}", file=sys.stderr)
+    return 0
