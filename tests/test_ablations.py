@@ -14,10 +14,11 @@ import shlex
 import pytest
 import yaml
 
-from peda import workflow as pw
-from peda.workflow.config import ConfigError
-from peda.workflow.layout import DatasetId
+from peda.workflow.config import ConfigError, load_schema, validate_config
+from peda.workflow.dvc import ABLATIONS_DVC, dvc_ablation_stages, dvc_stages
+from peda.workflow.layout import TABLES, DatasetId
 from peda.workflow.plan import Plan
+from peda.workflow.stages import flags
 from tests.test_workflow import (REPO, dvc_jobs, make_workspace, scheduled, shell_commands, smk,
                                  write_config)
 
@@ -38,7 +39,7 @@ def _cfg(edit=None) -> dict:
 
 
 def _plan(edit=None) -> Plan:
-    return Plan(pw.validate_config(_cfg(edit), pw.load_schema(REPO)), REPO)
+    return Plan(validate_config(_cfg(edit), load_schema(REPO)), REPO)
 
 
 def _add_toy(cfg):
@@ -146,8 +147,8 @@ def test_a_1dim_twin_trains_at_its_methods_budget():
     ds = _ds("expert", "uniform")
     assert plan.set_params("morvs_p_1d", ds.env) == plan.set_params("morvs_p", ds.env) == \
         {"hidden": 32, "log_every": 5, "steps": 11}
-    assert pw.flags(plan.train_args("morvs_p_1d", ds)) == \
-        pw.flags(plan.train_args("morvs_p", ds)).replace("morvs_p", "morvs_p_1d")
+    assert flags(plan.train_args("morvs_p_1d", ds)) == \
+        flags(plan.train_args("morvs_p", ds)).replace("morvs_p", "morvs_p_1d")
     # the values are declared once, the method's: the twin has no entry of its own
     with pytest.raises(ConfigError, match="config key method_env_params.morvs_p_1d: a 1-dim "
                        "RTG twin trains with its vector-RTG method's values; set them in "
@@ -167,7 +168,7 @@ def test_ablation_tables_command_resolves_to_the_ablations_selection(tmp_path):
     assert args["out_dir"] == "results/ablations/dists"
     assert args["dists"] == ["narrow", "uniform"] and args["methods"] == ["bc_p"]
     assert args["qualities"] == ["amateur"] and args["envs"] == ["MO-Swimmer-v2"]
-    words = shlex.split(pw.flags(args))
+    words = shlex.split(flags(args))
     assert words[words.index("--dists") + 1:words.index("--n-traj")] == ["narrow", "uniform"]
     _, rtg = short_call(["tables", "--config", str(cfg), "--ablation", "rtg_1dim"])
     assert rtg["methods"] == ["morvs_p_1d", "morvs_p"]
@@ -199,8 +200,8 @@ def test_dvc_ablation_stages_are_the_extra_jobs_and_the_tables(tmp_path):
     # no job twice: every command (and so every output) belongs to one stage
     assert len(set(jobs.values())) == len(jobs)
     # their own file: a plain `dvc repro` (./dvc.yaml) makes `snakemake all`'s jobs only
-    assert not any(name.startswith("ablation_") for name in pw.dvc_stages(plan))
-    stages = pw.dvc_ablation_stages(plan)
+    assert not any(name.startswith("ablation_") for name in dvc_stages(plan))
+    stages = dvc_ablation_stages(plan)
     assert {st["wdir"] for st in stages.values()} == {".."}      # run from the root
     deps = stages["ablation_dists_tables"]["deps"]
     assert "results/eval/bc_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform" in deps
@@ -221,13 +222,13 @@ def test_dvc_repro_runs_the_ablations_only_when_asked(tmp_path):
     path = write_config(ws, "abl.yaml", _add_toy)
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml", "--check")
-    generated = (ws / pw.ABLATIONS_DVC).read_text()
+    generated = (ws / ABLATIONS_DVC).read_text()
     assert generated.startswith("# The ablation tables' stages")
-    (ws / pw.ABLATIONS_DVC).write_text(generated.replace("wdir: ..", "wdir: .", 1))
+    (ws / ABLATIONS_DVC).write_text(generated.replace("wdir: ..", "wdir: .", 1))
     stale = run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml", "--check",
                 check=False)
-    assert stale.returncode == 1 and f"{pw.ABLATIONS_DVC} does not match" in stale.stderr
-    (ws / pw.ABLATIONS_DVC).write_text(generated)
+    assert stale.returncode == 1 and f"{ABLATIONS_DVC} does not match" in stale.stderr
+    (ws / ABLATIONS_DVC).write_text(generated)
     run(ws, "git", "init", "-q")
     dvc(ws, "init", "-q")
     plan = Plan.from_file(ws / path, ws)
@@ -236,16 +237,16 @@ def test_dvc_repro_runs_the_ablations_only_when_asked(tmp_path):
     assert ran_stages(dvc(ws, "repro", "--dry", "--force-downstream").stdout) == main
     # `dvc repro ablations/dvc.yaml` makes every ablation job (DVC names them by their
     # file) and what they read of the main grid; the vars path resolves from ablations/.
-    out = dvc(ws, "repro", "--dry", "--force-downstream", pw.ABLATIONS_DVC).stdout
+    out = dvc(ws, "repro", "--dry", "--force-downstream", ABLATIONS_DVC).stdout
     ran = ran_stages(out)
-    ablation = {f"{pw.ABLATIONS_DVC}:{j}" for j in dvc_jobs(plan) if j not in main}
+    ablation = {f"{ABLATIONS_DVC}:{j}" for j in dvc_jobs(plan) if j not in main}
     assert ablation <= set(ran), sorted(ablation - set(ran))
     assert set(ran) - ablation <= set(main)
     assert "peda tables --config config/abl.yaml --ablation dists" in out
     # A config without ablations: the generated file goes, --check agrees.
     write_config(ws, "abl.yaml", lambda c: c.pop("ablations", None))
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml")
-    assert not (ws / pw.ABLATIONS_DVC).exists()
+    assert not (ws / ABLATIONS_DVC).exists()
     run(ws, "peda", "dvc-yaml", "--config", path, "--out", "dvc.yaml", "--check")
 
 
@@ -313,7 +314,7 @@ def test_toy_ablations_end_to_end(tmp_path):
         assert (ws / f"results/ablations/{name}/provenance.json").is_file()
         assert (ws / f"logs/ablation_tables/{name}.log").is_file()
         assert (ws / f"logs/benchmarks/ablation_tables/{name}.tsv").is_file()
-    assert not (ws / pw.TABLES).exists()          # the main tables are not part of it
+    assert not (ws / TABLES).exists()          # the main tables are not part of it
     assert scheduled(ws, "ablations", "--configfile", path) == {}
     html = tmp_path / "report.html"
     smk(ws, "ablations", "--report", str(html), "--configfile", path)

@@ -13,10 +13,11 @@ import pytest
 import yaml
 
 from peda import ood
-from peda import workflow as pw
-from peda.workflow.config import ConfigError
-from peda.workflow.layout import DatasetId
+from peda.workflow.config import ConfigError, load_schema, validate_config
+from peda.workflow.dvc import OOD_DVC, dvc_ood_yaml
+from peda.workflow.layout import TABLES, DatasetId
 from peda.workflow.plan import Plan
+from peda.workflow.stages import flags
 from tests.test_workflow import REPO, make_workspace, scheduled, write_config
 
 TOY_OOD = {"envs": ["MO-Swimmer-v2"], "qualities": ["expert"], "methods": ["bc_p"]}
@@ -177,14 +178,14 @@ def test_bad_ood_config_is_one_line_naming_the_key(tmp_path, edit, named):
 
 
 def test_ood_jobs_reuse_the_main_grid():
-    plan = Plan(pw.validate_config(_cfg(), pw.load_schema(REPO)), REPO)
+    plan = Plan(validate_config(_cfg(), load_schema(REPO)), REPO)
     full = DatasetId("MO-Swimmer-v2", 10, "expert", "uniform")
     assert plan.ood_datasets() == [full,
                                    DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "shattered"),
                                    DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "narrow")]
     # bc_p on the complete Swimmer data is a main-grid run: only the variants are new
     assert plan.ood_train_jobs() == [("bc_p", ds) for ds in plan.ood_datasets()[1:]]
-    assert "--variants shattered narrow --n-traj 10 --seeds 0" in pw.flags(plan.ood_report_args())
+    assert "--variants shattered narrow --n-traj 10 --seeds 0" in flags(plan.ood_report_args())
     assert plan.dataset(f"{full.name}_narrow", ("train",)).variant == "narrow"
 
 
@@ -220,8 +221,8 @@ def test_check_config_counts_the_ood_jobs(tmp_path, capsys):
 # --- DVC ----------------------------------------------------------------------------------
 def test_committed_ood_dvc_yaml_is_the_generated_one():
     plan = Plan.from_file(REPO / "config/config.yaml", REPO)
-    assert (REPO / pw.OOD_DVC).read_text() == pw.dvc_ood_yaml(plan), \
-        f"{pw.OOD_DVC} is stale: peda dvc-yaml --config config/config.yaml --out dvc.yaml"
+    assert (REPO / OOD_DVC).read_text() == dvc_ood_yaml(plan), \
+        f"{OOD_DVC} is stale: peda dvc-yaml --config config/config.yaml --out dvc.yaml"
 
 
 def test_dvc_repro_runs_the_ood_stages_only_when_asked(tmp_path):
@@ -279,7 +280,7 @@ def test_toy_ood_end_to_end(tmp_path):
         assert "missing" not in line or name == "ood_rd_expert.md", line
     assert (ws / "logs/ood_report/ood.log").is_file()
     assert (ws / "logs/benchmarks/ood_report/ood.tsv").is_file()
-    assert not (ws / pw.TABLES).exists()
+    assert not (ws / TABLES).exists()
     assert scheduled(ws, "ood", "--configfile", path) == {}
 
 

@@ -11,17 +11,18 @@ from pathlib import Path
 import pytest
 import yaml
 
-from peda import workflow as pw
-from peda.methods.prmorl import PRMORLConfig
-from peda.workflow.plan import Plan
 from peda.workflow.commands import resolved_args
+from peda.workflow.config import ConfigError, load_schema, read_config_file, validate_config
+from peda.workflow.dvc import dvc_yaml
+from peda.workflow.plan import Plan
+from peda.methods.prmorl import PRMORLConfig
 
 REPO = Path(__file__).resolve().parents[1]
 PRMORL_METHODS = ["prmorl", "prmorl_nofilter", "prmorl_noadapt"]
 
 
 def _load(name: str) -> dict:
-    return pw.read_config_file(REPO / "config" / name)
+    return read_config_file(REPO / "config" / name)
 
 
 @pytest.fixture(scope="module")
@@ -92,8 +93,8 @@ def test_prmorl_jobs_are_the_new_ones(plans):
 def test_schema_rejects_an_unknown_prmorl_key():
     cfg = _load("prmorl.yaml")
     cfg["method_params"]["prmorl"] = {"stepz": 10}
-    with pytest.raises(pw.ConfigError, match="stepz"):
-        Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO)
+    with pytest.raises(ConfigError, match="stepz"):
+        Plan(validate_config(cfg, load_schema(REPO)), REPO)
 
 
 # --- extends: ---------------------------------------------------------------------------
@@ -106,7 +107,7 @@ def test_extends_merges_mappings_and_replaces_lists(tmp_path):
     _write(tmp_path / "base.yaml", "a: {x: 1, y: [1, 2]}\nb: [1, 2]\nc: 3\n")
     _write(tmp_path / "mid.yaml", "extends: base.yaml\na: {y: [3]}\nc: 4\n")
     top = _write(tmp_path / "top.yaml", "extends: mid.yaml\na: {z: 5}\nb: []\n")
-    assert pw.read_config_file(top) == {"a": {"x": 1, "y": [3], "z": 5}, "b": [], "c": 4}
+    assert read_config_file(top) == {"a": {"x": 1, "y": [3], "z": 5}, "b": [], "c": 4}
 
 
 def test_extends_is_relative_to_the_overlay(tmp_path, monkeypatch):
@@ -114,7 +115,7 @@ def test_extends_is_relative_to_the_overlay(tmp_path, monkeypatch):
     _write(tmp_path / "sub" / "base.yaml", "seeds: [7]\n")
     top = _write(tmp_path / "sub" / "top.yaml", "extends: base.yaml\n")
     monkeypatch.chdir(REPO)
-    assert pw.read_config_file(top) == {"seeds": [7]}
+    assert read_config_file(top) == {"seeds": [7]}
 
 
 @pytest.mark.parametrize("files, match", [
@@ -127,14 +128,14 @@ def test_extends_is_relative_to_the_overlay(tmp_path, monkeypatch):
 def test_extends_errors_name_the_file(tmp_path, files, match):
     for name, text in files.items():
         _write(tmp_path / name, text)
-    with pytest.raises(pw.ConfigError, match=match):
-        pw.read_config_file(tmp_path / "top.yaml")
+    with pytest.raises(ConfigError, match=match):
+        read_config_file(tmp_path / "top.yaml")
 
 
 def test_an_overlay_is_validated_after_the_merge(tmp_path):
     _write(tmp_path / "config.yaml", (REPO / "config/config.yaml").read_text())
     bad = _write(tmp_path / "mine.yaml", "extends: config.yaml\nmethod_params: {bc_p: {stepz: 3}}\n")
-    with pytest.raises(pw.ConfigError, match=r"mine.yaml: .*stepz"):
+    with pytest.raises(ConfigError, match=r"mine.yaml: .*stepz"):
         Plan.from_file(bad, REPO)
     ok = _write(tmp_path / "ok.yaml", "extends: config.yaml\nseeds: [0]\n")
     plan = Plan.from_file(ok, REPO)
@@ -143,5 +144,5 @@ def test_an_overlay_is_validated_after_the_merge(tmp_path):
 
 def test_dvc_refuses_an_overlay(plans):
     _, prmorl = plans
-    with pytest.raises(pw.ConfigError, match="extends 'config.yaml': DVC reads"):
-        pw.dvc_yaml(prmorl)
+    with pytest.raises(ConfigError, match="extends 'config.yaml': DVC reads"):
+        dvc_yaml(prmorl)

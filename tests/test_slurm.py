@@ -26,7 +26,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from peda import workflow as pw
+from peda.workflow.config import load_schema, validate_config
+from peda.workflow.layout import DATASET_STATS, TABLES
 from peda.workflow.plan import Plan
 from tests.test_workflow import REPO, make_workspace, scheduled, ws_env
 
@@ -46,7 +47,7 @@ def _plan(edit=None) -> Plan:
     cfg = yaml.safe_load((REPO / "config/paper.yaml").read_text())
     if edit:
         edit(cfg)
-    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO)
+    return Plan(validate_config(cfg, load_schema(REPO)), REPO)
 
 
 def _per_attempt(plan, stage, method=None, attempts=(1, 2, 3)):
@@ -244,7 +245,7 @@ def test_cancelled_job_is_retried_with_more_memory(runs):
 @pytest.mark.slow
 @needs_cluster
 def test_tables_are_those_of_a_local_run(runs):
-    for d in (pw.TABLES, pw.DATASET_STATS):
+    for d in (TABLES, DATASET_STATS):
         files = sorted(p.relative_to(runs["local_ws"] / d)
                        for p in (runs["local_ws"] / d).rglob("*")
                        if p.is_file() and p.suffix in (".md", ".csv", ".tex"))

@@ -23,11 +23,12 @@ from pathlib import Path
 import pytest
 import yaml
 
-from peda import workflow as pw
-from peda.workflow.config import ConfigError
-from peda.workflow.layout import DatasetId
-from peda.workflow.plan import Plan
-from peda.workflow.dvc import dvc_metrics, dvc_plots
+from peda.workflow.config import ConfigError, load_schema, validate_config
+from peda.workflow.dvc import (ABLATIONS_DVC, dvc_ablation_stages, dvc_ablations_yaml,
+                               dvc_metrics, dvc_plots, dvc_stages, dvc_yaml)
+from peda.workflow.layout import DATASET_STATS, PLOTS, TABLES, DatasetId
+from peda.workflow.plan import METHOD_STAGES, STAGE_SOURCES, Plan
+from peda.workflow.stages import flags
 
 REPO = Path(__file__).resolve().parents[1]
 WORKFLOW_FILES = ("Snakefile", "workflow", "config", "profiles")
@@ -147,8 +148,8 @@ def source_snapshot(ws: Path) -> dict[str, bytes]:
 def test_shipped_configs_are_valid(name):
     plan = Plan.from_file(REPO / "config" / name, REPO)
     assert plan.config_path == f"config/{name}"
-    for stage in pw.STAGE_SOURCES:
-        if stage in pw.METHOD_STAGES:
+    for stage in STAGE_SOURCES:
+        if stage in METHOD_STAGES:
             for m in plan.method_names:
                 assert plan.sources(stage, m)
         else:
@@ -261,7 +262,7 @@ def test_schema_defaults_are_filled():
     cfg = _smoke_cfg()
     cfg.pop("threads", None)
     cfg["rtg"] = {}
-    out = pw.validate_config(cfg, pw.load_schema(REPO))
+    out = validate_config(cfg, load_schema(REPO))
     assert out["rtg"] == {"fit_on": "expert", "best_fraction": None}
     assert out["threads"]["train"] == 1
     assert cfg["rtg"] == {}  # the caller's dict is left alone
@@ -270,7 +271,7 @@ def test_schema_defaults_are_filled():
 def test_schema_envs_are_the_package_envs():
     from peda.envs import ENV_IDS
 
-    schema = pw.load_schema(REPO)
+    schema = load_schema(REPO)
     assert set(schema["$defs"]["env_id"]["enum"]) == set(ENV_IDS)
 
 
@@ -292,7 +293,7 @@ def _plan(edit=None) -> Plan:
     cfg = _smoke_cfg()
     if edit:
         edit(cfg)
-    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO)
+    return Plan(validate_config(cfg, load_schema(REPO)), REPO)
 
 
 def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
@@ -305,7 +306,7 @@ def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
     assert ds.with_quality("expert") in plan.collect_datasets()
     same = _plan(lambda c: c["rtg"].update(fit_on="same", best_fraction=0.2))
     ds = same.train_datasets()[1]
-    assert pw.flags(same.fit_rtg_args(ds)) == \
+    assert flags(same.fit_rtg_args(ds)) == \
         f"--dataset {ds.path} --out results/rtg/{ds.name}.json --best-fraction 0.2"
 
 
@@ -321,9 +322,9 @@ def test_set_params_layering_and_divisions():
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
     args = plan.train_args("bc_p", hop, [3])
     assert args["overrides"] == {"dropout": 0.0, "lr": 0.1, "steps": 9}
-    assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in pw.flags(args)
-    words = shlex.split(pw.flags(args))
-    assert args["seeds"] == [3] and "--seeds 3 " in pw.flags(args)
+    assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in flags(args)
+    words = shlex.split(flags(args))
+    assert args["seeds"] == [3] and "--seeds 3 " in flags(args)
     assert words[words.index("--out") + 1] == f"results/models/bc_p/{hop.name}/seed{{seed}}"
     assert plan.train_args("bc_p", hop)["seeds"] == [0]     # the config's seeds
     assert args["no_resume"] is True and "--no-resume" in words
@@ -354,8 +355,8 @@ def test_a_quality_entry_wins_for_that_quality_only(tmp_path):
     edit(cfg)
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
     shutil.copytree(REPO / "src", tmp_path / "src")
-    dvc_plan = Plan(pw.validate_config(cfg, pw.load_schema(REPO)), tmp_path, "c.yaml")
-    params = pw.dvc_stages(dvc_plan)["train_bc_p"]["params"][0]["c.yaml"]
+    dvc_plan = Plan(validate_config(cfg, load_schema(REPO)), tmp_path, "c.yaml")
+    params = dvc_stages(dvc_plan)["train_bc_p"]["params"][0]["c.yaml"]
     assert params == ["seeds", "train", "method_params.bc_p", "method_env_params.bc_p"]
 
 
@@ -375,7 +376,7 @@ def test_bf16_inference_reaches_only_the_methods_registered_for_it():
     for setting, flag in ((False, None), (True, " --precision bf16"),
                           ("auto", " --precision auto")):
         plan = _plan(lambda c: c["eval"].update(bf16_inference=setting))
-        args = pw.flags(plan.evaluate_args("modt_p", hop))
+        args = flags(plan.evaluate_args("modt_p", hop))
         assert args.endswith(flag) if flag else "--precision" not in args
         assert plan.evaluate_args("morvs_p", hop)["precision"] is None
 
@@ -482,7 +483,7 @@ def test_sources_follow_the_code_each_stage_runs():
 
 def test_missing_source_is_a_clear_error(tmp_path):
     (tmp_path / "src/peda").mkdir(parents=True)
-    plan = Plan(pw.validate_config(_smoke_cfg(), pw.load_schema(REPO)), tmp_path)
+    plan = Plan(validate_config(_smoke_cfg(), load_schema(REPO)), tmp_path)
     with pytest.raises(ConfigError, match="src/peda/collect.py does not exist"):
         plan.sources("collect")
 
@@ -535,19 +536,19 @@ def test_conda_env_pins_follow_environment_txt():
 def test_committed_dvc_yaml_is_the_generated_one():
     plan = Plan.from_file(REPO / "config/config.yaml", REPO)
     hint = "run `peda dvc-yaml --config config/config.yaml --out dvc.yaml`"
-    assert (REPO / "dvc.yaml").read_text() == pw.dvc_yaml(plan), f"dvc.yaml is stale: {hint}"
-    assert (REPO / pw.ABLATIONS_DVC).read_text() == pw.dvc_ablations_yaml(plan), \
-        f"{pw.ABLATIONS_DVC} is stale: {hint}"
+    assert (REPO / "dvc.yaml").read_text() == dvc_yaml(plan), f"dvc.yaml is stale: {hint}"
+    assert (REPO / ABLATIONS_DVC).read_text() == dvc_ablations_yaml(plan), \
+        f"{ABLATIONS_DVC} is stale: {hint}"
 
 
 def test_a_value_edit_changes_no_line_of_dvc_yaml():
     def plan_with(edit):
         cfg = yaml.safe_load((REPO / "config/config.yaml").read_text())
         edit(cfg)
-        return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO, "config/config.yaml")
+        return Plan(validate_config(cfg, load_schema(REPO)), REPO, "config/config.yaml")
 
     def texts(plan):
-        return pw.dvc_yaml(plan), pw.dvc_ablations_yaml(plan)
+        return dvc_yaml(plan), dvc_ablations_yaml(plan)
 
     base = texts(plan_with(lambda c: None))
     assert all(len(text.splitlines()) <= 600 for text in base)
@@ -582,9 +583,9 @@ def dvc_jobs(plan: Plan, ablations: bool = True) -> dict[str, str]:
         return text
 
     jobs = {}
-    stages = pw.dvc_stages(plan)
+    stages = dvc_stages(plan)
     if ablations:
-        stages.update(pw.dvc_ablation_stages(plan))
+        stages.update(dvc_ablation_stages(plan))
     for name, st in stages.items():
         if "matrix" not in st:
             jobs[name] = st["cmd"]
@@ -598,7 +599,7 @@ def dvc_jobs(plan: Plan, ablations: bool = True) -> dict[str, str]:
 
 def test_dvc_stages_mirror_the_plan():
     plan = _plan()
-    stages = pw.dvc_stages(plan)
+    stages = dvc_stages(plan)
     jobs = dvc_jobs(plan)
     n = plan.summary()
     for stage in ("collect", "variant", "fit_rtg", "evaluate_behavior"):
@@ -612,11 +613,11 @@ def test_dvc_stages_mirror_the_plan():
     assert stages["evaluate_bc_p"]["outs"] == [
         "results/eval/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}"]
     # what `dvc metrics/plots show` read lies in the report stages' output directories
-    assert dvc_metrics(plan) == [f"{pw.TABLES}/metrics.json"]
+    assert dvc_metrics(plan) == [f"{TABLES}/metrics.json"]
     plots = dvc_plots(plan)
     images = [p for p in plots if isinstance(p, str)]
     assert len(images) == 2 * len(plan.train_datasets()) + len(plan.envs)
-    assert all(p.startswith((pw.PLOTS + "/", pw.DATASET_STATS + "/")) and p.endswith(".png")
+    assert all(p.startswith((PLOTS + "/", DATASET_STATS + "/")) and p.endswith(".png")
                for p in images)
     bars = [p for p in plots if isinstance(p, dict)]
     d = plan.config["datasets"]
@@ -740,9 +741,9 @@ def test_smoke_run_then_nothing_to_do(smoke_ws):
     for m, ds in plan.train_jobs():
         for f in plan.model_files(m, ds):
             assert (smoke_ws / f).is_file(), f
-    for d in (pw.TABLES, pw.PLOTS, pw.DATASET_STATS):
+    for d in (TABLES, PLOTS, DATASET_STATS):
         assert any((smoke_ws / d).iterdir()), d
-    assert "MORvS(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
+    assert "MORvS(P)" in (smoke_ws / TABLES / "tables.md").read_text()
     assert scheduled(smoke_ws) == {}
 
 
@@ -868,8 +869,8 @@ def test_report_lists_every_table_and_plot(smoke_ws, tmp_path):
     html = tmp_path / "report.html"
     smk(smoke_ws, "--report", str(html))
     text = html.read_text()
-    expected = [f for d, ext in ((pw.TABLES, ".csv"), (pw.PLOTS, ".png"),
-                                 (pw.DATASET_STATS, ".csv"), (pw.DATASET_STATS, ".png"))
+    expected = [f for d, ext in ((TABLES, ".csv"), (PLOTS, ".png"),
+                                 (DATASET_STATS, ".csv"), (DATASET_STATS, ".png"))
                 for f in sorted((smoke_ws / d).glob("*" + ext))]
     assert len(expected) >= 4
     missing = [f.name for f in expected if f.name not in text]
@@ -890,7 +891,7 @@ def test_throwaway_method_appears_in_the_tables(smoke_ws):
         assert scheduled(smoke_ws, "--configfile", path) == {
             "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1}
         smk(smoke_ws, "--configfile", path)
-        assert "Throwaway(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
+        assert "Throwaway(P)" in (smoke_ws / TABLES / "tables.md").read_text()
         assert scheduled(smoke_ws, "--configfile", path) == {}
     finally:
         # Leave the shared workspace as the smoke run made it, so no other test depends on
@@ -926,12 +927,12 @@ def test_dvc_repro_end_to_end(tmp_path):
     assert ran_stages(dvc(ws, "repro").stdout) == sorted(dvc_jobs(plan))
     for f in plan.eval_results((".json", ".npz")):
         assert (ws / f).is_file(), f
-    assert "BC(P)" in (ws / pw.TABLES / "tables.md").read_text()
+    assert "BC(P)" in (ws / TABLES / "tables.md").read_text()
     assert (ws / "dvc.lock").is_file()
     # `dvc metrics show` reads the tables' means, `dvc plots show` every declared plot.
     metrics = json.loads(dvc(ws, "metrics", "show", "--json").stdout)[""]
     assert "error" not in json.dumps(metrics), metrics
-    share = metrics["data"][f"{pw.TABLES}/metrics.json"]["data"]["hv_share_expert_uniform"]
+    share = metrics["data"][f"{TABLES}/metrics.json"]["data"]["hv_share_expert_uniform"]
     assert share["Swimmer"]["BC(P)"] > 0
     shown = json.loads(dvc(ws, "plots", "show", "--json", "-o", str(tmp_path / "p")).stdout)
     assert "errors" not in shown, shown["errors"]
@@ -972,7 +973,7 @@ def test_dvc_repro_end_to_end(tmp_path):
     assert ran_stages(dvc(ws, "repro").stdout) == dry
     assert changed() == []
     diff = json.loads(dvc(ws, "metrics", "diff", "--json").stdout)
-    assert any("BC(P)" in key for key in diff[f"{pw.TABLES}/metrics.json"]), diff
+    assert any("BC(P)" in key for key in diff[f"{TABLES}/metrics.json"]), diff
     tables = ws / "src/peda/report/tables.py"
     tables.write_text(tables.read_text() + "\n# an edit\n")
     assert changed() == ["plots", "tables"]     # plots draw on the tables' helpers
