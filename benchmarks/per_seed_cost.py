@@ -85,6 +85,7 @@ def main(argv=None) -> int:
     ap.add_argument("--floor", action="store_true", help="this checkout's process floor")
     args = ap.parse_args(argv)
     from peda.workflow.plan import Plan
+    from peda.workflow.stages import evaluate_precision
 
     plan = Plan.from_file(REPO / "config" / "config.yaml", REPO)
     args.methods = args.methods or plan.method_names
@@ -121,7 +122,7 @@ def main(argv=None) -> int:
                 for side in order:
                     row[side] = _train_eval(py, sides[side], method, dataset, rtgs[side],
                                             args.seeds, tmp / side / name / method, args,
-                                            plan.evaluate_precision(method),
+                                            evaluate_precision(plan, method),
                                             per_seed=side == "baseline")
                 done[(name, method)] = row
                 print(f"{name} {method}: baseline {sum(row['baseline'].values()):.1f}, "

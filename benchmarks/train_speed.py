@@ -278,6 +278,7 @@ def jobs(args) -> int:
     from pathlib import Path
 
     from peda.workflow.plan import Plan
+    from peda.workflow.stages import evaluate_precision
 
     if not args.dataset:
         raise SystemExit("--jobs needs --dataset (a real dataset .h5)")
@@ -309,7 +310,7 @@ def jobs(args) -> int:
                                        str(tmp / "one" / m / "seed{seed}")])
             cpu, wall = cpu / len(seeds), wall / len(seeds)
             dirs = [str(tmp / "one" / m / f"seed{s}") for s in seeds]
-            precision = workflow.evaluate_precision(m)
+            precision = evaluate_precision(workflow, m)
             workflow_precision = ["--precision", precision] if precision else []
             cells = []
             for d, e in lattices:

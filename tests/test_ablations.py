@@ -18,7 +18,7 @@ from peda.workflow.config import ConfigError, load_schema, validate_config
 from peda.workflow.dvc import ABLATIONS_DVC, dvc_ablation_stages, dvc_stages
 from peda.workflow.layout import TABLES, DatasetId
 from peda.workflow.plan import Plan
-from peda.workflow.stages import flags
+from peda.workflow.stages import flags, set_params, tables_args, train_args
 from tests.test_workflow import (REPO, dvc_jobs, make_workspace, scheduled, shell_commands, smk,
                                  write_config)
 
@@ -145,10 +145,10 @@ def test_a_1dim_twin_trains_at_its_methods_budget():
 
     plan = _plan(edit)
     ds = _ds("expert", "uniform")
-    assert plan.set_params("morvs_p_1d", ds.env) == plan.set_params("morvs_p", ds.env) == \
+    assert set_params(plan, "morvs_p_1d", ds.env) == set_params(plan, "morvs_p", ds.env) == \
         {"hidden": 32, "log_every": 5, "steps": 11}
-    assert flags(plan.train_args("morvs_p_1d", ds)) == \
-        flags(plan.train_args("morvs_p", ds)).replace("morvs_p", "morvs_p_1d")
+    assert flags(train_args(plan, "morvs_p_1d", ds)) == \
+        flags(train_args(plan, "morvs_p", ds)).replace("morvs_p", "morvs_p_1d")
     # the values are declared once, the method's: the twin has no entry of its own
     with pytest.raises(ConfigError, match="config key method_env_params.morvs_p_1d: a 1-dim "
                        "RTG twin trains with its vector-RTG method's values; set them in "
@@ -164,7 +164,7 @@ def test_ablation_tables_command_resolves_to_the_ablations_selection(tmp_path):
     cfg.write_text(yaml.safe_dump(_cfg()))
     plan = Plan.from_file(cfg, REPO)
     stage, args = short_call(["tables", "--config", str(cfg), "--ablation", "dists"])
-    assert (stage, args) == ("tables", plan.tables_args("dists"))
+    assert (stage, args) == ("tables", tables_args(plan, "dists"))
     assert args["out_dir"] == "results/ablations/dists"
     assert args["dists"] == ["narrow", "uniform"] and args["methods"] == ["bc_p"]
     assert args["qualities"] == ["amateur"] and args["envs"] == ["MO-Swimmer-v2"]

@@ -17,7 +17,7 @@ from peda.workflow.config import ConfigError, load_schema, validate_config
 from peda.workflow.dvc import OOD_DVC, dvc_ood_yaml
 from peda.workflow.layout import TABLES, DatasetId
 from peda.workflow.plan import Plan
-from peda.workflow.stages import flags
+from peda.workflow.stages import flags, ood_report_args
 from tests.test_workflow import REPO, make_workspace, scheduled, write_config
 
 TOY_OOD = {"envs": ["MO-Swimmer-v2"], "qualities": ["expert"], "methods": ["bc_p"]}
@@ -185,7 +185,7 @@ def test_ood_jobs_reuse_the_main_grid():
                                    DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "narrow")]
     # bc_p on the complete Swimmer data is a main-grid run: only the variants are new
     assert plan.ood_train_jobs() == [("bc_p", ds) for ds in plan.ood_datasets()[1:]]
-    assert "--variants shattered narrow --n-traj 10 --seeds 0" in flags(plan.ood_report_args())
+    assert "--variants shattered narrow --n-traj 10 --seeds 0" in flags(ood_report_args(plan))
     assert plan.dataset(f"{full.name}_narrow", ("train",)).variant == "narrow"
 
 

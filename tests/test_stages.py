@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from peda.workflow import dvc, stages
+from peda.workflow.stages import collect_args, set_params, train_args
 from peda.workflow.commands import SHORT_FORMS, resolved_args, short_call, short_command
 from peda.workflow.plan import STAGE_SOURCES, Plan
 
@@ -295,7 +296,7 @@ def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):
 
     plan = Plan.from_file(ROOT / "config/smoke.yaml", ROOT)
     ds = plan.train_datasets()[0]
-    want = plan.train_args("bc_p", ds)
+    want = train_args(plan, "bc_p", ds)
     got = []
     monkeypatch.setattr(peda.training.cli, "_cli_train", lambda args: got.append(args) or 0)
     built = peda.cli.build_parser
@@ -314,7 +315,7 @@ def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):
                           "bc_p", "--dataset", ds.name]) == 0
     (args,) = got
     assert {k: getattr(args, k) for k in want} == want
-    assert args.overrides == plan.set_params("bc_p", ds.env, ds.quality) == {
+    assert args.overrides == set_params(plan, "bc_p", ds.env, ds.quality) == {
         "steps": 20, "log_every": 5, "hidden": 64}
     assert args.seeds == [0] and args.threads == plan.threads("train")
     assert args.command == "train" and args.seed == 0    # the defaults of the flags left out
@@ -326,7 +327,7 @@ def test_a_value_outside_a_flags_choices_is_one_line():
 
     parser = build_parser().stage_parsers["collect"]
     plan = Plan.from_file(ROOT / "config/smoke.yaml", ROOT)
-    values = plan.collect_args(plan.collect_datasets()[0])
+    values = collect_args(plan, plan.collect_datasets()[0])
     with pytest.raises(CLIError, match=r"argument --quality: invalid choice: 'great'"):
         stage_namespace(parser, {**values, "quality": "great"})
     with pytest.raises(CLIError, match="has no flag for the argument 'colour'"):

@@ -28,7 +28,8 @@ from peda.workflow.dvc import (ABLATIONS_DVC, dvc_ablation_stages, dvc_ablations
                                dvc_metrics, dvc_plots, dvc_stages, dvc_yaml)
 from peda.workflow.layout import DATASET_STATS, PLOTS, TABLES, DatasetId
 from peda.workflow.plan import METHOD_STAGES, STAGE_SOURCES, Plan
-from peda.workflow.stages import flags
+from peda.workflow.stages import (divisions, evaluate_args, evaluate_behavior_args, fit_rtg_args,
+                                  flags, set_params, tables_args, train_args)
 
 REPO = Path(__file__).resolve().parents[1]
 WORKFLOW_FILES = ("Snakefile", "workflow", "config", "profiles")
@@ -176,9 +177,9 @@ def test_default_smoke_and_paper_sizes():
     paper = Plan.from_file(REPO / "config/paper.yaml", REPO)
     assert paper.config["datasets"]["n_traj"] == 50000
     assert len(paper.train_datasets()) == 36
-    assert paper.divisions("MO-Hopper-v2") == 500 and paper.divisions("MO-Hopper-v3") == 24
+    assert divisions(paper, "MO-Hopper-v2") == 500 and divisions(paper, "MO-Hopper-v3") == 24
     assert paper.config["eval"]["episodes"] == 5
-    assert paper.train_args("modt_p", paper.train_datasets()[0])["profile"] == "paper"
+    assert train_args(paper, "modt_p", paper.train_datasets()[0])["profile"] == "paper"
     assert paper.resources("train", "modt_p").get("gpu") == 1
     assert "gpu" not in paper.resources("train", "bc_p")
     assert "gpu" not in default.resources("train", "modt_p")
@@ -300,13 +301,13 @@ def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
     plan = _plan(lambda c: c["datasets"].update(qualities=["amateur"]))
     (ds,) = [d for d in plan.train_datasets() if d.env == "MO-Swimmer-v2"]
     assert ds.quality == "amateur"
-    assert plan.fit_rtg_args(ds) == {"dataset": ds.with_quality("expert").path,
+    assert fit_rtg_args(plan, ds) == {"dataset": ds.with_quality("expert").path,
                                      "out": f"results/rtg/{ds.name}.json", "best_fraction": None}
     # the expert dataset is collected although only amateur data is trained on
     assert ds.with_quality("expert") in plan.collect_datasets()
     same = _plan(lambda c: c["rtg"].update(fit_on="same", best_fraction=0.2))
     ds = same.train_datasets()[1]
-    assert flags(same.fit_rtg_args(ds)) == \
+    assert flags(fit_rtg_args(same, ds)) == \
         f"--dataset {ds.path} --out results/rtg/{ds.name}.json --best-fraction 0.2"
 
 
@@ -316,20 +317,20 @@ def test_set_params_layering_and_divisions():
         c["method_env_params"] = {"bc_p": {"MO-Hopper-v3": {"steps": 9, "dropout": 0.0}}}
 
     plan = _plan(edit)
-    assert plan.set_params("morvs_p", "MO-Hopper-v3") == {"steps": 5}
-    assert plan.set_params("bc_p", "MO-Swimmer-v2") == {"lr": 0.1, "steps": 7}
-    assert plan.set_params("bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
+    assert set_params(plan, "morvs_p", "MO-Hopper-v3") == {"steps": 5}
+    assert set_params(plan, "bc_p", "MO-Swimmer-v2") == {"lr": 0.1, "steps": 7}
+    assert set_params(plan, "bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
-    args = plan.train_args("bc_p", hop, [3])
+    args = train_args(plan, "bc_p", hop, [3])
     assert args["overrides"] == {"dropout": 0.0, "lr": 0.1, "steps": 9}
     assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in flags(args)
     words = shlex.split(flags(args))
     assert args["seeds"] == [3] and "--seeds 3 " in flags(args)
     assert words[words.index("--out") + 1] == f"results/models/bc_p/{hop.name}/seed{{seed}}"
-    assert plan.train_args("bc_p", hop)["seeds"] == [0]     # the config's seeds
+    assert train_args(plan, "bc_p", hop)["seeds"] == [0]     # the config's seeds
     assert args["no_resume"] is True and "--no-resume" in words
-    assert plan.divisions("MO-Hopper-v3") == 2 and plan.divisions("MO-Swimmer-v2") == 4
-    assert plan.evaluate_args("bc_p", hop)["divisions"] == 2
+    assert divisions(plan, "MO-Hopper-v3") == 2 and divisions(plan, "MO-Swimmer-v2") == 4
+    assert evaluate_args(plan, "bc_p", hop)["divisions"] == 2
 
 
 def test_a_quality_entry_wins_for_that_quality_only(tmp_path):
@@ -340,16 +341,16 @@ def test_a_quality_entry_wins_for_that_quality_only(tmp_path):
 
     plan = _plan(edit)
     hop = {d.quality: d for d in plan.train_datasets() if d.env == "MO-Hopper-v3"}
-    bc = plan.set_params("bc_p", "MO-Swimmer-v2", "expert")
-    assert plan.set_params("bc_p", "MO-Swimmer-v2", "amateur") == bc   # no entry there
-    assert plan.set_params("bc_p", "MO-Hopper-v3", "expert") == {**bc, "dropout": 0.0,
+    bc = set_params(plan, "bc_p", "MO-Swimmer-v2", "expert")
+    assert set_params(plan, "bc_p", "MO-Swimmer-v2", "amateur") == bc   # no entry there
+    assert set_params(plan, "bc_p", "MO-Hopper-v3", "expert") == {**bc, "dropout": 0.0,
                                                                  "steps": 9}
     # the quality's entry beats the rest of the env's entry, which beats method_params
-    assert plan.set_params("bc_p", "MO-Hopper-v3", "amateur") == \
+    assert set_params(plan, "bc_p", "MO-Hopper-v3", "amateur") == \
         {**bc, "dropout": 0.0, "lr": 0.5, "steps": 4}
-    assert plan.set_params("bc_p", "MO-Hopper-v3") == {**bc, "dropout": 0.0, "steps": 9}
-    assert plan.train_args("bc_p", hop["amateur"])["overrides"]["steps"] == 4
-    assert plan.train_args("bc_p", hop["expert"])["overrides"]["steps"] == 9
+    assert set_params(plan, "bc_p", "MO-Hopper-v3") == {**bc, "dropout": 0.0, "steps": 9}
+    assert train_args(plan, "bc_p", hop["amateur"])["overrides"]["steps"] == 4
+    assert train_args(plan, "bc_p", hop["expert"])["overrides"]["steps"] == 9
     # DVC tracks the method's two entries for the train stages, and no other key
     cfg = _smoke_cfg()
     edit(cfg)
@@ -364,11 +365,11 @@ def test_divisions_by_env_override_one_environment_for_b_and_every_method():
     plan = _plan(lambda c: c["eval"].update(divisions_by_env={"MO-Swimmer-v2": 10}))
     swim = next(d for d in plan.train_datasets() if d.env == "MO-Swimmer-v2")
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
-    assert plan.divisions("MO-Swimmer-v2") == 10 and plan.divisions("MO-Hopper-v3") == 2
-    for args in (plan.evaluate_args("bc_p", swim), plan.evaluate_behavior_args(swim)):
+    assert divisions(plan, "MO-Swimmer-v2") == 10 and divisions(plan, "MO-Hopper-v3") == 2
+    for args in (evaluate_args(plan, "bc_p", swim), evaluate_behavior_args(plan, swim)):
         assert args["divisions"] == 10
-    assert plan.evaluate_args("bc_p", hop)["divisions"] == 2
-    assert plan.evaluate_behavior_args(hop)["divisions"] == 2
+    assert evaluate_args(plan, "bc_p", hop)["divisions"] == 2
+    assert evaluate_behavior_args(plan, hop)["divisions"] == 2
 
 
 def test_bf16_inference_reaches_only_the_methods_registered_for_it():
@@ -376,9 +377,9 @@ def test_bf16_inference_reaches_only_the_methods_registered_for_it():
     for setting, flag in ((False, None), (True, " --precision bf16"),
                           ("auto", " --precision auto")):
         plan = _plan(lambda c: c["eval"].update(bf16_inference=setting))
-        args = flags(plan.evaluate_args("modt_p", hop))
+        args = flags(evaluate_args(plan, "modt_p", hop))
         assert args.endswith(flag) if flag else "--precision" not in args
-        assert plan.evaluate_args("morvs_p", hop)["precision"] is None
+        assert evaluate_args(plan, "morvs_p", hop)["precision"] is None
 
 
 def test_short_commands_resolve_to_the_plans_arguments():
@@ -388,10 +389,10 @@ def test_short_commands_resolve_to_the_plans_arguments():
     ds = plan.train_datasets()[0]
     cfg = str(REPO / "config/smoke.yaml")
     assert short_call(["train", "--config", cfg, "--method", "bc_p", "--dataset", ds.name]) == \
-        ("train", plan.train_args("bc_p", ds))
+        ("train", train_args(plan, "bc_p", ds))
     assert short_call(["evaluate", "--config", cfg, "--method", "bc_p", "--dataset", ds.name,
-                       "--seeds", "4", "5"]) == ("evaluate", plan.evaluate_args("bc_p", ds, [4, 5]))
-    assert short_call(["tables", "--config", cfg]) == ("tables", plan.tables_args())
+                       "--seeds", "4", "5"]) == ("evaluate", evaluate_args(plan, "bc_p", ds, [4, 5]))
+    assert short_call(["tables", "--config", cfg]) == ("tables", tables_args(plan))
     assert short_call(["collect", "--dataset", "x"]) is None  # no config: the full-flag form
     with pytest.raises(ConfigError, match="not in the methods"):
         short_call(["train", "--config", cfg, "--method", "cql", "--dataset", ds.name])

@@ -52,7 +52,8 @@ def _workflow_dir() -> Path:
 
 
 def _collect(ds_id, path: Path, workdir: Path, config, progress: bool) -> None:
-    """Collect ``ds_id`` as the workflow's ``collect`` job does (``Plan.collect_args``)."""
+    """Collect ``ds_id`` as the workflow's ``collect`` job does
+    (``peda.workflow.stages.collect_args``)."""
     from peda.collect import CollectConfig, collect
     from peda.workflow.config import DEFAULT_CONFIG, read_config_file
 

@@ -135,11 +135,17 @@ def state_dim(cfg, obs_dim, n_obj):
     return obs_dim + (n_obj if cfg.use_pref else 0)
 
 
+def cql_actor(cfg: CQLConfig, obs_dim: int, act_dim: int, n_obj: int) -> Actor:
+    """The actor of CQL(P) / CQL, as the learner trains it and the policy loads it."""
+    return Actor(cfg, state_dim(cfg, obs_dim, n_obj), act_dim)
+
+
 class CQLLearner(Learner):
     def build(self) -> nn.ModuleDict:
         d, c = self.data, self.cfg
         sd = state_dim(c, d.obs_dim, d.n_obj)
-        nets = nn.ModuleDict({"actor": Actor(c, sd, d.act_dim), "q1": QNet(c, sd, d.act_dim),
+        nets = nn.ModuleDict({"actor": cql_actor(c, d.obs_dim, d.act_dim, d.n_obj),
+                              "q1": QNet(c, sd, d.act_dim),
                               "q2": QNet(c, sd, d.act_dim), "log_alpha": Scalar(c.init_log_alpha)})
         nets["q1_t"] = QNet(c, sd, d.act_dim)
         nets["q2_t"] = QNet(c, sd, d.act_dim)
@@ -236,7 +242,7 @@ class CQLPolicy(Policy):
     config_cls = CQLConfig
 
     def build_net(self) -> nn.Module:
-        return Actor(self.cfg, state_dim(self.cfg, self.obs_dim, self.n_obj), self.act_dim)
+        return cql_actor(self.cfg, self.obs_dim, self.act_dim, self.n_obj)
 
     def _act(self, obs: torch.Tensor) -> torch.Tensor:
         s = torch.cat([obs, self.w], dim=-1) if self.cfg.use_pref else obs

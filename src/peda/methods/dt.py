@@ -181,12 +181,16 @@ def tokens(s, a, g, w, use_pref: bool, scalar_rtg: bool = False, rtg_scale: floa
     return g, s, a
 
 
+def dt_net(cfg: DTConfig, obs_dim: int, act_dim: int, n_obj: int) -> nn.Module:
+    """The actor of MODT(P) / MODT, as the learner trains it and the policy loads it."""
+    return DecisionTransformer(cfg, obs_dim, act_dim, n_obj)
+
+
 class DTLearner(Learner):
     def build(self) -> nn.ModuleDict:
         d = self.data
         self.offsets = torch.arange(self.cfg.context, device=self.device)
-        return nn.ModuleDict({"actor": DecisionTransformer(self.cfg, d.obs_dim, d.act_dim,
-                                                           d.n_obj)})
+        return nn.ModuleDict({"actor": dt_net(self.cfg, d.obs_dim, d.act_dim, d.n_obj)})
 
     def sample(self, gen: torch.Generator) -> dict:
         d = self.data
@@ -212,7 +216,7 @@ class DTPolicy(Policy):
 
     def build_net(self) -> nn.Module:
         self.eval_context = self.cfg.eval_context
-        return DecisionTransformer(self.cfg, self.obs_dim, self.act_dim, self.n_obj)
+        return dt_net(self.cfg, self.obs_dim, self.act_dim, self.n_obj)
 
     def _reset_context(self, B: int) -> None:
         p = self.n_obj if self.cfg.use_pref else 0

@@ -228,12 +228,17 @@ def squash_weight(x: torch.Tensor, reg_weight_min: float) -> torch.Tensor:
     return reg_weight_min + (1 - reg_weight_min) * 0.5 * (torch.tanh(x) + 1)
 
 
+def prmorl_actor(cfg: PRMORLConfig, obs_dim: int, act_dim: int, n_obj: int) -> Actor:
+    """The actor of PRMORL, as the learner trains it and the policy loads it."""
+    return Actor(cfg, obs_dim, n_obj, act_dim)
+
+
 class PRMORLLearner(Learner):
     def build(self) -> nn.ModuleDict:
         d, c = self.data, self.cfg
         dims = (d.obs_dim, d.n_obj, d.act_dim)
-        nets = nn.ModuleDict({"actor": Actor(c, *dims), "q1": VectorQ(c, *dims),
-                              "q2": VectorQ(c, *dims)})
+        nets = nn.ModuleDict({"actor": prmorl_actor(c, d.obs_dim, d.act_dim, d.n_obj),
+                              "q1": VectorQ(c, *dims), "q2": VectorQ(c, *dims)})
         for src in ("actor", "q1", "q2"):
             nets[f"{src}_t"] = type(nets[src])(c, *dims)
             nets[f"{src}_t"].load_state_dict(nets[src].state_dict())
@@ -351,7 +356,7 @@ class PRMORLPolicy(Policy):
         self.beta = None
 
     def build_net(self) -> nn.Module:
-        return Actor(self.cfg, self.obs_dim, self.n_obj, self.act_dim)
+        return prmorl_actor(self.cfg, self.obs_dim, self.act_dim, self.n_obj)
 
     @property
     def adaptation_rounds(self) -> int:

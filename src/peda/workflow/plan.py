@@ -1,13 +1,15 @@
-"""The plan: every job of the DAG for one config, its inputs, outputs, resources and typed
-arguments. The Snakefile and the DVC generator (``peda dvc-yaml``) both build on
-:class:`Plan`; the jobs themselves run the short ``peda STAGE --config ...`` form, which
-calls the stage with the same typed arguments through this class
-(:mod:`peda.workflow.commands`).
+"""The plan: the config of one run and every job of its DAG: the datasets, the jobs of each
+stage, their paths, code dependencies and resources. The Snakefile and the DVC generator
+(``peda dvc-yaml``) both build on :class:`Plan`; each job's typed arguments come from its
+stage's resolver in :mod:`peda.workflow.stages`, which reads the plan, and the jobs run
+the short ``peda STAGE --config ...`` form, which calls the stage with the same typed
+arguments (:mod:`peda.workflow.commands`).
 
+>>> from peda.workflow import stages
 >>> from peda.workflow.plan import Plan
 >>> plan = Plan.from_file("config/smoke.yaml")
 >>> [d.name for d in plan.train_datasets()]
->>> plan.train_args("bc_p", plan.train_datasets()[0])
+>>> stages.train_args(plan, "bc_p", plan.train_datasets()[0])
 """
 
 from __future__ import annotations
@@ -19,11 +21,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from peda.workflow import layout
-from peda.workflow.config import (DEFAULT_CONFIG, ConfigError, check_semantics,
-                                  hyperparameter_layers, load_config, repo_root,
-                                  resolve_layers)
-from peda.workflow.layout import (DATASET_STATS, MINARI_ROOT, OOD, PLOTS, TABLES, DatasetId,
-                                  ablation_dir)
+from peda.workflow.config import (DEFAULT_CONFIG, ConfigError, check_semantics, load_config,
+                                  repo_root)
+from peda.workflow.layout import DatasetId
 from peda.workflow.stages import STAGES
 
 
@@ -54,8 +54,8 @@ METHOD_STAGES = tuple(s.name for s in STAGES.values() if s.method)
 
 @dataclass
 class Plan:
-    """Every job of the DAG, its inputs, outputs and typed arguments, for one validated
-    config."""
+    """Every job of the DAG, its inputs and outputs, for one validated config (the jobs'
+    typed arguments: the stages' resolvers, :mod:`peda.workflow.stages`)."""
 
     config: dict
     root: Path = field(default_factory=Path)
@@ -273,14 +273,6 @@ class Plan:
                 for x in suffixes]
         return out
 
-    def ood_report_args(self) -> dict:
-        o, d = self.ood, self.config["datasets"]
-        if o is None:
-            raise ConfigError(f"{self.config_path} has no ood: block")
-        return {"eval_dir": "results/eval", "out_dir": OOD, "envs": list(o["envs"]),
-                "methods": list(o["methods"]), "qualities": list(o["qualities"]),
-                "variants": list(o["variants"]), "n_traj": d["n_traj"], "seeds": self.seeds}
-
     def ood_summary(self) -> dict:
         """Jobs the ``ood`` target adds to the main grid's and the ablations', per stage."""
         have = set(self.collect_datasets()) | set(self.extra_collect_datasets())
@@ -401,111 +393,6 @@ class Plan:
     def max_runtime(self) -> float:
         """Minutes; the most wall time a job asks for (``slurm.max_runtime``)."""
         return self.config.get("slurm", {}).get("max_runtime", float("inf"))
-
-    # -- each job's typed arguments ------------------------------------------------------
-    # Each returns the keyword arguments of one job's stage function, by the stage parser's
-    # ``dest`` names and typed as that parser would type them, in command-line order; the
-    # short form calls the stage with them, and :func:`peda.workflow.stages.flags` writes
-    # them as the full flags (Snakemake's ``params``, ``peda STAGE --print``).
-    def collect_args(self, ds: DatasetId) -> dict:
-        d = self.config["datasets"]
-        return {"env": ds.env, "quality": ds.quality, "dist": ds.dist, "n_traj": ds.n_traj,
-                "seed": d["seed"], "batch_size": d["batch_size"],
-                "behavior_dir": str(self.config["behavior"]["dir"]), "out": ds.path,
-                "no_progress": True}
-
-    def variant_args(self, ds: DatasetId) -> dict:
-        return {"kind": ds.variant, "dataset": ds.base.path, "out": ds.path}
-
-    def export_minari_args(self, ds: DatasetId) -> dict:
-        return {"dataset": ds.path, "out": MINARI_ROOT}
-
-    def fit_rtg_args(self, ds: DatasetId) -> dict:
-        bf = self.config["rtg"]["best_fraction"]
-        return {"dataset": self.rtg_source(ds).path, "out": self.rtg_path(ds),
-                "best_fraction": float(bf) if bf is not None else None}
-
-    def set_params(self, method: str, env: str, quality: str | None = None) -> dict:
-        """The config's hyperparameters of one training job (``--set``, over the method's
-        profile): ``method_params.M`` < ``method_env_params.M.ENV`` < that entry's map for
-        the quality (:func:`peda.workflow.config.hyperparameter_layers`)."""
-        return resolve_layers(hyperparameter_layers(self.config, method, env, quality))
-
-    def train_args(self, method: str, ds: DatasetId, seeds=None) -> dict:
-        t = self.config["train"]
-        seeds = list(seeds) if seeds is not None else self.seeds
-        # Without resume a rerun always trains afresh: the trainer's checkpoint of a finished
-        # run would otherwise be taken as the result of changed code (docs/workflow.md).
-        # ``overrides``: the typed values (``--set KEY=VALUE`` on the full command line).
-        return {"method": method, "dataset": ds.path, "rtg": self.rtg_path(ds), "seeds": seeds,
-                "out": self.model_dir(method, ds, "{seed}"), "profile": t["profile"],
-                "overrides": self.set_params(method, ds.env, ds.quality),
-                "device": t["device"], "threads": self.threads("train"),
-                "no_resume": not t["resume"], "no_progress": True}
-
-    def divisions(self, env: str) -> int:
-        """The lattice step 1/N of ``env``'s evaluations (``peda.evaluate.config_divisions``)."""
-        from peda.evaluate import config_divisions
-
-        return config_divisions(self.config["eval"], env)
-
-    def _protocol(self, env: str) -> dict:
-        e = self.config["eval"]
-        return {"divisions": self.divisions(env), "episodes": e["episodes"],
-                "aggregate": e["aggregate"], "seed": e["seed"], "no_progress": True}
-
-    def evaluate_precision(self, method: str) -> str | None:
-        """``peda evaluate --precision`` for ``method``, or None (as trained): the config's
-        ``eval.bf16_inference`` (true -> bf16, "auto" -> bf16 where the hardware has it)
-        reaches the methods registered with ``bf16_inference`` only."""
-        from peda.methods import get_method
-
-        setting = self.config["eval"].get("bf16_inference", False)
-        if not (setting and get_method(method).bf16_inference):
-            return None
-        return "auto" if setting == "auto" else "bf16"
-
-    def evaluate_args(self, method: str, ds: DatasetId, seeds=None) -> dict:
-        seeds = list(seeds) if seeds is not None else self.seeds
-        # precision None: the command's default (as trained), left off the command line
-        return {"policy": [self.model_dir(method, ds, "{seed}")], "seeds": seeds,
-                "out": [self.eval_stem(method, ds, "{seed}") + ".json"],
-                **self._protocol(ds.env), "precision": self.evaluate_precision(method)}
-
-    def evaluate_behavior_args(self, ds: DatasetId) -> dict:
-        return {"env": ds.env, "quality": ds.quality, "dataset": ds.path,
-                "behavior_dir": str(self.config["behavior"]["dir"]),
-                "out": self.behavior_eval_stem(ds) + ".json", **self._protocol(ds.env)}
-
-    def dataset_stats_args(self) -> dict:
-        return {"datasets": [ds.path for ds in self.all_datasets()], "out_dir": DATASET_STATS,
-                "plots_dir": DATASET_STATS}
-
-    def _selection(self, ablation: str | None = None) -> dict:
-        d = self.config["datasets"]
-        s = self.ablation(ablation) if ablation else {
-            "envs": self.envs, "methods": self.method_names, "qualities": d["qualities"],
-            "dists": d["dists"]}
-        return {"envs": list(s["envs"]), "methods": list(s["methods"]),
-                "qualities": list(s["qualities"]), "dists": list(s["dists"]),
-                "n_traj": d["n_traj"], "seeds": self.seeds}
-
-    def tables_args(self, ablation: str | None = None) -> dict:
-        """The main tables, or with ``ablation`` that ablation's (``results/ablations/NAME``)."""
-        out = ablation_dir(ablation) if ablation else TABLES
-        return {"eval_dir": "results/eval", "out_dir": out, **self._selection(ablation)}
-
-    def plots_args(self) -> dict:
-        return {"eval_dir": "results/eval", "out_dir": PLOTS, **self._selection()}
-
-    def train_behavior_args(self, env: str) -> dict:
-        r = self.config["behavior"].get("retrain", {})
-        args = {"env": env}
-        for key in ("steps_per_weight", "round_steps", "snapshot_every", "seed"):
-            if r.get(key) is not None:
-                args[key] = r[key]
-        return {**args, "work_dir": str(r.get("work_dir", "data/behavior_train")),
-                "out": str(r.get("out", "data/behavior_retrained")), "no_progress": True}
 
     def train_behavior_sources(self, env: str) -> list[str]:
         """Ensembles another environment's retraining must finish first (``init_from``)."""

@@ -32,6 +32,7 @@ from typing import Callable
 
 import peda.vocab as vocab
 from peda.workflow import layout
+from peda.workflow.config import ConfigError, hyperparameter_layers, resolve_layers
 
 
 @dataclass(frozen=True)
@@ -182,7 +183,6 @@ def _dataset(kinds):
 
 
 def _method_dataset(plan, sel):
-    from peda.workflow.config import ConfigError
 
     method = sel["method"]
     if method not in plan.all_method_names:
@@ -199,7 +199,6 @@ def _ablation(plan, sel):
 
 def _env(plan, sel):
     from peda.envs import ENV_IDS
-    from peda.workflow.config import ConfigError
 
     # Not only the configured envs: a retraining may start from another env's policies.
     if sel["env"] not in ENV_IDS:
@@ -249,8 +248,138 @@ def _report(caption, category, *patterns, **more):
     return {"caption": caption, "category": category, "patterns": list(patterns), **more}
 
 
+# --- each stage's resolver, in the DAG's order: the keyword arguments of one job's stage
+# function, by the stage parser's ``dest`` names and typed as that parser would type them,
+# in command-line order. The short form calls the stage with them, and :func:`flags`
+# writes them as the full flags (Snakemake's ``params``, ``peda STAGE --print``).
+
+def train_behavior_args(plan, env: str) -> dict:
+    r = plan.config["behavior"].get("retrain", {})
+    args = {"env": env}
+    for key in ("steps_per_weight", "round_steps", "snapshot_every", "seed"):
+        if r.get(key) is not None:
+            args[key] = r[key]
+    return {**args, "work_dir": str(r.get("work_dir", "data/behavior_train")),
+            "out": str(r.get("out", "data/behavior_retrained")), "no_progress": True}
+
+
+def collect_args(plan, ds: layout.DatasetId) -> dict:
+    d = plan.config["datasets"]
+    return {"env": ds.env, "quality": ds.quality, "dist": ds.dist, "n_traj": ds.n_traj,
+            "seed": d["seed"], "batch_size": d["batch_size"],
+            "behavior_dir": str(plan.config["behavior"]["dir"]), "out": ds.path,
+            "no_progress": True}
+
+
+def variant_args(plan, ds: layout.DatasetId) -> dict:
+    return {"kind": ds.variant, "dataset": ds.base.path, "out": ds.path}
+
+
+def export_minari_args(plan, ds: layout.DatasetId) -> dict:
+    return {"dataset": ds.path, "out": layout.MINARI_ROOT}
+
+
+def dataset_stats_args(plan) -> dict:
+    return {"datasets": [ds.path for ds in plan.all_datasets()],
+            "out_dir": layout.DATASET_STATS, "plots_dir": layout.DATASET_STATS}
+
+
+def fit_rtg_args(plan, ds: layout.DatasetId) -> dict:
+    bf = plan.config["rtg"]["best_fraction"]
+    return {"dataset": plan.rtg_source(ds).path, "out": plan.rtg_path(ds),
+            "best_fraction": float(bf) if bf is not None else None}
+
+
+def set_params(plan, method: str, env: str, quality: str | None = None) -> dict:
+    """The config's hyperparameters of one training job (``--set``, over the method's
+    profile): ``method_params.M`` < ``method_env_params.M.ENV`` < that entry's map for
+    the quality (:func:`peda.workflow.config.hyperparameter_layers`)."""
+    return resolve_layers(hyperparameter_layers(plan.config, method, env, quality))
+
+
+def train_args(plan, method: str, ds: layout.DatasetId, seeds=None) -> dict:
+    t = plan.config["train"]
+    seeds = list(seeds) if seeds is not None else plan.seeds
+    # Without resume a rerun always trains afresh: the trainer's checkpoint of a finished
+    # run would otherwise be taken as the result of changed code (docs/workflow.md).
+    # ``overrides``: the typed values (``--set KEY=VALUE`` on the full command line).
+    return {"method": method, "dataset": ds.path, "rtg": plan.rtg_path(ds), "seeds": seeds,
+            "out": plan.model_dir(method, ds, "{seed}"), "profile": t["profile"],
+            "overrides": set_params(plan, method, ds.env, ds.quality),
+            "device": t["device"], "threads": plan.threads("train"),
+            "no_resume": not t["resume"], "no_progress": True}
+
+
+def divisions(plan, env: str) -> int:
+    """The lattice step 1/N of ``env``'s evaluations (``peda.evaluate.config_divisions``)."""
+    from peda.evaluate import config_divisions
+
+    return config_divisions(plan.config["eval"], env)
+
+
+def _protocol(plan, env: str) -> dict:
+    e = plan.config["eval"]
+    return {"divisions": divisions(plan, env), "episodes": e["episodes"],
+            "aggregate": e["aggregate"], "seed": e["seed"], "no_progress": True}
+
+
+def evaluate_precision(plan, method: str) -> str | None:
+    """``peda evaluate --precision`` for ``method``, or None (as trained): the config's
+    ``eval.bf16_inference`` (true -> bf16, "auto" -> bf16 where the hardware has it)
+    reaches the methods registered with ``bf16_inference`` only."""
+    from peda.methods import get_method
+
+    setting = plan.config["eval"].get("bf16_inference", False)
+    if not (setting and get_method(method).bf16_inference):
+        return None
+    return "auto" if setting == "auto" else "bf16"
+
+
+def evaluate_args(plan, method: str, ds: layout.DatasetId, seeds=None) -> dict:
+    seeds = list(seeds) if seeds is not None else plan.seeds
+    # precision None: the command's default (as trained), left off the command line
+    return {"policy": [plan.model_dir(method, ds, "{seed}")], "seeds": seeds,
+            "out": [plan.eval_stem(method, ds, "{seed}") + ".json"],
+            **_protocol(plan, ds.env), "precision": evaluate_precision(plan, method)}
+
+
+def evaluate_behavior_args(plan, ds: layout.DatasetId) -> dict:
+    return {"env": ds.env, "quality": ds.quality, "dataset": ds.path,
+            "behavior_dir": str(plan.config["behavior"]["dir"]),
+            "out": plan.behavior_eval_stem(ds) + ".json", **_protocol(plan, ds.env)}
+
+
+def _selection(plan, ablation: str | None = None) -> dict:
+    d = plan.config["datasets"]
+    s = plan.ablation(ablation) if ablation else {
+        "envs": plan.envs, "methods": plan.method_names, "qualities": d["qualities"],
+        "dists": d["dists"]}
+    return {"envs": list(s["envs"]), "methods": list(s["methods"]),
+            "qualities": list(s["qualities"]), "dists": list(s["dists"]),
+            "n_traj": d["n_traj"], "seeds": plan.seeds}
+
+
+def tables_args(plan, ablation: str | None = None) -> dict:
+    """The main tables, or with ``ablation`` that ablation's (``results/ablations/NAME``)."""
+    out = layout.ablation_dir(ablation) if ablation else layout.TABLES
+    return {"eval_dir": "results/eval", "out_dir": out, **_selection(plan, ablation)}
+
+
+def plots_args(plan) -> dict:
+    return {"eval_dir": "results/eval", "out_dir": layout.PLOTS, **_selection(plan)}
+
+
+def ood_report_args(plan) -> dict:
+    o, d = plan.ood, plan.config["datasets"]
+    if o is None:
+        raise ConfigError(f"{plan.config_path} has no ood: block")
+    return {"eval_dir": "results/eval", "out_dir": layout.OOD, "envs": list(o["envs"]),
+            "methods": list(o["methods"]), "qualities": list(o["qualities"]),
+            "variants": list(o["variants"]), "n_traj": d["n_traj"], "seeds": plan.seeds}
+
+
 _STAGE_LIST = [
-    Stage("train_behavior", ("env",), _env, lambda p, env: p.train_behavior_args(env),
+    Stage("train_behavior", ("env",), _env, train_behavior_args,
           ("behavior/train.py", "behavior/settings.py", "behavior/vecenv.py",
            "behavior/ensemble.py", "behavior/cli.py", "envs/*.py", "preferences.py",
            "metrics.py", "vocab.py"),
@@ -263,7 +392,7 @@ _STAGE_LIST = [
                       # Hopper-3obj starts from the trained MO-Hopper-v2 policies (init_from).
                       inputs=lambda p, m: {"sources": lambda wc: p.train_behavior_sources(
                           wc["env"])}),)),
-    Stage("collect", ("dataset",), _dataset(("collect",)), lambda p, ds: p.collect_args(ds),
+    Stage("collect", ("dataset",), _dataset(("collect",)), collect_args,
           ("collect.py", "datasets.py", "preferences.py", "behavior/ensemble.py",
            "behavior/policy.py", "envs/*.py", "vocab.py"),
           params=("behavior.dir", "datasets.seed", "datasets.batch_size"),
@@ -273,7 +402,7 @@ _STAGE_LIST = [
                       log="collect/{env}_{n_traj}_{quality}_{dist}",
                       inputs=lambda p, m: {"ensemble": lambda wc: p.behavior_files(wc["env"])},
                       selection={"dataset": _collected_name}),)),
-    Stage("variant", ("dataset",), _dataset(("variant",)), lambda p, ds: p.variant_args(ds),
+    Stage("variant", ("dataset",), _dataset(("variant",)), variant_args,
           ("variants.py", "datasets.py", "vocab.py"),
           outputs=(layout.DATASET.format(env="{env}", dataset="{base}_{kind}"),),
           rules=(Rule("variant", "Shattered (three 10 % holes) or Narrow (15 % cut at each "
@@ -284,7 +413,7 @@ _STAGE_LIST = [
                       selection={"dataset": "{base}_{kind}"},
                       wildcard_constraints={"base": vocab.BASE_DATASET_PATTERN}),)),
     Stage("export_minari", ("dataset",), _dataset(("collect", "variant")),
-          lambda p, ds: p.export_minari_args(ds),
+          export_minari_args,
           ("minari_export.py", "datasets.py", "envs/*.py", "vocab.py"),
           outputs=(f"{layout.MINARI_ROOT}/d4morl/{{env}}/{{minari_name}}-v0",),
           rules=(Rule("export_minari", "One dataset as the Minari dataset "
@@ -294,7 +423,7 @@ _STAGE_LIST = [
                       selection={"dataset": lambda p, wc: minari_source(p, wc).name},
                       wildcard_constraints={"minari_name": MINARI_NAME_PATTERN}),)),
     # Its datasets are literal dependencies: the shape of the grid decides them.
-    Stage("dataset_stats", (), _none, lambda p: p.dataset_stats_args(),
+    Stage("dataset_stats", (), _none, dataset_stats_args,
           ("report/dataset_stats.py", "datasets.py", "envs/tasks.py", "vocab.py"),
           params=("datasets.variants",),
           shape=("envs", "datasets.qualities", "datasets.dists", "datasets.n_traj",
@@ -306,7 +435,7 @@ _STAGE_LIST = [
                       directory=True, local=True,
                       report=_report("dataset_stats", "Datasets", "{name}.csv",
                                      "{name}.png")),)),
-    Stage("fit_rtg", ("dataset",), _dataset(("train",)), lambda p, ds: p.fit_rtg_args(ds),
+    Stage("fit_rtg", ("dataset",), _dataset(("train",)), fit_rtg_args,
           ("rtg.py", "datasets.py", "vocab.py"),
           params=("rtg",), outputs=(layout.RTG,),
           rules=(Rule("fit_rtg", "Fitted on the expert dataset of the same env and dist for "
@@ -314,7 +443,7 @@ _STAGE_LIST = [
                       "same.", log="fit_rtg/{dataset}",
                       inputs=lambda p, m: {"dataset": lambda wc: p.rtg_source(_parse(wc)).path}),)),
     Stage("train", ("method", "dataset", "seeds"), _method_dataset,
-          lambda p, method, ds, seeds=None: p.train_args(method, ds, seeds),
+          train_args,
           ("train.py", "training/*.py", "datasets.py", "rtg.py", "envs/*.py", "vocab.py",
            "methods/__init__.py", "methods/artifact.py"),
           params=("seeds", "train", "threads.train", *METHOD_PARAMS), method=True,
@@ -324,7 +453,7 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"dataset": lambda wc: _parse(wc).path,
                                            "rtg": layout.RTG}),)),
     Stage("evaluate", ("method", "dataset", "seeds"), _method_dataset,
-          lambda p, method, ds, seeds=None: p.evaluate_args(method, ds, seeds),
+          evaluate_args,
           ("evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py", "envs/*.py",
            "vocab.py", "methods/__init__.py", "methods/artifact.py"),
           params=("seeds", "eval"), method=True,
@@ -334,7 +463,7 @@ _STAGE_LIST = [
                           f for f in p.model_files(m, "{dataset}")
                           if not f.endswith("train_log.csv")]}),)),
     Stage("evaluate_behavior", ("dataset",), _dataset(("train",)),
-          lambda p, ds: p.evaluate_behavior_args(ds),
+          evaluate_behavior_args,
           ("evaluate.py", "results.py", "behavior/policy.py", "metrics.py", "preferences.py",
            "datasets.py", "behavior/ensemble.py", "envs/*.py", "vocab.py"),
           params=("behavior.dir", "eval"),
@@ -345,7 +474,7 @@ _STAGE_LIST = [
                           "ensemble": lambda wc: p.behavior_files(_parse(wc).env),
                           "dataset": lambda wc: _parse(wc).path}),)),
     Stage("tables", ("ablation",), _ablation,
-          lambda p, ablation=None: p.tables_args(ablation),
+          tables_args,
           ("report/tables.py", "report/cli.py", "anchors.py", "results.py", "vocab.py"),
           params=("seeds", "datasets.n_traj"), shape=(*_REPORT_SELECTION, "ablations"),
           outputs=(layout.TABLES,),
@@ -366,7 +495,7 @@ _STAGE_LIST = [
                       report=_report("ablations", "Ablations", "{name}.csv",
                                      subcategory="{ablation}"),
                       wildcard_constraints={"ablation": r"[a-z][a-z0-9_]*"}))),
-    Stage("plots", (), _none, lambda p: p.plots_args(),
+    Stage("plots", (), _none, plots_args,
           ("report/plots.py", "report/tables.py", "report/cli.py", "metrics.py", "results.py",
            "vocab.py"),
           params=("seeds", "datasets.n_traj"), shape=_REPORT_SELECTION,
@@ -376,7 +505,7 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"results": p.eval_results((".json", ".npz"))},
                       directory=True, local=True,
                       report=_report("plots", "Plots", "{name}.png")),)),
-    Stage("ood_report", (), _none, lambda p: p.ood_report_args(),
+    Stage("ood_report", (), _none, ood_report_args,
           ("ood.py", "variants.py", "report/plots.py", "report/tables.py", "results.py",
            "datasets.py", "vocab.py"),
           params=("seeds", "datasets.n_traj", "ood"), outputs=(layout.OOD,),
