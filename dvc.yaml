@@ -52,11 +52,11 @@ stages:
   train_modt_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method modt_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p]
@@ -76,11 +76,11 @@ stages:
   train_modt:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method modt --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt, method_env_params.modt]
@@ -100,13 +100,12 @@ stages:
   train_morvs_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
-      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
-      'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
+      'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p]
     outs:
@@ -125,13 +124,12 @@ stages:
   train_morvs:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
-      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
-      'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
+      'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs, method_env_params.morvs]
     outs:
@@ -150,11 +148,11 @@ stages:
   train_bc_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
+      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p]
@@ -174,11 +172,11 @@ stages:
   train_bc:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
+      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc, method_env_params.bc]
@@ -198,11 +196,11 @@ stages:
   train_cql_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/cql.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py,
+      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.cql_p, method_env_params.cql_p]
@@ -222,11 +220,11 @@ stages:
   train_cql:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/cql.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py,
+      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.cql, method_env_params.cql]

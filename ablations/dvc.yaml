@@ -36,11 +36,11 @@ stages:
     matrix: {method: [modt_p, modt], env: [MO-HalfCheetah-v2], quality: [amateur], dist: [wide, narrow]}
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p, method_params.modt,
@@ -63,11 +63,11 @@ stages:
     matrix: {method: [modt_p_1d, modt_1d], env: [MO-HalfCheetah-v2], quality: [expert], dist: [uniform]}
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p, method_params.modt,
@@ -90,13 +90,12 @@ stages:
     matrix: {method: [morvs_p, morvs], env: [MO-HalfCheetah-v2], quality: [amateur], dist: [wide, narrow]}
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
-      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
-      'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
+      'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p, method_params.morvs,
         method_env_params.morvs]
@@ -118,13 +117,12 @@ stages:
     matrix: {method: [morvs_p_1d, morvs_1d], env: [MO-HalfCheetah-v2], quality: [expert], dist: [uniform]}
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
-      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
-      'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py,
+      'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p, method_params.morvs,
         method_env_params.morvs]
@@ -146,11 +144,11 @@ stages:
     matrix: {method: [bc_p, bc], env: [MO-HalfCheetah-v2], quality: [amateur], dist: [wide, narrow]}
     wdir: ..
     cmd: peda train --config config/config.yaml --method ${item.method} --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/training/__init__.py, src/peda/training/checkpoint.py, src/peda/training/cli.py,
-      src/peda/training/export.py, src/peda/training/inputs.py, src/peda/training/seeds.py, src/peda/datasets.py,
-      src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py,
-      src/peda/envs/tasks.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py,
-      src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/tasks.py, src/peda/vocab.py,
+      src/peda/methods/__init__.py, src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py,
+      src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
       'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5', 'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p, method_params.bc,

@@ -476,6 +476,11 @@ def test_sources_follow_the_code_each_stage_runs():
     assert "src/peda/train.py" not in collect and "src/peda/cli.py" not in collect
     train = plan.sources("train", "bc_p")
     assert "src/peda/methods/bc.py" in train and "src/peda/methods/registry.py" in train
+    # the trainer's parts (peda.training) are inputs of every train job
+    parts = sorted(p.relative_to(REPO).as_posix()
+                   for p in (REPO / "src/peda/training").glob("*.py") if p.name != "__init__.py")
+    assert parts and set(parts) <= set(train) and "src/peda/train.py" in train
+    assert not set(parts) & set(plan.sources("evaluate", "bc_p"))
     # another family's module is not an input: editing it must not retrain BC(P)
     assert "src/peda/methods/rvs.py" not in train
     assert "src/peda/methods/bc.py" in plan.sources("evaluate", "bc_p")

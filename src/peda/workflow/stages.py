@@ -444,8 +444,9 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"dataset": lambda wc: p.rtg_source(_parse(wc)).path}),)),
     Stage("train", ("method", "dataset", "seeds"), _method_dataset,
           train_args,
-          ("train.py", "training/*.py", "datasets.py", "rtg.py", "envs/*.py", "vocab.py",
-           "methods/__init__.py", "methods/artifact.py"),
+          ("train.py", "training/inputs.py", "training/checkpoint.py", "training/export.py",
+           "training/seeds.py", "training/cli.py", "datasets.py", "rtg.py", "envs/*.py",
+           "vocab.py", "methods/__init__.py", "methods/artifact.py"),
           params=("seeds", "train", "threads.train", *METHOD_PARAMS), method=True,
           # One job per dataset trains every configured seed.
           rules=(Rule("train_{method}", "", log="train/{method}/{dataset}",
