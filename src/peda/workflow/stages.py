@@ -251,7 +251,7 @@ def _report(caption, category, *patterns, **more):
 # --- each stage's resolver, in the DAG's order: the keyword arguments of one job's stage
 # function, by the stage parser's ``dest`` names and typed as that parser would type them,
 # in command-line order. The short form calls the stage with them, and :func:`flags`
-# writes them as the full flags (Snakemake's ``params``, ``peda STAGE --print``).
+# writes them as the full flags (Snakemake's ``params``).
 
 def train_behavior_args(plan, env: str) -> dict:
     r = plan.config["behavior"].get("retrain", {})
