@@ -57,12 +57,13 @@ stages:
   train_modt_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method modt_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
-      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt_p, method_env_params.modt_p]
@@ -84,12 +85,13 @@ stages:
   train_modt:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method modt --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
-      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/dt.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.modt, method_env_params.modt]
@@ -111,12 +113,13 @@ stages:
   train_morvs_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
-      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py,
+      src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs_p, method_env_params.morvs_p]
@@ -138,12 +141,13 @@ stages:
   train_morvs:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method morvs --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py,
-      src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/data.py, src/peda/methods/nets.py,
+      src/peda/methods/optim.py, src/peda/methods/registry.py, src/peda/methods/rvs.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.morvs, method_env_params.morvs]
@@ -165,12 +169,13 @@ stages:
   train_bc_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
-      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc_p, method_env_params.bc_p]
@@ -192,12 +197,13 @@ stages:
   train_bc:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method bc --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
-      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/bc.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.bc, method_env_params.bc]
@@ -219,12 +225,13 @@ stages:
   train_cql_p:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql_p --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
-      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.cql_p, method_env_params.cql_p]
@@ -246,12 +253,13 @@ stages:
   train_cql:
     matrix: {env: '${envs}', quality: '${datasets.qualities}', dist: '${datasets.dists}'}
     cmd: peda train --config config/config.yaml --method cql --dataset ${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}
-    deps: [src/peda/train.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py, src/peda/envs/batched.py,
-      src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py, src/peda/methods/artifact.py,
-      src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py, src/peda/methods/nets.py, src/peda/methods/optim.py,
-      src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
+    deps: [src/peda/train.py, src/peda/training/inputs.py, src/peda/training/checkpoint.py, src/peda/training/export.py,
+      src/peda/training/seeds.py, src/peda/training/cli.py, src/peda/datasets.py, src/peda/rtg.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, src/peda/vocab.py, src/peda/methods/__init__.py,
+      src/peda/methods/artifact.py, src/peda/methods/base.py, src/peda/methods/cql.py, src/peda/methods/data.py,
+      src/peda/methods/nets.py, src/peda/methods/optim.py, src/peda/methods/registry.py, 'data/d4morl/${item.env}/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.h5',
       'results/rtg/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}.json']
     params:
     - config/config.yaml: [seeds, train, threads.train, method_params.cql, method_env_params.cql]
@@ -419,55 +427,55 @@ stages:
     outs: [results/plots]
   curves:
     cmd: peda curves --config config/config.yaml
-    deps: [src/peda/report/curves.py, src/peda/report/tables.py, src/peda/vocab.py, src/peda/train.py, 'results/models/modt_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/modt_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/modt_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/modt/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/modt/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/modt/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/modt/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/morvs/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/morvs/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/morvs/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/bc_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/bc/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/bc/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/bc/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/bc/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/cql_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/cql_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql/MO-Ant-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql/MO-Ant-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql/MO-Hopper-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql/MO-Hopper-v3_${datasets.n_traj}_expert_uniform',
-      'results/models/cql/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform', 'results/models/cql/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform', 'results/models/cql/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform',
-      'results/models/cql/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform']
+    deps: [src/peda/report/curves.py, src/peda/report/tables.py, src/peda/vocab.py, src/peda/training/export.py,
+      'results/models/modt_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/modt_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/modt/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/modt/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/modt/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/morvs_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/morvs/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/morvs/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/morvs/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/bc_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/bc/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/bc/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/bc/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql_p/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql_p/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql_p/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql_p/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql_p/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/cql_p/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql_p/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql_p/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql_p/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql_p/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql/MO-Ant-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql/MO-Ant-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql/MO-Hopper-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql/MO-Hopper-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql/MO-Hopper-v3_${datasets.n_traj}_expert_uniform', 'results/models/cql/MO-Hopper-v3_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql/MO-Swimmer-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql/MO-Swimmer-v2_${datasets.n_traj}_amateur_uniform',
+      'results/models/cql/MO-Walker2d-v2_${datasets.n_traj}_expert_uniform', 'results/models/cql/MO-Walker2d-v2_${datasets.n_traj}_amateur_uniform']
     params:
     - config/config.yaml: [seeds, datasets.n_traj]
     outs: [results/curves]

@@ -15,7 +15,8 @@ import torch
 
 from peda import cli
 from peda.report import curves as cv
-from peda.train import LOG, Trainer
+from peda.train import Trainer
+from peda.training.export import LOG
 from tests.test_methods import synthetic_dataset, tiny
 
 torch.set_num_threads(1)
@@ -116,7 +117,7 @@ def test_dvc_plots_show_renders_every_run(runs, tmp_path):
     and series, its values the log's."""
     import yaml
 
-    from peda.workflow import Plan
+    from peda.workflow.plan import Plan
     from peda.workflow.dvc import FlowList, _dump, dvc_plots
     from peda.workflow.layout import CURVES
 
@@ -171,8 +172,9 @@ def _tiny_trainer(out, **kw):
 
 
 def test_tensorboard_is_off_by_default(tmp_path):
-    from peda.train import TENSORBOARD_DIR
-    from peda.workflow import Plan, flags
+    from peda.training.export import TENSORBOARD_DIR
+    from peda.workflow.plan import Plan
+    from peda.workflow.stages import flags, train_args
     from peda.workflow.commands import resolved_args
 
     out = _tiny_trainer(tmp_path / "r").run()
@@ -180,13 +182,13 @@ def test_tensorboard_is_off_by_default(tmp_path):
     repo = Path(__file__).parents[1]
     plan = Plan.from_file(repo / "config/config.yaml", repo)
     m, ds = plan.train_jobs()[0]
-    args = plan.train_args(m, ds)
+    args = train_args(plan, m, ds)
     assert args["tensorboard"] is False
     assert "--tensorboard" not in flags(args)     # the recorded command line is as before
     assert "--tensorboard" not in resolved_args("train", plan, method=m, dataset=ds.name)
     on = Plan(dict(plan.config, train={**plan.config["train"], "tensorboard": True}), repo,
               plan.config_path)
-    assert flags(on.train_args(m, ds)).endswith(" --tensorboard")
+    assert flags(train_args(on, m, ds)).endswith(" --tensorboard")
 
 
 @pytest.mark.skipif(_has_tensorboard(), reason="tensorboard is installed")
@@ -200,7 +202,7 @@ def test_tensorboard_without_the_package_is_one_line(tmp_path):
 def test_tensorboard_scalars_are_the_log(tmp_path):
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-    from peda.train import TENSORBOARD_DIR
+    from peda.training.export import TENSORBOARD_DIR
 
     out = _tiny_trainer(tmp_path / "r", tensorboard=True).run()
     with open(out / LOG) as f:

@@ -317,6 +317,7 @@ def test_the_add_method_tutorial_checks_out(tmp_path, monkeypatch):
     import peda.methods as pkg
     from peda.methods import registry
     from peda.workflow.plan import Plan
+    from peda.workflow.stages import train_args
 
     page = REPO / "docs/tutorials/add-method.md"
     module = _blocks(page, "python")[0]
@@ -335,7 +336,7 @@ def test_the_add_method_tutorial_checks_out(tmp_path, monkeypatch):
         registry.discover(refresh=True)
         plan = Plan.from_file(tmp_path / config, root=REPO)
         mine = plan.train_jobs("linear_p")
-        args = plan.train_args("linear_p", mine[0][1])
+        args = train_args(plan, "linear_p", mine[0][1])
     finally:
         pkg.__path__.remove(str(tmp_path / "methods"))
         registry.METHODS.pop("linear_p", None)

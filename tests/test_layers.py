@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from peda.methods import get_method
-from peda.workflow import Plan
+from peda.workflow.plan import Plan
 from peda.workflow import config as pw
 from peda.workflow.cli import show_hyperparameters, training_jobs
 from peda.workflow.commands import short_call

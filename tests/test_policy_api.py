@@ -18,7 +18,7 @@ def artifact(tmp_path_factory):
     """A BC(P) artifact trained 2 steps on a tiny Swimmer dataset, with its regressor."""
     from peda.datasets import load
     from peda.rtg import RTGRegressor
-    from peda.train import train_seeds
+    from peda.training.seeds import train_seeds
 
     tmp = tmp_path_factory.mktemp("policy_api")
     h5 = tmp / f"{ENV}_4_expert_uniform.h5"

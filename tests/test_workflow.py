@@ -23,9 +23,13 @@ from pathlib import Path
 import pytest
 import yaml
 
-from peda import workflow as pw
-from peda.workflow import ConfigError, DatasetId, Plan
-from peda.workflow.dvc import dvc_metrics, dvc_plots
+from peda.workflow.config import ConfigError, load_schema, validate_config
+from peda.workflow.dvc import (ABLATIONS_DVC, dvc_ablation_stages, dvc_ablations_yaml,
+                               dvc_metrics, dvc_plots, dvc_stages, dvc_yaml)
+from peda.workflow.layout import CURVES, DATASET_STATS, PLOTS, TABLES, DatasetId
+from peda.workflow.plan import METHOD_STAGES, STAGE_SOURCES, Plan
+from peda.workflow.stages import (divisions, evaluate_args, evaluate_behavior_args, fit_rtg_args,
+                                  flags, set_params, tables_args, train_args)
 
 REPO = Path(__file__).resolve().parents[1]
 WORKFLOW_FILES = ("Snakefile", "workflow", "config", "profiles")
@@ -145,8 +149,8 @@ def source_snapshot(ws: Path) -> dict[str, bytes]:
 def test_shipped_configs_are_valid(name):
     plan = Plan.from_file(REPO / "config" / name, REPO)
     assert plan.config_path == f"config/{name}"
-    for stage in pw.STAGE_SOURCES:
-        if stage in pw.METHOD_STAGES:
+    for stage in STAGE_SOURCES:
+        if stage in METHOD_STAGES:
             for m in plan.method_names:
                 assert plan.sources(stage, m)
         else:
@@ -173,9 +177,9 @@ def test_default_smoke_and_paper_sizes():
     paper = Plan.from_file(REPO / "config/paper.yaml", REPO)
     assert paper.config["datasets"]["n_traj"] == 50000
     assert len(paper.train_datasets()) == 36
-    assert paper.divisions("MO-Hopper-v2") == 500 and paper.divisions("MO-Hopper-v3") == 24
+    assert divisions(paper, "MO-Hopper-v2") == 500 and divisions(paper, "MO-Hopper-v3") == 24
     assert paper.config["eval"]["episodes"] == 5
-    modt = paper.train_args("modt_p", paper.dataset("MO-Hopper-v2_50000_expert_uniform"))
+    modt = train_args(paper, "modt_p", paper.dataset("MO-Hopper-v2_50000_expert_uniform"))
     assert modt["overrides"] == {"steps": 400_000}    # Appendix E; the rest is the dataclass's
     assert paper.resources("train", "modt_p").get("gpu") == 1
     assert "gpu" not in paper.resources("train", "bc_p")
@@ -260,7 +264,7 @@ def test_schema_defaults_are_filled():
     cfg = _smoke_cfg()
     cfg.pop("threads", None)
     cfg["rtg"] = {}
-    out = pw.validate_config(cfg, pw.load_schema(REPO))
+    out = validate_config(cfg, load_schema(REPO))
     assert out["rtg"] == {"fit_on": "expert", "best_fraction": None}
     assert out["threads"]["train"] == 1
     assert cfg["rtg"] == {}  # the caller's dict is left alone
@@ -270,9 +274,9 @@ def test_config_envs_are_checked_against_the_registry():
     """The schema lists no environments (a module of one's own adds one); the config check
     refuses an unregistered id in one line naming the key and the registered ones."""
     from peda.envs import ENV_IDS
-    from peda.workflow.config import check_semantics
+    from peda.workflow.config import check_semantics, load_config
 
-    schema = pw.load_schema(REPO)
+    schema = load_schema(REPO)
     assert "enum" not in schema["$defs"]["env_id"]
     for mutate, key in [(lambda c: c["envs"].append("MO-Foo-v0"), "envs[6]"),
                         (lambda c: c["eval"]["divisions_by_env"].update({"MO-Foo-v0": 4}),
@@ -280,10 +284,10 @@ def test_config_envs_are_checked_against_the_registry():
                         (lambda c: c["method_env_params"].update(
                             {"bc": {"MO-Foo-v0": {"steps": 1}}}),
                          "method_env_params.bc.MO-Foo-v0")]:
-        cfg = pw.load_config(REPO / "config/config.yaml", REPO)
+        cfg = load_config(REPO / "config/config.yaml", REPO)
         assert tuple(cfg["envs"]) == ENV_IDS
         mutate(cfg)
-        with pytest.raises(pw.ConfigError) as e:
+        with pytest.raises(ConfigError) as e:
             check_semantics(cfg, methods=False)
         msg = str(e.value)
         assert len(msg.splitlines()) == 1
@@ -309,20 +313,20 @@ def _plan(edit=None) -> Plan:
     cfg = _smoke_cfg()
     if edit:
         edit(cfg)
-    return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO)
+    return Plan(validate_config(cfg, load_schema(REPO)), REPO)
 
 
 def test_rtg_of_every_quality_is_fitted_on_the_expert_data():
     plan = _plan(lambda c: c["datasets"].update(qualities=["amateur"]))
     (ds,) = [d for d in plan.train_datasets() if d.env == "MO-Swimmer-v2"]
     assert ds.quality == "amateur"
-    assert plan.fit_rtg_args(ds) == {"dataset": ds.with_quality("expert").path,
+    assert fit_rtg_args(plan, ds) == {"dataset": ds.with_quality("expert").path,
                                      "out": f"results/rtg/{ds.name}.json", "best_fraction": None}
     # the expert dataset is collected although only amateur data is trained on
     assert ds.with_quality("expert") in plan.collect_datasets()
     same = _plan(lambda c: c["rtg"].update(fit_on="same", best_fraction=0.2))
     ds = same.train_datasets()[1]
-    assert pw.flags(same.fit_rtg_args(ds)) == \
+    assert flags(fit_rtg_args(same, ds)) == \
         f"--dataset {ds.path} --out results/rtg/{ds.name}.json --best-fraction 0.2"
 
 
@@ -332,20 +336,20 @@ def test_set_params_layering_and_divisions():
         c["method_env_params"] = {"bc_p": {"MO-Hopper-v3": {"steps": 9, "dropout": 0.0}}}
 
     plan = _plan(edit)
-    assert plan.set_params("morvs_p", "MO-Hopper-v3") == {"steps": 5}
-    assert plan.set_params("bc_p", "MO-Swimmer-v2") == {"lr": 0.1, "steps": 7}
-    assert plan.set_params("bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
+    assert set_params(plan, "morvs_p", "MO-Hopper-v3") == {"steps": 5}
+    assert set_params(plan, "bc_p", "MO-Swimmer-v2") == {"lr": 0.1, "steps": 7}
+    assert set_params(plan, "bc_p", "MO-Hopper-v3") == {"dropout": 0.0, "lr": 0.1, "steps": 9}
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
-    args = plan.train_args("bc_p", hop, [3])
+    args = train_args(plan, "bc_p", hop, [3])
     assert args["overrides"] == {"dropout": 0.0, "lr": 0.1, "steps": 9}
-    assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in pw.flags(args)
-    words = shlex.split(pw.flags(args))
-    assert args["seeds"] == [3] and "--seeds 3 " in pw.flags(args)
+    assert "--set dropout=0.0 --set lr=0.1 --set steps=9" in flags(args)
+    words = shlex.split(flags(args))
+    assert args["seeds"] == [3] and "--seeds 3 " in flags(args)
     assert words[words.index("--out") + 1] == f"results/models/bc_p/{hop.name}/seed{{seed}}"
-    assert plan.train_args("bc_p", hop)["seeds"] == [0]     # the config's seeds
+    assert train_args(plan, "bc_p", hop)["seeds"] == [0]     # the config's seeds
     assert args["no_resume"] is True and "--no-resume" in words
-    assert plan.divisions("MO-Hopper-v3") == 2 and plan.divisions("MO-Swimmer-v2") == 4
-    assert plan.evaluate_args("bc_p", hop)["divisions"] == 2
+    assert divisions(plan, "MO-Hopper-v3") == 2 and divisions(plan, "MO-Swimmer-v2") == 4
+    assert evaluate_args(plan, "bc_p", hop)["divisions"] == 2
 
 
 def test_a_quality_entry_wins_for_that_quality_only(tmp_path):
@@ -356,23 +360,23 @@ def test_a_quality_entry_wins_for_that_quality_only(tmp_path):
 
     plan = _plan(edit)
     hop = {d.quality: d for d in plan.train_datasets() if d.env == "MO-Hopper-v3"}
-    bc = plan.set_params("bc_p", "MO-Swimmer-v2", "expert")
-    assert plan.set_params("bc_p", "MO-Swimmer-v2", "amateur") == bc   # no entry there
-    assert plan.set_params("bc_p", "MO-Hopper-v3", "expert") == {**bc, "dropout": 0.0,
+    bc = set_params(plan, "bc_p", "MO-Swimmer-v2", "expert")
+    assert set_params(plan, "bc_p", "MO-Swimmer-v2", "amateur") == bc   # no entry there
+    assert set_params(plan, "bc_p", "MO-Hopper-v3", "expert") == {**bc, "dropout": 0.0,
                                                                  "steps": 9}
     # the quality's entry beats the rest of the env's entry, which beats method_params
-    assert plan.set_params("bc_p", "MO-Hopper-v3", "amateur") == \
+    assert set_params(plan, "bc_p", "MO-Hopper-v3", "amateur") == \
         {**bc, "dropout": 0.0, "lr": 0.5, "steps": 4}
-    assert plan.set_params("bc_p", "MO-Hopper-v3") == {**bc, "dropout": 0.0, "steps": 9}
-    assert plan.train_args("bc_p", hop["amateur"])["overrides"]["steps"] == 4
-    assert plan.train_args("bc_p", hop["expert"])["overrides"]["steps"] == 9
+    assert set_params(plan, "bc_p", "MO-Hopper-v3") == {**bc, "dropout": 0.0, "steps": 9}
+    assert train_args(plan, "bc_p", hop["amateur"])["overrides"]["steps"] == 4
+    assert train_args(plan, "bc_p", hop["expert"])["overrides"]["steps"] == 9
     # DVC tracks the method's two entries for the train stages, and no other key
     cfg = _smoke_cfg()
     edit(cfg)
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
     shutil.copytree(REPO / "src", tmp_path / "src")
-    dvc_plan = Plan(pw.validate_config(cfg, pw.load_schema(REPO)), tmp_path, "c.yaml")
-    params = pw.dvc_stages(dvc_plan)["train_bc_p"]["params"][0]["c.yaml"]
+    dvc_plan = Plan(validate_config(cfg, load_schema(REPO)), tmp_path, "c.yaml")
+    params = dvc_stages(dvc_plan)["train_bc_p"]["params"][0]["c.yaml"]
     assert params == ["seeds", "train", "method_params.bc_p", "method_env_params.bc_p"]
 
 
@@ -380,11 +384,11 @@ def test_divisions_by_env_override_one_environment_for_b_and_every_method():
     plan = _plan(lambda c: c["eval"].update(divisions_by_env={"MO-Swimmer-v2": 10}))
     swim = next(d for d in plan.train_datasets() if d.env == "MO-Swimmer-v2")
     hop = next(d for d in plan.train_datasets() if d.env == "MO-Hopper-v3")
-    assert plan.divisions("MO-Swimmer-v2") == 10 and plan.divisions("MO-Hopper-v3") == 2
-    for args in (plan.evaluate_args("bc_p", swim), plan.evaluate_behavior_args(swim)):
+    assert divisions(plan, "MO-Swimmer-v2") == 10 and divisions(plan, "MO-Hopper-v3") == 2
+    for args in (evaluate_args(plan, "bc_p", swim), evaluate_behavior_args(plan, swim)):
         assert args["divisions"] == 10
-    assert plan.evaluate_args("bc_p", hop)["divisions"] == 2
-    assert plan.evaluate_behavior_args(hop)["divisions"] == 2
+    assert evaluate_args(plan, "bc_p", hop)["divisions"] == 2
+    assert evaluate_behavior_args(plan, hop)["divisions"] == 2
 
 
 def test_bf16_inference_reaches_only_the_methods_registered_for_it():
@@ -392,9 +396,9 @@ def test_bf16_inference_reaches_only_the_methods_registered_for_it():
     for setting, flag in ((False, None), (True, " --precision bf16"),
                           ("auto", " --precision auto")):
         plan = _plan(lambda c: c["eval"].update(bf16_inference=setting))
-        args = pw.flags(plan.evaluate_args("modt_p", hop))
+        args = flags(evaluate_args(plan, "modt_p", hop))
         assert args.endswith(flag) if flag else "--precision" not in args
-        assert plan.evaluate_args("morvs_p", hop)["precision"] is None
+        assert evaluate_args(plan, "morvs_p", hop)["precision"] is None
 
 
 def test_short_commands_resolve_to_the_plans_arguments():
@@ -404,10 +408,10 @@ def test_short_commands_resolve_to_the_plans_arguments():
     ds = plan.train_datasets()[0]
     cfg = str(REPO / "config/smoke.yaml")
     assert short_call(["train", "--config", cfg, "--method", "bc_p", "--dataset", ds.name]) == \
-        ("train", plan.train_args("bc_p", ds))
+        ("train", train_args(plan, "bc_p", ds))
     assert short_call(["evaluate", "--config", cfg, "--method", "bc_p", "--dataset", ds.name,
-                       "--seeds", "4", "5"]) == ("evaluate", plan.evaluate_args("bc_p", ds, [4, 5]))
-    assert short_call(["tables", "--config", cfg]) == ("tables", plan.tables_args())
+                       "--seeds", "4", "5"]) == ("evaluate", evaluate_args(plan, "bc_p", ds, [4, 5]))
+    assert short_call(["tables", "--config", cfg]) == ("tables", tables_args(plan))
     assert short_call(["collect", "--dataset", "x"]) is None  # no config: the full-flag form
     with pytest.raises(ConfigError, match="not in the methods"):
         short_call(["train", "--config", cfg, "--method", "cql", "--dataset", ds.name])
@@ -425,7 +429,7 @@ def test_stages_without_a_method_do_not_import_torch(tmp_path):
     code = f"""
 import sys
 from peda.workflow.commands import short_call
-from peda.workflow import Plan
+from peda.workflow.plan import Plan
 from peda.provenance import provenance
 plan = Plan.from_file({str(REPO / 'config/smoke.yaml')!r}, {str(REPO)!r}, check_methods=False)
 ds, base = plan.train_datasets()[0], plan.collect_datasets()[0]
@@ -491,6 +495,11 @@ def test_sources_follow_the_code_each_stage_runs():
     assert "src/peda/train.py" not in collect and "src/peda/cli.py" not in collect
     train = plan.sources("train", "bc_p")
     assert "src/peda/methods/bc.py" in train and "src/peda/methods/registry.py" in train
+    # the trainer's parts (peda.training) are inputs of every train job
+    parts = sorted(p.relative_to(REPO).as_posix()
+                   for p in (REPO / "src/peda/training").glob("*.py") if p.name != "__init__.py")
+    assert parts and set(parts) <= set(train) and "src/peda/train.py" in train
+    assert not set(parts) & set(plan.sources("evaluate", "bc_p"))
     # another family's module is not an input: editing it must not retrain BC(P)
     assert "src/peda/methods/rvs.py" not in train
     assert "src/peda/methods/bc.py" in plan.sources("evaluate", "bc_p")
@@ -499,7 +508,7 @@ def test_sources_follow_the_code_each_stage_runs():
 
 def test_missing_source_is_a_clear_error(tmp_path):
     (tmp_path / "src/peda").mkdir(parents=True)
-    plan = Plan(pw.validate_config(_smoke_cfg(), pw.load_schema(REPO)), tmp_path)
+    plan = Plan(validate_config(_smoke_cfg(), load_schema(REPO)), tmp_path)
     with pytest.raises(ConfigError, match="src/peda/collect.py does not exist"):
         plan.sources("collect")
 
@@ -552,19 +561,19 @@ def test_conda_env_pins_follow_environment_txt():
 def test_committed_dvc_yaml_is_the_generated_one():
     plan = Plan.from_file(REPO / "config/config.yaml", REPO)
     hint = "run `peda dvc-yaml --config config/config.yaml --out dvc.yaml`"
-    assert (REPO / "dvc.yaml").read_text() == pw.dvc_yaml(plan), f"dvc.yaml is stale: {hint}"
-    assert (REPO / pw.ABLATIONS_DVC).read_text() == pw.dvc_ablations_yaml(plan), \
-        f"{pw.ABLATIONS_DVC} is stale: {hint}"
+    assert (REPO / "dvc.yaml").read_text() == dvc_yaml(plan), f"dvc.yaml is stale: {hint}"
+    assert (REPO / ABLATIONS_DVC).read_text() == dvc_ablations_yaml(plan), \
+        f"{ABLATIONS_DVC} is stale: {hint}"
 
 
 def test_a_value_edit_changes_no_line_of_dvc_yaml():
     def plan_with(edit):
         cfg = yaml.safe_load((REPO / "config/config.yaml").read_text())
         edit(cfg)
-        return Plan(pw.validate_config(cfg, pw.load_schema(REPO)), REPO, "config/config.yaml")
+        return Plan(validate_config(cfg, load_schema(REPO)), REPO, "config/config.yaml")
 
     def texts(plan):
-        return pw.dvc_yaml(plan), pw.dvc_ablations_yaml(plan)
+        return dvc_yaml(plan), dvc_ablations_yaml(plan)
 
     base = texts(plan_with(lambda c: None))
     assert all(len(text.splitlines()) <= 600 for text in base)
@@ -599,9 +608,9 @@ def dvc_jobs(plan: Plan, ablations: bool = True) -> dict[str, str]:
         return text
 
     jobs = {}
-    stages = pw.dvc_stages(plan)
+    stages = dvc_stages(plan)
     if ablations:
-        stages.update(pw.dvc_ablation_stages(plan))
+        stages.update(dvc_ablation_stages(plan))
     for name, st in stages.items():
         if "matrix" not in st:
             jobs[name] = st["cmd"]
@@ -615,7 +624,7 @@ def dvc_jobs(plan: Plan, ablations: bool = True) -> dict[str, str]:
 
 def test_dvc_stages_mirror_the_plan():
     plan = _plan()
-    stages = pw.dvc_stages(plan)
+    stages = dvc_stages(plan)
     jobs = dvc_jobs(plan)
     n = plan.summary()
     for stage in ("collect", "variant", "fit_rtg", "evaluate_behavior"):
@@ -629,11 +638,11 @@ def test_dvc_stages_mirror_the_plan():
     assert stages["evaluate_bc_p"]["outs"] == [
         "results/eval/bc_p/${item.env}_${datasets.n_traj}_${item.quality}_${item.dist}"]
     # what `dvc metrics/plots show` read lies in the report stages' output directories
-    assert dvc_metrics(plan) == [f"{pw.TABLES}/metrics.json"]
+    assert dvc_metrics(plan) == [f"{TABLES}/metrics.json"]
     plots = dvc_plots(plan)
     images = [p for p in plots if isinstance(p, str)]
     assert len(images) == 2 * len(plan.train_datasets()) + len(plan.envs)
-    assert all(p.startswith((pw.PLOTS + "/", pw.DATASET_STATS + "/")) and p.endswith(".png")
+    assert all(p.startswith((PLOTS + "/", DATASET_STATS + "/")) and p.endswith(".png")
                for p in images)
     bars = [p for p in plots if isinstance(p, dict) and next(iter(p)).startswith("hv_share_")]
     d = plan.config["datasets"]
@@ -764,9 +773,9 @@ def test_smoke_run_then_nothing_to_do(smoke_ws):
     for m, ds in plan.train_jobs():
         for f in plan.model_files(m, ds):
             assert (smoke_ws / f).is_file(), f
-    for d in (pw.TABLES, pw.PLOTS, pw.DATASET_STATS):
+    for d in (TABLES, PLOTS, DATASET_STATS):
         assert any((smoke_ws / d).iterdir()), d
-    assert "MORvS(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
+    assert "MORvS(P)" in (smoke_ws / TABLES / "tables.md").read_text()
     assert scheduled(smoke_ws) == {}
 
 
@@ -893,8 +902,8 @@ def test_report_lists_every_table_and_plot(smoke_ws, tmp_path):
     html = tmp_path / "report.html"
     smk(smoke_ws, "--report", str(html))
     text = html.read_text()
-    expected = [f for d, ext in ((pw.TABLES, ".csv"), (pw.PLOTS, ".png"), (pw.CURVES, ".png"),
-                                 (pw.DATASET_STATS, ".csv"), (pw.DATASET_STATS, ".png"))
+    expected = [f for d, ext in ((TABLES, ".csv"), (PLOTS, ".png"), (CURVES, ".png"),
+                                 (DATASET_STATS, ".csv"), (DATASET_STATS, ".png"))
                 for f in sorted((smoke_ws / d).glob("*" + ext))]
     assert len(expected) >= 4
     missing = [f.name for f in expected if f.name not in text]
@@ -902,7 +911,7 @@ def test_report_lists_every_table_and_plot(smoke_ws, tmp_path):
     for category in ("Tables", "Plots", "Training", "Datasets"):
         assert category in text
     plan = Plan.from_file(smoke_ws / "config/smoke.yaml", smoke_ws)
-    assert len(list((smoke_ws / pw.CURVES).glob("*.png"))) == len(plan.train_jobs())
+    assert len(list((smoke_ws / CURVES).glob("*.png"))) == len(plan.train_jobs())
 
 
 @pytest.mark.slow
@@ -918,7 +927,7 @@ def test_throwaway_method_appears_in_the_tables(smoke_ws):
             "train_throwaway": 4, "evaluate_throwaway": 4, "tables": 1, "plots": 1,
             "curves": 1}
         smk(smoke_ws, "--configfile", path)
-        assert "Throwaway(P)" in (smoke_ws / pw.TABLES / "tables.md").read_text()
+        assert "Throwaway(P)" in (smoke_ws / TABLES / "tables.md").read_text()
         assert scheduled(smoke_ws, "--configfile", path) == {}
     finally:
         # Leave the shared workspace as the smoke run made it, so no other test depends on
@@ -954,12 +963,12 @@ def test_dvc_repro_end_to_end(tmp_path):
     assert ran_stages(dvc(ws, "repro").stdout) == sorted(dvc_jobs(plan))
     for f in plan.eval_results((".json", ".npz")):
         assert (ws / f).is_file(), f
-    assert "BC(P)" in (ws / pw.TABLES / "tables.md").read_text()
+    assert "BC(P)" in (ws / TABLES / "tables.md").read_text()
     assert (ws / "dvc.lock").is_file()
     # `dvc metrics show` reads the tables' means, `dvc plots show` every declared plot.
     metrics = json.loads(dvc(ws, "metrics", "show", "--json").stdout)[""]
     assert "error" not in json.dumps(metrics), metrics
-    share = metrics["data"][f"{pw.TABLES}/metrics.json"]["data"]["hv_share_expert_uniform"]
+    share = metrics["data"][f"{TABLES}/metrics.json"]["data"]["hv_share_expert_uniform"]
     assert share["Swimmer"]["BC(P)"] > 0
     shown = json.loads(dvc(ws, "plots", "show", "--json", "-o", str(tmp_path / "p")).stdout)
     assert "errors" not in shown, shown["errors"]
@@ -1006,7 +1015,7 @@ def test_dvc_repro_end_to_end(tmp_path):
     assert ran_stages(dvc(ws, "repro").stdout) == dry
     assert changed() == []
     diff = json.loads(dvc(ws, "metrics", "diff", "--json").stdout)
-    assert any("BC(P)" in key for key in diff[f"{pw.TABLES}/metrics.json"]), diff
+    assert any("BC(P)" in key for key in diff[f"{TABLES}/metrics.json"]), diff
     tables = ws / "src/peda/report/tables.py"
     tables.write_text(tables.read_text() + "\n# an edit\n")
     assert changed() == ["curves", "plots", "tables"]   # both draw on the tables' helpers

@@ -20,7 +20,7 @@ def __getattr__(name):
         return load_d4morl
     # ``peda.load_policy`` / ``peda.rollout`` without importing torch on ``import peda``.
     if name in ("load_policy", "rollout"):
-        from peda import policy_api
+        import peda.policy_api
 
-        return getattr(policy_api, name)
+        return getattr(peda.policy_api, name)
     raise AttributeError(f"module 'peda' has no attribute {name!r}")

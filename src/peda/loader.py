@@ -35,10 +35,10 @@ def load_d4morl(env_id: str, quality: str = "expert", dist: str = "uniform", n_t
     missing file is collected (minutes at n_traj=200).
     Unknown words are a one-line ``ValueError``.
     """
-    from peda import vocab
+    import peda.vocab as vocab
 
     name = vocab.dataset_name(env_id, n_traj, quality, dist)   # one-line error for bad words
-    from peda import datasets
+    import peda.datasets as datasets
     from peda.envs import register_all
     from peda.workflow.layout import DatasetId
 
@@ -70,7 +70,8 @@ def _workflow_dir() -> Path:
 
 
 def _collect(ds_id, path: Path, workdir: Path, config, progress: bool) -> None:
-    """Collect ``ds_id`` as the workflow's ``collect`` job does (``Plan.collect_args``)."""
+    """Collect ``ds_id`` as the workflow's ``collect`` job does
+    (``peda.workflow.stages.collect_args``)."""
     from peda.collect import CollectConfig, collect
     from peda.workflow.config import DEFAULT_CONFIG, read_config_file, resource_root
 

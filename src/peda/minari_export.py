@@ -68,7 +68,7 @@ def minari_id(env_id: str, quality: str, dist: str, n_traj: int, variant: str | 
               version: int = EXPORT_VERSION) -> str:
     """The Minari id of a D4MORL dataset, e.g.
     ``d4morl-peda/MO-Hopper-v2/expert-uniform-200traj-v0``."""
-    from peda import vocab
+    import peda.vocab as vocab
 
     vocab.dataset_name(env_id, n_traj, quality, dist, variant)   # one-line error for bad words
     name = f"{quality}-{dist}" + (f"-{variant}" if variant else "") + f"-{int(n_traj)}traj"
@@ -347,7 +347,7 @@ def add_cli(sub) -> None:
 
 
 def _export_cmd(args) -> int:
-    from peda import datasets
+    import peda.datasets as datasets
     from peda.errors import CLIError
 
     try:

@@ -1,6 +1,6 @@
 """Training curves of every run, from its ``train_log.csv`` (``peda curves``).
 
-The trainer's loss log (:mod:`peda.train`: ``step,loss,lr,...,time_s``, one row every
+The trainer's loss log (:mod:`peda.training.export`: ``step,loss,lr,...,time_s``, one row every
 ``log_every`` steps) stays the record; this stage only draws it. For every method and
 dataset of the selection, in ``OUT`` (``results/curves``):
 
@@ -140,9 +140,9 @@ def selection_runs(models_dir: str | os.PathLike, envs, methods, qualities, dist
                    seeds) -> tuple[dict, dict]:
     """The selection's runs as ``(method, dataset) -> {seed: log path}`` (the layout of
     ``docs/architecture.md``) and their figure titles."""
-    from peda import vocab
+    import peda.vocab as vocab
     from peda.report.tables import dataset_label, display_name, env_label
-    from peda.train import LOG
+    from peda.training.export import LOG
 
     runs, titles = {}, {}
     for m in methods:
