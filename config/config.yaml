@@ -38,7 +38,7 @@ methods: [modt_p, modt, morvs_p, morvs, bc_p, bc, cql_p, cql]
 method_params:
   # A transformer step costs ~B*K*hidden^2: width 64 (n_inner 4x the width, as at 512),
   # K = 10, a few hundred steps with a proportionally short warm-up and a larger lr, no
-  # dropout (short runs underfit, and dropout costs ~20 % of a step). Paper 20K-400K steps.
+  # dropout (short runs underfit, and dropout makes every step dearer). Paper 20K-400K steps.
   modt_p: {steps: 200, hidden: 64, n_inner: 256, context: 10, eval_context: 10, dropout: 0.0,
            lr: 0.001, warmup_steps: 20}
   modt: {steps: 200, hidden: 64, n_inner: 256, context: 10, eval_context: 10, dropout: 0.0,

@@ -492,7 +492,7 @@ def test_cli_evaluate_real_artifact(tmp_path):
     ds = load(h5)
     reg = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Swimmer-v2")
     pdir = tmp_path / "models" / "morvs_p" / h5.stem / "seed0"
-    Trainer("morvs_p", ds, reg, 0, pdir, ["steps=1"], "default", "cpu", 1, False, False).run()
+    Trainer("morvs_p", ds, reg, 0, pdir, ["steps=1"], "cpu", 1, False, False).run()
     out = tmp_path / "eval" / "morvs_p" / h5.stem / "seed0.json"
     rc = main(["evaluate", "--policy", str(pdir), "--out", str(out), "--divisions", "2",
                "--episodes", "1", "--no-progress"])

@@ -282,10 +282,10 @@ def _check_config(root: Path) -> Case:
 
 
 def _budget_study(root: Path) -> Case:
-    from tests.test_budget import toy_config
+    from tests.test_budget import toy_config, workspace
 
     make_tiny_ensemble(SWIMMER, 3, seed=0, episodes=1).save(root / "ens" / SWIMMER)
-    shutil.copytree(REPO / "workflow" / "schemas", root / "workflow" / "schemas")
+    workspace(root)
     small = dict(qualities=["expert"], archs={"cpu": {}}, ladder=[3])
     before = toy_config(root, root / "ens", seeds=[0], **small).rename(root / "before.yaml")
     config = toy_config(root, root / "ens", seeds=[0, 1], **small)  # one more seed to train

@@ -201,10 +201,9 @@ def _smoke_cfg():
     (lambda c: c["method_params"]["bc_p"].update(stepz=3),
      "config key method_params.bc_p.stepz (bc_p on MO-Swimmer-v2): unknown config key"),
     (lambda c: c["method_params"].update(default={"steps": 3}),
-     "config key method_params.default is not accepted: set the values in each method's "
-     "entry, method_params.METHOD"),
+     "config key method_params.default: no such method (known: bc, bc_p"),
     (lambda c: c.update(method_env_params={"default": {"MO-Hopper-v3": {"steps": 3}}}),
-     "config key method_env_params.default is not accepted"),
+     "config key method_env_params.default: no such method"),
     (lambda c: c["method_params"].update(morvs_p_1d={"steps": 3}),
      "config key method_params.morvs_p_1d: a 1-dim RTG twin trains with its vector-RTG "
      "method's values; set them in method_params.morvs_p"),
@@ -220,9 +219,7 @@ def _smoke_cfg():
     (lambda c: c.update(method_env_params={"bc_p": {"MO-Swimmer-v2": {"novice": {}}}}),
      "method_env_params.bc_p.MO-Swimmer-v2.novice"),
     (lambda c: c.update(method_quality_params={"bc_p": {"amateur": {"MO-Swimmer-v2": {
-        "steps": 4}}}}),
-     "config key method_quality_params is not accepted: write a quality's values in the "
-     "env's entry, method_env_params.METHOD.ENV.QUALITY"),
+        "steps": 4}}}}), "unknown config key method_quality_params"),
     (lambda c: c["method_params"]["bc_p"].update(hidden=[64]), "method_params.bc_p.hidden"),
     (lambda c: c.update(methods=["behavior"]), "methods[0]"),
     (lambda c: c["eval"].update(divisions_by_env={"MO-Walker-v2": 100}),
@@ -649,9 +646,9 @@ def test_dvc_stages_mirror_the_plan():
     assert len(bars) == len(d["qualities"]) * len(d["dists"]) * len(plan.method_names)
     # every run's training curves: one directory of series per y axis, in the curves stage
     curves = [p for p in plots if isinstance(p, dict) and p not in bars]
-    assert [next(iter(p)) for p in curves] == [f"{pw.CURVES}/loss", f"{pw.CURVES}/lr"]
+    assert [next(iter(p)) for p in curves] == [f"{CURVES}/loss", f"{CURVES}/lr"]
     assert all(list(p.values())[0]["x"] == "step" for p in curves)
-    assert stages["curves"]["outs"] == [pw.CURVES]
+    assert stages["curves"]["outs"] == [CURVES]
     assert len([d for d in stages["curves"]["deps"] if d.startswith("results/models/")]) == \
         len(plan.train_jobs())
 
@@ -978,7 +975,7 @@ def test_dvc_repro_end_to_end(tmp_path):
         where = ws / name     # a directory (the training curves): each file is a plot
         declared += ([f.relative_to(ws).as_posix() for f in where.iterdir()]
                      if where.is_dir() else [name])
-    assert any(name.startswith(f"{pw.CURVES}/loss/") for name in declared)
+    assert any(name.startswith(f"{CURVES}/loss/") for name in declared)
     assert sorted(shown["data"]) == sorted(declared)
     for name, rendered in shown["data"].items():
         assert rendered and rendered[0]["type"] == ("image" if name.endswith(".png") else "vega")

@@ -16,8 +16,8 @@ from peda.workflow.stages import STAGES
 from peda.workflow.scheduler import coalesce_reevaluation_timers
 
 # Snakemake's rate limiter starts one more chain of scheduler timers per finished job, each
-# round re-evaluating every waiting job (1,619 CPU-s of a 74 min default run at its default
-# 1 s span, 331 at the profile's 10 s), and Python waits for those timers at exit. One
+# round re-evaluating every waiting job, so over a long run the timers cost more CPU than
+# some jobs, and Python waits for them at exit. One
 # pending daemon timer does the limiter's work (docs/workflow.md "Scheduler"); installed when the
 # config says `scheduler_timers: coalesce` (profiles/default does) or the environment asks.
 coalesce_reevaluation_timers(config.get("scheduler_timers") == "coalesce" or None)

@@ -40,11 +40,7 @@ $defs:
     items: {enum: [uniform, wide, narrow]}
   variant:
     description: shattered = MODULI's Shattered, trimmed = MODULI's Narrow (15 % cut at each end)
-    if: {const: narrow}
-    then:
-      not: {}
-      instead: the variant `narrow` is called `trimmed` (`narrow` is the Low-H distribution)
-    else: {enum: [shattered, trimmed]}
+    enum: [shattered, trimmed]
   methods:
     type: array
     minItems: 1
@@ -192,10 +188,6 @@ properties:
       values (`peda check-config --show` prints every job's values and their layers)
     type: object
     propertyNames: {$ref: "#/$defs/method_name"}
-    properties:
-      default:
-        not: {}
-        instead: "set the values in each method's entry, method_params.METHOD"
     additionalProperties: {$ref: "#/$defs/set_map"}
     default: {}
 
@@ -206,22 +198,11 @@ properties:
       datasets of that quality
     type: object
     propertyNames: {$ref: "#/$defs/method_name"}
-    properties:
-      default:
-        not: {}
-        instead: "set the values in each method's entry, method_env_params.METHOD.ENV"
     additionalProperties:
       type: object
       propertyNames: {$ref: "#/$defs/env_id"}
       additionalProperties: {$ref: "#/$defs/env_set_map"}
     default: {}
-
-  # Refused keys: `instead` is the one-line hint peda.workflow.config prints for them.
-  method_quality_params:
-    not: {}
-    instead: >-
-      write a quality's values in the env's entry, method_env_params.METHOD.ENV.QUALITY
-      (e.g. method_env_params.bc_p.MO-Hopper-v2: {amateur: {steps: 10000}})
 
   scheduler_timers:
     description: >-

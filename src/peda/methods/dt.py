@@ -241,9 +241,9 @@ class DTPolicy(Policy):
 
 
 # bf16_inference: acting is most of a transformer's evaluation job, and its forward pass
-# under bf16 autocast is about 2x faster on a CPU that multiplies bf16 natively (AMX), the
-# hypervolumes within the seed-to-seed spread; on an AVX2-only CPU it is 9-12x slower, which
-# `--precision auto` avoids (docs/benchmarks.md "bf16 autocast").
+# under bf16 autocast is faster on a CPU that multiplies bf16 natively (AMX) without moving
+# the hypervolumes beyond the seed-to-seed spread; on a CPU without it bf16 is emulated and
+# much slower, which `--precision auto` avoids (docs/benchmarks.md "bf16 autocast").
 register("modt_p", "MODT(P)", DTConfig, DTLearner, DTPolicy,
          "decision transformer, w concatenated to every token", use_pref=True,
          gpu=True, bf16_inference=True)

@@ -124,9 +124,6 @@ def _rows(node: dict, schema: dict, prefix: str, required: set[str]):
     for key, sub in node.get("properties", {}).items():
         sub = _resolve(sub, schema)
         path = f"{prefix}.{key}" if prefix else key
-        if sub.get("not") == {}:
-            yield path, "refused", "", _cell(sub.get("instead", "not accepted"))
-            continue
         desc = _cell(sub.get("description", ""))
         if key in required:
             desc = f"**required.** {desc}".rstrip()

@@ -64,8 +64,6 @@ def _key_path(path) -> str:
 def _error_line(err) -> str:
     """One line naming the offending key, for the most specific of the schema's errors."""
     where = _key_path(err.absolute_path)
-    if isinstance(err.schema, dict) and "instead" in err.schema:
-        return f"config key {where} is not accepted: {' '.join(err.schema['instead'].split())}"
     if err.validator == "additionalProperties" and isinstance(err.instance, dict):
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))

@@ -68,7 +68,7 @@ register_env(
     Task("MO-Hopper-v3", 5, 11, 3, ("speed", "jump", "energy"), observe, objectives3,
          terminated, keep_height=True),
     label="Hopper-3obj", asset="hopper.xml", edit_model=edit_model,
-    # From scratch every policy fell early (1 % of the paper's B): each weight starts from
+    # From scratch every policy falls early (docs/behavior.md): each weight starts from
     # the trained MO-Hopper-v2 policy that scores best on its 3-objective scalarisation.
     behavior={"init_from": "MO-Hopper-v2"},
     hv_scale=1e10, sparsity_scale=1e5,
