@@ -9,9 +9,10 @@
   a count of episodes, trajectories, jobs, seeds or preferences without a marker fails;
   the explanation pages recount measurements at the settings of their own studies.
 - No date and no commit hash outside docs/results.md (and a CHANGELOG.md).
-- The tutorials' short commands run as written: the Python snippet of "use the datasets in
-  your own code" (at a toy size), every ``peda check-config`` line, every ``snakemake -n``
-  line, and the module and overlay of "add a method".
+- The tutorials' short commands run as written: the Python snippets of "use the datasets in
+  your own code" (at a toy size; the trained-policy one on a tiny trained policy), every
+  ``peda check-config`` line on a shipped config, every ``snakemake -n`` line, and the
+  module and overlay of "add a method" (the toy environment's: tests/test_toy_env.py).
 - A section a page or a docstring names (``page.md "Section"``) exists.
 - A step count docs/decisions.md states is a budget of a shipped config or a study's rung.
 """
@@ -234,7 +235,8 @@ def test_the_tutorials_have_commands_to_check():
 
 
 @pytest.mark.parametrize(("page", "line"), [c for c in _commands("peda check-config")
-                                            if c[0].name != "add-method.md"],
+                                            if c[0].name not in ("add-method.md",
+                                                                 "add-environment.md")],
                          ids=lambda v: v if isinstance(v, str) else _rel(v))
 def test_a_tutorials_check_config_line_runs(page, line, monkeypatch, capsys):
     from peda.cli import main
@@ -265,7 +267,8 @@ def test_a_tutorials_dry_run_runs(page, line):
 def test_the_datasets_tutorial_runs_at_a_toy_size(tmp_path, monkeypatch, capsys):
     # The snippet as written, with 2 trajectories collected into a scratch workflow
     # directory whose config reads the shipped ensembles.
-    snippets = _blocks(REPO / "docs/tutorials/datasets.md", "python")
+    snippets = [b for b in _blocks(REPO / "docs/tutorials/datasets.md", "python")
+                if "load_policy" not in b]
     assert len(snippets) >= 2
     cfg = yaml.safe_load((REPO / "config/config.yaml").read_text())
     cfg["behavior"]["dir"] = str(REPO / "data/behavior")
@@ -279,6 +282,31 @@ def test_the_datasets_tutorial_runs_at_a_toy_size(tmp_path, monkeypatch, capsys)
     exec(compile(code, "docs/tutorials/datasets.md", "exec"), {})
     out = capsys.readouterr().out
     assert out.splitlines()[0].startswith("2 ")
+
+
+def test_the_trained_policy_snippet_runs(tmp_path, capsys):
+    # The snippet of "Use a trained policy" as written, on a BC(P) policy trained 2 steps on
+    # a tiny Swimmer dataset in place of the workflow's artifact.
+    from peda.datasets import load
+    from peda.rtg import RTGRegressor
+    from peda.training.seeds import train_seeds
+    from tests.test_evaluate import _tiny_dataset
+
+    [snippet] = [b for b in _blocks(REPO / "docs/tutorials/datasets.md", "python")
+                 if "load_policy" in b]
+    where = "results/models/bc_p/MO-Swimmer-v2_200_expert_uniform/seed0"
+    assert f'"{where}"' in snippet
+    h5 = tmp_path / "MO-Swimmer-v2_4_expert_uniform.h5"
+    _tiny_dataset(h5)
+    ds = load(h5)
+    reg = RTGRegressor.fit(ds.preferences, ds.returns, env_id="MO-Swimmer-v2")
+    (out,) = train_seeds("bc_p", ds, reg, [0], str(tmp_path / "m" / "seed{seed}"),
+                         overrides=["steps=2"], device="cpu", threads=1, progress=False)
+    exec(compile(snippet.replace(where, str(out)), "docs/tutorials/datasets.md", "exec"), {})
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "bc_p MO-Swimmer-v2 2"
+    assert len(lines[1].strip("[]").split()) == 2          # the mean return vector
+    assert lines[2] == "(3, 2, 2)"
 
 
 # --- (5) a section a page or a docstring names exists -----------------------------------
