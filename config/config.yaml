@@ -1,7 +1,8 @@
-# The default config: the whole benchmark at CPU size, about 90-105 min on 2 cores (docs/results.md).
+# The default config: the whole benchmark at CPU size on 2 cores (the latest run's time:
+# docs/results.md).
 #   snakemake --cores 2 results/tables        (or: dvc repro)
-# Every key: workflow/schemas/config.schema.yaml and docs/workflow.md. Where each budget
-# comes from: docs/methods.md "Budgets" (the budget studies, studies/README.md).
+# Every key: docs/reference/config.md. Where each budget comes from: docs/decisions.md
+# (the budget studies, studies/README.md).
 # config/paper.yaml has the paper's scale.
 
 envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
