@@ -151,5 +151,5 @@ threads:                        # torch threads per job
   evaluate_behavior: 1
 
 resources:                      # per-job requests (cluster profiles); mem in MB, runtime in min
-  default: {mem_mb: 2000, runtime: 30}
+  every_stage: {mem_mb: 2000, runtime: 30}
   train_behavior: {mem_mb: 4000, runtime: 1440}   # resumes from work_dir

@@ -90,7 +90,7 @@ threads:
 # Per job, first attempt; a retry asks for twice as much memory and time (then 3x), time
 # capped at slurm.max_runtime. Training resumes from its checkpoint after a time limit.
 resources:
-  default: {mem_mb: 4000, runtime: 120}
+  every_stage: {mem_mb: 4000, runtime: 120}
   train_behavior: {mem_mb: 4000, runtime: 1440}   # one PPO ensemble: hours; resumes from work_dir
   collect: {mem_mb: 16000, runtime: 720}
   variant: {mem_mb: 16000, runtime: 60}

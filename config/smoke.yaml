@@ -47,4 +47,4 @@ eval:
   seed: 0
 
 resources:
-  default: {mem_mb: 1000, runtime: 10}
+  every_stage: {mem_mb: 1000, runtime: 10}

@@ -90,17 +90,14 @@ def test_study_writes_every_run_and_the_report(toy):
     assert all(len(r["rows"]) == 2 for r in table(out))
     assert sorted(b["identity"]["quality"] for b in table(out, "behavior.jsonl")) == \
         ["amateur", "expert"]
-    assert sorted(p.name for p in out.iterdir()) == ["behavior.jsonl", "budget.csv", "budget.md",
-                                                    "budget.png", "runs.jsonl"]
-    import csv
-
-    rows = list(csv.DictReader((out / "budget.csv").open()))
+    assert sorted(p.name for p in out.iterdir()) == ["behavior.jsonl", "budget.md", "budget.png",
+                                                    "runs.jsonl"]
+    rows = [(rec["hv_b"], row) for rec in table(out) for row in rec["rows"]]
     assert len(rows) == 8 * 2                     # 8 runs x 2 rungs
-    assert sorted({int(r["steps"]) for r in rows}) == [3, 6]
-    for r in rows:
-        assert float(r["share"]) == pytest.approx(float(r["hv"]) / float(r["hv_b"]), rel=1e-5)
-    for r in rows:
-        assert -1.0 <= float(r["return_following_corr"]) <= 1.0
+    assert sorted({row["steps"] for _, row in rows}) == [3, 6]
+    for hv_b, row in rows:
+        assert row["share"] == pytest.approx(row["hv"] / hv_b, rel=1e-5)
+        assert -1.0 <= row["return_following_corr"] <= 1.0
     md = (out / "budget.md").read_text()
     assert "| MO-Swimmer-v2 | amateur | MORvS(P) | small | 2 |" in md
     assert "## Return following" in md
@@ -278,7 +275,7 @@ def test_a_corrupt_table_is_one_line(tmp_path, line, named):
 
 def test_the_committed_reports_are_what_their_tables_give(tmp_path, monkeypatch):
     """Each committed study is its config, its report and its two tables (no file per run);
-    its ``budget.md`` and ``budget.csv`` are rewritten byte for byte from the tables."""
+    its ``budget.md`` is rewritten byte for byte from the tables."""
     from peda.budget import load_study, report
 
     shutil.copytree(REPO / "studies", tmp_path / "studies")
@@ -291,14 +288,12 @@ def test_the_committed_reports_are_what_their_tables_give(tmp_path, monkeypatch)
         folder = path.parent
         files = {p.name for p in folder.iterdir()}
         assert files - {"behavior.jsonl"} == {"study.yaml", "budget.md", "budget.png",
-                                              "budget.csv", "runs.jsonl"}, folder
+                                              "runs.jsonl"}, folder
         cfg = load_study(path)
-        before = {n: (REPO / folder / n).read_bytes() for n in ("budget.md", "budget.csv")}
+        before = (REPO / folder / "budget.md").read_bytes()
         (folder / "budget.md").unlink()
-        (folder / "budget.csv").unlink()
         report(cfg, Path(cfg["out"]))
-        for name, data in before.items():
-            assert (folder / name).read_bytes() == data, folder / name
+        assert (folder / "budget.md").read_bytes() == before, folder / "budget.md"
 
 
 def test_a_studys_runs_start_from_its_base_configs_method_params(tmp_path, monkeypatch):

@@ -200,7 +200,7 @@ def test_rvs_orthogonal_init_is_the_authors_and_default_is_torchs():
     assert (linears[-1].bias != 0).any()  # the output layer keeps PyTorch's default
     default = rvs_net(spec.make_config(), 11, 3, 2)
     assert all((m.bias != 0).any() for m in default if isinstance(m, torch.nn.Linear))
-    with pytest.raises(ValueError, match="config init must be one of default, orthogonal"):
+    with pytest.raises(ValueError, match="config init must be one of torch, orthogonal"):
         spec.make_config(["init=xavier"])
     with pytest.raises(ValueError, match="config avg_rtg_steps must be one of horizon, remaining"):
         spec.make_config(["avg_rtg_steps=500"])
@@ -566,7 +566,7 @@ def test_modt_recipe_fields_change_what_they_say_and_default_to_the_old_weights(
     torch.manual_seed(0)
     old = DecisionTransformer(DTConfig(**base), 11, 3, 2)
     torch.manual_seed(0)
-    same = DecisionTransformer(DTConfig(**base, init="default", timestep_std=1.0), 11, 3, 2)
+    same = DecisionTransformer(DTConfig(**base, init="torch", timestep_std=1.0), 11, 3, 2)
     for (k, x), (_, y) in zip(old.state_dict().items(), same.state_dict().items()):
         assert torch.equal(x, y), k
     assert 0.9 < old.embed_t.weight.std().item() < 1.1   # PyTorch's N(0, 1)
@@ -592,7 +592,7 @@ def test_modt_recipe_fields_change_what_they_say_and_default_to_the_old_weights(
     torch.testing.assert_close(g500[..., 2:], w)           # the appended w is not scaled
 
     spec = get_method("modt_p")
-    for bad, msg in (("init=xavier", "config init must be one of default, gpt2"),
+    for bad, msg in (("init=xavier", "config init must be one of torch, gpt2"),
                      ("timestep_std=0", "config timestep_std must be > 0"),
                      ("rtg_scale=-1", "config rtg_scale must be > 0")):
         with pytest.raises(ValueError, match=msg):
@@ -602,7 +602,7 @@ def test_modt_recipe_fields_change_what_they_say_and_default_to_the_old_weights(
     legacy = {k: v for k, v in cfg.to_dict().items()
               if k not in ("init", "timestep_std", "rtg_scale")}
     back = DTConfig.from_dict(legacy)
-    assert (back.init, back.timestep_std, back.rtg_scale) == ("default", 1.0, 1.0)
+    assert (back.init, back.timestep_std, back.rtg_scale) == ("torch", 1.0, 1.0)
 
 
 def test_modt_rtg_scale_reaches_acting(ds, rtg, tmp_path):

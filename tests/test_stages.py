@@ -342,4 +342,4 @@ def test_every_stage_has_its_threads_and_resources_keys():
 
     props = load_schema(ROOT)["properties"]
     assert set(props["threads"]["properties"]) == set(stages.STAGES)
-    assert set(props["resources"]["properties"]) == {"default", *stages.STAGES}
+    assert set(props["resources"]["properties"]) == {"every_stage", *stages.STAGES}

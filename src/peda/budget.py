@@ -12,7 +12,6 @@ Each finished run is one line of ``OUT/runs.jsonl`` (its identity, B's hypervolu
 per rung and its provenance) and B's hypervolume on the study's lattice one line of
 ``OUT/behavior.jsonl``, so an interrupted study resumes where it stopped and a study with
 more seeds or rungs reuses what it has. ``peda budget-study`` runs what is missing and writes
-``OUT/budget.csv`` (every rung of every run),
 ``OUT/budget.md`` (mean +- s.e. over seeds, the plateau and the smallest rung within
 ``plateau_fraction`` of it) and ``OUT/budget.png`` (curves against steps and CPU-seconds).
 docs/methods.md "Budgets" explains how the default config's budgets come from it.
@@ -42,8 +41,6 @@ BEHAVIOR = "behavior.jsonl"
 #: same values replaces the stored one (made with another identity).
 TABLES = {RUNS: ("budget study run", ("env", "quality", "method", "arch", "seed")),
           BEHAVIOR: ("budget study behaviour result", ("env", "quality"))}
-CSV_COLUMNS = ("env", "quality", "method", "arch", "seed", "steps", "train_cpu_s", "hv",
-               "hv_b", "share", "sparsity", "return_following_corr")
 
 
 # --- config ----------------------------------------------------------------------------
@@ -454,21 +451,12 @@ def _plot(cfg: dict, summary: list[dict], path: Path) -> None:
 
 
 def report(cfg: dict, out: Path) -> list[Path]:
-    """Write ``budget.csv``, ``budget.md`` and ``budget.png`` from the stored runs."""
-    import csv
-    import io
-
+    """Write ``budget.md`` and ``budget.png`` from the stored runs (``runs.jsonl`` is the
+    table of every rung of every run)."""
     from peda.provenance import write_text_atomic
 
-    rows = collect_rows(cfg, out)
-    buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n", extrasaction="ignore")
-    w.writeheader()
-    for r in rows:
-        w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-    summary = summarise(rows, cfg["plateau_fraction"])
-    paths = [write_text_atomic(out / "budget.csv", buf.getvalue()),
-             write_text_atomic(out / "budget.md", _table(cfg, summary))]
+    summary = summarise(collect_rows(cfg, out), cfg["plateau_fraction"])
+    paths = [write_text_atomic(out / "budget.md", _table(cfg, summary))]
     _plot(cfg, summary, out / "budget.png")
     return paths + [out / "budget.png"]
 

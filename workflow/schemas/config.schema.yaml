@@ -290,12 +290,12 @@ properties:
       ood_report: {$ref: "#/$defs/count", default: 1}
 
   resources:
-    description: memory (MB) and wall time (minutes) per job of each stage; `default` fills the gaps
+    description: memory (MB) and wall time (minutes) per job of each stage; `every_stage` fills the gaps
     type: object
     additionalProperties: false
     default: {}
     properties:
-      default:
+      every_stage:
         allOf: [{$ref: "#/$defs/stage_resources"}]
         default: {mem_mb: 2000, runtime: 60}
       train_behavior: {$ref: "#/$defs/stage_resources"}

@@ -50,11 +50,11 @@ class DTConfig(BaseConfig):
     activation: str = "relu"
     #: Feed the 1-dim RTG ``w . g`` instead of the vector ``w * g`` (the ablation).
     scalar_rtg: bool = False
-    #: Initialisation of the transformer blocks (:data:`DT_INITS`): PyTorch's default, or
-    #: GPT-2's as in the authors' GPT2Model (weights N(0, 0.02), residual projections
-    #: N(0, 0.02 / sqrt(2 n_layer)), zero biases). The token embeddings and the action head
-    #: keep PyTorch's default either way, as in the authors' code.
-    init: str = "default"
+    #: Initialisation of the transformer blocks (:data:`DT_INITS`): ``torch`` (PyTorch's
+    #: default), or GPT-2's as in the authors' GPT2Model (weights N(0, 0.02), residual
+    #: projections N(0, 0.02 / sqrt(2 n_layer)), zero biases). The token embeddings and the
+    #: action head keep PyTorch's default either way, as in the authors' code.
+    init: str = "torch"
     #: Std of the timestep embedding's N(0, std) initialisation; 1.0 is PyTorch's default
     #: (the authors' code), whose entries then outweigh a state embedding's at the start.
     timestep_std: float = 1.0
@@ -89,7 +89,7 @@ class DTConfig(BaseConfig):
 
 
 #: Initialisations of the transformer (``DTConfig.init``).
-DT_INITS = ("default", "gpt2")
+DT_INITS = ("torch", "gpt2")
 #: GPT-2's weight std.
 GPT2_STD = 0.02
 

@@ -12,13 +12,13 @@ from torch import nn
 #: Activations of the transformer block's MLP (``DTConfig.activation``): ReLU as the
 #: authors' GPT-2 configuration, or GPT-2's own GELU.
 ACTIVATIONS = {"relu": nn.ReLU, "gelu": nn.GELU}
-#: Weight initialisations of :func:`mlp`: PyTorch's default, or the authors' RvS scheme
-#: (orthogonal hidden layers, gain sqrt 2, zero biases; output layer PyTorch's default).
-INITS = ("default", "orthogonal")
+#: Weight initialisations of :func:`mlp`: ``torch`` (PyTorch's default), or the authors' RvS
+#: scheme (orthogonal hidden layers, gain sqrt 2, zero biases; output layer PyTorch's default).
+INITS = ("torch", "orthogonal")
 
 
 def mlp(in_dim: int, out_dim: int, hidden: int, n_layer: int, dropout: float = 0.0,
-        tanh_out: bool = False, init: str = "default") -> nn.Sequential:
+        tanh_out: bool = False, init: str = "torch") -> nn.Sequential:
     """``n_layer`` hidden layers of ``hidden`` ReLU units (dropout after each), a linear
     output, optionally ``tanh`` (deterministic policies: actions in [-1, 1]). ``init`` is
     one of :data:`INITS`."""

@@ -33,8 +33,8 @@ AVG_RTG_STEPS = ("horizon", "remaining")
 @dataclass
 class RvSConfig(BaseConfig):
     warmup_steps: int = 0
-    #: Hidden-layer initialisation (peda.methods.nets.INITS): PyTorch's default, or the
-    #: authors' orthogonal (gain sqrt 2, zero bias).
+    #: Hidden-layer initialisation (peda.methods.nets.INITS): ``torch`` (PyTorch's default),
+    #: or the authors' orthogonal (gain sqrt 2, zero bias).
     init: str = INITS[0]
     #: Training average ``g_t / n``: n = ``T_max - t`` as at test time ("horizon") or the
     #: trajectory's steps left ("remaining", the authors' training).

@@ -357,14 +357,14 @@ class Plan:
 
     def base_resources(self, stage: str, method: str | None = None) -> dict:
         """One job's first attempt (docs/workflow.md, "SLURM"): ``mem_mb`` and ``runtime``
-        from the config's ``resources:`` (default, then the stage's), ``gpu`` only when
+        from the config's ``resources:`` (``every_stage``, then the stage's), ``gpu`` only when
         ``train.gpu`` is on and the method is registered with ``gpu=True``, and the
         ``slurm:`` account/partition the config names (none: the site's default)."""
         from peda.methods import get_method
 
         res = self.config.get("resources", {})
         out = {"mem_mb": 2000, "runtime": 60}
-        out.update(res.get("default", {}))
+        out.update(res.get("every_stage", {}))
         out.update(res.get(stage, {}))
         slurm = self.config.get("slurm", {})
         out["runtime"] = min(out["runtime"], self.max_runtime)
