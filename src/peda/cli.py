@@ -42,8 +42,9 @@ class OneLineErrorParser(argparse.ArgumentParser):
 
 
 class Interrupted(KeyboardInterrupt):
-    """SIGTERM or SIGINT during a stage. A ``KeyboardInterrupt``, so ``except Exception``
-    does not swallow it and every ``finally`` / atomic writer on the way out cleans up."""
+    """SIGTERM, SIGHUP or SIGINT during a stage. A ``KeyboardInterrupt``, so ``except
+    Exception`` does not swallow it and every ``finally`` / atomic writer on the way out
+    cleans up."""
 
     def __init__(self, signum: int):
         import signal
@@ -53,19 +54,31 @@ class Interrupted(KeyboardInterrupt):
         self.signame = signal.Signals(signum).name
 
 
-#: The signal a stage received, if any: Python ignores an exception raised in a weakref
-#: callback or ``__del__``, so a signal landing there would otherwise be lost.
+def _stop_signals() -> tuple:
+    """The signals that stop a stage: SIGTERM (Snakemake, DVC, SLURM), SIGHUP (a dropped
+    terminal or ssh connection) and SIGINT (Ctrl-C)."""
+    import signal
+
+    return tuple(getattr(signal, n) for n in ("SIGTERM", "SIGHUP", "SIGINT") if hasattr(signal, n))
+
+
+#: The signals a stage received, the first one first: Python ignores an exception raised in
+#: a weakref callback or ``__del__``, so a signal landing there would otherwise be lost.
 _received: list[int] = []
+
+
+def _on_later_signal(signum, frame):
+    """A signal while the first one unwinds the stage: noted, not raised, so the cleanup
+    under way (removing the temporary files) is not cut short."""
+    _received.append(signum)
 
 
 def _on_signal(signum, frame):
     import signal
 
     _received.append(signum)
-    # A second signal while the first one unwinds ends the process at once (the default
-    # action), instead of a traceback from inside the cleanup.
-    for s in (signal.SIGTERM, signal.SIGINT):
-        signal.signal(s, signal.SIG_DFL)
+    for s in _stop_signals():
+        signal.signal(s, _on_later_signal)
     raise Interrupted(signum)
 
 
@@ -76,22 +89,63 @@ def _end_progress_bars() -> None:
         bar.close()
 
 
-def run_stage(args, prog: str) -> int:
-    """Run ``args.func(args)`` as a stage: user errors and signals end it in one line.
+#: The flags (argparse ``dest``) that name what a stage writes ...
+OUTPUT_FLAGS = ("out", "out_dir", "plots_dir")
+#: ... and what it reads: ``True`` for one artifact (a file, or a directory that is one
+#: artifact, such as a model), into which no output may go; ``False`` for a tree of many
+#: artifacts, of which only the path itself is refused as an output.
+INPUT_FLAGS = {"dataset": True, "datasets": True, "rtg": True, "policy": True, "file": True,
+               "behavior_dir": True, "init_from": True, "config": True,
+               "eval_dir": False, "models_dir": False}
 
-    User errors (:class:`CLIError`, ``FileNotFoundError``, ``ValueError``, ``KeyError``)
-    exit with status 2. SIGTERM (how Snakemake, DVC and SLURM stop a job) and SIGINT
-    (Ctrl-C) unwind the stage, so its temporary files are removed, then exit with
-    ``128 + signal`` (docs/faults.md).
+
+def _flag_paths(args, dests):
+    for dest in dests:
+        value = getattr(args, dest, None)
+        for v in value if isinstance(value, (list, tuple)) else [value]:
+            if isinstance(v, str) and v:
+                yield f"--{dest.replace('_', '-')}", v
+
+
+def _refuse_output_over_input(args) -> None:
+    """An output flag whose path is an input of the stage, or inside an input artifact,
+    is refused before the stage starts (docs/faults.md)."""
+    from peda.provenance import refuse_output_over_input
+
+    refuse_output_over_input(
+        _flag_paths(args, OUTPUT_FLAGS),
+        [(flag, path, INPUT_FLAGS[flag[2:].replace("-", "_")])
+         for flag, path in _flag_paths(args, INPUT_FLAGS)])
+
+
+def _one_line(text) -> str:
+    return " ".join(str(text).split())
+
+
+def run_stage(args, prog: str) -> int:
+    """Run ``args.func(args)`` as a stage: every error and signal ends it in one line.
+
+    User errors (:class:`CLIError`, ``FileNotFoundError``, ``ValueError``, ``KeyError``) and
+    the operating system's errors (``OSError``: no space left, a read-only file system, ...,
+    :func:`peda.provenance.os_error_message`) and ``MemoryError`` exit with status 2; any
+    other exception is a bug in peda: one line naming it, status 1. Before the stage runs,
+    an output path that resolves to one of its inputs is refused
+    (:data:`OUTPUT_FLAGS`, :data:`INPUT_FLAGS`). SIGTERM (how Snakemake, DVC and
+    SLURM stop a job), SIGHUP (a dropped connection) and SIGINT (Ctrl-C) unwind the stage,
+    so its temporary files are removed (a second signal meanwhile waits for that cleanup),
+    then exit with ``128 + signal`` (docs/faults.md).
     """
     import signal
     import threading
 
+    from peda.provenance import os_error_message
+
     previous = {}
     _received.clear()
     if threading.current_thread() is threading.main_thread():  # signal.signal's requirement
-        previous = {s: signal.signal(s, _on_signal) for s in (signal.SIGTERM, signal.SIGINT)}
+        previous = {s: signal.signal(s, _on_signal) for s in _stop_signals()}
     try:
+        _refuse_output_over_input(args)
         status = int(args.func(args) or 0)
         if _received:
             # The signal's exception was swallowed where Python ignores exceptions (a
@@ -104,14 +158,28 @@ def run_stage(args, prog: str) -> int:
         return status
     except (CLIError, FileNotFoundError, ValueError, KeyError) as e:
         # Expected user errors: one clear line, no traceback.
-        msg = e.args[0] if isinstance(e, KeyError) and e.args else e
-        print(f"{prog}: error: {msg}", file=sys.stderr)
+        if isinstance(e, FileNotFoundError) and e.filename is not None:
+            msg = os_error_message(e)   # an open() of a missing path: name it, say what to do
+        else:
+            msg = e.args[0] if isinstance(e, KeyError) and e.args else e
+        print(f"{prog}: error: {_one_line(msg)}", file=sys.stderr)
         return 2
     except (SyntaxError, ImportError) as e:
         # Broken or missing code, not bad input: one line naming the file, status 1.
         print(f"{prog}: error: cannot import {import_failure(e, getattr(e, 'name', None) or '?')}",
               file=sys.stderr)
         return 1
+    except OSError as e:
+        # The operating system refused (full disk, read-only or unwritable directory, a
+        # file where a directory was meant, too many open files): its cause and what to do.
+        _end_progress_bars()
+        print(f"{prog}: error: {os_error_message(e)}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        _end_progress_bars()
+        print(f"{prog}: error: out of memory; give smaller sizes (trajectories, episodes, "
+              f"lattice divisions) or run on a machine with more memory", file=sys.stderr)
+        return 2
     except KeyboardInterrupt as e:
         signum = getattr(e, "signum", signal.SIGINT)
         name = getattr(e, "signame", "SIGINT")
@@ -119,6 +187,17 @@ def run_stage(args, prog: str) -> int:
         print(f"{prog}: interrupted by {name}; stopped before finishing, temporary files "
               f"removed", file=sys.stderr)
         return 128 + int(signum)
+    except Exception as e:
+        # Not an error the stage anticipated: a bug in peda, still one line and no output.
+        _end_progress_bars()
+        import traceback
+
+        frames = traceback.extract_tb(e.__traceback__)
+        where = f" ({frames[-1].filename}, line {frames[-1].lineno})" if frames else ""
+        print(f"{prog}: error: internal error{where}: {type(e).__name__}: {_one_line(e)}; "
+              f"this is a bug in peda, please report it with the command line",
+              file=sys.stderr)
+        return 1
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)

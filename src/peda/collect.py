@@ -32,6 +32,10 @@ from peda.behavior.policy import (P_FIRST_BRANCH, SCALE_HIGH, SCALE_LOW, ActionR
 from peda.datasets import DatasetWriter
 from peda.vocab import DIST_LABELS, DISTRIBUTIONS, ENV_IDS, MAX_EPISODE_STEPS, QUALITIES, dataset_name
 
+#: Size bounds of one collection (docs/faults.md), far above the paper's 50,000
+#: trajectories and the default 256 episodes stepped together.
+MAX_TRAJECTORIES = 1_000_000
+MAX_BATCH_SIZE = 16_384
 GENERATOR = "peda.collect"
 #: Bump when a change alters the content produced for the same inputs.
 GENERATOR_VERSION = 1
@@ -70,8 +74,10 @@ class CollectConfig:
 
     def validate(self) -> "CollectConfig":
         from peda.envs import get_task
+        from peda.envs.batched import ENV_STATE_BYTES
+        from peda.errors import check_size
 
-        get_task(self.env_id)
+        task = get_task(self.env_id)
         if self.quality not in QUALITIES:
             raise ValueError(f"unknown quality {self.quality!r}; expected one of "
                              f"{', '.join(QUALITIES)}")
@@ -82,6 +88,14 @@ class CollectConfig:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v <= 0:
                 raise ValueError(f"{name} must be a positive integer, got {v!r}")
+        # A lower bound per step: the float32 observations and float64 rewards alone.
+        per_step = 4 * task.obs_dim + 8 * task.n_obj
+        check_size("n_traj", self.n_traj, MAX_TRAJECTORIES, self.max_episode_steps * per_step,
+                   "disk for the dataset (uncompressed, at the episode limit)",
+                   unit="trajectories")
+        check_size("batch_size", self.batch_size, MAX_BATCH_SIZE,
+                   ENV_STATE_BYTES + self.max_episode_steps * per_step, "memory",
+                   unit="episodes in lockstep")
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or self.seed < 0:
             raise ValueError(f"seed must be a non-negative integer, got {self.seed!r}")
         if not (np.isfinite(self.alpha_max) and self.alpha_max > 0):
@@ -113,8 +127,10 @@ def collect(cfg: CollectConfig, out: str | Path, progress: bool = True,
     from peda.envs import BatchedEnv
     from peda.preferences import sample_preferences
 
+    from peda.provenance import check_writable
+
     cfg.validate()
-    out = Path(out)
+    out = check_writable(out)   # before the ensemble, the environments and the roll-outs
     ens = ensemble if ensemble is not None else load_ensemble(cfg.env_id, root=cfg.behavior_dir)
     if ens.env_id != cfg.env_id:
         raise ValueError(f"behaviour ensemble is for {ens.env_id}, not {cfg.env_id}")

@@ -218,19 +218,76 @@ def save(ds: Dataset, path: str | os.PathLike, compression: str | None = "gzip")
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     meta = {**ds.meta, "content_hash": content_hash(ds),
             "content_hash_version": CONTENT_HASH_VERSION}
+    f = None
     try:
-        with h5py.File(tmp, "w") as f:
-            _write_attrs(f, ds.env_id, meta)
-            for name, arr in ds.arrays().items():
-                kw = {}
-                if compression and arr.size > 1024:
-                    kw = {"compression": compression, "compression_opts": 4, "shuffle": True}
-                f.create_dataset(name, data=arr, track_times=False, **kw)
+        _check_room(tmp, path, sum(a.nbytes for a in ds.arrays().values()))
+        f = h5py.File(tmp, "w")
+        _write_attrs(f, ds.env_id, meta)
+        for name, arr in ds.arrays().items():
+            kw = {}
+            if compression and arr.size > 1024:
+                kw = {"compression": compression, "compression_opts": 4, "shuffle": True}
+            f.create_dataset(name, data=arr, track_times=False, **kw)
+        f.flush()   # a failed write surfaces here, not inside close() (DatasetWriter.close)
+        f.close()
         os.replace(tmp, path)
+    except OSError as e:
+        from peda.provenance import path_os_error
+
+        _discard_writes(f)
+        raise path_os_error(e, path) from None
     finally:
+        if f is not None:
+            _close_discarding(f)
         if tmp.exists():
             tmp.unlink()
     return path
+
+
+def _check_room(tmp: Path, path: Path, more: int) -> None:
+    """Refuse, as the operating system would (``ENOSPC``, ``EFBIG``), ``more`` bytes that
+    would not fit next to ``tmp``: on the file system's free space, or under the process's
+    file size limit (``ulimit -f``). HDF5 writes its cached chunks when the file is
+    flushed, and a write that fails there can crash the process, so the room is checked
+    before HDF5 is handed the data (docs/faults.md)."""
+    import errno
+    import resource
+
+    # Plus what HDF5 may still hold unwritten: a chunk cache (1 MiB by default) per field
+    # and the metadata, as an upper bound.
+    need = int(more) + (len(ALL_FIELDS) + 4) * (1 << 20)
+    size = tmp.stat().st_size if tmp.exists() else 0
+    st = os.statvfs(tmp.parent)
+    if st.f_bavail * st.f_frsize < need:
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(path))
+    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    if limit != resource.RLIM_INFINITY and size + need > limit:
+        raise OSError(errno.EFBIG, os.strerror(errno.EFBIG), str(path))
+
+
+def _discard_writes(f) -> None:
+    """Point an HDF5 file's descriptor at the null device: a file being discarded after a
+    failed write (a full disk, a size limit) then flushes into nothing when its objects
+    are freed or it is closed, instead of failing inside HDF5 again, which can crash the
+    process (docs/faults.md)."""
+    if f is None or not f.id.valid:
+        return
+    try:
+        fd = f.id.get_vfd_handle()
+    except Exception:   # a driver without a descriptor: nothing to redirect
+        return
+    null = os.open(os.devnull, os.O_RDWR)
+    try:
+        os.dup2(null, fd)
+    finally:
+        os.close(null)
+
+
+def _close_discarding(f) -> None:
+    """Close an HDF5 file that is being discarded, without writing to it again."""
+    if f is not None and f.id.valid:
+        _discard_writes(f)
+        f.close()
 
 
 def _write_attrs(f, env_id: str, meta: dict) -> None:
@@ -509,13 +566,20 @@ class DatasetWriter:
         validate_arrays(arrays, f"{self.path} (trajectories {self.n_traj}..."
                                 f"{self.n_traj + len(lengths) - 1})")
         arrays["starts"] = local + self.n_steps
-        for name in ALL_FIELDS:
-            a = arrays[name]
-            d = self._f[name]
-            n0 = d.shape[0]
-            d.resize(n0 + a.shape[0], axis=0)
-            d[n0:] = a
-            self._hasher.update(name, a)
+        _check_room(self.tmp, self.path, sum(a.nbytes for a in arrays.values()))
+        try:
+            for name in ALL_FIELDS:
+                a = arrays[name]
+                d = self._f[name]
+                n0 = d.shape[0]
+                d.resize(n0 + a.shape[0], axis=0)
+                d[n0:] = a
+                self._hasher.update(name, a)
+        except OSError as e:
+            from peda.provenance import path_os_error
+
+            _discard_writes(self._f)   # before the failed chunks' objects are freed
+            raise path_os_error(e, self.path) from None
         self.n_steps += int(lengths.sum())
         self.n_traj += int(lengths.shape[0])
 
@@ -530,18 +594,27 @@ class DatasetWriter:
         meta["content_hash_version"] = CONTENT_HASH_VERSION
         try:
             _write_attrs(self._f, self.env_id, meta)
+            # A failed write of the cached chunks surfaces here, where the file can still be
+            # discarded; inside close() it can crash HDF5.
+            self._f.flush()
             self._f.close()
             os.replace(self.tmp, self.path)
+        except OSError as e:
+            from peda.provenance import path_os_error
+
+            _discard_writes(self._f)
+            self.abort()
+            raise path_os_error(e, self.path) from None
         except BaseException:
             self.abort()
             raise
         return self.path
 
     def abort(self) -> None:
-        """Discard the temporary file (nothing appears at the final path)."""
+        """Discard the temporary file (nothing appears at the final path); the HDF5 file is
+        closed without another write (:func:`_close_discarding`)."""
         try:
-            if self._f is not None and self._f.id.valid:
-                self._f.close()
+            _close_discarding(self._f)
         finally:
             if self.tmp.exists():
                 self.tmp.unlink()

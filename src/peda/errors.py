@@ -42,3 +42,22 @@ def import_failure(e: BaseException, file: str) -> str:
         where = (f"{file}, line {last.lineno}" if last.filename == file
                  else f"{file} (via {last.filename}, line {last.lineno})")
     return f"{where}: {type(e).__name__}: {e}".replace("\n", " ")
+
+
+def _size(n_bytes: float) -> str:
+    for unit in ("B", "KB", "MB", "GB", "TB", "PB"):
+        if n_bytes < 1000 or unit == "PB":
+            return f"{n_bytes:,.0f} {unit}" if unit == "B" else f"{n_bytes:,.1f} {unit}"
+        n_bytes /= 1000
+    return ""
+
+
+def check_size(name: str, value: int, maximum: int, bytes_each: float, what: str,
+               unit: str = "") -> None:
+    """Refuse a size ``value`` of ``name`` above ``maximum`` in one line that says what it
+    would have cost: at least about ``value * bytes_each`` bytes of ``what``
+    (docs/faults.md)."""
+    if value > maximum:
+        u = f" {unit}" if unit else ""
+        raise ValueError(f"{name} is too large: {value:,}{u} (at most {maximum:,}) would need "
+                         f"at least about {_size(value * bytes_each)} of {what}")

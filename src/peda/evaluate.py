@@ -35,6 +35,7 @@ Results: ``PATH.json`` and ``PATH.npz``, written and read by :mod:`peda.results`
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from dataclasses import dataclass, field
@@ -42,7 +43,9 @@ from pathlib import Path
 
 import numpy as np
 
-from peda.provenance import provenance, read_json
+from peda.errors import check_size
+from peda.provenance import (check_writable, provenance, read_json,
+                             refuse_output_over_input)
 # EvaluationError is shared with the result files (bad input or a bad result file).
 from peda.results import EvaluationError, write_result
 from peda.vocab import ENV_IDS, EVAL_LATTICE_DIVISIONS, QUALITIES
@@ -52,6 +55,12 @@ AGGREGATES = ("median", "mean")
 #: Lattice divisions per number of objectives (paper section 6: 501 and 325 points).
 DEFAULT_DIVISIONS = EVAL_LATTICE_DIVISIONS
 DEFAULT_EPISODES = 5
+#: Size bounds of one evaluation (docs/faults.md): lattice points, episodes per point, and
+#: roll-outs stepped in lockstep (policies x points x episodes), far above the paper's
+#: 501 x 5 and 325 x 5.
+MAX_LATTICE_POINTS = 100_000
+MAX_EPISODES = 10_000
+MAX_ROLLOUTS = 200_000
 # Keys of the per-episode seed derivation: a domain tag keeps evaluation resets apart from
 # other uses of the same user seed (e.g. the B row's amateur noise, peda.behavior.policy).
 _RESET_TAG = 0x5EED
@@ -107,6 +116,9 @@ def lattice(n_obj: int, divisions: int | None = None) -> np.ndarray:
     d = default_divisions(n_obj) if divisions is None else int(divisions)
     if d < 1:
         raise EvaluationError(f"empty preference lattice: divisions must be >= 1, got {d}")
+    n_points = math.comb(d + n_obj - 1, n_obj - 1)
+    check_size(f"the preference lattice of {d} divisions", n_points, MAX_LATTICE_POINTS,
+               8 * n_obj, "memory", unit="points")
     return simplex_grid(n_obj, d)
 
 
@@ -119,6 +131,7 @@ def reset_seeds(seed: int, episodes: int) -> np.ndarray:
     """
     if episodes < 1:
         raise EvaluationError(f"episodes must be >= 1, got {episodes}")
+    check_size("episodes per point", episodes, MAX_EPISODES, 8, "memory")
     return np.array([int(np.random.SeedSequence([_RESET_TAG, int(seed), e]).generate_state(1)[0])
                      for e in range(episodes)], dtype=np.int64)
 
@@ -252,6 +265,7 @@ def evaluate_policy(policy, env_id: str, prefs, targets=None, episodes: int = DE
     ``BatchedEnv(env_id, B)`` by any object with its interface (tests use scripted envs).
     """
     from peda.envs import get_task
+    from peda.envs.batched import ENV_STATE_BYTES
 
     if aggregate not in AGGREGATES:
         raise EvaluationError(f"unknown aggregate {aggregate!r}; expected one of {AGGREGATES}")
@@ -260,6 +274,8 @@ def evaluate_policy(policy, env_id: str, prefs, targets=None, episodes: int = DE
     n_pts = P.shape[0]
     seeds = reset_seeds(seed, episodes)
     B = n_pts * episodes
+    check_size(f"the roll-outs in lockstep ({n_pts:,} points x {episodes:,} episodes)", B,
+               MAX_ROLLOUTS, ENV_STATE_BYTES, "memory", unit="environments")
     if env is None:
         from peda.envs import MAX_EPISODE_STEPS, BatchedEnv
 
@@ -456,6 +472,15 @@ class StackedPolicies:
                                    live)])
 
 
+def _check_outputs_writable(outs) -> None:
+    """Before any roll-out: each result's JSON and npz can be written (docs/faults.md)."""
+    from peda.results import npz_path
+
+    for out in outs:
+        check_writable(out)
+        check_writable(npz_path(out))
+
+
 def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
                    episodes: int = DEFAULT_EPISODES, seed: int = 0, aggregate: str = "median",
                    rtg: str | None = None, device: str = "cpu", progress: bool = True,
@@ -473,6 +498,10 @@ def evaluate_seeds(policy_dirs, outs, divisions: int | None = None,
     dirs, outs = [Path(d) for d in policy_dirs], [Path(o) for o in outs]
     if not dirs or len(dirs) != len(outs):
         raise EvaluationError(f"{len(dirs)} policies but {len(outs)} output paths")
+    refuse_output_over_input([("--out", o) for o in outs],
+                             [("--policy", d, True) for d in dirs]
+                             + ([("--rtg", rtg, True)] if rtg else []))
+    _check_outputs_writable(outs)
     metas = [read_json(d / "policy.json", "policy artifact") for d in dirs]
     policies = [load_policy(d, device=device) for d in dirs]
     if precision != "trained":
@@ -542,6 +571,7 @@ def _cmd_evaluate_behavior(args) -> int:
         ens = load_ensemble(args.env, root=args.behavior_dir)
     except EnsembleError as e:
         raise FileNotFoundError(str(e)) from None
+    _check_outputs_writable([Path(args.out)])
     stats = None
     if args.dataset:
         stats = dataset_return_stats(args.dataset, env_id=args.env, quality=args.quality)

@@ -7,6 +7,7 @@ slice, the code version) next to its output.
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
@@ -53,6 +54,102 @@ def remove_stale_tmp(path: str | os.PathLike) -> list[Path]:
         except FileNotFoundError:
             pass
     return removed
+
+
+#: What to do about each operating-system error a stage can meet on its paths.
+_OS_ERROR_ADVICE = {
+    "ENOSPC": "no space left on the device: free space there or choose an output on "
+              "another file system",
+    "EDQUOT": "the disk quota is exceeded: free space or choose another output",
+    "EFBIG": "the file is larger than the process may write (ulimit -f): raise the limit "
+             "or choose smaller sizes",
+    "EROFS": "the file system is read-only: choose an output on a writable one",
+    "EACCES": "permission denied: choose an output you may write (or read an input you "
+              "may read)",
+    "EPERM": "operation not permitted: choose an output you may write",
+    "EISDIR": "it is a directory: give a file path",
+    "ENOTDIR": "a part of the path is a file, not a directory: choose another path",
+    "EEXIST": "it already exists: remove it or choose another path",
+    "EMFILE": "too many open files in this process: raise the limit (ulimit -n)",
+    "ENFILE": "too many open files on this system: close other programs or raise the limit",
+    "ENOENT": "no such file or directory: check the path",
+    "ENAMETOOLONG": "the file name is too long: choose a shorter path",
+    "EIO": "an input/output error of the device: check the disk",
+}
+
+
+def _errno_of(e: OSError) -> int | None:
+    """The errno of ``e``; h5py's errors may carry it inside their text only
+    (``... errno = 28, error message = 'No space left on device' ...``)."""
+    import re
+
+    if e.errno is not None:
+        return e.errno
+    m = re.search(r"errno = (\d+)", str(e))
+    return int(m.group(1)) if m else None
+
+
+def path_os_error(e: OSError, path: str | os.PathLike) -> OSError:
+    """``e`` as a plain ``OSError`` of its errno naming ``path`` (the final output, not the
+    temporary file HDF5 was writing), or ``e`` itself where it has no errno."""
+    code = _errno_of(e)
+    if code is None:
+        return e
+    return OSError(code, os.strerror(code), str(path))
+
+
+def os_error_message(e: OSError) -> str:
+    """One line for an operating-system error: the path it names, the cause and what to
+    do (docs/faults.md)."""
+    code = _errno_of(e)
+    text = " ".join(str(e.strerror or e).split())
+    name = errno.errorcode.get(code) if code is not None else None
+    what = _OS_ERROR_ADVICE.get(name) if name else None
+    where = e.filename if e.filename is not None else None
+    head = f"cannot use {where}: " if where is not None else ""
+    if what is None:
+        return f"{head}{text}"
+    if where is None:
+        return f"{what} ({text})"
+    return f"{head}{what}"
+
+
+def check_writable(path: str | os.PathLike) -> Path:
+    """Make sure a file can be written at ``path`` before a long stage starts: creates its
+    directory, writes and removes a probe file next to it (named like a temporary file,
+    ``.NAME.PID.probe.tmp``, so a killed run's probe is cleared as its leftovers are).
+    An ``OSError`` (read-only, full, not a directory, ...) propagates, naming the path."""
+    path = Path(path)
+    if path.is_dir():
+        raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    probe = path.with_name(f".{path.name}.{os.getpid()}.probe.tmp")
+    try:
+        with open(probe, "wb") as f:
+            f.write(b"0")
+    finally:
+        if os.path.lexists(probe):
+            os.unlink(probe)
+    return path
+
+
+def _inside(child: Path, parent: Path) -> bool:
+    return child == parent or parent in child.parents
+
+
+def refuse_output_over_input(outputs, inputs) -> None:
+    """Refuse, before any work, an output path that resolves to one of the stage's inputs
+    or into an input artifact directory (docs/faults.md): ``outputs`` are ``(flag, path)``
+    pairs, ``inputs`` ``(flag, path, artifact)`` with ``artifact`` false for an input that
+    is a tree of many artifacts, where only the same path is refused."""
+    ins = [(flag, Path(p).resolve(), artifact) for flag, p, artifact in inputs]
+    for oflag, out in outputs:
+        o = Path(out).resolve()
+        for iflag, i, artifact in ins:
+            if o == i or (artifact and i.is_dir() and _inside(o, i)):
+                rel = "is" if o == i else "is inside"
+                raise ValueError(f"{oflag} {out} {rel} the input {iflag} {i}: an output "
+                                 f"never replaces an input; choose another {oflag}")
 
 
 def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> Path:

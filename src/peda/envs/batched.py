@@ -16,6 +16,10 @@ from peda.envs.models import build_model
 from peda.envs.registry import MAX_EPISODE_STEPS, get_task
 from peda.envs.tasks import RESET_NOISE, PositionReader, reset_noise
 
+#: Roughly what one episode slot of a :class:`BatchedEnv` holds (its MuJoCo state), for the
+#: memory estimate of a refused batch size (docs/faults.md).
+ENV_STATE_BYTES = 450_000
+
 
 class BatchedEnv:
     """``num_envs`` episodes of ``env_id`` stepped together.
