@@ -13,6 +13,7 @@ import importlib
 import sys
 
 from peda.errors import CLIError, import_failure
+from peda.provenance import os_error_message
 
 #: Modules that define ``add_cli(subparsers)``; each registers one or more subcommands.
 STAGE_MODULES = [
@@ -138,8 +139,6 @@ def run_stage(args, prog: str) -> int:
     import signal
     import threading
 
-    from peda.provenance import os_error_message
-
     previous = {}
     _received.clear()
     if threading.current_thread() is threading.main_thread():  # signal.signal's requirement
@@ -255,10 +254,15 @@ def stage_namespace(parser: argparse.ArgumentParser, values: dict) -> argparse.N
 
 
 def main(argv: list[str] | None = None) -> int:
-    from peda.workflow.commands import short_call
-
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
+    try:
+        from peda.workflow.commands import short_call
+
+        parser = build_parser()
+    except OSError as e:   # the stage modules could not be read (too many open files, ...)
+        print(f"peda{' ' + argv[0] if argv else ''}: error: {os_error_message(e)}",
+              file=sys.stderr)
+        return 2
     try:
         # The workflow form `peda STAGE --config C ...`: the stage's typed arguments.
         call = short_call(argv)

@@ -265,22 +265,33 @@ def _check_room(tmp: Path, path: Path, more: int) -> None:
         raise OSError(errno.EFBIG, os.strerror(errno.EFBIG), str(path))
 
 
+def _read_error(e: Exception, path) -> Exception:
+    """What a failed read of a dataset file is: the operating system's error where it has
+    one (too many open files, permission denied, ...), else a damaged file."""
+    from peda.provenance import errno_of, path_os_error
+
+    if isinstance(e, OSError) and errno_of(e) is not None:
+        return path_os_error(e, path)
+    return DatasetError(f"corrupt dataset file {path}: {e}")
+
+
 def _discard_writes(f) -> None:
-    """Point an HDF5 file's descriptor at the null device: a file being discarded after a
-    failed write (a full disk, a size limit) then flushes into nothing when its objects
-    are freed or it is closed, instead of failing inside HDF5 again, which can crash the
-    process (docs/faults.md)."""
-    if f is None or not f.id.valid:
+    """Point an HDF5 file's descriptor at an anonymous in-memory file: a file being
+    discarded after a failed write (a full disk, a size limit) then flushes into nothing
+    that can fail when its objects are freed or it is closed, instead of failing inside
+    HDF5 again, which can crash the process (docs/faults.md). Where the system has no
+    in-memory files the descriptor is left as it is."""
+    if f is None or not f.id.valid or not hasattr(os, "memfd_create"):
         return
     try:
         fd = f.id.get_vfd_handle()
     except Exception:   # a driver without a descriptor: nothing to redirect
         return
-    null = os.open(os.devnull, os.O_RDWR)
+    sink = os.memfd_create("peda-discarded")
     try:
-        os.dup2(null, fd)
+        os.dup2(sink, fd)
     finally:
-        os.close(null)
+        os.close(sink)
 
 
 def _close_discarding(f) -> None:
@@ -340,7 +351,7 @@ def read_fields(path: str | os.PathLike, fields,
     except DatasetError:
         raise
     except (OSError, KeyError, ValueError) as e:
-        raise DatasetError(f"corrupt dataset file {path}: {e}") from None
+        raise _read_error(e, path) from None
     return env_id, meta, arrays
 
 
@@ -416,7 +427,7 @@ def verify_file(path: str | os.PathLike, rows_per_read: int = 1 << 20) -> dict:
     except DatasetError:
         raise
     except (OSError, KeyError, ValueError) as e:
-        raise DatasetError(f"corrupt dataset file {path}: {e}") from None
+        raise _read_error(e, path) from None
     check_content_hash(path, meta, hasher.hexdigest())
     return meta
 

@@ -55,11 +55,8 @@ AGGREGATES = ("median", "mean")
 #: Lattice divisions per number of objectives (paper section 6: 501 and 325 points).
 DEFAULT_DIVISIONS = EVAL_LATTICE_DIVISIONS
 DEFAULT_EPISODES = 5
-#: Size bounds of one evaluation (docs/faults.md): lattice points, episodes per point, and
-#: roll-outs stepped in lockstep (policies x points x episodes), far above the paper's
-#: 501 x 5 and 325 x 5.
-MAX_LATTICE_POINTS = 100_000
-MAX_EPISODES = 10_000
+#: The size bound of one evaluation (docs/faults.md): the episodes stepped in lockstep
+#: (policies x lattice points x episodes), far above the paper's 501 x 5 and 325 x 5.
 MAX_ROLLOUTS = 200_000
 # Keys of the per-episode seed derivation: a domain tag keeps evaluation resets apart from
 # other uses of the same user seed (e.g. the B row's amateur noise, peda.behavior.policy).
@@ -116,9 +113,12 @@ def lattice(n_obj: int, divisions: int | None = None) -> np.ndarray:
     d = default_divisions(n_obj) if divisions is None else int(divisions)
     if d < 1:
         raise EvaluationError(f"empty preference lattice: divisions must be >= 1, got {d}")
+    from peda.envs.batched import ENV_STATE_BYTES
+
     n_points = math.comb(d + n_obj - 1, n_obj - 1)
-    check_size(f"the preference lattice of {d} divisions", n_points, MAX_LATTICE_POINTS,
-               8 * n_obj, "memory", unit="points")
+    check_size(f"the preference lattice of {d} divisions", n_points, MAX_ROLLOUTS,
+               ENV_STATE_BYTES, "memory for its roll-outs (one environment per point)",
+               unit="points")
     return simplex_grid(n_obj, d)
 
 
@@ -131,7 +131,6 @@ def reset_seeds(seed: int, episodes: int) -> np.ndarray:
     """
     if episodes < 1:
         raise EvaluationError(f"episodes must be >= 1, got {episodes}")
-    check_size("episodes per point", episodes, MAX_EPISODES, 8, "memory")
     return np.array([int(np.random.SeedSequence([_RESET_TAG, int(seed), e]).generate_state(1)[0])
                      for e in range(episodes)], dtype=np.int64)
 
@@ -272,10 +271,10 @@ def evaluate_policy(policy, env_id: str, prefs, targets=None, episodes: int = DE
     n_obj = get_task(env_id).n_obj
     P, T = _check_inputs(policy, env_id, prefs, targets, n_obj)
     n_pts = P.shape[0]
-    seeds = reset_seeds(seed, episodes)
     B = n_pts * episodes
-    check_size(f"the roll-outs in lockstep ({n_pts:,} points x {episodes:,} episodes)", B,
+    check_size(f"the lockstep batch ({n_pts:,} points x {episodes:,} episodes)", B,
                MAX_ROLLOUTS, ENV_STATE_BYTES, "memory", unit="environments")
+    seeds = reset_seeds(seed, episodes)
     if env is None:
         from peda.envs import MAX_EPISODE_STEPS, BatchedEnv
 

@@ -75,6 +75,23 @@ def minari_id(env_id: str, quality: str, dist: str, n_traj: int, variant: str | 
     return f"{NAMESPACE}/{env_id}/{name}-v{int(version)}"
 
 
+def check_minari_id(dataset_id: str) -> str:
+    """Refuse a Minari id that is not ``NAMESPACE/.../NAME-vVERSION`` made of plain names:
+    one with ``..``, ``.`` or an empty part, an absolute path or a backslash would place
+    the export (or the directories made for it) outside the Minari root. Checked before
+    anything is created (docs/faults.md)."""
+    import re
+
+    parts = str(dataset_id).split("/")
+    bad = [p for p in parts if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_.-]*", p)]
+    if bad or not re.search(r"-v\d+$", parts[-1]):
+        why = (f"the part {bad[0]!r} is not a plain name (letters, digits, '_', '-', '.'; "
+               f"no '..')" if bad else "it does not end in -vVERSION")
+        raise ValueError(f"bad Minari id {dataset_id!r}: {why}; give NAMESPACE/NAME-vN, e.g. "
+                         f"{NAMESPACE}/MO-Hopper-v2/expert-uniform-200traj-v{EXPORT_VERSION}")
+    return dataset_id
+
+
 def dataset_minari_id(ds) -> str:
     """:func:`minari_id` of a :class:`peda.datasets.Dataset` from its metadata."""
     meta = ds.meta
@@ -186,6 +203,8 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
     The dataset is built in a temporary root inside ``root`` and renamed into place, so
     ``root/dataset_id`` never holds a half-written dataset; an existing one is refused.
     """
+    if dataset_id is not None:
+        check_minari_id(dataset_id)
     minari = _require_minari()
     import warnings
 
@@ -200,7 +219,7 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
 
     ds.validate(f"dataset of {ds.env_id}")
     task = get_task(ds.env_id)
-    dataset_id = dataset_id or dataset_minari_id(ds)
+    dataset_id = check_minari_id(dataset_id or dataset_minari_id(ds))
     actual_hash = content_hash(ds)
     recorded = ds.meta.get("content_hash")
     if recorded is not None and recorded != actual_hash:
@@ -350,6 +369,8 @@ def _export_cmd(args) -> int:
     import peda.datasets as datasets
     from peda.errors import CLIError
 
+    if args.dataset_id is not None:
+        check_minari_id(args.dataset_id)
     try:
         _require_minari()
     except ImportError as e:

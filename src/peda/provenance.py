@@ -78,7 +78,7 @@ _OS_ERROR_ADVICE = {
 }
 
 
-def _errno_of(e: OSError) -> int | None:
+def errno_of(e: OSError) -> int | None:
     """The errno of ``e``; h5py's errors may carry it inside their text only
     (``... errno = 28, error message = 'No space left on device' ...``)."""
     import re
@@ -92,7 +92,7 @@ def _errno_of(e: OSError) -> int | None:
 def path_os_error(e: OSError, path: str | os.PathLike) -> OSError:
     """``e`` as a plain ``OSError`` of its errno naming ``path`` (the final output, not the
     temporary file HDF5 was writing), or ``e`` itself where it has no errno."""
-    code = _errno_of(e)
+    code = errno_of(e)
     if code is None:
         return e
     return OSError(code, os.strerror(code), str(path))
@@ -101,7 +101,7 @@ def path_os_error(e: OSError, path: str | os.PathLike) -> OSError:
 def os_error_message(e: OSError) -> str:
     """One line for an operating-system error: the path it names, the cause and what to
     do (docs/faults.md)."""
-    code = _errno_of(e)
+    code = errno_of(e)
     text = " ".join(str(e.strerror or e).split())
     name = errno.errorcode.get(code) if code is not None else None
     what = _OS_ERROR_ADVICE.get(name) if name else None
@@ -115,18 +115,26 @@ def os_error_message(e: OSError) -> str:
 
 
 def check_writable(path: str | os.PathLike) -> Path:
-    """Make sure a file can be written at ``path`` before a long stage starts: creates its
-    directory, writes and removes a probe file next to it (named like a temporary file,
-    ``.NAME.PID.probe.tmp``, so a killed run's probe is cleared as its leftovers are).
-    An ``OSError`` (read-only, full, not a directory, ...) propagates, naming the path."""
+    """Make sure a file can be written at ``path`` before a long stage starts, without
+    creating anything: writes and removes a probe file in the deepest directory of
+    ``path`` that exists (named like a temporary file, ``.NAME.PID.probe.tmp``). An
+    ``OSError`` naming ``path`` propagates: a directory at ``path`` (``EISDIR``), a plain
+    file where a directory is needed (``ENOTDIR``), a read-only, full or unwritable place."""
     path = Path(path)
     if path.is_dir():
         raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), str(path))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    probe = path.with_name(f".{path.name}.{os.getpid()}.probe.tmp")
+    child, parent = path, path.parent
+    while not parent.exists() and parent != parent.parent:
+        child, parent = parent, parent.parent
+    if not parent.is_dir():
+        raise NotADirectoryError(errno.ENOTDIR, os.strerror(errno.ENOTDIR), str(path))
+    probe = parent / f".{child.name}.{os.getpid()}.probe.tmp"
     try:
-        with open(probe, "wb") as f:
-            f.write(b"0")
+        try:
+            with open(probe, "wb") as f:
+                f.write(b"0")
+        except OSError as e:
+            raise OSError(e.errno, e.strerror, str(path)) from None
     finally:
         if os.path.lexists(probe):
             os.unlink(probe)

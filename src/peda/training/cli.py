@@ -35,7 +35,18 @@ def add_cli(sub) -> None:
 def _cli_train(args) -> int:
     from peda.training.seeds import train_seeds
 
+    from peda.paths import seed_out_dirs
+    from peda.provenance import check_writable, refuse_output_over_input
+
     seeds = args.seeds if args.seeds is not None else [args.seed]
+    # Before the data is read and any step runs: each seed's directory can be written and
+    # is not one of the inputs (docs/faults.md).
+    outs = seed_out_dirs(seeds, args.out)
+    refuse_output_over_input([("--out", o) for o in outs],
+                             [("--dataset", args.dataset, True)]
+                             + ([("--rtg", args.rtg, True)] if args.rtg else []))
+    for o in outs:
+        check_writable(o / "policy.json")
     dirs = train_seeds(args.method, args.dataset, args.rtg, seeds, args.out,
                        overrides=args.overrides, device=args.device,
                        threads=args.threads, progress=not args.no_progress,
