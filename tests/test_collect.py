@@ -296,7 +296,8 @@ def test_collect_cli_missing_ensemble_and_unwritable_output(tmp_path, hopper_roo
     blocker.write_text("not a directory")
     assert main(argv + ["--out", str(blocker / "x.h5"), "--behavior-dir", str(hopper_root)]) == 2
     err = capsys.readouterr().err
-    assert "cannot write output" in err and len(err.strip().splitlines()) == 1
+    assert f"cannot use {blocker / 'x.h5'}: a part of the path is a file, not a directory" in err
+    assert len(err.strip().splitlines()) == 1
     assert blocker.read_text() == "not a directory"
     assert [p.name for p in tmp_path.iterdir()] == ["file"]
 

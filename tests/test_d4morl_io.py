@@ -299,7 +299,8 @@ def test_export_cli_and_errors(tmp_path, capsys):
     blocker = tmp_path / "file"
     blocker.write_text("")
     assert main(["export-d4morl", str(tmp_path / "d.h5"), "--out", str(blocker / "e.pkl")]) == 2
-    assert "cannot write output" in capsys.readouterr().err
+    assert (f"cannot use {blocker / 'e.pkl'}: a part of the path is a file, not a directory"
+            in capsys.readouterr().err)
 
 
 #: The content hash of :func:`_fixed_arrays`, pinned: every recorded dataset hash (and what

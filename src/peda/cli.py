@@ -92,6 +92,8 @@ def _end_progress_bars() -> None:
 
 #: The flags (argparse ``dest``) that name what a stage writes ...
 OUTPUT_FLAGS = ("out", "out_dir", "plots_dir")
+#: The positional arguments among them, named as the usage line names them.
+_POSITIONAL = {"file": "FILE"}
 #: ... and what it reads: ``True`` for one artifact (a file, or a directory that is one
 #: artifact, such as a model), into which no output may go; ``False`` for a tree of many
 #: artifacts, of which only the path itself is refused as an output.
@@ -105,7 +107,7 @@ def _flag_paths(args, dests):
         value = getattr(args, dest, None)
         for v in value if isinstance(value, (list, tuple)) else [value]:
             if isinstance(v, str) and v:
-                yield f"--{dest.replace('_', '-')}", v
+                yield _POSITIONAL.get(dest) or f"--{dest.replace('_', '-')}", v
 
 
 def _refuse_output_over_input(args) -> None:
@@ -115,8 +117,17 @@ def _refuse_output_over_input(args) -> None:
 
     refuse_output_over_input(
         _flag_paths(args, OUTPUT_FLAGS),
-        [(flag, path, INPUT_FLAGS[flag[2:].replace("-", "_")])
-         for flag, path in _flag_paths(args, INPUT_FLAGS)])
+        [(flag, path, artifact) for dest, artifact in INPUT_FLAGS.items()
+         for flag, path in _flag_paths(args, [dest])])
+
+
+def _say(line: str) -> None:
+    """The stage's last line on stderr; a terminal that is gone (SIGHUP of a dropped ssh
+    connection) does not turn it into another error, the exit status still tells."""
+    try:
+        print(line, file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass
 
 
 def _one_line(text) -> str:
@@ -151,8 +162,8 @@ def run_stage(args, prog: str) -> int:
             # weakref callback, a finaliser) and the stage ran to its end: its outputs are
             # complete, and the exit status still says it was signalled.
             signum = _received[0]
-            print(f"{prog}: interrupted by {signal.Signals(signum).name} as it finished; "
-                  f"its outputs are complete", file=sys.stderr)
+            _say(f"{prog}: interrupted by {signal.Signals(signum).name} as it finished; "
+                 f"its outputs are complete")
             return 128 + signum
         return status
     except (CLIError, FileNotFoundError, ValueError, KeyError) as e:
@@ -161,30 +172,29 @@ def run_stage(args, prog: str) -> int:
             msg = os_error_message(e)   # an open() of a missing path: name it, say what to do
         else:
             msg = e.args[0] if isinstance(e, KeyError) and e.args else e
-        print(f"{prog}: error: {_one_line(msg)}", file=sys.stderr)
+        _say(f"{prog}: error: {_one_line(msg)}")
         return 2
     except (SyntaxError, ImportError) as e:
         # Broken or missing code, not bad input: one line naming the file, status 1.
-        print(f"{prog}: error: cannot import {import_failure(e, getattr(e, 'name', None) or '?')}",
-              file=sys.stderr)
+        _say(f"{prog}: error: cannot import {import_failure(e, getattr(e, 'name', None) or '?')}")
         return 1
     except OSError as e:
         # The operating system refused (full disk, read-only or unwritable directory, a
         # file where a directory was meant, too many open files): its cause and what to do.
         _end_progress_bars()
-        print(f"{prog}: error: {os_error_message(e)}", file=sys.stderr)
+        _say(f"{prog}: error: {os_error_message(e)}")
         return 2
     except MemoryError:
         _end_progress_bars()
-        print(f"{prog}: error: out of memory; give smaller sizes (trajectories, episodes, "
-              f"lattice divisions) or run on a machine with more memory", file=sys.stderr)
+        _say(f"{prog}: error: out of memory; give smaller sizes (trajectories, episodes, "
+             f"lattice divisions) or run on a machine with more memory")
         return 2
     except KeyboardInterrupt as e:
         signum = getattr(e, "signum", signal.SIGINT)
         name = getattr(e, "signame", "SIGINT")
         _end_progress_bars()
-        print(f"{prog}: interrupted by {name}; stopped before finishing, temporary files "
-              f"removed", file=sys.stderr)
+        _say(f"{prog}: interrupted by {name}; stopped before finishing, temporary files "
+             f"removed")
         return 128 + int(signum)
     except Exception as e:
         # Not an error the stage anticipated: a bug in peda, still one line and no output.
@@ -193,9 +203,8 @@ def run_stage(args, prog: str) -> int:
 
         frames = traceback.extract_tb(e.__traceback__)
         where = f" ({frames[-1].filename}, line {frames[-1].lineno})" if frames else ""
-        print(f"{prog}: error: internal error{where}: {type(e).__name__}: {_one_line(e)}; "
-              f"this is a bug in peda, please report it with the command line",
-              file=sys.stderr)
+        _say(f"{prog}: error: internal error{where}: {type(e).__name__}: {_one_line(e)}; "
+             f"this is a bug in peda, please report it with the command line")
         return 1
     finally:
         for s, handler in previous.items():

@@ -318,7 +318,9 @@ def export_d4morl(path: str | os.PathLike, out: str | os.PathLike) -> Path:
         tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
         f = open(tmp, "wb")
     except OSError as e:
-        raise ValueError(f"cannot write output {out}: {e.strerror or e}") from None
+        from peda.provenance import path_os_error
+
+        raise path_os_error(e, out) from None
     try:
         with f:
             dump_portable(trajs, f)

@@ -544,7 +544,9 @@ class DatasetWriter:
             # Also a signal arriving while the file is being set up: no temporary file stays.
             self.abort()
             if isinstance(e, OSError):
-                raise ValueError(f"cannot write output {self.path}: {e.strerror or e}") from None
+                from peda.provenance import path_os_error
+
+                raise path_os_error(e, self.path) from None
             raise
 
     def _create_fields(self, obs_dim, act_dim, n_obj, compression, chunk_rows) -> None:

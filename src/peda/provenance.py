@@ -83,10 +83,14 @@ def errno_of(e: OSError) -> int | None:
     (``... errno = 28, error message = 'No space left on device' ...``)."""
     import re
 
-    if e.errno is not None:
-        return e.errno
-    m = re.search(r"errno = (\d+)", str(e))
-    return int(m.group(1)) if m else None
+    code = e.errno
+    if code is None:
+        m = re.search(r"errno = (\d+)", str(e))
+        code = int(m.group(1)) if m else None
+    if code == errno.EEXIST and e.filename is not None and os.path.isfile(e.filename):
+        # A directory to be made where a plain file is: a path through a file.
+        code = errno.ENOTDIR
+    return code
 
 
 def path_os_error(e: OSError, path: str | os.PathLike) -> OSError:

@@ -109,7 +109,9 @@ def write_variant(kind: str, dataset: str | os.PathLike, out: str | os.PathLike,
     try:
         return save(v, out)
     except OSError as e:
-        raise ValueError(f"cannot write output {out}: {e.strerror or e}") from None
+        from peda.provenance import path_os_error
+
+        raise path_os_error(e, out) from None
 
 
 def add_cli(sub) -> None:
