@@ -92,14 +92,14 @@ def _end_progress_bars() -> None:
 
 #: The flags (argparse ``dest``) that name what a stage writes ...
 OUTPUT_FLAGS = ("out", "out_dir", "plots_dir")
-#: The positional arguments among them, named as the usage line names them.
-_POSITIONAL = {"file": "FILE"}
 #: ... and what it reads: ``True`` for one artifact (a file, or a directory that is one
 #: artifact, such as a model), into which no output may go; ``False`` for a tree of many
 #: artifacts, of which only the path itself is refused as an output.
 INPUT_FLAGS = {"dataset": True, "datasets": True, "rtg": True, "policy": True, "file": True,
                "behavior_dir": True, "init_from": True, "config": True,
                "eval_dir": False, "models_dir": False}
+#: The positional arguments among them, named as the usage line names them.
+_POSITIONAL = {"file": "FILE"}
 
 
 def _flag_paths(args, dests):
