@@ -104,15 +104,13 @@ ADVICE = {"EROFS": "the file system is read-only", "ENOSPC": "no space left on t
 def test_an_os_error_on_the_write_path_is_one_line_and_keeps_the_earlier_output(
         stage, code, inputs, tmp_path):
     """A read-only file system, a full disk, a directory the user may not write (injected
-    on the output directory): the stage's earlier output there stays as it was, and the
-    long stages (train, evaluate, collect) stop before their work."""
+    on the output directory): the stage's earlier output there stays as it was."""
     out = tmp_path / "out"
     argv = _argv(stage, inputs, out)
     first = _run(argv, cwd=REPO)
     assert first.returncode == 0, first.stderr
     before = _kept(out)
     assert before
-    t0 = time.monotonic()
     r = _run(argv, {"PEDA_TEST_OS_FAULT": f"{code}:{out}"}, cwd=REPO)
     assert r.returncode == 2, r.stderr
     line = _one_line(r.stderr)
@@ -120,8 +118,6 @@ def test_an_os_error_on_the_write_path_is_one_line_and_keeps_the_earlier_output(
     assert ADVICE[code] in line
     assert _kept(out) == before
     _no_tmp(out)
-    if stage in ("train", "evaluate", "collect"):
-        assert time.monotonic() - t0 < 60
 
 
 @pytest.mark.parametrize("stage", ["fit-rtg", "variant", "export-d4morl", "train", "evaluate",
@@ -147,6 +143,39 @@ def test_an_output_under_a_plain_file_or_naming_a_directory_is_one_line(stage, i
         line = _one_line(capsys.readouterr().err)
         assert "directory" in line, line
         assert [p.name for p in out.iterdir()] == [target]
+
+
+@pytest.mark.parametrize("stage,work", [
+    ("collect", "peda.behavior.ensemble.load_ensemble"),
+    ("train", "peda.training.seeds.train_seeds"),
+    ("evaluate", "peda.evaluate.evaluate_policy"),
+    ("evaluate-behavior", "peda.evaluate.evaluate_behavior"),
+])
+def test_the_long_stages_check_their_output_before_their_work(stage, work, inputs, tmp_path,
+                                                              capsys, monkeypatch):
+    """``collect``, ``train``, ``evaluate`` and ``evaluate-behavior`` find out that they
+    cannot write before their work begins (here the work itself fails the test: it would
+    end in an internal error, status 1, not the output's line)."""
+    import importlib
+
+    module, name = work.rsplit(".", 1)
+
+    def started(*args, **kwargs):
+        raise AssertionError("the long work started")
+
+    monkeypatch.setattr(importlib.import_module(module), name, started)
+    blocker = tmp_path / "plain"
+    blocker.write_bytes(b"")
+    if stage == "evaluate-behavior":
+        argv = ["evaluate-behavior", "--env", HOPPER, "--quality", "expert", "--behavior-dir",
+                str(inputs["behavior"]), "--out", str(blocker / "b.json"), "--divisions", "2",
+                "--episodes", "1", "--no-progress"]
+    else:
+        argv = _argv(stage, inputs, blocker)
+    assert main(argv) == 2
+    line = _one_line(capsys.readouterr().err)
+    assert line.startswith(f"peda {stage}: error: cannot use {blocker}/"), line
+    assert "a part of the path is a file, not a directory" in line
 
 
 def _limit(kind, n):
