@@ -347,3 +347,81 @@ def test_cli_train_seeds(ds, rtg, tmp_path, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert "no {seed} placeholder" in err and len(err.splitlines()) == 1
+
+
+def _poison_after(monkeypatch, at: int):
+    """Make every learner's weights NaN after its update number ``at`` (1-based), as a
+    non-finite gradient does through AdamW: the test's stand-in for a diverging run."""
+    from peda.methods.base import Learner
+
+    original = Learner.update
+
+    def update(self, batch):
+        out = original(self, batch)
+        if self.step == at:
+            with torch.no_grad():
+                next(iter(self.nets.parameters())).fill_(float("nan"))
+        return out
+
+    monkeypatch.setattr(Learner, "update", update)
+
+
+@pytest.mark.parametrize("method", ["bc_p", "modt_p"])
+def test_a_diverging_run_stops_naming_the_step_and_the_loss_and_writes_nothing(
+        method, ds, rtg, tmp_path, monkeypatch):
+    from peda.train import TrainingDiverged
+
+    _poison_after(monkeypatch, 6)
+    out = tmp_path / "run"
+    o = tiny(method, 20, log_every=4, checkpoint_every=5)
+    with pytest.raises(TrainingDiverged, match=r"training diverged at step 7: loss nan"):
+        Trainer(method, ds, rtg, 0, out, o, progress=False, device="cpu").run()
+    assert not (out / "model.safetensors").exists() and not (out / "policy.json").exists()
+    assert not (out / "train_log.csv").exists()
+    # The last checkpoint is the one before the divergence (step 5), not the NaN state.
+    state = torch.load(out / "checkpoint" / "state.pt", weights_only=True)
+    assert state["step"] == 5
+
+
+def test_non_finite_weights_on_the_last_step_are_refused_before_the_artifact(
+        ds, rtg, tmp_path, monkeypatch):
+    from peda.train import TrainingDiverged
+
+    _poison_after(monkeypatch, 10)  # the loss of step 10 was finite; the weights are not
+    out = tmp_path / "run"
+    with pytest.raises(TrainingDiverged, match=r"between step 8 and step 10: the weights are "
+                                               r"not finite"):
+        Trainer("bc_p", ds, rtg, 0, out, tiny("bc_p", 10, log_every=4), progress=False,
+                device="cpu").run()
+    assert not (out / "model.safetensors").exists() and not (out / "policy.json").exists()
+
+
+def test_a_diverging_stacked_run_is_refused_too(ds, rtg, tmp_path, monkeypatch):
+    from peda.train import TrainingDiverged
+    from peda.training.seeds import train_seeds
+
+    _poison_after(monkeypatch, 5)  # checkpoints every 4 steps: the loss of step 6 is seen
+    with pytest.raises(TrainingDiverged, match=r"training diverged at step 6: loss \[nan, nan\]"):
+        train_seeds("bc_p", ds, rtg, [0, 1], str(tmp_path / "m" / "seed{seed}"),
+                    overrides=tiny("bc_p", 20),
+                    progress=False, device="cpu")
+    assert not list((tmp_path / "m").rglob("model.safetensors"))
+
+
+def test_cli_train_refuses_nan_and_absurd_learning_rates_in_one_line(ds, rtg, tmp_path, capsys):
+    from peda import datasets
+    from peda.cli import main
+
+    data = datasets.save(ds, tmp_path / "MO-Hopper-v2_10_expert_uniform.h5")
+    for key, value, msg in (("lr", "nan", "config lr must be a finite number, got nan"),
+                            ("lr", "inf", "config lr must be a finite number, got inf"),
+                            ("lr", "1e10", "config lr must be in (0, 1]"),
+                            ("weight_decay", "nan", "config weight_decay must be a finite"),
+                            ("dropout", "nan", "config dropout must be a finite")):
+        out = tmp_path / "m" / key
+        assert main(["train", "--method", "bc_p", "--dataset", str(data), "--seed", "0",
+                     "--out", str(out), "--device", "cpu", "--no-progress",
+                     "--set", f"{key}={value}"]) == 2
+        err = capsys.readouterr().err.strip()
+        assert msg in err and len(err.splitlines()) == 1, err
+        assert not out.exists()

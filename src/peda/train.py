@@ -110,7 +110,8 @@ class Trainer:
         learner.train(True)
         step = train_loop(self, lambda: learner.update(learner.sample(gen)), step, stop_at,
                           [log], acc, n_acc, save, f"{self.spec.name} {self.ds.env_id}",
-                          None if on_step is None else (lambda k: on_step(k, learner)))
+                          None if on_step is None else (lambda k: on_step(k, learner)),
+                          weights=learner.nets.parameters)
         export.write_log(self.out, log, self.tensorboard)
         if step >= self.cfg.steps:
             export.export(self, learner, step, log)
@@ -124,8 +125,71 @@ def sampler_seed(seed: int) -> int:
     return int(seed) + 1_000_003
 
 
+class TrainingDiverged(ValueError):
+    """The loss or the weights turned non-finite: the run stops before it writes anything
+    more (no checkpoint of the diverged state, no artifact, no log)."""
+
+
+class _Divergence:
+    """Watches a run for a non-finite logged value (the loss, and whatever else the update
+    returns) at every step, and for non-finite weights wherever the loop syncs anyway (a
+    log row, a checkpoint, the end).
+
+    The per-step check stays on the device, as tensors (no sync per step on CUDA): the
+    first step whose values are not all finite, and those values, are kept until
+    :meth:`check` reads them. A non-finite gradient makes AdamW's weights NaN, so it shows
+    in the weights (and in the next step's loss)."""
+
+    def __init__(self, weights, step: int):
+        self.weights = weights
+        self.first = None          # tensor: the first bad step, -1 while none
+        self.values = None         # tensors: the logged values at that step
+        self.checked = step        # the last step whose weights were seen finite
+
+    def observe(self, step: int, out: dict) -> None:
+        import torch
+
+        # The logged floats (the lr) come from the config, which check() keeps finite.
+        tensors = {k: v.detach() for k, v in out.items() if isinstance(v, torch.Tensor)}
+        if not tensors:
+            return
+        bad = torch.stack([~torch.isfinite(v).all() for v in tensors.values()]).any()
+        if self.first is None:
+            self.first = torch.full((), -1, dtype=torch.int64, device=bad.device)
+            self.values = {k: v.clone() for k, v in tensors.items()}
+        new = bad & (self.first < 0)
+        self.first = torch.where(new, torch.full_like(self.first, step), self.first)
+        self.values = {k: torch.where(new, v, self.values[k]) for k, v in tensors.items()}
+
+    def check(self, step: int) -> None:
+        """Raise :class:`TrainingDiverged` naming the step and the values, if the run has
+        diverged by ``step``."""
+        import torch
+
+        if self.first is not None and int(self.first) >= 0:
+            at = int(self.first)
+            vals = ", ".join(f"{k} {_fmt(v)}" for k, v in self.values.items())
+            raise TrainingDiverged(f"training diverged at step {at}: {vals} (not finite); "
+                                   f"nothing was written for this run: lower lr, set "
+                                   f"grad_clip, or check the dataset")
+        if self.weights is not None and step > self.checked:
+            with torch.no_grad():
+                ok = all(bool(torch.isfinite(p).all()) for p in self.weights())
+            if not ok:
+                raise TrainingDiverged(f"training diverged between step {self.checked} and "
+                                       f"step {step}: the weights are not finite (a non-finite "
+                                       f"gradient); nothing was written for this run: lower "
+                                       f"lr, set grad_clip, or check the dataset")
+            self.checked = step
+
+
+def _fmt(v) -> str:
+    vals = v.detach().float().reshape(-1).tolist()
+    return f"{vals[0]:.4g}" if len(vals) == 1 else "[" + ", ".join(f"{x:.4g}" for x in vals) + "]"
+
+
 def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: list,
-               acc: dict, n_acc: int, save, desc: str, on_step=None) -> int:
+               acc: dict, n_acc: int, save, desc: str, on_step=None, weights=None) -> int:
     """The training loop of :meth:`Trainer.run` (``logs`` holds one log) and of a
     seed-stacked run (:mod:`peda.training.seeds`: one log per seed; the update's values
     are then per-seed vectors).
@@ -134,7 +198,11 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
     between log rows (as tensors: no device sync per step on CUDA), appends each seed's
     means every ``log_every`` steps and at the last step, and calls ``save(step, acc,
     n_acc)`` every ``checkpoint_every`` steps (default a fifth of the run) and where it
-    stops. Returns the step reached."""
+    stops. Returns the step reached.
+
+    A non-finite value of the update, or non-finite ``weights()`` (the learner's
+    parameters), raises :class:`TrainingDiverged` before the next log row or checkpoint
+    (:class:`_Divergence`)."""
     import torch
     from tqdm.auto import tqdm
 
@@ -145,10 +213,12 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
     elapsed0 = logs[0][-1]["time_s"] if logs[0] else 0.0
     bar = tqdm(total=cfg.steps, initial=step, disable=not first.progress, desc=desc,
                unit="step", leave=False, dynamic_ncols=True)
+    watch = _Divergence(weights, step)
     try:
         while step < end:
             out = update()
             step += 1
+            watch.observe(step, out)
             if on_step is not None:
                 on_step(step)
             for k, v in out.items():
@@ -156,6 +226,7 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
                 acc[k] = acc[k] + v.to(acc[k].device) if k in acc else v
             n_acc += 1
             if step % cfg.log_every == 0 or step == cfg.steps:
+                watch.check(step)
                 t = round(elapsed0 + time.perf_counter() - t0, 3)
                 # A scalar (the lr) is every seed's; a vector has one entry per seed.
                 means = {k: [x / n_acc for x in v.reshape(-1).tolist()] for k, v in acc.items()}
@@ -166,6 +237,7 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
                 bar.set_postfix(loss=f"{logs[0][-1]['loss']:.4g}")
             bar.update(1)
             if step % every == 0 or step == end:
+                watch.check(step)
                 save(step, acc, n_acc)
     finally:
         bar.close()

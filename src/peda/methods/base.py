@@ -76,7 +76,21 @@ class BaseConfig:
         return {k: v for k, v in self.to_dict().items() if k not in BOOKKEEPING_FIELDS}
 
     def check(self) -> None:
-        """Reject values no run can use, naming the field."""
+        """Reject values no run can use, naming the field: every float field finite, every
+        learning rate in ``(0, LR_MAX]``, then each field's own range."""
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and not np.isfinite(value):
+                raise ConfigKeyError(f.name, f"config {f.name} must be a finite number, "
+                                             f"got {value}")
+        for name in learning_rates(self):
+            if not 0 < getattr(self, name) <= LR_MAX:
+                raise ConfigKeyError(name, f"config {name} must be in (0, {LR_MAX:g}], "
+                                           f"got {getattr(self, name)}")
+        if not 0 <= self.weight_decay <= WEIGHT_DECAY_MAX:
+            raise ConfigKeyError("weight_decay",
+                                 f"config weight_decay must be in [0, {WEIGHT_DECAY_MAX:g}], "
+                                 f"got {self.weight_decay}")
         for name in ("steps", "batch_size", "hidden", "n_layer"):
             if getattr(self, name) < 1:
                 raise ConfigKeyError(name, f"config {name} must be >= 1, got {getattr(self, name)}")
@@ -84,9 +98,7 @@ class BaseConfig:
             raise ConfigKeyError("dropout", f"config dropout must be in [0, 1), got {self.dropout}")
         if not 0.0 <= self.ema < 1.0:
             raise ConfigKeyError("ema", f"config ema must be in [0, 1), got {self.ema}")
-        if self.lr <= 0:
-            raise ConfigKeyError("lr", f"config lr must be > 0, got {self.lr}")
-        for name in ("warmup_steps", "grad_clip", "weight_decay", "checkpoint_every"):
+        for name in ("warmup_steps", "grad_clip", "checkpoint_every"):
             if getattr(self, name) < 0:
                 raise ConfigKeyError(name, f"config {name} must be >= 0, got {getattr(self, name)}")
         if self.log_every < 1:
@@ -94,6 +106,19 @@ class BaseConfig:
                                  f"config log_every must be >= 1, got {self.log_every}")
         check_choice("state_norm", self.state_norm, STATE_NORMS)
         check_choice("reward_norm", self.reward_norm, REWARD_NORMS)
+
+
+#: Upper end of every learning rate (AdamW's step is about ``lr`` per weight, and the
+#: weights are of order 1: a larger rate only diverges) and of the weight decay (AdamW
+#: multiplies each weight by ``1 - lr * weight_decay`` per step, which must stay >= 0).
+LR_MAX = 1.0
+WEIGHT_DECAY_MAX = 1.0
+
+
+def learning_rates(cfg: BaseConfig) -> list[str]:
+    """The config's learning-rate fields: ``lr`` and every ``*_lr`` (a family's critics,
+    temperature, adaptation)."""
+    return [f.name for f in fields(cfg) if f.name == "lr" or f.name.endswith("_lr")]
 
 
 def check_choice(name: str, value, allowed) -> None:

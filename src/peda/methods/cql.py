@@ -67,9 +67,8 @@ class CQLConfig(BaseConfig):
                                  f"got {self.n_action_samples}")
         if self.bc_steps < 0:
             raise ConfigKeyError("bc_steps", f"config bc_steps must be >= 0, got {self.bc_steps}")
-        for name in ("critic_lr", "alpha_lr"):
-            if getattr(self, name) <= 0:
-                raise ConfigKeyError(name, f"config {name} must be > 0, got {getattr(self, name)}")
+        if self.cql_alpha < 0:
+            raise ConfigKeyError("cql_alpha", f"config cql_alpha must be >= 0, got {self.cql_alpha}")
 
 
 class Actor(nn.Module):

@@ -121,9 +121,8 @@ class PRMORLConfig(BaseConfig):
         if self.adapt_rounds < 0:
             raise ConfigKeyError("adapt_rounds",
                                  f"config adapt_rounds must be >= 0, got {self.adapt_rounds}")
-        for name in ("critic_lr", "adapt_lr", "bc_weight"):
-            if getattr(self, name) <= 0:
-                raise ConfigKeyError(name, f"config {name} must be > 0, got {getattr(self, name)}")
+        if self.bc_weight <= 0:
+            raise ConfigKeyError("bc_weight", f"config bc_weight must be > 0, got {self.bc_weight}")
         for name in ("policy_noise", "noise_clip"):
             if getattr(self, name) < 0:
                 raise ConfigKeyError(name, f"config {name} must be >= 0, got {getattr(self, name)}")

@@ -86,7 +86,8 @@ def _run_stacked(trainers: list, stop_at: int | None) -> bool:
 
     sl.train(True)
     step = train_loop(first, lambda: sl.update(sl.sample(gens)), step, stop_at, logs, acc,
-                      n_acc, save, f"{spec.name} {first.ds.env_id} x{len(seeds)} seeds")
+                      n_acc, save, f"{spec.name} {first.ds.env_id} x{len(seeds)} seeds",
+                      weights=sl.nets.parameters)
     for t, log in zip(trainers, logs):
         export.write_log(t.out, log, t.tensorboard)
     if step >= cfg.steps:

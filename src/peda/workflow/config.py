@@ -7,6 +7,7 @@ runs (``peda check-config``, and Snakemake's DAG build; docs/workflow.md).
 from __future__ import annotations
 
 import copy
+import math
 from pathlib import Path
 
 from peda.errors import ConfigKeyError
@@ -88,6 +89,7 @@ def validate_config(cfg, schema: dict | None = None) -> dict:
     if not isinstance(cfg, dict):
         raise ConfigError(f"config must be a mapping, got {type(cfg).__name__}")
     schema = schema if schema is not None else load_schema()
+    _check_finite(cfg, [])
     cfg = copy.deepcopy(cfg)
     base = validators.validator_for(schema, default=jsonschema.Draft202012Validator)
 
@@ -108,6 +110,20 @@ def validate_config(cfg, schema: dict | None = None) -> dict:
 
         raise ConfigError(_error_line(min(errors, key=rank)))
     return cfg
+
+
+def _check_finite(value, path: list) -> None:
+    """Refuse a YAML ``.nan`` / ``.inf`` anywhere in the config, naming its key: a JSON
+    schema's type ``number`` and its ranges accept NaN (every comparison with it is false),
+    and no config value means anything as NaN or infinity."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _check_finite(v, [*path, k])
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            _check_finite(v, [*path, i])
+    elif isinstance(value, float) and not math.isfinite(value):
+        raise ConfigError(f"config key {_key_path(path)}: {value} is not a finite number")
 
 
 def check_semantics(cfg: dict, methods: bool = True) -> None:
