@@ -12,7 +12,7 @@ import pytest
 from peda.cli import main
 from peda.d4morl_io import (D4MORLFormatError, UnsafePickleError, export_d4morl, import_d4morl,
                             parse_name, read_pickle, to_original)
-from peda.datasets import Dataset, content_hash, load, save
+from peda.datasets import Dataset, DatasetError, content_hash, load, save
 from tests.conftest import rerun_a_second_later_gives_the_same_bytes
 
 HOPPER = "MO-Hopper-v2"  # obs 11, actions 3, objectives 2
@@ -302,10 +302,14 @@ def test_export_cli_and_errors(tmp_path, capsys):
     assert "cannot write output" in capsys.readouterr().err
 
 
-#: The content hash of :func:`_fixed_arrays`, pinned: every recorded dataset hash (and what
-#: Snakemake and DVC see downstream) rests on the hash's definition, so a change of its
-#: encoding must show up here, not silently invalidate them.
-PINNED_CONTENT_HASH = "a031f75a89c50088924a6581211cc3402b3bd5f087269524573f989cbbf8b2b0"
+#: The content hashes of :func:`_fixed_arrays` (with :data:`FIXED_IDENTITY` for version 2),
+#: pinned: every recorded dataset hash (and what Snakemake and DVC see downstream) rests on
+#: the hash's definition, so a change of its encoding must show up here, not silently
+#: invalidate them. Version 1 (the arrays only) is still read, so its digest stays pinned.
+PINNED_CONTENT_HASH_V1 = "a031f75a89c50088924a6581211cc3402b3bd5f087269524573f989cbbf8b2b0"
+PINNED_CONTENT_HASH = "409017d1b6127af3dd07483b454002773d110c2b7a737abf7575a398c19f363a"
+FIXED_IDENTITY = {"env_id": "MO-Hopper-v2", "quality": "expert", "dist": "uniform",
+                  "variant": None, "n_traj": 2}
 
 
 def _fixed_arrays(step_dtype=np.float32) -> dict:
@@ -329,15 +333,22 @@ def test_content_hash_definition_is_pinned(tmp_path):
     and one changed value changes it."""
     from peda.datasets import ContentHasher
 
-    assert content_hash(_fixed_arrays()) == PINNED_CONTENT_HASH
-    assert content_hash(_fixed_arrays(np.float64)) == PINNED_CONTENT_HASH
+    ident = FIXED_IDENTITY
+    assert content_hash(_fixed_arrays(), ident) == PINNED_CONTENT_HASH
+    assert content_hash(_fixed_arrays(np.float64), ident) == PINNED_CONTENT_HASH
+    assert content_hash(_fixed_arrays(), version=1) == PINNED_CONTENT_HASH_V1
     h, a = ContentHasher(), _fixed_arrays()
     for name, arr in a.items():
         for part in np.array_split(arr, 2):
             h.update(name, part)
-    assert h.hexdigest() == PINNED_CONTENT_HASH
+    assert h.hexdigest(ident) == PINNED_CONTENT_HASH
+    assert h.hexdigest(version=1) == PINNED_CONTENT_HASH_V1
     a["raw_rewards"][4, 1] += 1e-9
-    assert content_hash(a) != PINNED_CONTENT_HASH
+    assert content_hash(a, ident) != PINNED_CONTENT_HASH
+    # Version 2 covers every identity field: each one changed changes the digest.
+    for key, other in (("env_id", "MO-Walker2d-v2"), ("quality", "amateur"),
+                       ("dist", "narrow"), ("variant", "holes"), ("n_traj", 3)):
+        assert content_hash(_fixed_arrays(), {**ident, key: other}) != PINNED_CONTENT_HASH, key
 
 
 def _set_meta(path, **changes):
@@ -366,7 +377,7 @@ def test_both_writers_record_the_content_hash_version(tmp_path):
         w.append({k: v for k, v in ds.arrays().items() if k != "starts"})
         streamed = w.close()
     for path in (saved, streamed):
-        assert CONTENT_HASH_VERSION == 1
+        assert CONTENT_HASH_VERSION == 2
         assert load(path).meta["content_hash_version"] == CONTENT_HASH_VERSION
         assert verify_file(path)["content_hash"] == content_hash(ds)
 
@@ -384,10 +395,10 @@ def test_an_unknown_content_hash_version_is_refused_in_one_line(tmp_path, capsys
         with pytest.raises(DatasetError, match=r"d\.h5: no content_hash_version next to the "
                                                r"content_hash; re-create the file"):
             reader(path)
-    for bad in (2, 0, "1"):
+    for bad in (3, 0, "1"):
         _set_meta(path, content_hash_version=bad)
         expected = (f"{path}: content hash format version {bad!r} is not one this peda knows "
-                    f"(it reads version 1); re-create the file with this peda, or read it with "
+                    f"(it reads versions 1, 2); re-create the file with this peda, or read it with "
                     f"the peda that wrote it")
         for reader in (load, verify_file):
             with pytest.raises(DatasetError) as e:
@@ -397,3 +408,65 @@ def test_an_unknown_content_hash_version_is_refused_in_one_line(tmp_path, capsys
         assert main(["fit-rtg", "--dataset", str(path), "--out", str(out)]) == 2
         assert capsys.readouterr().err == f"peda fit-rtg: error: {expected}\n"
         assert not out.exists()
+
+
+def _as_version_1(path):
+    """Rewrite a file's recorded hash as a version-1 writer made it (the arrays only)."""
+    from peda.datasets import verify_file
+
+    arrays = load(path).arrays()
+    assert verify_file(path)["content_hash_version"] == 2
+    _set_meta(path, content_hash=content_hash(arrays, version=1), content_hash_version=1)
+
+
+def test_a_file_of_content_hash_version_1_is_still_read(tmp_path, capsys):
+    from peda.datasets import read_verified
+    from tests.test_methods import synthetic_dataset
+
+    ds = synthetic_dataset(HOPPER, n_traj=4, T=6)
+    path = save(ds, tmp_path / "MO-Hopper-v2_4_expert_uniform.h5")
+    _as_version_1(path)
+    assert load(path).meta["content_hash_version"] == 1
+    assert read_verified(path, ("returns",))[2]["returns"].tolist() == ds.returns.tolist()
+    out = tmp_path / "rtg.json"
+    assert main(["fit-rtg", "--dataset", str(path), "--out", str(out)]) == 0 and out.exists()
+    capsys.readouterr()
+    # ... and its arrays are still checked.
+    import h5py
+
+    with h5py.File(path, "r+") as f:
+        f["returns"][0, 0] += 1.0
+    with pytest.raises(DatasetError, match=r"content hash mismatch .*arrays hash to"):
+        read_verified(path)
+
+
+@pytest.mark.parametrize("key,value", [("env_id", "MO-Walker2d-v2"), ("quality", "amateur"),
+                                       ("dist", "narrow"), ("variant", "holes"),
+                                       ("n_traj", 40)])
+def test_a_tampered_identity_field_is_refused_by_every_reader(key, value, tmp_path, capsys):
+    """The identity is in the version-2 hash: a file whose environment, quality,
+    distribution, variant or trajectory count was edited is refused like one whose arrays
+    were, by the loader, the verified reader and a stage, which writes nothing."""
+    import h5py
+
+    from peda.datasets import read_verified
+    from tests.test_methods import synthetic_dataset
+
+    meta = {"quality": "expert", "dist": "uniform", "variant": None, "n_traj": 4}
+    ds = synthetic_dataset(HOPPER, n_traj=4, T=6)
+    ds.meta = dict(meta)
+    path = save(ds, tmp_path / "MO-Hopper-v2_4_expert_uniform.h5")
+    if key == "env_id":
+        with h5py.File(path, "r+") as f:
+            f.attrs["env_id"] = value
+    else:
+        _set_meta(path, **{key: value})
+    for reader in (load, read_verified):
+        with pytest.raises(DatasetError, match=r"content hash mismatch .*arrays and identity "
+                                               r"hash to .*changed after it was written"):
+            reader(path)
+    out = tmp_path / "rtg.json"
+    assert main(["fit-rtg", "--dataset", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "content hash mismatch" in err and len(err.strip().splitlines()) == 1
+    assert not out.exists()

@@ -46,8 +46,8 @@ def _edit(path, field, index, value, rehash=False):
         a[index] = value
         d[...] = a
     if rehash:
-        _, meta, arrays = D.read_fields(path, D.ALL_FIELDS, check_finite=False)
-        meta["content_hash"] = D.content_hash(arrays)
+        env_id, meta, arrays = D.read_fields(path, D.ALL_FIELDS, check_finite=False)
+        meta["content_hash"] = D.content_hash(arrays, D.identity_fields(env_id, meta))
         with h5py.File(path, "r+") as f:
             f.attrs["meta"] = json.dumps(meta, sort_keys=True)
 
@@ -363,11 +363,43 @@ def test_evaluate_behavior_refuses_non_finite_returns_and_writes_nothing(
     npz = behavior_result.with_suffix(".npz")
     line = _refused(_behavior_argv(behavior_root, dataset, behavior_result), capsys,
                     _kept(behavior_result, npz))
-    assert line == (f"peda evaluate-behavior: error: {dataset}: field 'returns' is not finite "
-                    f"(row 2)")
+    assert line == (f"peda evaluate-behavior: error: {dataset}: trajectory 2: field 'returns' "
+                    f"is not finite")
     fresh = tmp_path / "eval" / "other.json"
     _refused(_behavior_argv(behavior_root, dataset, fresh), capsys,
              _kept(fresh, fresh.with_suffix(".npz")))
+
+
+def _drop_field(path, field):
+    with h5py.File(path, "r+") as f:
+        del f[field]
+
+
+def _set_meta(path, **changes):
+    with h5py.File(path, "r+") as f:
+        meta = json.loads(f.attrs["meta"])
+        meta.update(changes)
+        meta = {k: v for k, v in meta.items() if v is not None}
+        f.attrs["meta"] = json.dumps(meta, sort_keys=True)
+
+
+@pytest.mark.parametrize("damage,message", [
+    (lambda p: _edit(p, "returns", (2, 1), 123.0), "content hash mismatch"),
+    (lambda p: _edit(p, "preferences", (0,), [0.3, 0.7]), "content hash mismatch"),
+    (lambda p: _edit(p, "observations", (5, 0), 0.5), "content hash mismatch"),
+    (lambda p: _set_meta(p, quality="amateur", content_hash=None), "no content_hash"),
+    (lambda p: _set_meta(p, dist="narrow"), "content hash mismatch"),
+    (lambda p: _drop_field(p, "actions"), "field 'actions' is missing"),
+], ids=["returns", "preferences", "observations", "no-hash", "identity", "missing-field"])
+def test_evaluate_behavior_reads_the_dataset_through_the_verified_reader(
+        damage, message, behavior_root, dataset, behavior_result, tmp_path, capsys):
+    """Every file the other stages refuse, `evaluate-behavior` refuses too, before any
+    roll-out, and its earlier result stays as it was."""
+    damage(dataset)
+    kept = _kept(behavior_result, behavior_result.with_suffix(".npz"))
+    line = _refused(_behavior_argv(behavior_root, dataset, behavior_result), capsys, kept)
+    assert line.startswith("peda evaluate-behavior: error: ") and message in line, line
+    assert str(dataset) in line
 
 
 def test_evaluate_behavior_refuses_a_dataset_of_another_env_or_quality(

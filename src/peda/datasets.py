@@ -6,9 +6,11 @@ back to back; per-trajectory arrays give each trajectory's ``start`` offset and 
 
 ``load(path)`` validates shapes, dtypes, finiteness and the consistency of offsets,
 returns and preferences, names the trajectory and field of any violation, and checks the
-arrays against the ``content_hash`` their writer recorded (a file edited after it was
-written is refused, naming the file). :func:`verify_file` does the same checks reading the
-file in bounded pieces, for readers that otherwise need only a few small fields.
+arrays and the dataset's identity (environment, quality, distribution, variant,
+trajectory count) against the ``content_hash`` their writer recorded (a file edited after
+it was written is refused, naming the file). :func:`read_verified` checks dtypes, finiteness
+and the content hash reading the file in bounded pieces, for readers that need only a few
+small fields.
 """
 
 from __future__ import annotations
@@ -297,26 +299,37 @@ def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
     env_id, meta, arrays = read_fields(path, (*STEP_FIELDS, *TRAJ_FIELDS), check_finite=False)
     if validate:
         validate_arrays(arrays, str(path))
-        check_content_hash(path, meta, content_hash(arrays))
+        hasher = ContentHasher()
+        for name in ALL_FIELDS:
+            hasher.update(name, arrays[name])
+        check_content_hash(path, env_id, meta, hasher)
     return Dataset(env_id=env_id, meta=meta, **arrays)
 
 
-def check_content_hash(path, meta: dict, actual: str) -> None:
-    """Refuse a file whose arrays do not hash to the ``content_hash`` its writer recorded."""
+def check_content_hash(path, env_id: str, meta: dict, hasher: "ContentHasher") -> None:
+    """Refuse a file whose arrays (and, from version 2, identity: :data:`IDENTITY_FIELDS`)
+    do not hash to the ``content_hash`` its writer recorded, by the definition it
+    recorded (``content_hash_version``)."""
     recorded = meta.get("content_hash")
     if recorded is None:
         raise DatasetError(f"{path}: no content_hash in the file's metadata; it was not written "
                            f"by peda (re-create it with peda collect / import-d4morl)")
-    check_content_hash_version(path, meta)
+    version = check_content_hash_version(path, meta)
+    actual = hasher.hexdigest(identity_fields(env_id, meta), version)
     if recorded != actual:
         raise DatasetError(f"{path}: content hash mismatch (recorded {str(recorded)[:12]}..., "
-                           f"arrays hash to {actual[:12]}...): the file was changed after it "
-                           f"was written")
+                           f"{'arrays' if version == 1 else 'arrays and identity'} hash to "
+                           f"{actual[:12]}...): the file was changed after it was written")
+    if meta.get("env_id") not in (None, env_id):
+        raise DatasetError(f"{path}: the file's env_id attribute {env_id!r} differs from its "
+                           f"metadata's {meta['env_id']!r}: the file was changed after it was "
+                           f"written")
 
 
-def check_content_hash_version(path, meta: dict) -> None:
-    """Refuse a ``content_hash`` made by a definition this peda does not know (the
-    ``content_hash_version`` its writer recorded next to it), before comparing it."""
+
+def check_content_hash_version(path, meta: dict) -> int:
+    """The ``content_hash_version`` a file's writer recorded next to its ``content_hash``;
+    refuse a definition this peda does not know, before comparing the hash."""
     version = meta.get("content_hash_version")
     if version is None:
         raise DatasetError(f"{path}: no content_hash_version next to the content_hash; "
@@ -324,22 +337,35 @@ def check_content_hash_version(path, meta: dict) -> None:
     if version not in KNOWN_CONTENT_HASH_VERSIONS:
         known = ", ".join(map(str, KNOWN_CONTENT_HASH_VERSIONS))
         raise DatasetError(f"{path}: content hash format version {version!r} is not one this "
-                           f"peda knows (it reads version {known}); re-create the file with "
+                           f"peda knows (it reads versions {known}); re-create the file with "
                            f"this peda, or read it with the peda that wrote it")
+    return version
 
 
 def verify_file(path: str | os.PathLike, rows_per_read: int = 1 << 20) -> dict:
-    """Check a whole dataset file without holding its step arrays in memory.
+    """Check a whole dataset file without holding its step arrays in memory; returns the
+    file's metadata (:func:`read_verified` without fields)."""
+    return read_verified(path, (), rows_per_read)[1]
 
-    Reads every field in pieces of ``rows_per_read`` rows, checks each float field is finite
-    and the arrays hash to the recorded ``content_hash``; returns the file's metadata. For
-    readers such as ``peda dataset-stats`` that use only small per-trajectory fields but must
-    not accept a file :func:`load` would refuse.
+
+def read_verified(path: str | os.PathLike, fields=(), rows_per_read: int = 1 << 20
+                  ) -> tuple[str, dict, dict[str, np.ndarray]]:
+    """``(env_id, meta, {field: array})`` of a dataset file that passes the loader's checks.
+
+    The one verified reader for stages that use only some fields (``dataset-stats``,
+    ``evaluate-behavior``, the OOD bands): every field is read in pieces of
+    ``rows_per_read`` rows, its dtype and finiteness checked, and the arrays and identity
+    hashed against the recorded ``content_hash``, so a file :func:`load` would refuse is
+    refused here too, naming the file; only the requested ``fields`` are kept.
     """
     import h5py
 
+    unknown = [name for name in fields if name not in ALL_FIELDS]
+    if unknown:
+        raise ValueError(f"no field {unknown[0]!r} in the dataset format")
     env_id, meta, small = read_fields(path, ("lengths", "starts"))
     hasher = ContentHasher()
+    kept: dict[str, list] = {name: [] for name in fields}
     try:
         with h5py.File(path, "r") as f:
             for name in ALL_FIELDS:
@@ -356,12 +382,14 @@ def verify_file(path: str | os.PathLike, rows_per_read: int = 1 << 20) -> dict:
                             raise DatasetError(f"{path}: {_where(name, r0 + int(np.flatnonzero(bad)[0]), small)}"
                                                f"field {name!r} is not finite")
                     hasher.update(name, piece)
+                    if name in kept:
+                        kept[name].append(piece)
     except DatasetError:
         raise
     except (OSError, KeyError, ValueError) as e:
         raise DatasetError(f"corrupt dataset file {path}: {e}") from None
-    check_content_hash(path, meta, hasher.hexdigest())
-    return meta
+    check_content_hash(path, env_id, meta, hasher)
+    return env_id, meta, {name: np.concatenate(pieces) for name, pieces in kept.items()}
 
 
 def _where(name: str, row: int, small: dict) -> str:
@@ -378,9 +406,23 @@ ALL_FIELDS = (*STEP_FIELDS, *TRAJ_FIELDS)
 #: The definition of :class:`ContentHasher`'s digest, recorded next to every file's
 #: ``content_hash`` (``meta["content_hash_version"]``). A change of the encoding (dtypes,
 #: field order, the summary JSON) is a new version, so a file hashed the old way is named
-#: as such instead of being refused as tampered.
-CONTENT_HASH_VERSION = 1
-KNOWN_CONTENT_HASH_VERSIONS = (1,)
+#: as such instead of being refused as tampered. Version 1 covers the arrays; version 2
+#: also the dataset's identity (:data:`IDENTITY_FIELDS`), so a file whose environment or
+#: quality was edited is refused like one whose arrays were. Files of every known
+#: version are read; new files are written with the current one.
+CONTENT_HASH_VERSION = 2
+KNOWN_CONTENT_HASH_VERSIONS = (1, 2)
+
+#: What names a dataset besides its arrays (docs/datasets.md): the environment (the file's
+#: ``env_id`` attribute) and the metadata's quality, preference distribution, variant and
+#: trajectory count. Labels of every output made from the file, so covered by the hash.
+IDENTITY_FIELDS = ("env_id", "quality", "dist", "variant", "n_traj")
+
+
+def identity_fields(env_id: str, meta: dict) -> dict:
+    """The :data:`IDENTITY_FIELDS` of a dataset with environment ``env_id`` and metadata
+    ``meta`` (``None`` for a key the metadata lacks)."""
+    return {"env_id": str(env_id), **{k: meta.get(k) for k in IDENTITY_FIELDS[1:]}}
 
 
 def _canonical_bytes(name: str, arr: np.ndarray) -> bytes:
@@ -415,22 +457,41 @@ class ContentHasher:
                                f"shape {tuple(shape[1:])}")
         shape[0] += int(arr.shape[0])
 
-    def hexdigest(self) -> str:
+    def hexdigest(self, identity: dict | None = None,
+                  version: int = CONTENT_HASH_VERSION) -> str:
+        """The digest of definition ``version``; version 2 needs the dataset's
+        :func:`identity_fields`, whose JSON is hashed after the arrays' summary."""
         import hashlib
 
         summary = {name: [np.dtype({**STEP_FIELDS, **TRAJ_FIELDS}[name]).str,
                           self._shape.get(name, [0]), self._h[name].hexdigest()]
                    for name in ALL_FIELDS}
-        return hashlib.sha256(json.dumps(summary, sort_keys=False).encode()).hexdigest()
+        if version == 1:
+            return hashlib.sha256(json.dumps(summary, sort_keys=False).encode()).hexdigest()
+        if version != 2:
+            raise DatasetError(f"content hash version {version!r} is not one this peda knows")
+        if identity is None or set(identity) != set(IDENTITY_FIELDS):
+            raise DatasetError("a version-2 content hash needs the dataset's identity fields "
+                               f"({', '.join(IDENTITY_FIELDS)})")
+        record = {"arrays": summary, "identity": {k: identity[k] for k in IDENTITY_FIELDS}}
+        return hashlib.sha256(json.dumps(record, sort_keys=False,
+                                         default=_json_default).encode()).hexdigest()
 
 
-def content_hash(ds: "Dataset | dict[str, np.ndarray]") -> str:
-    """sha256 of a dataset's arrays (not its metadata); see :class:`ContentHasher`."""
-    arrays = ds.arrays() if isinstance(ds, Dataset) else ds
+def content_hash(ds: "Dataset | dict[str, np.ndarray]", identity: dict | None = None,
+                 version: int = CONTENT_HASH_VERSION) -> str:
+    """sha256 of a dataset's arrays and (version 2) its identity; see
+    :class:`ContentHasher`. A :class:`Dataset` gives its own identity (its ``env_id`` and
+    ``meta``); a dict of arrays needs ``identity`` (:func:`identity_fields`)."""
+    if isinstance(ds, Dataset):
+        arrays = ds.arrays()
+        identity = identity if identity is not None else identity_fields(ds.env_id, ds.meta)
+    else:
+        arrays = ds
     h = ContentHasher()
     for name in ALL_FIELDS:
         h.update(name, arrays[name])
-    return h.hexdigest()
+    return h.hexdigest(identity, version)
 
 
 def identity(ds: Dataset) -> str:
@@ -519,14 +580,10 @@ class DatasetWriter:
         self.n_steps += int(lengths.sum())
         self.n_traj += int(lengths.shape[0])
 
-    @property
-    def content_hash(self) -> str:
-        return self._hasher.hexdigest()
-
     def close(self, meta: dict | None = None) -> Path:
         """Write the metadata (``content_hash`` added) and rename into place."""
         meta = dict(meta or {})
-        meta["content_hash"] = self.content_hash
+        meta["content_hash"] = self._hasher.hexdigest(identity_fields(self.env_id, meta))
         meta["content_hash_version"] = CONTENT_HASH_VERSION
         try:
             _write_attrs(self._f, self.env_id, meta)

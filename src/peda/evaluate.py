@@ -326,16 +326,19 @@ def dataset_return_stats(path: str | os.PathLike, env_id: str | None = None,
     """Return statistics of a dataset's own trajectories: hypervolume, per-objective and
     weighted (``w_traj . G_traj``) min and max.
 
-    Reads only the per-trajectory ``returns`` and ``preferences`` (the step arrays of a
-    50,000-trajectory file are large); checks the file's environment and quality.
+    Keeps only the per-trajectory ``returns`` and ``preferences`` (the step arrays of a
+    50,000-trajectory file are large), but reads the whole file through the verified reader
+    (:func:`peda.datasets.read_verified`: finite values, the recorded content hash), so a
+    file every other stage refuses is refused here too; checks the file's environment and
+    quality.
     """
-    from peda.datasets import DatasetError, read_fields
+    from peda.datasets import DatasetError, read_verified
     from peda.metrics import hypervolume, sparsity
 
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"dataset file not found: {path}")
-    file_env, meta, arrays = read_fields(path, ("returns", "preferences"))
+    file_env, meta, arrays = read_verified(path, ("returns", "preferences"))
     G, W = arrays["returns"], arrays["preferences"]
     if env_id is not None and file_env != env_id:
         raise EvaluationError(f"dataset {path} is for {file_env}, not {env_id}")

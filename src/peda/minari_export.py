@@ -201,8 +201,11 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
     ds.validate(f"dataset of {ds.env_id}")
     task = get_task(ds.env_id)
     dataset_id = dataset_id or dataset_minari_id(ds)
-    actual_hash = content_hash(ds)
     recorded = ds.meta.get("content_hash")
+    # A loaded file's hash is checked by the definition it was made with.
+    hash_version = (ds.meta.get("content_hash_version", CONTENT_HASH_VERSION)
+                    if recorded is not None else CONTENT_HASH_VERSION)
+    actual_hash = content_hash(ds, version=hash_version)
     if recorded is not None and recorded != actual_hash:
         raise DatasetError(f"dataset of {ds.env_id}: arrays hash to {actual_hash[:12]}..., its "
                            f"metadata records {str(recorded)[:12]}...; it was changed after "
@@ -247,7 +250,7 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
                 "n_obj": int(task.n_obj),
                 "max_episode_steps": int(env.spec.max_episode_steps),
                 "content_hash": actual_hash,
-                "content_hash_version": CONTENT_HASH_VERSION,
+                "content_hash_version": hash_version,
                 "peda_version": __version__,
                 "peda_meta": json.loads(json.dumps(ds.meta, default=json_default)),
                 "behavior_share_of_paper_B": share,
@@ -302,7 +305,7 @@ def to_dataset(mds):
         raise DatasetError(f"Minari dataset {mds.id} was not exported by peda (no peda_meta "
                            f"or content_hash in its metadata)")
     # Before any array is read: a hash of another definition cannot be compared.
-    check_content_hash_version(Path(mds.storage.data_path) / "metadata.json", meta)
+    version = check_content_hash_version(Path(mds.storage.data_path) / "metadata.json", meta)
     episodes = list(mds.iterate_episodes())
     extra = list(mds.storage.get_episode_metadata(mds.episode_indices))
     lengths = np.array([len(e) for e in episodes], np.int64)
@@ -323,8 +326,9 @@ def to_dataset(mds):
         meta=dict(meta["peda_meta"]),
     )
     ds.validate(f"Minari dataset {mds.id}")
-    if content_hash(ds) != meta["content_hash"]:
-        raise DatasetError(f"Minari dataset {mds.id}: its arrays do not hash to the recorded "
+    if content_hash(ds, version=version) != meta["content_hash"]:
+        raise DatasetError(f"Minari dataset {mds.id}: its arrays and identity do not hash to "
+                           f"the recorded "
                            f"content_hash (changed after export)")
     return ds
 

@@ -125,16 +125,16 @@ def variant_dataset(env: str, n_traj: int, quality: str, variant: str | None):
 def read_bands(envs, qualities, n_traj: int, variants) -> dict[str, list]:
     """``{variant dataset name: bands}`` from the complete datasets' preferences and the
     variant files' records (``data/d4morl``, :func:`bands_for_variant`)."""
-    from peda.datasets import read_fields
+    from peda.datasets import read_verified
 
     out = {}
     for env in envs:
         for q in qualities:
             full = variant_dataset(env, n_traj, q, None)
-            _, _, arrays = read_fields(full.path, ("preferences",))
+            _, _, arrays = read_verified(full.path, ("preferences",))
             for v in variants:
                 ds = variant_dataset(env, n_traj, q, v)
-                _, meta, _ = read_fields(ds.path, ())
+                _, meta, _ = read_verified(ds.path)
                 out[ds.name] = [list(b) for b in bands_for_variant(meta, arrays["preferences"],
                                                                    ds.path)]
     return out

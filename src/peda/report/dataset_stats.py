@@ -38,15 +38,14 @@ COLORS = {"expert": "tab:blue", "amateur": "tab:orange"}
 def read_summary(path: str | os.PathLike) -> dict:
     """Per-trajectory lengths and returns plus the identity of one dataset file.
 
-    The whole file is checked first (finite values, the recorded content hash;
-    :func:`peda.datasets.verify_file`), so a file every training stage would refuse is not
-    summarised either.
+    The whole file is checked as it is read (finite values, the recorded content hash;
+    :func:`peda.datasets.read_verified`), so a file every training stage would refuse is
+    not summarised either.
     """
-    from peda.datasets import DatasetError, read_fields, verify_file
+    from peda.datasets import DatasetError, read_verified
 
     path = Path(path)
-    verify_file(path)
-    env_id, meta, arrays = read_fields(path, ("lengths", "returns"))
+    env_id, meta, arrays = read_verified(path, ("lengths", "returns"))
     lengths, returns = arrays["lengths"], arrays["returns"]
     if lengths.ndim != 1 or returns.ndim != 2 or returns.shape[0] != lengths.shape[0]:
         raise DatasetError(f"{path}: fields 'lengths' {lengths.shape} and 'returns' "
