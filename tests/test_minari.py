@@ -191,7 +191,7 @@ def test_recover_environment_without_the_package_names_it(exported):
             f'"d4morl-peda=={__version__}"`') in p.stdout, p.stdout
 
 
-@pytest.mark.parametrize("version", [2, 0, "1"])
+@pytest.mark.parametrize("version", [3, 0, "1"])
 def test_an_export_of_an_unknown_content_hash_version_is_refused_in_one_line(exported, version):
     """The export records the hash definition it was made with; ``to_dataset`` refuses
     another one before comparing hashes, naming the export's metadata file and the version;
@@ -202,13 +202,13 @@ def test_an_export_of_an_unknown_content_hash_version_is_refused_in_one_line(exp
     ds, root, path = exported
     meta_file = path / "data" / "metadata.json"
     meta = json.loads(meta_file.read_text())
-    assert meta["content_hash_version"] == CONTENT_HASH_VERSION == 1
+    assert meta["content_hash_version"] == CONTENT_HASH_VERSION == 2
     meta["content_hash_version"] = version
     meta_file.write_text(json.dumps(meta))
     with pytest.raises(DatasetError) as e:
         minari_export.to_dataset(minari_export.load(MINARI_ID, root))
     assert str(e.value) == (f"{meta_file}: content hash format version {version!r} is not one "
-                            f"this peda knows (it reads version 1); re-create the file with "
+                            f"this peda knows (it reads versions 1, 2); re-create the file with "
                             f"this peda, or read it with the peda that wrote it")
     del meta["content_hash_version"]
     meta_file.write_text(json.dumps(meta))

@@ -235,7 +235,8 @@ def test_bad_selection_and_inconsistent_results(tmp_path, results):
     rec = json.loads(p.read_text())
     rec["env_id"] = "MO-Swimmer-v2"
     p.write_text(json.dumps(rec))
-    with pytest.raises(ValueError, match="holds a result for MO-Swimmer-v2, expected MO-Hopper-v2"):
+    with pytest.raises(ValueError, match="holds env_id 'MO-Swimmer-v2', but its path is that of "
+                                         "env_id 'MO-Hopper-v2'"):
         tb.write_tables(_selection(results), tmp_path / "t")
 
 
@@ -530,3 +531,68 @@ def test_igd_needs_the_arrays_and_one_lattice(results, tmp_path, capsys, tables_
     z.write_bytes(npz_bytes(arrays))
     with pytest.raises(ValueError, match="another preference lattice"):
         tb.reference_table(_selection(results), "igd", "expert", "uniform")
+
+
+def _tamper(path: Path, **changes) -> None:
+    rec = json.loads(path.read_text())
+    for k, v in changes.items():
+        if k.startswith("metrics."):
+            rec["metrics"][k.split(".", 1)[1]] = v
+        else:
+            rec[k] = v
+    path.write_text(json.dumps(rec))
+
+
+@pytest.mark.parametrize("change,message", [
+    ({"metrics.hypervolume": float("nan")}, "metric 'hypervolume' is nan, not a finite number"),
+    ({"metrics.hypervolume": float("inf")}, "metric 'hypervolume' is inf, not a finite number"),
+    ({"metrics.hypervolume": -5.0}, "metric 'hypervolume' is -5.0, below its least possible "
+                                    "value 0"),
+    ({"metrics.sparsity": -1.0}, "metric 'sparsity' is -1.0, below its least possible value 0"),
+    ({"metrics.hypervolume": "12"}, "metric 'hypervolume' is '12', not a number"),
+    ({"method": "morvs_p"}, "holds method 'morvs_p', but its path is that of method 'modt_p'"),
+    ({"dataset": f"MO-Hopper-v2_{N_TRAJ}_amateur_uniform"},
+     f"holds dataset 'MO-Hopper-v2_{N_TRAJ}_amateur_uniform', but its path is that of dataset "
+     f"'MO-Hopper-v2_{N_TRAJ}_expert_uniform'"),
+    ({"seed": 7}, "holds seed 7, but its path is that of seed 1"),
+], ids=["nan", "inf", "negative-hv", "negative-sp", "string", "method", "dataset", "seed"])
+def test_tables_refuse_a_tampered_result_file_in_one_line(change, message, results, tmp_path,
+                                                          capsys, tables_cli):
+    """A result is checked before a table uses it: a NaN hypervolume prints no ``nan``
+    cell, a negative one does not become the bold best, and a record of another run placed
+    at this one's path is named; nothing is written."""
+    path = results / "modt_p" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform" / "seed1.json"
+    _tamper(path, **change)
+    out = tmp_path / "t"
+    assert tables_cli(results, out, *FULL_SELECTION) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("peda tables: error: evaluation result "), err
+    assert str(path) in err[0] and message in err[0], err[0]
+    assert not out.exists() or not any(out.rglob("*"))
+
+
+def test_tables_refuse_non_finite_result_arrays_and_a_tampered_behaviour_result(
+        results, tmp_path, capsys, tables_cli):
+    from peda.results import load_result, npz_bytes
+
+    path = results / "modt_p" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform" / "seed1.json"
+    _, arrays = load_result(path)
+    arrays["aggregated"][2, 0] = np.nan
+    path.with_suffix(".npz").write_bytes(npz_bytes(arrays))
+    with pytest.raises(ValueError, match=r"seed1\.npz: 'aggregated' is not finite"):
+        tb.reference_table(_selection(results), "igd", "expert", "uniform")
+    b = results / "behavior" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform.json"
+    _tamper(b, **{"metrics.hypervolume": -1.0})
+    out = tmp_path / "t"
+    assert tables_cli(results, out, *FULL_SELECTION) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(b) in err[0] and "below its least possible value" in err[0]
+    assert not out.exists() or not any(out.rglob("*"))
+
+
+def test_a_nan_return_following_correlation_is_still_a_result(results):
+    """NaN is the correlation's value when every objective's targets or returns are
+    constant: that record is used, as before."""
+    path = results / "modt_p" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform" / "seed1.json"
+    _tamper(path, **{"metrics.return_following_corr": float("nan")})
+    assert tb.return_following_table(_selection(results), "expert", "uniform") is not None

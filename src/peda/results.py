@@ -7,7 +7,8 @@ The npz is written byte-reproducibly (fixed zip timestamps), so the same inputs 
 give the same file, and before the JSON, so a JSON always has its arrays.
 
 The evaluation protocol (``peda.evaluate``) writes these files; the report
-(``peda.report``) only reads them, through :func:`load_result`.
+(``peda.report``) only reads them, through :func:`load_result`, and checks each with
+:func:`check_result` before a table uses it.
 """
 
 from __future__ import annotations
@@ -95,3 +96,48 @@ def load_result(path: str | os.PathLike, arrays: bool = True) -> tuple[dict, dic
     if data["aggregated"].shape != data["prefs"].shape or data["returns"].shape[0] != n:
         raise EvaluationError(f"evaluation arrays {z} have inconsistent shapes")
     return record, data
+
+
+#: The least value of each metric a table reads (docs/evaluation.md, "Metrics"): a
+#: hypervolume, a sparsity and a distance are never negative. A metric not named here is
+#: only required to be finite.
+METRIC_MINIMUM = {"hypervolume": 0.0, "sparsity": 0.0, "igd": 0.0}
+#: Metrics that are NaN by definition in some runs: the return-following correlation when
+#: every objective's targets or returns are constant (:func:`peda.evaluate.return_following_corr`).
+METRIC_MAY_BE_NAN = frozenset({"return_following_corr"})
+
+
+def check_result(path: str | os.PathLike, record: dict, *, env_id: str, method: str,
+                 dataset: str | None = None, seed: int | None = None,
+                 metric: str | None = None, arrays: dict | None = None) -> None:
+    """Refuse, in one line naming the file, a result a table must not use: one for another
+    environment, method, dataset or seed than the path it sits at claims; ``metric`` (when
+    given) missing, not a finite number or below its :data:`METRIC_MINIMUM`; ``arrays``
+    (when given) not finite."""
+    for key, want in (("env_id", env_id), ("method", method), ("dataset", dataset),
+                      ("seed", seed)):
+        if key == "dataset" and want is None:
+            continue
+        got = record.get(key)
+        if got != want:
+            raise EvaluationError(f"evaluation result {path} holds {key} {got!r}, but its path "
+                                  f"is that of {key} {want!r}; re-run its evaluation")
+    if metric is not None:
+        if metric not in record["metrics"]:
+            raise EvaluationError(f"evaluation result {path} has no metric {metric!r}")
+        value = record["metrics"][metric]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise EvaluationError(f"evaluation result {path}: metric {metric!r} is {value!r}, "
+                                  f"not a number; re-run its evaluation")
+        if not np.isfinite(value) and not (metric in METRIC_MAY_BE_NAN and np.isnan(value)):
+            raise EvaluationError(f"evaluation result {path}: metric {metric!r} is {value!r}, "
+                                  f"not a finite number; re-run its evaluation")
+        low = METRIC_MINIMUM.get(metric)
+        if low is not None and value < low:
+            raise EvaluationError(f"evaluation result {path}: metric {metric!r} is {value!r}, "
+                                  f"below its least possible value {low:g}; re-run its "
+                                  f"evaluation")
+    for name, a in (arrays or {}).items():
+        if np.asarray(a).dtype.kind in "fc" and not np.isfinite(a).all():
+            raise EvaluationError(f"evaluation arrays {npz_path(path)}: {name!r} is not finite; "
+                                  f"re-run its evaluation")

@@ -213,16 +213,17 @@ class Cell:
         return "partial" if self.n < self.expected else "ok"
 
 
-def _read_metric(path: Path, metric: str, env_id: str) -> float | None:
-    from peda.results import load_result
+def _read_metric(path: Path, metric: str, env_id: str, method: str, dataset: str,
+                 seed: int | None = None) -> float | None:
+    """The ``metric`` of the result at ``path``, checked (:func:`peda.results.check_result`:
+    the run it claims, a finite value in range); None when there is no file."""
+    from peda.results import check_result, load_result
 
     if not path.is_file():
         return None
     rec, _ = load_result(path, arrays=False)
-    if rec.get("env_id") != env_id:
-        raise ValueError(f"{path} holds a result for {rec.get('env_id')}, expected {env_id}")
-    if metric not in rec["metrics"]:
-        raise ValueError(f"{path} has no metric {metric!r}")
+    check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
+                 metric=metric)
     return float(rec["metrics"][metric])
 
 
@@ -260,7 +261,7 @@ def method_cell(sel: Selection, method: str, env_id: str, quality: str, dist: st
     ds = sel.dataset(env_id, quality, dist)
     values, absent, present = [], [], []
     for s in sel.seeds:
-        v = _read_metric(sel.result_path(method, ds, s), metric, env_id)
+        v = _read_metric(sel.result_path(method, ds, s), metric, env_id, method, ds, s)
         if v is None:
             absent.append(s)
         else:
@@ -284,7 +285,7 @@ def _missing_seeds(sel: Selection, method: str, env_id: str, quality: str, dist:
 
 def behavior_cell(sel: Selection, env_id: str, quality: str, dist: str, metric: str) -> Cell:
     path = sel.result_path(BEHAVIOR, sel.dataset(env_id, quality, dist))
-    v = _read_metric(path, metric, env_id)
+    v = _read_metric(path, metric, env_id, BEHAVIOR, sel.dataset(env_id, quality, dist))
     if v is None:
         return Cell([], 1, [f"B, {env_label(env_id)} {dataset_label(quality, dist)}: no "
                             f"behaviour result ({path})"])
@@ -322,16 +323,19 @@ def _reference_fn(metric: str):
     return maximum_utility_loss
 
 
-def _front_arrays(path: Path, env_id: str):
-    """``(prefs, aggregated)`` of a result, or None when its record is absent."""
-    from peda.results import load_result
+def _front_arrays(path: Path, env_id: str, method: str, dataset: str,
+                  seed: int | None = None):
+    """``(prefs, aggregated)`` of a result, checked (:func:`peda.results.check_result`: the
+    run it claims, finite arrays), or None when its record is absent."""
+    from peda.results import check_result, load_result
 
     if not path.is_file():
         return None
     rec, arrays = load_result(path)
-    if rec.get("env_id") != env_id:
-        raise ValueError(f"{path} holds a result for {rec.get('env_id')}, expected {env_id}")
-    return arrays["prefs"], arrays["aggregated"]
+    front = {"prefs": arrays["prefs"], "aggregated": arrays["aggregated"]}
+    check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
+                 arrays=front)
+    return front["prefs"], front["aggregated"]
 
 
 def reference_cell(sel: Selection, method: str, env_id: str, quality: str, dist: str,
@@ -340,12 +344,12 @@ def reference_cell(sel: Selection, method: str, env_id: str, quality: str, dist:
     against B's on the same lattice, the lattice as the weights; missing when B is."""
     ds = sel.dataset(env_id, quality, dist)
     b_path = sel.result_path(BEHAVIOR, ds)
-    b = _front_arrays(b_path, env_id)
+    b = _front_arrays(b_path, env_id, BEHAVIOR, ds)
     fn = _reference_fn(metric)
     values, absent, present = [], [], []
     for s in sel.seeds:
         path = sel.result_path(method, ds, s)
-        run = _front_arrays(path, env_id)
+        run = _front_arrays(path, env_id, method, ds, s)
         if run is None:
             absent.append(s)
             continue
