@@ -470,3 +470,33 @@ def test_a_tampered_identity_field_is_refused_by_every_reader(key, value, tmp_pa
     err = capsys.readouterr().err
     assert "content hash mismatch" in err and len(err.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_a_pickle_that_references_one_trajectory_many_times_is_refused(tmp_path, capsys):
+    """A pickle stores a repeated object once: 400 references to one 500-step trajectory
+    are a small file that would import as 200,000 steps. Refused in one line with the
+    bound, before anything is written; so is an array shared by two trajectories."""
+    tr = original_layout([500])[0]
+    src = write_pickle(tmp_path / "MO-Hopper-v2_400_expert_uniform.pkl", [tr] * 400)
+    assert src.stat().st_size < 200_000
+    out = tmp_path / "x.h5"
+    with pytest.raises(D4MORLFormatError, match=r"trajectory 1 is trajectory 0 again \(the "
+                                                r"pickle references one object several times; "
+                                                r"its [\d,]+ bytes would import as 200,000 "
+                                                r"steps\)"):
+        import_d4morl(src, out)
+    assert not out.exists() and not list(tmp_path.glob(".*.tmp"))
+    assert main(["import-d4morl", str(src), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "would import as 200,000 steps" in err[0], err
+    assert not out.exists()
+    a, b = original_layout([20, 20], seed=3)
+    b["preference"] = a["preference"]
+    shared = write_pickle(tmp_path / "MO-Hopper-v2_2_expert_uniform.pkl", [a, b])
+    with pytest.raises(D4MORLFormatError, match=r"trajectory 1's 'preference' is the same array "
+                                                r"as trajectory 0's 'preference'"):
+        import_d4morl(shared, out)
+    # Distinct trajectories of equal content are not repeats.
+    twins = write_pickle(tmp_path / "MO-Hopper-v2_3_expert_uniform.pkl",
+                         [original_layout([10], seed=1)[0] for _ in range(3)])
+    assert load(import_d4morl(twins, out)).n_traj == 3

@@ -182,6 +182,40 @@ def convert_trajectory(tr, i: int, obs_dim: int, act_dim: int, n_obj: int, sourc
                 a["observations"][1:].astype(np.float32)))}
 
 
+def check_unshared(data: list, path: Path) -> None:
+    """Refuse a pickle whose trajectories (or their arrays) are one object referenced
+    several times.
+
+    A pickle stores an object once and may reference it again for a few bytes, so a small
+    file could otherwise import as far more steps than it holds: what an import
+    materialises is bounded by the bytes of the file only when every trajectory and array
+    in it is its own (as ``pickle.dump`` of the authors' lists gives). The message names
+    the first repeat and how many steps the file would have imported as."""
+    seen_traj: dict[int, int] = {}
+    seen_array: dict[int, tuple[int, str]] = {}
+    for i, tr in enumerate(data):
+        if not isinstance(tr, dict):
+            continue   # convert_trajectory names the bad entry
+        first = seen_traj.setdefault(id(tr), i)
+        repeat = None
+        if first != i:
+            repeat = f"trajectory {i} is trajectory {first} again"
+        else:
+            for key, v in tr.items():
+                if isinstance(v, np.ndarray):
+                    j, k = seen_array.setdefault(id(v), (i, key))
+                    if (j, k) != (i, key):
+                        repeat = (f"trajectory {i}'s {key!r} is the same array as trajectory "
+                                  f"{j}'s {k!r}")
+                        break
+        if repeat is not None:
+            steps = sum(len(t.get("observations", ())) for t in data if isinstance(t, dict))
+            raise D4MORLFormatError(
+                f"{path}: {repeat} (the pickle references one object several times; its "
+                f"{path.stat().st_size:,} bytes would import as {steps:,} steps); a D4MORL "
+                f"file holds each trajectory once")
+
+
 def import_d4morl(path: str | os.PathLike, out: str | os.PathLike, env_id: str | None = None,
                   progress: bool = False, command: list[str] | None = None,
                   chunk_steps: int = 200_000) -> Path:
@@ -212,6 +246,7 @@ def import_d4morl(path: str | os.PathLike, out: str | os.PathLike, env_id: str |
                                 f"{type(data).__name__}")
     if not data:
         raise D4MORLFormatError(f"{path}: the file holds no trajectories")
+    check_unshared(data, path)
     n_consistent = 0
     n_recorded = sum(isinstance(tr, dict) and "timeouts" in tr for tr in data)
     with DatasetWriter(out, info["env_id"], task.obs_dim, act_dim, task.n_obj) as writer:
