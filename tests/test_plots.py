@@ -38,8 +38,10 @@ def test_tolerant_dominance():
                                   [False, False, False, True, False])
     np.testing.assert_array_equal(pl.dominated_with_tolerance(P, 0.0),
                                   [False, False, False, True, True])
-    with pytest.raises(ValueError, match="tolerance must be >= 0"):
-        pl.dominated_with_tolerance(P, -0.1)
+    for bad in (-0.1, float("nan"), float("inf"), 1.5):
+        with pytest.raises(ValueError, match=r"tolerance must be a finite fraction of the "
+                                             r"range in \[0, 1\], got"):
+            pl.dominated_with_tolerance(P, bad)
 
 
 def test_pareto_figure_colours_points_over_the_behavior_front():
@@ -134,5 +136,12 @@ def test_cli_plots(results, tmp_path, capsys):
         rc = cli.main(["plots", "--eval-dir", str(results), "--envs", "MO-Nope-v0",
                        "--methods", "modt_p"])
         assert rc == 2 and "unknown environment 'MO-Nope-v0'" in capsys.readouterr().err
+        fresh = tmp_path / "plots-nan"
+        rc = cli.main(["plots", "--eval-dir", str(results), "--out-dir", str(fresh), "--envs",
+                       "MO-Hopper-v2", "--methods", "modt_p", "--qualities", "amateur",
+                       "--n-traj", str(N_TRAJ), "--tolerance", "nan", "--no-progress"])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert rc == 2 and len(err) == 1 and "tolerance must be a finite fraction" in err[0]
+        assert not fresh.exists() or not any(fresh.iterdir())
     finally:
         cli.STAGE_MODULES = saved

@@ -140,12 +140,17 @@ def read_bands(envs, qualities, n_traj: int, variants) -> dict[str, list]:
     return out
 
 
-def _load(path: Path):
-    from peda.results import load_result
+def _load(path: Path, env_id: str, method: str, dataset: str, seed: int | None = None):
+    """``(record, arrays)`` of a result, checked (:func:`peda.results.check_result`: the run
+    it claims, finite arrays), or None when there is no file."""
+    from peda.results import check_result, load_result
 
     if not path.is_file():
         return None
-    return load_result(path)
+    rec, arrays = load_result(path)
+    check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
+                 arrays={"prefs": arrays["prefs"], "aggregated": arrays["aggregated"]})
+    return rec, arrays
 
 
 def _columns(variants) -> list[str]:
@@ -159,6 +164,8 @@ def build_tables(sel, variants, bands: dict) -> list:
     from peda.report.tables import (BEHAVIOR, Cell, Row, Table, _scale_labels, display_name,
                                     env_label, row_scale)
 
+    from peda.results import check_result
+
     cols = _columns(variants)
     tables = []
     for q in sel.qualities:
@@ -166,7 +173,7 @@ def build_tables(sel, variants, bands: dict) -> list:
             rows = []
             for env in sel.envs:
                 full = variant_dataset(env, sel.n_traj, q, None).name
-                ref = _load(sel.result_path(BEHAVIOR, full))
+                ref = _load(sel.result_path(BEHAVIOR, full), env, BEHAVIOR, full)
                 for m in sel.methods:
                     cells = {}
                     for col in cols:
@@ -177,7 +184,7 @@ def build_tables(sel, variants, bands: dict) -> list:
                                      if col == COMPLETE else bands[ds])
                         values, seeds, absent = [], [], []
                         for s in sel.seeds:
-                            got = _load(sel.result_path(m, ds, s))
+                            got = _load(sel.result_path(m, ds, s), env, m, ds, s)
                             if got is None:
                                 absent.append(s)
                                 continue
@@ -193,6 +200,8 @@ def build_tables(sel, variants, bands: dict) -> list:
                                     absent.append(s)
                                     continue
                             else:
+                                check_result(sel.result_path(m, ds, s), rec, env_id=env,
+                                             method=m, dataset=ds, seed=s, metric=metric)
                                 v = float(rec["metrics"][metric])
                             values.append(v)
                             seeds.append(s)
@@ -283,14 +292,15 @@ def write_plots(sel, variants, bands: dict, out_dir) -> list[Path]:
     for env in sel.envs:
         for q in sel.qualities:
             full = variant_dataset(env, sel.n_traj, q, None).name
-            ref = _load(sel.result_path(BEHAVIOR, full))
+            ref = _load(sel.result_path(BEHAVIOR, full), env, BEHAVIOR, full)
             panels = []
             for m in sel.methods:
                 series = {}
                 for col in _columns(variants):
                     ds = full if col == COMPLETE else variant_dataset(env, sel.n_traj, q,
                                                                       col).name
-                    got = [r for r in (_load(sel.result_path(m, ds, s)) for s in sel.seeds) if r]
+                    got = [r for r in (_load(sel.result_path(m, ds, s), env, m, ds, s)
+                                       for s in sel.seeds) if r]
                     series[col] = ((got[0][1]["prefs"], np.mean([a["aggregated"]
                                                                  for _, a in got], axis=0))
                                    if got else None)

@@ -37,6 +37,13 @@ NON_DOMINATED, DOMINATED, B_FRONT = "tab:blue", "tab:red", "0.55"
 
 
 # --- data ----------------------------------------------------------------------------------
+def check_tolerance(tolerance: float) -> None:
+    """A dominance tolerance is a fraction of the range: finite, in [0, 1]."""
+    if not (np.isfinite(tolerance) and 0 <= tolerance <= 1):
+        raise ValueError(f"tolerance must be a finite fraction of the range in [0, 1], "
+                         f"got {tolerance}")
+
+
 def dominated_with_tolerance(points, tolerance: float = DEFAULT_TOLERANCE) -> np.ndarray:
     """Mask of the rows beaten by another row by at least ``tolerance * range`` in every
     objective (``range`` per objective over ``points``); ``tolerance = 0`` is strict Pareto
@@ -44,8 +51,7 @@ def dominated_with_tolerance(points, tolerance: float = DEFAULT_TOLERANCE) -> np
     from peda.metrics import pareto_mask
 
     P = np.asarray(points, dtype=np.float64)
-    if tolerance < 0:
-        raise ValueError(f"tolerance must be >= 0, got {tolerance}")
+    check_tolerance(tolerance)
     if len(P) == 0:
         return np.zeros(0, dtype=bool)
     if tolerance == 0:
@@ -237,6 +243,7 @@ def write_plots(sel: Selection, out_dir: str | os.PathLike,
     from peda.envs import get_task
     from peda.provenance import provenance, write_json_atomic
 
+    check_tolerance(tolerance)   # before any figure is drawn
     found = [p for p in sel.expected_files() if p.is_file()]
     if not found:
         raise FileNotFoundError(f"no evaluation results under {sel.eval_dir} for the selection "
