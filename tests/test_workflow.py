@@ -231,6 +231,18 @@ def _smoke_cfg():
      "eval.divisions_by_env.MO-Walker2d-v2"),
     (lambda c: c["behavior"]["retrain"].update(out="data/behavior"), "behavior.retrain.out"),
     (lambda c: c["eval"].update(bf16_inference="sometimes"), "eval.bf16_inference"),
+    # YAML's .nan / .inf pass a JSON schema's number type and its ranges: refused in code.
+    (lambda c: c["method_params"]["bc_p"].update(lr=float("nan")),
+     "config key method_params.bc_p.lr: nan is not a finite number"),
+    (lambda c: c["method_params"]["bc_p"].update(weight_decay=float("inf")),
+     "config key method_params.bc_p.weight_decay: inf is not a finite number"),
+    (lambda c: c.setdefault("rtg", {}).update(best_fraction=float("nan")),
+     "config key rtg.best_fraction: nan is not a finite number"),
+    (lambda c: c["method_params"]["bc_p"].update(lr=10.0),
+     "config key method_params.bc_p.lr (bc_p on MO-Swimmer-v2): config lr must be in (0, 1]"),
+    (lambda c: c["method_params"]["bc_p"].update(lr="nan"),
+     "config key method_params.bc_p.lr (bc_p on MO-Swimmer-v2): config lr must be a finite "
+     "number, got nan"),
 ])
 def test_bad_config_is_one_line_naming_the_key(tmp_path, edit, named):
     cfg = _smoke_cfg()
@@ -258,6 +270,16 @@ def test_check_config_cli(tmp_path, capsys):
     assert err.count("\n") == 0 and "eval.divisons_2obj" in err
     assert main(["check-config", "--config", str(tmp_path / "missing.yaml")]) == 2
     assert "not found" in capsys.readouterr().err
+    # The YAML a user writes: `lr: .nan` is refused in one line naming the key.
+    cfg = _smoke_cfg()
+    cfg["method_params"]["bc_p"].pop("lr", None)
+    text = yaml.safe_dump(cfg)
+    assert "method_params:\n  bc_p:\n" in text
+    nan = tmp_path / "nan.yaml"
+    nan.write_text(text.replace("method_params:\n  bc_p:\n", "method_params:\n  bc_p:\n    lr: .nan\n", 1))
+    assert main(["check-config", "--config", str(nan)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "method_params.bc_p.lr: nan is not a finite number" in err, err
 
 
 def test_schema_defaults_are_filled():
