@@ -150,7 +150,19 @@ def test_overrides_are_typed_and_unknown_or_fixed_keys_are_errors():
     ("modt_p", ["eval_context=50"], "eval_context", "config eval_context must be in [1, "),
     ("modt_p", ["activation=tanh"], "activation", "config activation must be one of relu"),
     ("bc_p", ["dropout=1"], "dropout", "config dropout must be in [0, 1), got 1.0"),
-    ("cql_p", ["critic_lr=0"], "critic_lr", "config critic_lr must be > 0, got 0.0"),
+    ("cql_p", ["critic_lr=0"], "critic_lr", "config critic_lr must be in (0, 1], got 0.0"),
+    # Every float field finite (NaN passes every `<` / `>` check), every rate in (0, 1].
+    ("modt_p", ["lr=nan"], "lr", "config lr must be a finite number, got nan"),
+    ("bc_p", ["weight_decay=nan"], "weight_decay", "config weight_decay must be a finite"),
+    ("bc_p", ["weight_decay=2"], "weight_decay", "config weight_decay must be in [0, 1], got 2.0"),
+    ("bc_p", ["lr=5"], "lr", "config lr must be in (0, 1], got 5.0"),
+    ("cql_p", ["alpha_lr=-inf"], "alpha_lr", "config alpha_lr must be a finite number"),
+    ("cql_p", ["cql_alpha=-1"], "cql_alpha", "config cql_alpha must be >= 0, got -1.0"),
+    ("cql_p", ["tau=nan"], "tau", "config tau must be a finite number"),
+    ("prmorl", ["adapt_lr=20"], "adapt_lr", "config adapt_lr must be in (0, 1], got 20.0"),
+    ("prmorl", ["policy_noise=inf"], "policy_noise", "config policy_noise must be a finite"),
+    ("modt_p", ["rtg_scale=nan"], "rtg_scale", "config rtg_scale must be a finite number"),
+    ("modt_p", ["grad_clip=inf"], "grad_clip", "config grad_clip must be a finite number"),
 ])
 def test_a_bad_config_value_carries_its_key(method, overrides, key, message):
     # The workflow's check names the config entry that set the key from e.key, not the text.
