@@ -425,3 +425,21 @@ def test_cli_train_refuses_nan_and_absurd_learning_rates_in_one_line(ds, rtg, tm
         err = capsys.readouterr().err.strip()
         assert msg in err and len(err.splitlines()) == 1, err
         assert not out.exists()
+
+
+def test_the_on_device_divergence_watch_keeps_the_first_bad_step():
+    """The tensor path (what runs on CUDA, without a sync per step), driven here by 2-D
+    values that the CPU shortcut leaves to it: the first non-finite step and its values
+    are reported, not a later one."""
+    from peda.train import TrainingDiverged, _Divergence
+
+    watch = _Divergence(None, 0)
+    for step, x in enumerate([1.0, 2.0, float("inf"), float("nan"), 3.0], start=1):
+        watch.observe(step, {"loss": torch.full((2, 1), x), "lr": 1e-3})
+    assert isinstance(watch.first, torch.Tensor)
+    with pytest.raises(TrainingDiverged, match=r"training diverged at step 3: loss \[inf, inf\]"):
+        watch.check(5)
+    fine = _Divergence(None, 0)
+    for step in range(1, 4):
+        fine.observe(step, {"loss": torch.ones(2, 1)})
+    fine.check(3)

@@ -20,6 +20,7 @@ Outputs (docs/methods.md "Policy artifact"): ``OUT/model.safetensors``, ``OUT/po
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -135,24 +136,35 @@ class _Divergence:
     returns) at every step, and for non-finite weights wherever the loop syncs anyway (a
     log row, a checkpoint, the end).
 
-    The per-step check stays on the device, as tensors (no sync per step on CUDA): the
-    first step whose values are not all finite, and those values, are kept until
-    :meth:`check` reads them. A non-finite gradient makes AdamW's weights NaN, so it shows
-    in the weights (and in the next step's loss)."""
+    On the CPU each step's values are tested at once; on another device the test stays
+    there, as tensors (no sync per step on CUDA): the first step whose values are not all
+    finite, and those values, are kept until :meth:`check` reads them. A non-finite
+    gradient makes AdamW's weights NaN, so it shows in the weights (and in the next step's
+    loss)."""
 
     def __init__(self, weights, step: int):
         self.weights = weights
-        self.first = None          # tensor: the first bad step, -1 while none
+        self.first = None          # the first bad step (on a device: a tensor, -1 while none)
         self.values = None         # tensors: the logged values at that step
         self.checked = step        # the last step whose weights were seen finite
 
     def observe(self, step: int, out: dict) -> None:
         import torch
 
+        if self.first is not None and not isinstance(self.first, torch.Tensor):
+            return   # already diverged (on the CPU): check() reports the first step
         # The logged floats (the lr) come from the config, which check() keeps finite.
-        tensors = {k: v.detach() for k, v in out.items() if isinstance(v, torch.Tensor)}
+        tensors = [v for v in out.values() if isinstance(v, torch.Tensor)]
         if not tensors:
             return
+        if all(v.device.type == "cpu" and v.dim() <= 1 for v in tensors):
+            # No device to wait for: test now, as Python floats (a microsecond a value).
+            if not all(_finite(v.tolist()) for v in tensors):
+                self.first = step
+                self.values = {k: v.detach().clone() for k, v in out.items()
+                               if isinstance(v, torch.Tensor)}
+            return
+        tensors = {k: v.detach() for k, v in out.items() if isinstance(v, torch.Tensor)}
         bad = torch.stack([~torch.isfinite(v).all() for v in tensors.values()]).any()
         if self.first is None:
             self.first = torch.full((), -1, dtype=torch.int64, device=bad.device)
@@ -166,21 +178,27 @@ class _Divergence:
         diverged by ``step``."""
         import torch
 
-        if self.first is not None and int(self.first) >= 0:
+        if self.first is not None and int(self.first) >= 0:   # a step, or its tensor
             at = int(self.first)
             vals = ", ".join(f"{k} {_fmt(v)}" for k, v in self.values.items())
             raise TrainingDiverged(f"training diverged at step {at}: {vals} (not finite); "
-                                   f"nothing was written for this run: lower lr, set "
-                                   f"grad_clip, or check the dataset")
+                                   f"no artifact was written (a checkpoint before it is "
+                                   f"kept): lower lr, set grad_clip, or check the dataset")
         if self.weights is not None and step > self.checked:
             with torch.no_grad():
                 ok = all(bool(torch.isfinite(p).all()) for p in self.weights())
             if not ok:
                 raise TrainingDiverged(f"training diverged between step {self.checked} and "
                                        f"step {step}: the weights are not finite (a non-finite "
-                                       f"gradient); nothing was written for this run: lower "
-                                       f"lr, set grad_clip, or check the dataset")
+                                       f"gradient); no artifact was written (a checkpoint "
+                                       f"before it is kept): lower lr, set grad_clip, or "
+                                       f"check the dataset")
             self.checked = step
+
+
+def _finite(x) -> bool:
+    """Whether a scalar's or a vector's ``tolist()`` is all finite."""
+    return all(map(math.isfinite, x)) if isinstance(x, list) else math.isfinite(x)
 
 
 def _fmt(v) -> str:
