@@ -116,9 +116,9 @@ def check_result(path: str | os.PathLike, record: dict, *, env_id: str, method: 
     (when given) not finite."""
     for key, want in (("env_id", env_id), ("method", method), ("dataset", dataset),
                       ("seed", seed)):
-        if key == "dataset" and want is None:
-            continue
         got = record.get(key)
+        if key == "dataset" and (want is None or got is None):
+            continue   # a record that names no dataset is known by its path alone
         if got != want:
             raise EvaluationError(f"evaluation result {path} holds {key} {got!r}, but its path "
                                   f"is that of {key} {want!r}; re-run its evaluation")
