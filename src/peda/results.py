@@ -111,14 +111,14 @@ def check_result(path: str | os.PathLike, record: dict, *, env_id: str, method: 
                  dataset: str | None = None, seed: int | None = None,
                  metric: str | None = None, arrays: dict | None = None) -> None:
     """Refuse, in one line naming the file, a result a table must not use: one for another
-    environment, method, dataset or seed than the path it sits at claims; ``metric`` (when
-    given) missing, not a finite number or below its :data:`METRIC_MINIMUM`; ``arrays``
-    (when given) not finite."""
+    environment, method, dataset or seed (where the record names them) than the path it
+    sits at claims; ``metric`` (when given) missing, not a finite number or below its
+    :data:`METRIC_MINIMUM`; ``arrays`` (when given) not finite."""
     for key, want in (("env_id", env_id), ("method", method), ("dataset", dataset),
                       ("seed", seed)):
         got = record.get(key)
-        if key == "dataset" and (want is None or got is None):
-            continue   # a record that names no dataset is known by its path alone
+        if key in ("dataset", "seed") and (want is None or got is None):
+            continue   # a record that names no dataset or seed is known by its path alone
         if got != want:
             raise EvaluationError(f"evaluation result {path} holds {key} {got!r}, but its path "
                                   f"is that of {key} {want!r}; re-run its evaluation")
