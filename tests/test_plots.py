@@ -145,3 +145,25 @@ def test_cli_plots(results, tmp_path, capsys):
         assert not fresh.exists() or not any(fresh.iterdir())
     finally:
         cli.STAGE_MODULES = saved
+
+
+def test_plots_refuse_a_tampered_result_file(results, tmp_path):
+    """The plots read results through the same check as the tables: non-finite arrays and
+    a record of another method placed at this one's path are refused, naming the file."""
+    import json
+
+    from peda.results import EvaluationError, load_result, npz_bytes
+
+    path = results / "modt_p" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform" / "seed1.json"
+    _, arrays = load_result(path)
+    arrays["aggregated"][0, 1] = np.inf
+    path.with_suffix(".npz").write_bytes(npz_bytes(arrays))
+    with pytest.raises(EvaluationError, match=r"seed1\.npz: 'aggregated' is not finite"):
+        pl.load_series(_sel(results), "modt_p", "MO-Hopper-v2", "expert", "uniform")
+    b = results / "behavior" / f"MO-Hopper-v2_{N_TRAJ}_expert_uniform.json"
+    rec = json.loads(b.read_text())
+    rec["method"] = "modt_p"
+    b.write_text(json.dumps(rec))
+    with pytest.raises(EvaluationError, match=r"holds method 'modt_p', but its path is that of "
+                                              r"method 'behavior'"):
+        pl.load_series(_sel(results), "behavior", "MO-Hopper-v2", "expert", "uniform")

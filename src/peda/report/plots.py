@@ -81,17 +81,17 @@ class SeriesData:
 
 def load_series(sel: Selection, method: str, env_id: str, quality: str, dist: str) -> SeriesData:
     """Mean over the selected seeds of a method's per-point results (B: its one file)."""
-    from peda.results import load_result
+    from peda.results import check_result, load_result
 
     ds = sel.dataset(env_id, quality, dist)
-    paths = ([sel.result_path(BEHAVIOR, ds)] if method == BEHAVIOR else
-             [sel.result_path(method, ds, s) for s in sel.seeds])
+    seeds = [None] if method == BEHAVIOR else sel.seeds
+    paths = [sel.result_path(method, ds, s) for s in seeds]
     runs = []
-    for p in paths:
+    for p, s in zip(paths, seeds):
         if p.is_file():
             rec, arr = load_result(p)
-            if rec.get("env_id") != env_id:
-                raise ValueError(f"{p} holds a result for {rec.get('env_id')}, expected {env_id}")
+            check_result(p, rec, env_id=env_id, method=method, dataset=ds, seed=s,
+                         arrays={"prefs": arr["prefs"], "aggregated": arr["aggregated"]})
             if runs and not np.allclose(arr["prefs"], runs[0]["prefs"]):
                 raise ValueError(f"{p} was evaluated on another preference lattice than {paths[0]}")
             runs.append(arr)
