@@ -500,3 +500,14 @@ def test_a_pickle_that_references_one_trajectory_many_times_is_refused(tmp_path,
     twins = write_pickle(tmp_path / "MO-Hopper-v2_3_expert_uniform.pkl",
                          [original_layout([10], seed=1)[0] for _ in range(3)])
     assert load(import_d4morl(twins, out)).n_traj == 3
+
+
+def test_a_subset_records_its_own_trajectory_count():
+    """The trajectory count is an identity field: a subset's metadata says its own."""
+    from tests.test_methods import synthetic_dataset
+
+    ds = synthetic_dataset(HOPPER, n_traj=6, T=5)
+    ds.meta = {"n_traj": 6, "n_steps": ds.n_steps, "quality": "expert"}
+    part = ds.subset([4, 1])
+    assert part.meta == {"n_traj": 2, "n_steps": part.n_steps, "quality": "expert"}
+    assert part.n_steps == int(ds.lengths[[4, 1]].sum())

@@ -113,7 +113,8 @@ class Dataset:
 
     def subset(self, traj_indices) -> "Dataset":
         """A new dataset with only the given trajectories (in the given order); the
-        metadata without the recorded ``content_hash``, which was the whole dataset's."""
+        metadata without the recorded ``content_hash``, which was the whole dataset's, and
+        with its own trajectory and step counts where the metadata records them."""
         idx = np.asarray(traj_indices, dtype=np.int64)
         meta = {k: v for k, v in self.meta.items()
                 if k not in ("content_hash", "content_hash_version")}
@@ -122,6 +123,9 @@ class Dataset:
         lengths = self.lengths[idx]
         starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64) if idx.size \
             else np.zeros(0, np.int64)
+        for key, count in (("n_traj", int(idx.size)), ("n_steps", int(lengths.sum()))):
+            if key in meta:
+                meta[key] = count
         return Dataset(
             self.env_id, self.observations[steps], self.actions[steps], self.raw_rewards[steps],
             self.terminals[steps], self.timeouts[steps], self.preferences[idx], self.returns[idx],
