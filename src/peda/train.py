@@ -158,7 +158,7 @@ class _Divergence:
         if not tensors:
             return
         if all(v.device.type == "cpu" and v.dim() <= 1 for v in tensors):
-            # No device to wait for: test now, as Python floats (a microsecond a value).
+            # No device to wait for: test now, as Python floats (no tensor op per step).
             if not all(_finite(v.tolist()) for v in tensors):
                 self.first = step
                 self.values = {k: v.detach().clone() for k, v in out.items()
