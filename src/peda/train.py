@@ -20,6 +20,7 @@ Outputs (docs/methods.md "Policy artifact"): ``OUT/model.safetensors``, ``OUT/po
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -110,7 +111,8 @@ class Trainer:
         learner.train(True)
         step = train_loop(self, lambda: learner.update(learner.sample(gen)), step, stop_at,
                           [log], acc, n_acc, save, f"{self.spec.name} {self.ds.env_id}",
-                          None if on_step is None else (lambda k: on_step(k, learner)))
+                          None if on_step is None else (lambda k: on_step(k, learner)),
+                          weights=learner.nets.parameters)
         export.write_log(self.out, log, self.tensorboard)
         if step >= self.cfg.steps:
             export.export(self, learner, step, log)
@@ -124,8 +126,88 @@ def sampler_seed(seed: int) -> int:
     return int(seed) + 1_000_003
 
 
+class TrainingDiverged(ValueError):
+    """The loss or the weights turned non-finite: the run stops before it writes anything
+    more (no checkpoint of the diverged state, no artifact, no log)."""
+
+
+class _Divergence:
+    """Watches a run for a non-finite logged value (the loss, and whatever else the update
+    returns) at every step, and for non-finite weights wherever the loop syncs anyway (a
+    log row, a checkpoint, the end).
+
+    On the CPU each step's values are tested at once; on another device the test stays
+    there, as tensors (no sync per step on CUDA): the first step whose values are not all
+    finite, and those values, are kept until :meth:`check` reads them. A non-finite
+    gradient makes AdamW's weights NaN, so it shows in the weights (and in the next step's
+    loss)."""
+
+    def __init__(self, weights, step: int):
+        self.weights = weights
+        self.first = None          # the first bad step (on a device: a tensor, -1 while none)
+        self.values = None         # tensors: the logged values at that step
+        self.checked = step        # the last step whose weights were seen finite
+
+    def observe(self, step: int, out: dict) -> None:
+        import torch
+
+        if self.first is not None and not isinstance(self.first, torch.Tensor):
+            return   # already diverged (on the CPU): check() reports the first step
+        # The logged floats (the lr) come from the config, which check() keeps finite.
+        tensors = [v for v in out.values() if isinstance(v, torch.Tensor)]
+        if not tensors:
+            return
+        if all(v.device.type == "cpu" and v.dim() <= 1 for v in tensors):
+            # No device to wait for: test now, as Python floats (no tensor op per step).
+            if not all(_finite(v.tolist()) for v in tensors):
+                self.first = step
+                self.values = {k: v.detach().clone() for k, v in out.items()
+                               if isinstance(v, torch.Tensor)}
+            return
+        tensors = {k: v.detach() for k, v in out.items() if isinstance(v, torch.Tensor)}
+        bad = torch.stack([~torch.isfinite(v).all() for v in tensors.values()]).any()
+        if self.first is None:
+            self.first = torch.full((), -1, dtype=torch.int64, device=bad.device)
+            self.values = {k: v.clone() for k, v in tensors.items()}
+        new = bad & (self.first < 0)
+        self.first = torch.where(new, torch.full_like(self.first, step), self.first)
+        self.values = {k: torch.where(new, v, self.values[k]) for k, v in tensors.items()}
+
+    def check(self, step: int) -> None:
+        """Raise :class:`TrainingDiverged` naming the step and the values, if the run has
+        diverged by ``step``."""
+        import torch
+
+        if self.first is not None and int(self.first) >= 0:   # a step, or its tensor
+            at = int(self.first)
+            vals = ", ".join(f"{k} {_fmt(v)}" for k, v in self.values.items())
+            raise TrainingDiverged(f"training diverged at step {at}: {vals} (not finite); "
+                                   f"no artifact was written (a checkpoint before it is "
+                                   f"kept): lower lr, set grad_clip, or check the dataset")
+        if self.weights is not None and step > self.checked:
+            with torch.no_grad():
+                ok = all(bool(torch.isfinite(p).all()) for p in self.weights())
+            if not ok:
+                raise TrainingDiverged(f"training diverged between step {self.checked} and "
+                                       f"step {step}: the weights are not finite (a non-finite "
+                                       f"gradient); no artifact was written (a checkpoint "
+                                       f"before it is kept): lower lr, set grad_clip, or "
+                                       f"check the dataset")
+            self.checked = step
+
+
+def _finite(x) -> bool:
+    """Whether a scalar's or a vector's ``tolist()`` is all finite."""
+    return all(map(math.isfinite, x)) if isinstance(x, list) else math.isfinite(x)
+
+
+def _fmt(v) -> str:
+    vals = v.detach().float().reshape(-1).tolist()
+    return f"{vals[0]:.4g}" if len(vals) == 1 else "[" + ", ".join(f"{x:.4g}" for x in vals) + "]"
+
+
 def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: list,
-               acc: dict, n_acc: int, save, desc: str, on_step=None) -> int:
+               acc: dict, n_acc: int, save, desc: str, on_step=None, weights=None) -> int:
     """The training loop of :meth:`Trainer.run` (``logs`` holds one log) and of a
     seed-stacked run (:mod:`peda.training.seeds`: one log per seed; the update's values
     are then per-seed vectors).
@@ -134,7 +216,11 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
     between log rows (as tensors: no device sync per step on CUDA), appends each seed's
     means every ``log_every`` steps and at the last step, and calls ``save(step, acc,
     n_acc)`` every ``checkpoint_every`` steps (default a fifth of the run) and where it
-    stops. Returns the step reached."""
+    stops. Returns the step reached.
+
+    A non-finite value of the update, or non-finite ``weights()`` (the learner's
+    parameters), raises :class:`TrainingDiverged` before the next log row or checkpoint
+    (:class:`_Divergence`)."""
     import torch
     from tqdm.auto import tqdm
 
@@ -145,10 +231,12 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
     elapsed0 = logs[0][-1]["time_s"] if logs[0] else 0.0
     bar = tqdm(total=cfg.steps, initial=step, disable=not first.progress, desc=desc,
                unit="step", leave=False, dynamic_ncols=True)
+    watch = _Divergence(weights, step)
     try:
         while step < end:
             out = update()
             step += 1
+            watch.observe(step, out)
             if on_step is not None:
                 on_step(step)
             for k, v in out.items():
@@ -156,6 +244,7 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
                 acc[k] = acc[k] + v.to(acc[k].device) if k in acc else v
             n_acc += 1
             if step % cfg.log_every == 0 or step == cfg.steps:
+                watch.check(step)
                 t = round(elapsed0 + time.perf_counter() - t0, 3)
                 # A scalar (the lr) is every seed's; a vector has one entry per seed.
                 means = {k: [x / n_acc for x in v.reshape(-1).tolist()] for k, v in acc.items()}
@@ -166,6 +255,7 @@ def train_loop(first: Trainer, update, step: int, stop_at: int | None, logs: lis
                 bar.set_postfix(loss=f"{logs[0][-1]['loss']:.4g}")
             bar.update(1)
             if step % every == 0 or step == end:
+                watch.check(step)
                 save(step, acc, n_acc)
     finally:
         bar.close()
