@@ -1,0 +1,415 @@
+"""The fault campaign: every case of tests/fault_catalogue.py through the real command line.
+
+A small workspace is built once per session (a 4-trajectory Swimmer dataset, its pickle,
+its RTG regressor, a 2-step bc_p model, a tiny behaviour ensemble, a results tree, a workflow
+config) and every writing stage is run once onto it, so each stage's output is there as an
+earlier output. Each case copies that workspace, does its damage, runs ``python -m peda
+STAGE ...`` in it and asserts: the exit status, exactly one stderr line ``peda STAGE: error:
+...`` matching the case (a signalled stage: the interrupted line last), no traceback, no
+temporary file, and every file of the workspace as it was, bytes and modification time,
+with nothing added. OS errors other than EFBIG, ENOTDIR and EISDIR are injected by
+tests/faultinject/sitecustomize.py in the subprocess only.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pickle
+import re
+import resource
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests import fault_catalogue as C
+
+pytestmark = pytest.mark.slow
+
+REPO = Path(__file__).resolve().parents[1]
+SRC = REPO / "src"
+INJECT = Path(__file__).resolve().parent / "faultinject"
+
+
+def _env(ws: Path, base: Path, **extra) -> dict:
+    env = {**os.environ, "PYTHONPATH": str(SRC), "OMP_NUM_THREADS": "1",
+           "MPLCONFIGDIR": str(base / "mpl"), "HOME": str(ws / "home"),
+           "TMPDIR": str(ws / "tmp")}
+    for k in ("PEDA_FAULT_ERRNO", "PEDA_FAULT_DIR", "MINARI_DATASETS_PATH"):
+        env.pop(k, None)
+    env.update(extra)
+    return env
+
+
+def _stage_argv(stage: str, out: str | None = None) -> list[str]:
+    st = C.STAGES[stage]
+    return [a.replace("{out}", out or st.out or "") for a in st.argv]
+
+
+def _peda(ws: Path, base: Path, argv, **env):
+    r = subprocess.run([sys.executable, "-m", "peda", *map(str, argv)], cwd=ws,
+                       env=_env(ws, base, **env), capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, (argv, r.stderr[-3000:])
+    return r
+
+
+# --- the workspace ------------------------------------------------------------------------
+
+def _build(base: Path) -> None:
+    from peda import datasets as D
+    from tests.conftest import make_tiny_ensemble
+    from tests.test_methods import synthetic_dataset
+    from tests.test_tables import write_synthetic_results
+
+    for d in ("in", "out", "mpl"):
+        (base / d).mkdir(parents=True, exist_ok=True)
+    ds = synthetic_dataset(C.SWIMMER, n_traj=4, T=20, seed=3)
+    ds.meta.update(quality="expert", dist="uniform")
+    D.save(ds, base / C.DATASET)
+    make_tiny_ensemble(C.SWIMMER, 3, seed=0, episodes=1).save(base / "in" / "behavior" / C.SWIMMER)
+    write_synthetic_results(base / "in" / "eval")
+    (base / "in" / "config.yaml").write_bytes((REPO / "config" / "smoke.yaml").read_bytes())
+    _peda(base, base, ["export-d4morl", C.DATASET, "--out", C.PICKLE])
+    _peda(base, base, _stage_argv("fit-rtg"))
+    shutil.copy2(base / C.STAGES["fit-rtg"].out, base / "in" / "rtg.json")
+    _peda(base, base, _stage_argv("train"))
+    shutil.copytree(base / C.STAGES["train"].out, base / "in" / "model")
+    for stage in C.WRITERS:
+        if stage not in ("fit-rtg", "train"):
+            _peda(base, base, _stage_argv(stage))
+    for p in base.rglob("*"):
+        assert not p.name.endswith(".tmp"), p
+
+
+@pytest.fixture(scope="session")
+def base(tmp_path_factory):
+    """The workspace, built once (and shared by the xdist workers of one run)."""
+    from filelock import FileLock
+
+    root = tmp_path_factory.getbasetemp()
+    root = root.parent if os.environ.get("PYTEST_XDIST_WORKER") else root
+    base = root / "fault-workspace"
+    with FileLock(str(root / "fault-workspace.lock")):
+        if not (base / "ready").exists():
+            shutil.rmtree(base, ignore_errors=True)
+            _build(base)
+            (base / "ready").touch()
+    return base
+
+
+def _files(ws: Path) -> dict:
+    """Every file of the workspace (its home and scratch directories aside) -> (bytes, mtime)."""
+    return {str(p.relative_to(ws)): (p.read_bytes(), p.stat().st_mtime_ns)
+            for p in sorted(ws.rglob("*")) if p.is_file()
+            and p.relative_to(ws).parts[0] not in ("home", "tmp")}
+
+
+def _dirs(ws: Path) -> set:
+    return {str(p.relative_to(ws)) for p in ws.rglob("*") if p.is_dir()}
+
+
+# --- what each fault does ------------------------------------------------------------------
+
+def _h5_edit(path: Path, fn, rehash: bool = False) -> None:
+    import h5py
+
+    with h5py.File(path, "r+") as f:
+        fn(f)
+    if rehash:
+        from peda import datasets as D
+
+        _, meta, arrays = D.read_fields(path, D.ALL_FIELDS, check_finite=False)
+        meta["content_hash"] = D.content_hash(arrays)
+        with h5py.File(path, "r+") as f:
+            f.attrs["meta"] = json.dumps(meta, sort_keys=True)
+
+
+def _set(field, index, value):
+    def fn(f):
+        a = f[field][()]
+        a[index] = value
+        f[field][...] = a
+    return fn
+
+
+def _meta(key, value):
+    def fn(f):
+        meta = json.loads(f.attrs["meta"])
+        if value is None:
+            meta.pop(key)
+        else:
+            meta[key] = value
+        f.attrs["meta"] = json.dumps(meta, sort_keys=True)
+        if key == "env_id":
+            f.attrs["env_id"] = value
+    return fn
+
+
+def _dataset_fault(key: str, ds: Path) -> None:
+    if key == "tampered":
+        _h5_edit(ds, _set("actions", (3, 1), 0.123))
+    elif key == "tampered-returns":
+        _h5_edit(ds, _set("returns", 1, 7.5))
+    elif key == "nan":
+        _h5_edit(ds, _set("observations", (4, 2), float("nan")), rehash=True)
+    elif key == "truncated":
+        data = ds.read_bytes()
+        ds.write_bytes(data[:len(data) // 2])
+    elif key == "no-hash":
+        _h5_edit(ds, _meta("content_hash", None))
+    elif key == "missing-field":
+        def drop(f):
+            del f["actions"]
+        _h5_edit(ds, drop)
+    elif key == "tampered-env":
+        _h5_edit(ds, _meta("env_id", "MO-Foo-v2"))
+    elif key == "tampered-quality":
+        _h5_edit(ds, _meta("quality", "amateur"))
+    else:
+        raise AssertionError(key)
+
+
+DATASET_FAULTS = {"tampered", "tampered-returns", "nan", "truncated", "no-hash", "missing-field",
+                  "tampered-env", "tampered-quality"}
+SETS = {"lr-nan": "lr=nan", "lr-inf": "lr=inf", "lr-huge": "lr=1e9",
+        "weight-decay-nan": "weight_decay=nan"}
+ERRNO = {"ENOSPC", "EROFS", "EACCES", "EMFILE"}
+#: What an output onto an input means for each stage: the input it names.
+OUT_IS_INPUT = {"collect": "in/behavior/MO-Swimmer-v2/ensemble.json", "fit-rtg": C.DATASET,
+                "train": "in/rtg.json", "evaluate": "in/model/policy.json",
+                "evaluate-behavior": "in/behavior/MO-Swimmer-v2/ensemble.json",
+                "variant": C.DATASET, "export-d4morl": C.DATASET, "import-d4morl": C.PICKLE,
+                "dvc-yaml": "in/config.yaml"}
+
+
+class _System:
+    """A pickled object that would run a command when unpickled."""
+
+    def __init__(self, marker: Path):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (os.system, (f"touch {self.marker}",))
+
+
+def prepare(fault: C.Fault, stage: str, ws: Path):
+    """Damage the workspace for ``fault``; returns (argv, the path the fault is about,
+    extra environment, a preexec function)."""
+    key = fault.key
+    st = C.STAGES[stage]
+    out = st.out
+    argv = _stage_argv(stage)
+    path, env, preexec = out, {}, None
+    if key in DATASET_FAULTS:
+        _dataset_fault(key, ws / C.DATASET)
+        path = C.DATASET
+    elif key in SETS:
+        argv += ["--set", SETS[key]]
+    elif key in ("config-lr-nan", "config-episodes-0"):
+        import yaml
+
+        cfg = yaml.safe_load((ws / "in" / "config.yaml").read_text())
+        if key == "config-lr-nan":
+            cfg["method_params"]["bc_p"]["lr"] = float("nan")
+        else:
+            cfg.setdefault("eval", {})["episodes"] = 0
+        (ws / "in" / "config.yaml").write_text(yaml.safe_dump(cfg))
+        path = "in/config.yaml"
+    elif key == "rtg-nan":
+        rtg = json.loads((ws / "in" / "rtg.json").read_text())
+        rtg["coef"] = [[float("nan")] * len(r) if isinstance(r, list) else float("nan")
+                       for r in rtg["coef"]]
+        (ws / "in" / "rtg.json").write_text(json.dumps(rtg))
+        path = "in/rtg.json"
+    elif key == "n-traj-0":
+        argv[argv.index("--n-traj") + 1] = "0"
+    elif key == "n-traj-huge":
+        argv[argv.index("--n-traj") + 1] = "1000000000"
+    elif key == "divisions-0":
+        argv[argv.index("--divisions") + 1] = "0"
+    elif key == "divisions-huge":
+        argv[argv.index("--divisions") + 1] = "100000000"
+    elif key in ("result-nan", "result-negative"):
+        rel = "in/eval/bc_p/MO-Swimmer-v2_100_expert_uniform/seed0.json"
+        result = json.loads((ws / rel).read_text())
+        result["metrics"]["hypervolume"] = float("nan") if key == "result-nan" else -1.0
+        (ws / rel).write_text(json.dumps(result))
+        path = rel
+    elif key == "pickle-shared":
+        with open(ws / C.PICKLE, "rb") as f:
+            trajectories = pickle.load(f)  # the workspace's own export
+        with open(ws / C.PICKLE, "wb") as f:
+            pickle.dump([trajectories[0]] * 400, f)
+        path = C.PICKLE
+    elif key == "pickle-global":
+        with open(ws / C.PICKLE, "rb") as f:
+            trajectories = pickle.load(f)
+        trajectories[0]["observations"] = _System(ws / "ran")
+        with open(ws / C.PICKLE, "wb") as f:
+            pickle.dump(trajectories, f)
+        path = C.PICKLE
+    elif key in ERRNO:
+        env = {"PYTHONPATH": f"{INJECT}{os.pathsep}{SRC}", "PEDA_FAULT_ERRNO": key,
+               "PEDA_FAULT_DIR": str(ws / out)}
+
+    elif key == "EFBIG":
+        def preexec():
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
+    elif key == "ENOTDIR":
+        (ws / "out" / "plain").write_text("a plain file\n")
+        path = out = f"out/plain/{Path(out).name}"
+        argv = _stage_argv(stage, out)
+    elif key == "EISDIR":
+        (ws / out).unlink()
+        (ws / out).mkdir()
+        (ws / out / "kept.txt").write_text("a file in the directory\n")
+    elif key == "out-is-input":
+        path = OUT_IS_INPUT[stage]
+        argv = _stage_argv(stage, path if st.file_output else f"{path}")
+    elif key == "minari-dotdot":
+        argv += ["--id", "../../escape-v0"]
+        path = "escape"
+    elif fault.signal:
+        pass
+    else:
+        raise AssertionError(f"no preparation for fault {key}")
+    return argv, path, out, env, preexec
+
+
+#: Run the stage as ``python -m peda`` would, pausing at its first rename of a temporary
+#: file until a signal arrives (tests/test_sigterm.py's instrument), and with
+#: ``$PEDA_TEST_CLEANUP`` also pausing at the removal of a temporary file, for a second one.
+INSTRUMENTED = r"""
+import os, sys, time
+log, state = os.environ["PEDA_TEST_LOG"], {"renames": 0}
+def wait(mark):
+    open(log + mark, "w").close()
+    for _ in range(3000):
+        time.sleep(0.01)
+_replace, _unlink = os.replace, os.unlink
+def replace(src, dst, *a, **k):
+    if any(part.endswith(".tmp") for part in str(src).split(os.sep)):
+        state["renames"] += 1
+        if state["renames"] == 1:
+            wait(".paused")
+    return _replace(src, dst, *a, **k)
+def unlink(path, *a, **k):
+    if os.environ.get("PEDA_TEST_CLEANUP") and str(path).endswith(".tmp") \
+            and os.path.exists(log + ".paused") and not os.path.exists(log + ".cleanup"):
+        open(log + ".cleanup", "w").close()
+        for _ in range(100):
+            time.sleep(0.01)
+    return _unlink(path, *a, **k)
+os.replace, os.unlink, os.remove = replace, unlink, unlink
+sys.argv[0] = os.environ["PEDA_TEST_ARGV0"]
+from peda.cli import main
+sys.exit(main())
+"""
+
+
+def _signalled(ws: Path, base: Path, argv, how: str):
+    import importlib.util
+
+    log = ws / "tmp" / "renames"
+    twice = how == "SIGTERM-twice"
+    sig = signal.SIGTERM if twice else getattr(signal, how)
+    env = _env(ws, base, PEDA_TEST_LOG=str(log), PEDA_TEST_CLEANUP="1" if twice else "",
+               PEDA_TEST_ARGV0=importlib.util.find_spec("peda.__main__").origin)
+    proc = subprocess.Popen([sys.executable, "-c", INSTRUMENTED, *argv], cwd=ws, env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    sent = []
+    try:
+        deadline = time.monotonic() + 300
+        while proc.poll() is None and time.monotonic() < deadline:
+            if not sent and Path(f"{log}.paused").exists():
+                proc.send_signal(sig)
+                sent.append(sig)
+            if twice and len(sent) == 1 and Path(f"{log}.cleanup").exists():
+                proc.send_signal(sig)
+                sent.append(sig)
+            time.sleep(0.005)
+        _, err = proc.communicate(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    for mark in (".paused", ".cleanup"):
+        Path(f"{log}{mark}").unlink(missing_ok=True)
+    assert sent, f"the stage never reached a rename: {err[-2000:]}"
+    if twice:
+        assert len(sent) == 2, f"the stage removed no temporary file after the signal: {err}"
+    return proc.returncode, err
+
+
+# --- the campaign ----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("fault,stage", C.CASES, ids=[C.case_id(f, s) for f, s in C.CASES])
+def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
+    needs = fault.needs_of(stage)
+    if needs in C.PENDING:
+        pytest.skip(f"needs {needs}: its behaviour is not on this branch yet")
+    ws = tmp_path / "ws"
+    shutil.copytree(base, ws, copy_function=shutil.copy2, ignore=shutil.ignore_patterns("mpl"))
+    for d in ("home", "tmp"):
+        (ws / d).mkdir()
+    argv, path, out, env, preexec = prepare(fault, stage, ws)
+    before, dirs = _files(ws), _dirs(ws)
+    prefix = f"peda {stage}: "
+    if fault.signal:
+        rc, err = _signalled(ws, base, argv, fault.signal)
+    else:
+        r = subprocess.run([sys.executable, "-m", "peda", *argv], cwd=ws,
+                           env=_env(ws, base, **env), preexec_fn=preexec, capture_output=True,
+                           text=True, timeout=600)
+        rc, err = r.returncode, r.stderr
+    assert rc in fault.status, f"exit {rc}, expected {fault.status}:\n{err[-3000:]}"
+    assert "Traceback" not in err, err[-3000:]
+    lines = err.strip().splitlines()
+    if fault.signal:
+        line = lines[-1] if lines else ""
+        assert line.startswith(prefix), err
+    else:
+        assert len(lines) == 1, f"not one line:\n{err[-3000:]}"
+        line = lines[0]
+        assert line.startswith(prefix + "error: "), line
+    pattern = fault.see.replace("{path}", re.escape(str(path or ""))).replace(
+        "{out}", re.escape(str(out or "")))
+    assert re.search(pattern, line), f"{line!r} does not match {pattern!r}"
+    after = _files(ws)
+    assert not [p for p in after if ".tmp" in Path(p).name or ".tmp/" in p], after.keys()
+    assert [p for p in (ws / "tmp").rglob("*") if p.is_file()
+            and not p.name.startswith("renames")
+            and "torchinductor_" not in str(p)] == []
+    assert sorted(after) == sorted(before), "files added or removed"
+    changed = [p for p in before if after[p] != before[p]]
+    assert changed == [], f"changed: {changed}"
+    if fault.key == "pickle-global":
+        assert not (ws / "ran").exists(), "the pickle's command ran"
+    if fault.key == "minari-dotdot":
+        assert _dirs(ws) == dirs, "a directory was created"
+        assert not list(tmp_path.rglob("escape*"))
+
+
+def test_docs_campaign_is_the_catalogue():
+    """docs/faults.md's campaign section lists exactly the fault classes whose cases run."""
+    text = C.DOC.read_text()
+    assert C.section(text) == C.render(), \
+        "docs/faults.md is out of date: run python -m tests.fault_catalogue --write"
+
+
+def test_every_case_has_a_preparation():
+    """Each fault key of the catalogue is one the harness knows how to cause."""
+    known = (DATASET_FAULTS | set(SETS) | ERRNO | {
+        "config-lr-nan", "config-episodes-0", "rtg-nan", "n-traj-0", "n-traj-huge",
+        "divisions-0", "divisions-huge", "result-nan", "result-negative", "pickle-shared",
+        "pickle-global", "EFBIG", "ENOTDIR", "EISDIR", "out-is-input", "minari-dotdot"})
+    keys = [f.key for f in C.FAULTS]
+    assert len(keys) == len(set(keys))
+    assert [k for k in keys if k not in known and not C.FAULTS[keys.index(k)].signal] == []
+    assert set(OUT_IS_INPUT) == set(next(f for f in C.FAULTS if f.key == "out-is-input").stages)
