@@ -43,6 +43,8 @@ class Stage:
     argv: tuple[str, ...]
     out: str | None
     file_output: bool = True
+    #: Added to the arguments of a case (run after the earlier output is there).
+    again: tuple[str, ...] = ()
 
 
 def _sets(values: dict) -> tuple[str, ...]:
@@ -72,8 +74,10 @@ STAGES: dict[str, Stage] = {
                            "out/import-d4morl/d.h5"),
     "dataset-stats": Stage(("dataset-stats", "--datasets", DATASET, "--out-dir", "{out}"),
                            "out/dataset-stats", False),
+    # A case exports another id into the root of the earlier export (one id is written once).
     "export-minari": Stage(("export-minari", "--dataset", DATASET, "--out", "{out}"),
-                           "out/export-minari", False),
+                           "out/export-minari", False,
+                           ("--id", f"d4morl-peda/{SWIMMER}/other-v0")),
     "tables": Stage(("tables", "--eval-dir", "in/eval", "--out-dir", "{out}", *SELECTION),
                     "out/tables", False),
     "plots": Stage(("plots", "--eval-dir", "in/eval", "--out-dir", "{out}", *SELECTION),
@@ -115,9 +119,13 @@ class Fault:
         return self.needs.get(stage, self.needs.get("*"))
 
 
-KEPT = "every file there before (inputs, earlier outputs): bytes and modification time; no new file, no temporary file"
+KEPT = "every file of the workspace: bytes and modification time; nothing added"
 OS = "faults_os"
 VALUES = "faults_values"
+#: The stages whose writers already turn ENOTDIR and EISDIR into one line.
+ALREADY = {s: None for s in ("collect", "variant", "export-d4morl", "import-d4morl")}
+#: The stages whose writers already turn any OSError into one line.
+WRITE_ERRORS = {"*": OS, "variant": None}
 
 FAULTS: list[Fault] = [
     # --- damaged dataset files ---------------------------------------------------------
@@ -127,8 +135,9 @@ FAULTS: list[Fault] = [
           needs={"evaluate-behavior": VALUES}),
     Fault("tampered-returns", "one return of the dataset changed after it was written (a field "
           "`evaluate-behavior` reads)", ("evaluate-behavior", "fit-rtg"),
-          r"content hash mismatch.*{path}|{path}.*content hash mismatch",
-          "`NAME.h5: content hash mismatch (...)`", KEPT, needs={"evaluate-behavior": VALUES}),
+          r"{path}.*(content hash mismatch|'returns' does not equal the sum of its raw_rewards)",
+          "`NAME.h5: trajectory 1: field 'returns' does not equal the sum of its raw_rewards` "
+          "(or `content hash mismatch`)", KEPT, needs={"evaluate-behavior": VALUES}),
     Fault("nan", "NaN in `observations`, the content hash recomputed (another program's file)",
           tuple(READERS), r"{path}.*'observations' is not finite",
           "`NAME.h5: trajectory 0: field 'observations' is not finite at step N`", KEPT,
@@ -142,13 +151,14 @@ FAULTS: list[Fault] = [
           r"{path}.*'actions' is missing", "`NAME.h5: field 'actions' is missing`", KEPT,
           needs={"evaluate-behavior": VALUES}),
     Fault("tampered-env", "the environment id of the dataset changed to one that does not "
-          "exist (`MO-Foo-v2`)", tuple(READERS), r"{path}",
-          "one line naming the dataset (its content hash covers the identity fields)", KEPT,
-          needs={"*": VALUES}),
+          "exist (`MO-Foo-v2`)", tuple(READERS), r"{path}|MO-Foo-v2",
+          "one line naming the dataset or the unknown id (the content hash covers the identity "
+          "fields)", KEPT,
+          needs={"*": VALUES, "train": None, "evaluate-behavior": None, "export-minari": None}),
     Fault("tampered-quality", "the quality in the dataset's metadata changed (`expert` to "
           "`amateur`)", tuple(READERS), r"{path}",
           "one line naming the dataset (its content hash covers the identity fields)", KEPT,
-          needs={"*": VALUES}),
+          needs={"*": VALUES, "evaluate-behavior": None}),
     # --- bad values ----------------------------------------------------------------------
     Fault("lr-nan", "`train --set lr=nan` (also `inf`, `1e9`: see `lr-inf`, `lr-huge`)",
           ("train",), r"\blr\b", "one line naming `lr`", KEPT, needs={"*": VALUES}),
@@ -191,20 +201,20 @@ FAULTS: list[Fault] = [
     # --- the operating system's errors on the write path -----------------------------------
     Fault("ENOSPC", "no space left on the device (injected: every write under the output "
           "directory fails with ENOSPC)", tuple(WRITERS), r"{out}", "one line naming the "
-          "output and the disk", KEPT, status=(1, 2), needs={"*": OS}),
+          "output and the disk", KEPT, status=(1, 2), needs=WRITE_ERRORS),
     Fault("EROFS", "a read-only file system (injected)", tuple(WRITERS), r"{out}",
-          "one line naming the output", KEPT, status=(1, 2), needs={"*": OS}),
+          "one line naming the output", KEPT, status=(1, 2), needs=WRITE_ERRORS),
     Fault("EACCES", "a directory the user may not write (injected)", tuple(WRITERS), r"{out}",
-          "one line naming the output", KEPT, status=(1, 2), needs={"*": OS}),
+          "one line naming the output", KEPT, status=(1, 2), needs=WRITE_ERRORS),
     Fault("EMFILE", "too many open files (injected on the output directory)", tuple(WRITERS),
-          r"{out}", "one line naming the output", KEPT, status=(1, 2), needs={"*": OS}),
+          r"{out}", "one line naming the output", KEPT, status=(1, 2), needs=WRITE_ERRORS),
     Fault("EFBIG", "the file size limit (`RLIMIT_FSIZE` 0, SIGXFSZ ignored): every write, "
           "Python's and HDF5's, fails with EFBIG", tuple(WRITERS), r"{out}",
           "one line naming the output, no native crash", KEPT, status=(1, 2), needs={"*": OS}),
     Fault("ENOTDIR", "the output path under a plain file", tuple(WRITERS), r"{out}",
-          "one line naming the output", KEPT, needs={"*": OS, "collect": None}),
+          "one line naming the output", KEPT, needs={"*": OS, **ALREADY}),
     Fault("EISDIR", "a directory as the output file", tuple(FILE_WRITERS), r"{out}",
-          "one line naming the output", KEPT, needs={"*": OS}),
+          "one line naming the output", KEPT, needs={"*": OS, **ALREADY}),
     # --- an output onto an input --------------------------------------------------------
     Fault("out-is-input", "the output path is one of the stage's inputs", (
         "collect", "fit-rtg", "train", "evaluate", "evaluate-behavior", "variant",
@@ -244,8 +254,8 @@ END = "<!-- end of fault campaign -->"
 
 def render() -> str:
     """The campaign's table: one row per fault class, with the stages whose cases run."""
-    rows = [BEGIN, "",
-            "| fault tried | stages | what you see | what is kept | test |", "|---|---|---|---|---|"]
+    rows = [BEGIN, "", "| fault tried | stages | what you see | what is kept | test |",
+            "|---|---|---|---|---|"]
     for f in FAULTS:
         running = [s for s in f.stages if f.needs_of(s) not in PENDING]
         if not running:
@@ -267,7 +277,9 @@ def main(argv: list[str]) -> int:
     text = DOC.read_text()
     new = text.replace(section(text), render())
     if "--write" in argv:
-        DOC.write_text(new)
+        tmp = DOC.with_name(f".{DOC.name}.tmp")
+        tmp.write_text(new)
+        tmp.replace(DOC)
         return 0
     return 0 if new == text else 1
 

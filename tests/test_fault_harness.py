@@ -29,8 +29,6 @@ import pytest
 
 from tests import fault_catalogue as C
 
-pytestmark = pytest.mark.slow
-
 REPO = Path(__file__).resolve().parents[1]
 SRC = REPO / "src"
 INJECT = Path(__file__).resolve().parent / "faultinject"
@@ -179,9 +177,12 @@ DATASET_FAULTS = {"tampered", "tampered-returns", "nan", "truncated", "no-hash",
 SETS = {"lr-nan": "lr=nan", "lr-inf": "lr=inf", "lr-huge": "lr=1e9",
         "weight-decay-nan": "weight_decay=nan"}
 ERRNO = {"ENOSPC", "EROFS", "EACCES", "EMFILE"}
+#: The address space a stage asked for an absurd size may use, and how long it may take.
+HUGE_AS = 6 << 30
+TIMEOUT_S = {"n-traj-huge": 120, "divisions-huge": 120}
 #: What an output onto an input means for each stage: the input it names.
 OUT_IS_INPUT = {"collect": "in/behavior/MO-Swimmer-v2/ensemble.json", "fit-rtg": C.DATASET,
-                "train": "in/rtg.json", "evaluate": "in/model/policy.json",
+                "train": C.DATASET, "evaluate": "in/model/policy.json",
                 "evaluate-behavior": "in/behavior/MO-Swimmer-v2/ensemble.json",
                 "variant": C.DATASET, "export-d4morl": C.DATASET, "import-d4morl": C.PICKLE,
                 "dvc-yaml": "in/config.yaml"}
@@ -203,7 +204,7 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     key = fault.key
     st = C.STAGES[stage]
     out = st.out
-    argv = _stage_argv(stage)
+    argv = [*_stage_argv(stage), *st.again]
     path, env, preexec = out, {}, None
     if key in DATASET_FAULTS:
         _dataset_fault(key, ws / C.DATASET)
@@ -228,12 +229,14 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
         path = "in/rtg.json"
     elif key == "n-traj-0":
         argv[argv.index("--n-traj") + 1] = "0"
-    elif key == "n-traj-huge":
-        argv[argv.index("--n-traj") + 1] = "1000000000"
     elif key == "divisions-0":
         argv[argv.index("--divisions") + 1] = "0"
-    elif key == "divisions-huge":
-        argv[argv.index("--divisions") + 1] = "100000000"
+    elif key in ("n-traj-huge", "divisions-huge"):
+        flag = "--n-traj" if key == "n-traj-huge" else "--divisions"
+        argv[argv.index(flag) + 1] = "1000000000" if key == "n-traj-huge" else "100000000"
+
+        def preexec():  # a stage that tries instead of refusing meets a MemoryError
+            resource.setrlimit(resource.RLIMIT_AS, (HUGE_AS, HUGE_AS))
     elif key in ("result-nan", "result-negative"):
         rel = "in/eval/bc_p/MO-Swimmer-v2_100_expert_uniform/seed0.json"
         result = json.loads((ws / rel).read_text())
@@ -264,14 +267,14 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     elif key == "ENOTDIR":
         (ws / "out" / "plain").write_text("a plain file\n")
         path = out = f"out/plain/{Path(out).name}"
-        argv = _stage_argv(stage, out)
+        argv = [*_stage_argv(stage, out), *st.again]
     elif key == "EISDIR":
         (ws / out).unlink()
         (ws / out).mkdir()
         (ws / out / "kept.txt").write_text("a file in the directory\n")
     elif key == "out-is-input":
         path = OUT_IS_INPUT[stage]
-        argv = _stage_argv(stage, path if st.file_output else f"{path}")
+        argv = [*_stage_argv(stage, path), *st.again]
     elif key == "minari-dotdot":
         argv += ["--id", "../../escape-v0"]
         path = "escape"
@@ -299,14 +302,20 @@ def replace(src, dst, *a, **k):
         if state["renames"] == 1:
             wait(".paused")
     return _replace(src, dst, *a, **k)
-def unlink(path, *a, **k):
+def _pause_cleanup(path, original, *a, **k):
+    # A file or a directory of a temporary name removed after the signal: the cleanup.
     if os.environ.get("PEDA_TEST_CLEANUP") and str(path).endswith(".tmp") \
             and os.path.exists(log + ".paused") and not os.path.exists(log + ".cleanup"):
         open(log + ".cleanup", "w").close()
         for _ in range(100):
             time.sleep(0.01)
-    return _unlink(path, *a, **k)
-os.replace, os.unlink, os.remove = replace, unlink, unlink
+    return original(path, *a, **k)
+_rmdir = os.rmdir
+def unlink(path, *a, **k):
+    return _pause_cleanup(path, _unlink, *a, **k)
+def rmdir(path, *a, **k):
+    return _pause_cleanup(path, _rmdir, *a, **k)
+os.replace, os.unlink, os.remove, os.rmdir = replace, unlink, unlink, rmdir
 sys.argv[0] = os.environ["PEDA_TEST_ARGV0"]
 from peda.cli import main
 sys.exit(main())
@@ -349,6 +358,7 @@ def _signalled(ws: Path, base: Path, argv, how: str):
 
 # --- the campaign ----------------------------------------------------------------------------
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fault,stage", C.CASES, ids=[C.case_id(f, s) for f, s in C.CASES])
 def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     needs = fault.needs_of(stage)
@@ -364,9 +374,13 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     if fault.signal:
         rc, err = _signalled(ws, base, argv, fault.signal)
     else:
-        r = subprocess.run([sys.executable, "-m", "peda", *argv], cwd=ws,
-                           env=_env(ws, base, **env), preexec_fn=preexec, capture_output=True,
-                           text=True, timeout=600)
+        try:
+            r = subprocess.run([sys.executable, "-m", "peda", *argv], cwd=ws,
+                               env=_env(ws, base, **env), preexec_fn=preexec,
+                               capture_output=True, text=True,
+                               timeout=TIMEOUT_S.get(fault.key, 300))
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"still running after {TIMEOUT_S.get(fault.key, 300)} s")
         rc, err = r.returncode, r.stderr
     assert rc in fault.status, f"exit {rc}, expected {fault.status}:\n{err[-3000:]}"
     assert "Traceback" not in err, err[-3000:]
@@ -413,3 +427,26 @@ def test_every_case_has_a_preparation():
     assert len(keys) == len(set(keys))
     assert [k for k in keys if k not in known and not C.FAULTS[keys.index(k)].signal] == []
     assert set(OUT_IS_INPUT) == set(next(f for f in C.FAULTS if f.key == "out-is-input").stages)
+
+
+def test_every_row_names_a_test_that_exists():
+    """The hand-written rows of docs/faults.md each name a test, and it is there."""
+    text = C.DOC.read_text()
+    text = text.replace(C.section(text), "")
+    tests = Path(__file__).resolve().parent
+    defined = {p.name: set(re.findall(r"^def (test_\w+)\(", p.read_text(), re.M))
+               for p in tests.glob("test_*.py")}
+    everywhere = set().union(*defined.values())
+    missing, rows = [], 0
+    for line in text.splitlines():
+        if not line.startswith("| ") or line.startswith("| fault tried"):
+            continue
+        rows += 1
+        cell = line.rstrip().rstrip("|").rsplit("|", 1)[-1]
+        named = re.findall(r"(?:tests/(test_\w+\.py)::)?(test_\w+)", cell)
+        if not named:
+            missing.append(f"no test named: {line[:80]}")
+        for file, name in named:
+            if name not in (defined.get(file, set()) if file else everywhere):
+                missing.append(f"{file or 'tests/'}::{name}")
+    assert rows > 30 and missing == []
