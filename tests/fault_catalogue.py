@@ -82,6 +82,12 @@ STAGES: dict[str, Stage] = {
                     "out/tables", False),
     "plots": Stage(("plots", "--eval-dir", "in/eval", "--out-dir", "{out}", *SELECTION),
                    "out/plots", False),
+    "curves": Stage(("curves", "--models-dir", "in/models", "--out-dir", "{out}", "--envs",
+                     SWIMMER, "--methods", "bc_p", "--qualities", "expert", "--dists", "uniform",
+                     "--n-traj", "4", "--seeds", "0"), "out/curves", False),
+    # Its report and plots go into the ensembles' root: a copy of in/behavior.
+    "behavior-report": Stage(("behavior-report", "--root", "{out}", "--envs", SWIMMER),
+                             "out/behavior-report", False),
     "dvc-yaml": Stage(("dvc-yaml", "--config", "in/config.yaml", "--out", "{out}"),
                       "out/dvc-yaml/dvc.yaml"),
     "check-config": Stage(("check-config", "--config", "in/config.yaml"), None),
@@ -152,15 +158,14 @@ FAULTS: list[Fault] = [
           needs={"evaluate-behavior": VALUES}),
     Fault("tampered-env", "the environment id of the dataset changed to one that does not "
           "exist (`MO-Foo-v2`)", tuple(READERS), r"{path}|MO-Foo-v2",
-          "one line naming the dataset or the unknown id (the content hash covers the identity "
-          "fields)", KEPT,
+          "one line naming the dataset or the unknown id", KEPT,
           needs={"*": VALUES, "train": None, "evaluate-behavior": None, "export-minari": None}),
     Fault("tampered-quality", "the quality in the dataset's metadata changed (`expert` to "
           "`amateur`)", tuple(READERS), r"{path}",
-          "one line naming the dataset (its content hash covers the identity fields)", KEPT,
+          "one line naming the dataset", KEPT,
           needs={"*": VALUES, "evaluate-behavior": None}),
     # --- bad values ----------------------------------------------------------------------
-    Fault("lr-nan", "`train --set lr=nan` (also `inf`, `1e9`: see `lr-inf`, `lr-huge`)",
+    Fault("lr-nan", "`train --set lr=nan`",
           ("train",), r"\blr\b", "one line naming `lr`", KEPT, needs={"*": VALUES}),
     Fault("lr-inf", "`train --set lr=inf`", ("train",), r"\blr\b", "one line naming `lr`", KEPT,
           needs={"*": VALUES}),
@@ -201,7 +206,7 @@ FAULTS: list[Fault] = [
     # --- the operating system's errors on the write path -----------------------------------
     Fault("ENOSPC", "no space left on the device (injected: every write under the output "
           "directory fails with ENOSPC)", tuple(WRITERS), r"{out}", "one line naming the "
-          "output and the disk", KEPT, status=(1, 2), needs=WRITE_ERRORS),
+          "output", KEPT, status=(1, 2), needs=WRITE_ERRORS),
     Fault("EROFS", "a read-only file system (injected)", tuple(WRITERS), r"{out}",
           "one line naming the output", KEPT, status=(1, 2), needs=WRITE_ERRORS),
     Fault("EACCES", "a directory the user may not write (injected)", tuple(WRITERS), r"{out}",

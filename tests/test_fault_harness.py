@@ -77,6 +77,8 @@ def _build(base: Path) -> None:
     shutil.copy2(base / C.STAGES["fit-rtg"].out, base / "in" / "rtg.json")
     _peda(base, base, _stage_argv("train"))
     shutil.copytree(base / C.STAGES["train"].out, base / "in" / "model")
+    shutil.copytree(base / "in" / "model", base / "in" / "models" / "bc_p" / C.NAME / "seed0")
+    shutil.copytree(base / "in" / "behavior", base / C.STAGES["behavior-report"].out)
     for stage in C.WRITERS:
         if stage not in ("fit-rtg", "train"):
             _peda(base, base, _stage_argv(stage))
