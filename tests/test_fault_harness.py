@@ -419,15 +419,22 @@ def test_docs_campaign_is_the_catalogue():
         "docs/faults.md is out of date: run python -m tests.fault_catalogue --write"
 
 
-def test_every_case_has_a_preparation():
-    """Each fault key of the catalogue is one the harness knows how to cause."""
-    known = (DATASET_FAULTS | set(SETS) | ERRNO | {
-        "config-lr-nan", "config-episodes-0", "rtg-nan", "n-traj-0", "n-traj-huge",
-        "divisions-0", "divisions-huge", "result-nan", "result-negative", "pickle-shared",
-        "pickle-global", "EFBIG", "ENOTDIR", "EISDIR", "out-is-input", "minari-dotdot"})
-    keys = [f.key for f in C.FAULTS]
-    assert len(keys) == len(set(keys))
-    assert [k for k in keys if k not in known and not C.FAULTS[keys.index(k)].signal] == []
+@pytest.mark.slow
+def test_every_case_can_be_prepared(base: Path, tmp_path: Path):
+    """Each case's damage can be done (the skipped ones too), its command is its stage's,
+    and it names a path of the workspace."""
+    for fault, stage in C.CASES:
+        ws = tmp_path / C.case_id(fault, stage)
+        shutil.copytree(base / "in", ws / "in")  # and, of the outputs, the stage's own
+        out = C.STAGES[stage].out
+        if out:
+            copy = shutil.copy2 if C.STAGES[stage].file_output else shutil.copytree
+            (ws / out).parent.mkdir(parents=True)
+            copy(base / out, ws / out)
+        argv, path, out, env, preexec = prepare(fault, stage, ws)
+        assert argv[0] == stage and "{out}" not in argv, argv
+        assert fault.signal or path, (fault.key, stage)
+        shutil.rmtree(ws)
     assert set(OUT_IS_INPUT) == set(next(f for f in C.FAULTS if f.key == "out-is-input").stages)
 
 
