@@ -103,8 +103,8 @@ READERS = ["fit-rtg", "train", "variant", "export-d4morl", "dataset-stats", "eva
 class Fault:
     """A fault class: what is done to the workspace or the command, on which stages.
 
-    ``prepare(ws, stage)`` (tests/test_fault_harness.py's ``PREPARE``, by ``key``) damages the
-    workspace ``ws`` and returns the command's arguments; ``see`` is a regular expression the
+    tests/test_fault_harness.py's ``prepare`` does the damage named by ``key`` to a copy of the
+    workspace and gives the command's arguments; ``see`` is a regular expression the
     one line must match (``{path}``: the path the fault is about, ``{out}``: the stage's
     output); ``status`` the exit statuses accepted; ``signal`` a signal sent once the stage
     reaches its first rename; ``needs`` maps stages to the branch that delivers them (``*``:
