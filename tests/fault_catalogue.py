@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 #: Branches whose behaviour is not on this one yet: their cases are skipped.
-PENDING = {"faults_os", "faults_values"}
+PENDING: set[str] = set()
 
 SWIMMER = "MO-Swimmer-v2"
 NAME = f"{SWIMMER}_4_expert_uniform"
@@ -192,9 +192,10 @@ FAULTS: list[Fault] = [
     Fault("divisions-huge", "`--divisions 100000000`", ("evaluate", "evaluate-behavior"),
           r"(?i)(memory|[GMT]i?B)", "one line with the memory it would take", KEPT,
           needs={"*": OS}),
-    Fault("result-nan", "a NaN hypervolume in a result file", ("tables", "plots"), r"{path}",
+    # `plots` draws the arrays, not the metrics: a tampered metric is the tables' to refuse.
+    Fault("result-nan", "a NaN hypervolume in a result file", ("tables",), r"{path}",
           "one line naming the result file", KEPT, needs={"*": VALUES}),
-    Fault("result-negative", "a negative hypervolume in a result file", ("tables", "plots"),
+    Fault("result-negative", "a negative hypervolume in a result file", ("tables",),
           r"{path}", "one line naming the result file", KEPT, needs={"*": VALUES}),
     Fault("pickle-shared", "a pickle that references one trajectory 400 times",
           ("import-d4morl",), r"{path}", "one line naming the pickle and the bound", KEPT,
@@ -216,8 +217,9 @@ FAULTS: list[Fault] = [
     Fault("EFBIG", "the file size limit (`RLIMIT_FSIZE` 0, SIGXFSZ ignored): every write, "
           "Python's and HDF5's, fails with EFBIG", tuple(WRITERS), r"{out}",
           "one line naming the output, no native crash", KEPT, status=(1, 2), needs={"*": OS}),
-    Fault("ENOTDIR", "the output path under a plain file", tuple(WRITERS), r"{out}",
-          "one line naming the output", KEPT, needs={"*": OS, **ALREADY}),
+    Fault("ENOTDIR", "the output path under a plain file", tuple(WRITERS), r"out/plain\b",
+          "one line naming the output or the plain file in its way", KEPT,
+          needs={"*": OS, **ALREADY}),
     Fault("EISDIR", "a directory as the output file", tuple(FILE_WRITERS), r"{out}",
           "one line naming the output", KEPT, needs={"*": OS, **ALREADY}),
     # --- an output onto an input --------------------------------------------------------

@@ -113,6 +113,9 @@ def _dirs(ws: Path) -> set:
     return {str(p.relative_to(ws)) for p in ws.rglob("*") if p.is_dir()}
 
 
+#: A line tqdm draws (``DESC:  42%|####  | 1/2 [...]``).
+_PROGRESS = re.compile(r"^\s*[^:|]*:\s+\d+%\|")
+
 # --- what each fault does ------------------------------------------------------------------
 
 def _h5_edit(path: Path, fn, rehash: bool = False) -> None:
@@ -121,10 +124,10 @@ def _h5_edit(path: Path, fn, rehash: bool = False) -> None:
     with h5py.File(path, "r+") as f:
         fn(f)
     if rehash:
-        from peda import datasets as D
+        import peda.datasets as D
 
-        _, meta, arrays = D.read_fields(path, D.ALL_FIELDS, check_finite=False)
-        meta["content_hash"] = D.content_hash(arrays)
+        env_id, meta, arrays = D.read_fields(path, D.ALL_FIELDS, check_finite=False)
+        meta["content_hash"] = D.content_hash(arrays, identity=D.identity_fields(env_id, meta))
         with h5py.File(path, "r+") as f:
             f.attrs["meta"] = json.dumps(meta, sort_keys=True)
 
@@ -386,7 +389,8 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
         rc, err = r.returncode, r.stderr
     assert rc in fault.status, f"exit {rc}, expected {fault.status}:\n{err[-3000:]}"
     assert "Traceback" not in err, err[-3000:]
-    lines = err.strip().splitlines()
+    # A progress bar drawn before the fault is not an error line.
+    lines = [ln for ln in err.strip().splitlines() if ln.strip() and not _PROGRESS.match(ln)]
     if fault.signal:
         line = lines[-1] if lines else ""
         assert line.startswith(prefix), err

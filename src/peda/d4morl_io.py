@@ -360,6 +360,10 @@ def export_d4morl(path: str | os.PathLike, out: str | os.PathLike) -> Path:
         with f:
             dump_portable(trajs, f)
         os.replace(tmp, out)
+    except OSError as e:
+        from peda.provenance import path_os_error
+
+        raise path_os_error(e, out) from None
     finally:
         if tmp.exists():
             tmp.unlink()

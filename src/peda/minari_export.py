@@ -281,6 +281,10 @@ def export(ds, root: str | os.PathLike, dataset_id: str | None = None) -> Path:
         final.parent.mkdir(parents=True, exist_ok=True)
         _write_namespace_metadata(root.resolve(), ds.env_id)
         os.replace(built, final)
+    except OSError as e:
+        from peda.provenance import path_os_error
+
+        raise path_os_error(e, final) from None
     finally:
         env.close()
         shutil.rmtree(tmp_root, ignore_errors=True)

@@ -14,6 +14,7 @@ import os
 import platform
 import socket
 import subprocess
+import shutil
 import sys
 import tempfile
 import time
@@ -164,8 +165,10 @@ def refuse_output_over_input(outputs, inputs) -> None:
                                  f"never replaces an input; choose another {oflag}")
 
 
-def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> Path:
-    path = Path(path)
+def _staged(path: Path, data: bytes) -> str:
+    """``data`` in a temporary file beside ``path``, ready to be renamed onto it. An
+    operating-system error names ``path`` (the output the user asked for), not the
+    temporary file."""
     path.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_tmp(path)
     # The writer's pid in the name: a later run can tell a dead writer's leftover.
@@ -175,20 +178,72 @@ def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> Path:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
         os.chmod(tmp, 0o644)  # mkstemp creates 0600; artifacts are meant to be shared
-        os.replace(tmp, path)
-    except BaseException:
+    except BaseException as e:
         if os.path.exists(tmp):
             os.unlink(tmp)
+        if isinstance(e, OSError):
+            raise path_os_error(e, path) from None
         raise
-    return path
+    return tmp
+
+
+def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> Path:
+    return write_files_atomic([(path, data)])[0]
+
+
+def write_files_atomic(items) -> list[Path]:
+    """Write several files as one change: each ``(path, data)`` goes to a temporary file
+    first, then all are renamed into place; if a rename fails, the files already renamed get
+    their earlier contents back (or are removed where there were none), so a failed write
+    leaves every earlier output as it was (docs/faults.md)."""
+    items = [(Path(p), d) for p, d in items]
+    staged: list[tuple[Path, str]] = []
+    backups: dict[Path, str | None] = {}
+    try:
+        for path, data in items:
+            staged.append((path, _staged(path, data)))
+        for path, tmp in staged:
+            backup = None
+            if len(staged) > 1 and os.path.isfile(path):
+                backup = f"{tmp}.old"
+                try:
+                    os.link(path, backup)
+                except OSError:   # a file system without hard links
+                    shutil.copy2(path, backup)
+            backups[path] = backup
+            try:
+                os.replace(tmp, path)
+            except OSError as e:
+                raise path_os_error(e, path) from None
+    except BaseException:
+        for path, backup in backups.items():
+            if not os.path.exists(next(t for p, t in staged if p == path)):  # renamed
+                if backup is not None:
+                    os.replace(backup, path)
+                elif os.path.lexists(path):
+                    os.unlink(path)
+        for _, tmp in staged:
+            if os.path.lexists(tmp):
+                os.unlink(tmp)
+        raise
+    finally:
+        for backup in backups.values():
+            if backup is not None and os.path.lexists(backup):
+                os.unlink(backup)
+    return [path for path, _ in items]
 
 
 def write_text_atomic(path: str | os.PathLike, text: str) -> Path:
     return write_bytes_atomic(path, text.encode("utf-8"))
 
 
+def json_bytes(obj) -> bytes:
+    """``obj`` as this project writes every JSON artifact (indented, keys in order)."""
+    return (json.dumps(obj, indent=2, sort_keys=False, default=json_default) + "\n").encode()
+
+
 def write_json_atomic(path: str | os.PathLike, obj) -> Path:
-    return write_text_atomic(path, json.dumps(obj, indent=2, sort_keys=False, default=json_default) + "\n")
+    return write_bytes_atomic(path, json_bytes(obj))
 
 
 def json_default(o):

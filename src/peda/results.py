@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from peda.provenance import read_json, write_bytes_atomic, write_json_atomic
+from peda.provenance import json_bytes, read_json, write_files_atomic
 
 RESULT_FORMAT_VERSION = 1
 #: Arrays of the ``.npz`` next to every result JSON.
@@ -52,14 +52,14 @@ def npz_path(json_path: str | os.PathLike) -> Path:
 def write_result(path: str | os.PathLike, result, *, method: str, dataset: str | None,
                  seed: int | None, extra: dict | None = None, extra_metrics: dict | None = None,
                  prov: dict | None = None) -> Path:
-    """Write ``PATH.json`` and ``PATH.npz`` of an :class:`peda.evaluate.EvalResult` (npz
-    first: a JSON always has its arrays)."""
+    """Write ``PATH.json`` and ``PATH.npz`` of an :class:`peda.evaluate.EvalResult` as one
+    change (:func:`peda.provenance.write_files_atomic`): a failed write keeps both earlier
+    files, and a JSON always has its arrays."""
     path = Path(path)
     if path.suffix != ".json":
         raise EvaluationError(f"--out must end in .json, got {path}")
     metrics = result.metrics()
     metrics.update(extra_metrics or {})
-    write_bytes_atomic(npz_path(path), npz_bytes(result.arrays()))
     record = {
         "format_version": RESULT_FORMAT_VERSION,
         "env_id": result.env_id, "method": method, "dataset": dataset, "seed": seed,
@@ -68,7 +68,7 @@ def write_result(path: str | os.PathLike, result, *, method: str, dataset: str |
     }
     record.update(extra or {})
     record["provenance"] = prov or {}
-    write_json_atomic(path, record)
+    write_files_atomic([(npz_path(path), npz_bytes(result.arrays())), (path, json_bytes(record))])
     return path
 
 
