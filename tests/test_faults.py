@@ -152,7 +152,8 @@ def behavior_root(tmp_path_factory):
     return root
 
 
-@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+# SIGHUP: a dropped ssh connection.
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT, signal.SIGHUP])
 def test_a_signal_ends_collect_in_one_line_and_leaves_no_file(signum, behavior_root, tmp_path):
     root = behavior_root
     out_dir = tmp_path / "d4morl"

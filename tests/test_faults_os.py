@@ -12,7 +12,6 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import pytest
@@ -25,7 +24,7 @@ from tests.test_methods import synthetic_dataset, tiny
 HOPPER = "MO-Hopper-v2"
 REPO = Path(__file__).resolve().parents[1]
 SRC = REPO / "src"
-INJECT = Path(__file__).resolve().parent / "os_faults"   # sitecustomize.py: the injection
+INJECT = Path(__file__).resolve().parent / "faultinject"   # sitecustomize.py: the injection
 
 
 def _one_line(err: str) -> str:
@@ -111,7 +110,7 @@ def test_an_os_error_on_the_write_path_is_one_line_and_keeps_the_earlier_output(
     assert first.returncode == 0, first.stderr
     before = _kept(out)
     assert before
-    r = _run(argv, {"PEDA_TEST_OS_FAULT": f"{code}:{out}"}, cwd=REPO)
+    r = _run(argv, {"PEDA_FAULT_ERRNO": code, "PEDA_FAULT_DIR": str(out)}, cwd=REPO)
     assert r.returncode == 2, r.stderr
     line = _one_line(r.stderr)
     assert line.startswith(f"peda {stage}: error: cannot use {out}"), line
@@ -370,32 +369,6 @@ def test_a_second_signal_during_cleanup_still_leaves_no_temporary_file(first, se
     assert _one_line(r.stderr) == (f"peda toy: interrupted by SIG{first}; stopped before "
                                    f"finishing, temporary files removed")
     assert not tmp.exists()
-
-
-def test_sighup_ends_collect_like_sigterm(inputs, tmp_path):
-    """A dropped ssh connection: SIGHUP mid-collection, one line, exit 129, no file."""
-    out_dir = tmp_path / "d4morl"
-    argv = _argv("collect", inputs, out_dir)
-    argv[argv.index("--n-traj") + 1] = "100000"
-    env = {**os.environ, "PYTHONPATH": str(SRC), "OMP_NUM_THREADS": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "peda", *argv], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        deadline = time.monotonic() + 120
-        while not (out_dir.is_dir() and any(out_dir.glob(".*.tmp"))):
-            assert proc.poll() is None, proc.communicate()
-            assert time.monotonic() < deadline, "collect never started writing"
-            time.sleep(0.05)
-        proc.send_signal(signal.SIGHUP)
-        _, err = proc.communicate(timeout=120)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
-    assert proc.returncode == 128 + signal.SIGHUP, err
-    assert _one_line(err) == ("peda collect: interrupted by SIGHUP; stopped before finishing, "
-                              "temporary files removed")
-    assert list(out_dir.iterdir()) == []
 
 
 def test_check_writable_creates_nothing_and_names_the_path(tmp_path):
