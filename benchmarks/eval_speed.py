@@ -5,7 +5,7 @@ no Python env around it) and the rate of :func:`peda.evaluate.evaluate_policy` (
 lockstep over points x episodes, one batched policy call per env step, returns
 bookkeeping all included) for
 
-* ``mlp``: the behaviour ensemble as a policy (:class:`peda.evaluate.BehaviorPolicy`, 64-64
+* ``mlp``: the behaviour ensemble as a policy (:class:`peda.behavior.policy.BehaviorPolicy`, 64-64
   tanh MLPs, a random-weight ensemble of the paper's size, expert action rule);
 * ``modt_p`` (and any ``--methods``): a freshly initialised policy artifact of that method
   (one training step on a synthetic dataset, so the network is the real one; its speed
@@ -32,7 +32,8 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 from peda.envs import get_task  # noqa: E402
-from peda.evaluate import BehaviorPolicy, evaluate_policy  # noqa: E402
+from peda.behavior.policy import BehaviorPolicy  # noqa: E402
+from peda.evaluate import evaluate_policy  # noqa: E402
 from _raw import PAPER_ENSEMBLE, random_ensemble, raw_rate  # noqa: E402  (benchmarks/_raw.py)
 
 

@@ -117,7 +117,7 @@ def write_variant(kind: str, dataset: str | os.PathLike, out: str | os.PathLike,
 def add_cli(sub) -> None:
     p = sub.add_parser("variant", help="derive the shattered or trimmed variant of a dataset",
                        description="Sort by the first preference component and delete "
-                                   "3 x 10 %% (shattered) or 15 %% at each end (trimmed).")
+                                   "3 x 10 % (shattered) or 15 % at each end (trimmed).")
     p.add_argument("--kind", required=True, choices=VARIANTS)
     p.add_argument("--dataset", required=True, help="input .h5")
     p.add_argument("--out", required=True, help="output .h5")
