@@ -91,6 +91,11 @@ STAGES: dict[str, Stage] = {
     "dvc-yaml": Stage(("dvc-yaml", "--config", "in/config.yaml", "--out", "{out}"),
                       "out/dvc-yaml/dvc.yaml"),
     "check-config": Stage(("check-config", "--config", "in/config.yaml"), None),
+    "docs-reference": Stage(("docs-reference", "--out", "{out}"), "out/docs-reference", False),
+    # It packs the work directory WORK into WORK.tar.gz: ``{work}`` is the output, less
+    # ``.tar.gz``.
+    "behavior-pack": Stage(("behavior-pack", "--work-dir", "{work}"),
+                           "out/behavior-pack/work.tar.gz"),
 }
 #: The stages that write files, and those that read a dataset.
 WRITERS = [s for s, st in STAGES.items() if st.out is not None]

@@ -46,7 +46,9 @@ def _env(ws: Path, base: Path, **extra) -> dict:
 
 def _stage_argv(stage: str, out: str | None = None) -> list[str]:
     st = C.STAGES[stage]
-    return [a.replace("{out}", out or st.out or "") for a in st.argv]
+    out = out or st.out or ""
+    return [a.replace("{out}", out).replace("{work}", out.removesuffix(".tar.gz"))
+            for a in st.argv]
 
 
 def _peda(ws: Path, base: Path, argv, **env):
@@ -79,6 +81,9 @@ def _build(base: Path) -> None:
     shutil.copytree(base / C.STAGES["train"].out, base / "in" / "model")
     shutil.copytree(base / "in" / "model", base / "in" / "models" / "bc_p" / C.NAME / "seed0")
     shutil.copytree(base / "in" / "behavior", base / C.STAGES["behavior-report"].out)
+    work = base / C.STAGES["behavior-pack"].out.removesuffix(".tar.gz") / C.SWIMMER
+    work.mkdir(parents=True)
+    (work / "state.json").write_text('{"done": false}\n')
     for stage in C.WRITERS:
         if stage not in ("fit-rtg", "train"):
             _peda(base, base, _stage_argv(stage))
