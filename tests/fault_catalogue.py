@@ -30,6 +30,11 @@ PICKLE = f"in/{NAME}.pkl"
 #: The results tree of tests/test_tables.py's write_synthetic_results.
 SELECTION = ["--envs", "MO-Swimmer-v2", "MO-Hopper-v2", "--methods", "bc_p", "modt_p",
              "--qualities", "expert", "--dists", "uniform", "--n-traj", "100", "--seeds", "0"]
+#: ood-report's inputs: the complete dataset and its variants where the workflow keeps them
+#: (data/d4morl, docs/evaluation.md), and tests/test_ood.py's hand-made results of that size.
+OOD_N = 10
+OOD_DATASET = f"data/d4morl/{SWIMMER}/{SWIMMER}_{OOD_N}_expert_uniform.h5"
+OOD_VARIANT = OOD_DATASET.replace(".h5", "_trimmed.h5")
 #: bc_p at toy size: two steps.
 TINY_BC = {"steps": "2", "hidden": "64", "n_layer": "2", "batch_size": "64", "lr": "3e-3",
            "dropout": "0", "warmup_steps": "10", "context": "3", "log_every": "10"}
@@ -96,12 +101,21 @@ STAGES: dict[str, Stage] = {
     # ``.tar.gz``.
     "behavior-pack": Stage(("behavior-pack", "--work-dir", "{work}"),
                            "out/behavior-pack/work.tar.gz"),
+    "ood-report": Stage(("ood-report", "--eval-dir", "in/ood-eval", "--out-dir", "{out}",
+                         "--envs", SWIMMER, "--methods", "bc_p", "--n-traj", str(OOD_N)),
+                        "out/ood-report", False),
 }
 #: The stages that write files, and those that read a dataset.
 WRITERS = [s for s, st in STAGES.items() if st.out is not None]
 FILE_WRITERS = [s for s in WRITERS if STAGES[s].file_output]
 READERS = ["fit-rtg", "train", "variant", "export-d4morl", "dataset-stats", "evaluate-behavior",
-           "export-minari"]
+           "export-minari", "ood-report"]
+#: The dataset a reader's dataset faults damage, where it is not DATASET (ood-report's
+#: bands come from the variant file's record).
+DATASET_OF = {"ood-report": OOD_VARIANT}
+#: The result file a result fault damages, for each stage that reads metrics.
+RESULT_OF = {"tables": "in/eval/bc_p/MO-Swimmer-v2_100_expert_uniform/seed0.json",
+             "ood-report": f"in/ood-eval/bc_p/{SWIMMER}_{OOD_N}_expert_uniform_trimmed/seed0.json"}
 
 
 @dataclass(frozen=True)
@@ -198,9 +212,9 @@ FAULTS: list[Fault] = [
           r"(?i)(memory|[GMT]i?B)", "one line with the memory it would take", KEPT,
           needs={"*": OS}),
     # `plots` draws the arrays, not the metrics: a tampered metric is the tables' to refuse.
-    Fault("result-nan", "a NaN hypervolume in a result file", ("tables",), r"{path}",
+    Fault("result-nan", "a NaN hypervolume in a result file", tuple(RESULT_OF), r"{path}",
           "one line naming the result file", KEPT, needs={"*": VALUES}),
-    Fault("result-negative", "a negative hypervolume in a result file", ("tables",),
+    Fault("result-negative", "a negative hypervolume in a result file", tuple(RESULT_OF),
           r"{path}", "one line naming the result file", KEPT, needs={"*": VALUES}),
     Fault("pickle-shared", "a pickle that references one trajectory 400 times",
           ("import-d4morl",), r"{path}", "one line naming the pickle and the bound", KEPT,

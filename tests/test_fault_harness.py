@@ -81,6 +81,17 @@ def _build(base: Path) -> None:
     shutil.copytree(base / C.STAGES["train"].out, base / "in" / "model")
     shutil.copytree(base / "in" / "model", base / "in" / "models" / "bc_p" / C.NAME / "seed0")
     shutil.copytree(base / "in" / "behavior", base / C.STAGES["behavior-report"].out)
+    from tests.test_ood import N as OOD_N, _results as ood_results
+
+    assert OOD_N == C.OOD_N, "the ood-report stage's --n-traj is not its results' size"
+
+    ds = synthetic_dataset(C.SWIMMER, n_traj=C.OOD_N, T=20, seed=4)
+    ds.meta.update(quality="expert", dist="uniform")
+    D.save(ds, base / C.OOD_DATASET)
+    for kind in ("shattered", "trimmed"):
+        _peda(base, base, ["variant", "--kind", kind, "--dataset", C.OOD_DATASET, "--out",
+                           C.OOD_DATASET.replace(".h5", f"_{kind}.h5")])
+    ood_results(base / "in" / "ood-eval")
     work = base / C.STAGES["behavior-pack"].out.removesuffix(".tar.gz") / C.SWIMMER
     work.mkdir(parents=True)
     (work / "state.json").write_text('{"done": false}\n')
@@ -217,8 +228,8 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     argv = [*_stage_argv(stage), *st.again]
     path, env, preexec = out, {}, None
     if key in DATASET_FAULTS:
-        _dataset_fault(key, ws / C.DATASET)
-        path = C.DATASET
+        path = C.DATASET_OF.get(stage, C.DATASET)
+        _dataset_fault(key, ws / path)
     elif key in SETS:
         argv += ["--set", SETS[key]]
     elif key in ("config-lr-nan", "config-episodes-0"):
@@ -248,7 +259,7 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
         def preexec():  # a stage that tries instead of refusing meets a MemoryError
             resource.setrlimit(resource.RLIMIT_AS, (HUGE_AS, HUGE_AS))
     elif key in ("result-nan", "result-negative"):
-        rel = "in/eval/bc_p/MO-Swimmer-v2_100_expert_uniform/seed0.json"
+        rel = C.RESULT_OF[stage]
         result = json.loads((ws / rel).read_text())
         result["metrics"]["hypervolume"] = float("nan") if key == "result-nan" else -1.0
         (ws / rel).write_text(json.dumps(result))
@@ -434,7 +445,8 @@ def test_every_case_can_be_prepared(base: Path, tmp_path: Path):
     and it names a path of the workspace."""
     for fault, stage in C.CASES:
         ws = tmp_path / C.case_id(fault, stage)
-        shutil.copytree(base / "in", ws / "in")  # and, of the outputs, the stage's own
+        for d in ("in", "data"):  # and, of the outputs, the stage's own
+            shutil.copytree(base / d, ws / d)
         out = C.STAGES[stage].out
         if out:
             copy = shutil.copy2 if C.STAGES[stage].file_output else shutil.copytree
