@@ -50,6 +50,9 @@ class Stage:
     file_output: bool = True
     #: Added to the arguments of a case (run after the earlier output is there).
     again: tuple[str, ...] = ()
+    #: A regular expression of the progress lines the stage writes to stderr as it works
+    #: (not error lines).
+    log: str | None = None
 
 
 def _sets(values: dict) -> tuple[str, ...]:
@@ -101,6 +104,10 @@ STAGES: dict[str, Stage] = {
     # ``.tar.gz``.
     "behavior-pack": Stage(("behavior-pack", "--work-dir", "{work}"),
                            "out/behavior-pack/work.tar.gz"),
+    # A toy study: one run of two steps (tests/test_budget.py's at its smallest).
+    "budget-study": Stage(("budget-study", "--config", "in/study.yaml", "--out", "{out}"),
+                          "out/budget-study", False,
+                          log=r"^budget study: \d+ runs stored, \d+ to run$|^\[\d+/\d+\] "),
     "ood-report": Stage(("ood-report", "--eval-dir", "in/ood-eval", "--out-dir", "{out}",
                          "--envs", SWIMMER, "--methods", "bc_p", "--n-traj", str(OOD_N)),
                         "out/ood-report", False),
@@ -198,6 +205,8 @@ FAULTS: list[Fault] = [
     Fault("config-episodes-0", "`eval.episodes: 0` in the workflow config",
           ("check-config", "dvc-yaml"), r"eval\.episodes", "one line naming `eval.episodes`",
           KEPT),
+    Fault("study-ladder-nan", "`ladder: [.nan]` in a budget study's config", ("budget-study",),
+          r"{path}.*ladder", "one line naming the config and `ladder[0]`", KEPT),
     Fault("rtg-nan", "a NaN coefficient in the RTG regressor JSON", ("train", "evaluate"),
           r"{path}: coefficients are not finite", "`rtg.json: coefficients are not finite`",
           KEPT),
@@ -244,7 +253,7 @@ FAULTS: list[Fault] = [
     # --- an output onto an input --------------------------------------------------------
     Fault("out-is-input", "the output path is one of the stage's inputs", (
         "collect", "fit-rtg", "train", "evaluate", "evaluate-behavior", "variant",
-        "export-d4morl", "import-d4morl", "dvc-yaml"), r"{path}",
+        "export-d4morl", "import-d4morl", "dvc-yaml", "budget-study"), r"{path}",
         "one line naming the input, before any work", KEPT, needs={"*": OS}),
     Fault("minari-dotdot", "`export-minari --id ../../escape-v0`", ("export-minari",),
           r"escape", "one line naming the id", KEPT + "; no directory created",

@@ -26,6 +26,7 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 from tests import fault_catalogue as C
 
@@ -60,6 +61,15 @@ def _peda(ws: Path, base: Path, argv, **env):
 
 # --- the workspace ------------------------------------------------------------------------
 
+#: The budget-study stage's config: one bc_p run of two steps on four trajectories.
+STUDY = {"out": C.STAGES["budget-study"].out, "envs": [C.SWIMMER], "qualities": ["expert"],
+         "methods": ["bc_p"], "archs": {"cpu": {"hidden": 16}}, "ladder": [2], "seeds": [0],
+         "plateau_fraction": 0.95, "base_config": "config/smoke.yaml",
+         "data": {"n_traj": 4, "dist": "uniform", "seed": 0, "batch_size": 4,
+                  "behavior_dir": "in/behavior"},
+         "eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1,
+                  "aggregate": "median", "seed": 0}}
+
 def _build(base: Path) -> None:
     from peda import datasets as D
     from tests.conftest import make_tiny_ensemble
@@ -74,6 +84,7 @@ def _build(base: Path) -> None:
     make_tiny_ensemble(C.SWIMMER, 3, seed=0, episodes=1).save(base / "in" / "behavior" / C.SWIMMER)
     write_synthetic_results(base / "in" / "eval")
     (base / "in" / "config.yaml").write_bytes((REPO / "config" / "smoke.yaml").read_bytes())
+    (base / "in" / "study.yaml").write_text(yaml.safe_dump(STUDY))
     _peda(base, base, ["export-d4morl", C.DATASET, "--out", C.PICKLE])
     _peda(base, base, _stage_argv("fit-rtg"))
     shutil.copy2(base / C.STAGES["fit-rtg"].out, base / "in" / "rtg.json")
@@ -206,7 +217,7 @@ OUT_IS_INPUT = {"collect": "in/behavior/MO-Swimmer-v2/ensemble.json", "fit-rtg":
                 "train": C.DATASET, "evaluate": "in/model/policy.json",
                 "evaluate-behavior": "in/behavior/MO-Swimmer-v2/ensemble.json",
                 "variant": C.DATASET, "export-d4morl": C.DATASET, "import-d4morl": C.PICKLE,
-                "dvc-yaml": "in/config.yaml"}
+                "dvc-yaml": "in/config.yaml", "budget-study": "in/study.yaml"}
 
 
 class _System:
@@ -232,9 +243,10 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
         _dataset_fault(key, ws / path)
     elif key in SETS:
         argv += ["--set", SETS[key]]
+    elif key == "study-ladder-nan":
+        (ws / "in" / "study.yaml").write_text(yaml.safe_dump({**STUDY, "ladder": [float("nan")]}))
+        path = "in/study.yaml"
     elif key in ("config-lr-nan", "config-episodes-0"):
-        import yaml
-
         cfg = yaml.safe_load((ws / "in" / "config.yaml").read_text())
         if key == "config-lr-nan":
             cfg["method_params"]["bc_p"]["lr"] = float("nan")
@@ -406,7 +418,9 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     assert rc in fault.status, f"exit {rc}, expected {fault.status}:\n{err[-3000:]}"
     assert "Traceback" not in err, err[-3000:]
     # A progress bar drawn before the fault is not an error line.
-    lines = [ln for ln in err.strip().splitlines() if ln.strip() and not _PROGRESS.match(ln)]
+    log = re.compile(C.STAGES[stage].log) if C.STAGES[stage].log else None
+    lines = [ln for ln in err.strip().splitlines() if ln.strip() and not _PROGRESS.match(ln)
+             and not (log and log.search(ln))]
     if fault.signal:
         line = lines[-1] if lines else ""
         assert line.startswith(prefix), err
@@ -417,6 +431,7 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     pattern = fault.see.replace("{path}", re.escape(str(path or ""))).replace(
         "{out}", re.escape(str(out or "")))
     assert re.search(pattern, line), f"{line!r} does not match {pattern!r}"
+    assert not re.search(r"\.tmp\b", line), f"{line!r} names a temporary file, not the output"
     after = _files(ws)
     assert not [p for p in after if ".tmp" in Path(p).name or ".tmp/" in p], after.keys()
     assert [p for p in (ws / "tmp").rglob("*") if p.is_file()

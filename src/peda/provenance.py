@@ -172,8 +172,11 @@ def _staged(path: Path, data: bytes) -> str:
     path.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_tmp(path)
     # The writer's pid in the name: a later run can tell a dead writer's leftover.
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.{os.getpid()}.",
-                               suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.{os.getpid()}.",
+                                   suffix=".tmp")
+    except OSError as e:  # a full disk or a directory one may not write meets the creation
+        raise path_os_error(e, path) from None
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
