@@ -2,12 +2,14 @@
 
 A small workspace is built once per session (a 4-trajectory Swimmer dataset, its pickle,
 its RTG regressor, a 2-step bc_p model, a tiny behaviour ensemble, a results tree, a workflow
-config) and every writing stage is run once onto it, so each stage's output is there as an
-earlier output. Each case copies that workspace, does its damage, runs ``python -m peda
-STAGE ...`` in it and asserts: the exit status, exactly one stderr line ``peda STAGE: error:
-...`` matching the case (a signalled stage: the interrupted line last), no traceback, no
-temporary file, and every file of the workspace as it was, bytes and modification time,
-with nothing added. OS errors other than EFBIG, ENOTDIR and EISDIR are injected by
+config, a 10-trajectory dataset with its variants and their results for ood-report, a
+one-run budget study config, a behaviour work directory) and every writing stage is run once
+onto it, so each stage's output is there as an earlier output. Each case copies that
+workspace, does its damage, runs ``python -m peda STAGE ...`` in it and asserts: the exit
+status, exactly one stderr line ``peda STAGE: error: ...`` matching the case and naming no
+temporary file (a signalled stage: the interrupted line last), no traceback, no temporary
+file, and every file of the workspace as it was, bytes and modification time, with nothing
+added. OS errors other than EFBIG, ENOTDIR and EISDIR are injected by
 tests/faultinject/sitecustomize.py in the subprocess only.
 """
 
