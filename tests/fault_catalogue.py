@@ -35,6 +35,10 @@ SELECTION = ["--envs", "MO-Swimmer-v2", "MO-Hopper-v2", "--methods", "bc_p", "mo
 OOD_N = 10
 OOD_DATASET = f"data/d4morl/{SWIMMER}/{SWIMMER}_{OOD_N}_expert_uniform.h5"
 OOD_VARIANT = OOD_DATASET.replace(".h5", "_trimmed.h5")
+#: train-behavior at toy size.
+TINY_PPO = ("--steps-per-weight", "64", "--snapshot-every", "64", "--n-envs", "1", "--n-steps",
+            "64", "--batch-size", "64", "--n-epochs", "1", "--eval-episodes", "1", "--weights",
+            "1,0", "0,1")
 #: bc_p at toy size: two steps.
 TINY_BC = {"steps": "2", "hidden": "64", "n_layer": "2", "batch_size": "64", "lr": "3e-3",
            "dropout": "0", "warmup_steps": "10", "context": "3", "log_every": "10"}
@@ -108,6 +112,10 @@ STAGES: dict[str, Stage] = {
     "budget-study": Stage(("budget-study", "--config", "in/study.yaml", "--out", "{out}"),
                           "out/budget-study", False,
                           log=r"^budget study: \d+ runs stored, \d+ to run$|^\[\d+/\d+\] "),
+    # Two weights of 64 PPO steps: the work directory and the ensemble, both under the output.
+    "train-behavior": Stage(("train-behavior", "--env", SWIMMER, "--work-dir", "{out}/work",
+                             "--out", "{out}/behavior", "--no-progress", *TINY_PPO),
+                            "out/train-behavior", False),
     "ood-report": Stage(("ood-report", "--eval-dir", "in/ood-eval", "--out-dir", "{out}",
                          "--envs", SWIMMER, "--methods", "bc_p", "--n-traj", str(OOD_N)),
                         "out/ood-report", False),
@@ -207,6 +215,9 @@ FAULTS: list[Fault] = [
           KEPT),
     Fault("study-ladder-nan", "`ladder: [.nan]` in a budget study's config", ("budget-study",),
           r"{path}.*ladder", "one line naming the config and `ladder[0]`", KEPT),
+    Fault("gamma-nan", "`train-behavior --gamma nan`", ("train-behavior",),
+          r"--gamma must be in \(0, 1\], got nan", "`--gamma must be in (0, 1], got nan`",
+          KEPT),
     Fault("rtg-nan", "a NaN coefficient in the RTG regressor JSON", ("train", "evaluate"),
           r"{path}: coefficients are not finite", "`rtg.json: coefficients are not finite`",
           KEPT),

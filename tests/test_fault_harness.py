@@ -245,6 +245,8 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
         _dataset_fault(key, ws / path)
     elif key in SETS:
         argv += ["--set", SETS[key]]
+    elif key == "gamma-nan":
+        argv += ["--gamma", "nan"]
     elif key == "study-ladder-nan":
         (ws / "in" / "study.yaml").write_text(yaml.safe_dump({**STUDY, "ladder": [float("nan")]}))
         path = "in/study.yaml"
