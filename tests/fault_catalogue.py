@@ -30,6 +30,15 @@ PICKLE = f"in/{NAME}.pkl"
 #: The results tree of tests/test_tables.py's write_synthetic_results.
 SELECTION = ["--envs", "MO-Swimmer-v2", "MO-Hopper-v2", "--methods", "bc_p", "modt_p",
              "--qualities", "expert", "--dists", "uniform", "--n-traj", "100", "--seeds", "0"]
+#: ood-report's inputs: the complete dataset and its variants where the workflow keeps them
+#: (data/d4morl, docs/evaluation.md), and tests/test_ood.py's hand-made results of that size.
+OOD_N = 10
+OOD_DATASET = f"data/d4morl/{SWIMMER}/{SWIMMER}_{OOD_N}_expert_uniform.h5"
+OOD_VARIANT = OOD_DATASET.replace(".h5", "_trimmed.h5")
+#: train-behavior at toy size.
+TINY_PPO = ("--steps-per-weight", "64", "--snapshot-every", "64", "--n-envs", "1", "--n-steps",
+            "64", "--batch-size", "64", "--n-epochs", "1", "--eval-episodes", "1", "--weights",
+            "1,0", "0,1")
 #: bc_p at toy size: two steps.
 TINY_BC = {"steps": "2", "hidden": "64", "n_layer": "2", "batch_size": "64", "lr": "3e-3",
            "dropout": "0", "warmup_steps": "10", "context": "3", "log_every": "10"}
@@ -45,6 +54,9 @@ class Stage:
     file_output: bool = True
     #: Added to the arguments of a case (run after the earlier output is there).
     again: tuple[str, ...] = ()
+    #: A regular expression of the progress lines the stage writes to stderr as it works
+    #: (not error lines).
+    log: str | None = None
 
 
 def _sets(values: dict) -> tuple[str, ...]:
@@ -91,12 +103,34 @@ STAGES: dict[str, Stage] = {
     "dvc-yaml": Stage(("dvc-yaml", "--config", "in/config.yaml", "--out", "{out}"),
                       "out/dvc-yaml/dvc.yaml"),
     "check-config": Stage(("check-config", "--config", "in/config.yaml"), None),
+    "docs-reference": Stage(("docs-reference", "--out", "{out}"), "out/docs-reference", False),
+    # It packs the work directory WORK into WORK.tar.gz: ``{work}`` is the output, less
+    # ``.tar.gz``.
+    "behavior-pack": Stage(("behavior-pack", "--work-dir", "{work}"),
+                           "out/behavior-pack/work.tar.gz"),
+    # A toy study: one run of two steps (tests/test_budget.py's at its smallest).
+    "budget-study": Stage(("budget-study", "--config", "in/study.yaml", "--out", "{out}"),
+                          "out/budget-study", False,
+                          log=r"^budget study: \d+ runs stored, \d+ to run$|^\[\d+/\d+\] "),
+    # Two weights of 64 PPO steps: the work directory and the ensemble, both under the output.
+    "train-behavior": Stage(("train-behavior", "--env", SWIMMER, "--work-dir", "{out}/work",
+                             "--out", "{out}/behavior", "--no-progress", *TINY_PPO),
+                            "out/train-behavior", False),
+    "ood-report": Stage(("ood-report", "--eval-dir", "in/ood-eval", "--out-dir", "{out}",
+                         "--envs", SWIMMER, "--methods", "bc_p", "--n-traj", str(OOD_N)),
+                        "out/ood-report", False),
 }
 #: The stages that write files, and those that read a dataset.
 WRITERS = [s for s, st in STAGES.items() if st.out is not None]
 FILE_WRITERS = [s for s in WRITERS if STAGES[s].file_output]
 READERS = ["fit-rtg", "train", "variant", "export-d4morl", "dataset-stats", "evaluate-behavior",
-           "export-minari"]
+           "export-minari", "ood-report"]
+#: The dataset a reader's dataset faults damage, where it is not DATASET (ood-report's
+#: bands come from the variant file's record).
+DATASET_OF = {"ood-report": OOD_VARIANT}
+#: The result file a result fault damages, for each stage that reads metrics.
+RESULT_OF = {"tables": "in/eval/bc_p/MO-Swimmer-v2_100_expert_uniform/seed0.json",
+             "ood-report": f"in/ood-eval/bc_p/{SWIMMER}_{OOD_N}_expert_uniform_trimmed/seed0.json"}
 
 
 @dataclass(frozen=True)
@@ -179,6 +213,11 @@ FAULTS: list[Fault] = [
     Fault("config-episodes-0", "`eval.episodes: 0` in the workflow config",
           ("check-config", "dvc-yaml"), r"eval\.episodes", "one line naming `eval.episodes`",
           KEPT),
+    Fault("study-ladder-nan", "`ladder: [.nan]` in a budget study's config", ("budget-study",),
+          r"{path}.*ladder", "one line naming the config and `ladder[0]`", KEPT),
+    Fault("gamma-nan", "`train-behavior --gamma nan`", ("train-behavior",),
+          r"--gamma must be in \(0, 1\], got nan", "`--gamma must be in (0, 1], got nan`",
+          KEPT),
     Fault("rtg-nan", "a NaN coefficient in the RTG regressor JSON", ("train", "evaluate"),
           r"{path}: coefficients are not finite", "`rtg.json: coefficients are not finite`",
           KEPT),
@@ -193,9 +232,9 @@ FAULTS: list[Fault] = [
           r"(?i)(memory|[GMT]i?B)", "one line with the memory it would take", KEPT,
           needs={"*": OS}),
     # `plots` draws the arrays, not the metrics: a tampered metric is the tables' to refuse.
-    Fault("result-nan", "a NaN hypervolume in a result file", ("tables",), r"{path}",
+    Fault("result-nan", "a NaN hypervolume in a result file", tuple(RESULT_OF), r"{path}",
           "one line naming the result file", KEPT, needs={"*": VALUES}),
-    Fault("result-negative", "a negative hypervolume in a result file", ("tables",),
+    Fault("result-negative", "a negative hypervolume in a result file", tuple(RESULT_OF),
           r"{path}", "one line naming the result file", KEPT, needs={"*": VALUES}),
     Fault("pickle-shared", "a pickle that references one trajectory 400 times",
           ("import-d4morl",), r"{path}", "one line naming the pickle and the bound", KEPT,
@@ -225,7 +264,7 @@ FAULTS: list[Fault] = [
     # --- an output onto an input --------------------------------------------------------
     Fault("out-is-input", "the output path is one of the stage's inputs", (
         "collect", "fit-rtg", "train", "evaluate", "evaluate-behavior", "variant",
-        "export-d4morl", "import-d4morl", "dvc-yaml"), r"{path}",
+        "export-d4morl", "import-d4morl", "dvc-yaml", "budget-study"), r"{path}",
         "one line naming the input, before any work", KEPT, needs={"*": OS}),
     Fault("minari-dotdot", "`export-minari --id ../../escape-v0`", ("export-minari",),
           r"escape", "one line naming the id", KEPT + "; no directory created",

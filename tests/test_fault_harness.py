@@ -2,12 +2,14 @@
 
 A small workspace is built once per session (a 4-trajectory Swimmer dataset, its pickle,
 its RTG regressor, a 2-step bc_p model, a tiny behaviour ensemble, a results tree, a workflow
-config) and every writing stage is run once onto it, so each stage's output is there as an
-earlier output. Each case copies that workspace, does its damage, runs ``python -m peda
-STAGE ...`` in it and asserts: the exit status, exactly one stderr line ``peda STAGE: error:
-...`` matching the case (a signalled stage: the interrupted line last), no traceback, no
-temporary file, and every file of the workspace as it was, bytes and modification time,
-with nothing added. OS errors other than EFBIG, ENOTDIR and EISDIR are injected by
+config, a 10-trajectory dataset with its variants and their results for ood-report, a
+one-run budget study config, a behaviour work directory) and every writing stage is run once
+onto it, so each stage's output is there as an earlier output. Each case copies that
+workspace, does its damage, runs ``python -m peda STAGE ...`` in it and asserts: the exit
+status, exactly one stderr line ``peda STAGE: error: ...`` matching the case and naming no
+temporary file (a signalled stage: the interrupted line last), no traceback, no temporary
+file, and every file of the workspace as it was, bytes and modification time, with nothing
+added. OS errors other than EFBIG, ENOTDIR and EISDIR are injected by
 tests/faultinject/sitecustomize.py in the subprocess only.
 """
 
@@ -26,6 +28,7 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 from tests import fault_catalogue as C
 
@@ -46,7 +49,9 @@ def _env(ws: Path, base: Path, **extra) -> dict:
 
 def _stage_argv(stage: str, out: str | None = None) -> list[str]:
     st = C.STAGES[stage]
-    return [a.replace("{out}", out or st.out or "") for a in st.argv]
+    out = out or st.out or ""
+    return [a.replace("{out}", out).replace("{work}", out.removesuffix(".tar.gz"))
+            for a in st.argv]
 
 
 def _peda(ws: Path, base: Path, argv, **env):
@@ -57,6 +62,15 @@ def _peda(ws: Path, base: Path, argv, **env):
 
 
 # --- the workspace ------------------------------------------------------------------------
+
+#: The budget-study stage's config: one bc_p run of two steps on four trajectories.
+STUDY = {"out": C.STAGES["budget-study"].out, "envs": [C.SWIMMER], "qualities": ["expert"],
+         "methods": ["bc_p"], "archs": {"cpu": {"hidden": 16}}, "ladder": [2], "seeds": [0],
+         "plateau_fraction": 0.95, "base_config": "config/smoke.yaml",
+         "data": {"n_traj": 4, "dist": "uniform", "seed": 0, "batch_size": 4,
+                  "behavior_dir": "in/behavior"},
+         "eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1,
+                  "aggregate": "median", "seed": 0}}
 
 def _build(base: Path) -> None:
     from peda import datasets as D
@@ -72,6 +86,7 @@ def _build(base: Path) -> None:
     make_tiny_ensemble(C.SWIMMER, 3, seed=0, episodes=1).save(base / "in" / "behavior" / C.SWIMMER)
     write_synthetic_results(base / "in" / "eval")
     (base / "in" / "config.yaml").write_bytes((REPO / "config" / "smoke.yaml").read_bytes())
+    (base / "in" / "study.yaml").write_text(yaml.safe_dump(STUDY))
     _peda(base, base, ["export-d4morl", C.DATASET, "--out", C.PICKLE])
     _peda(base, base, _stage_argv("fit-rtg"))
     shutil.copy2(base / C.STAGES["fit-rtg"].out, base / "in" / "rtg.json")
@@ -79,6 +94,20 @@ def _build(base: Path) -> None:
     shutil.copytree(base / C.STAGES["train"].out, base / "in" / "model")
     shutil.copytree(base / "in" / "model", base / "in" / "models" / "bc_p" / C.NAME / "seed0")
     shutil.copytree(base / "in" / "behavior", base / C.STAGES["behavior-report"].out)
+    from tests.test_ood import N as OOD_N, _results as ood_results
+
+    assert OOD_N == C.OOD_N, "the ood-report stage's --n-traj is not its results' size"
+
+    ds = synthetic_dataset(C.SWIMMER, n_traj=C.OOD_N, T=20, seed=4)
+    ds.meta.update(quality="expert", dist="uniform")
+    D.save(ds, base / C.OOD_DATASET)
+    for kind in ("shattered", "trimmed"):
+        _peda(base, base, ["variant", "--kind", kind, "--dataset", C.OOD_DATASET, "--out",
+                           C.OOD_DATASET.replace(".h5", f"_{kind}.h5")])
+    ood_results(base / "in" / "ood-eval")
+    work = base / C.STAGES["behavior-pack"].out.removesuffix(".tar.gz") / C.SWIMMER
+    work.mkdir(parents=True)
+    (work / "state.json").write_text('{"done": false}\n')
     for stage in C.WRITERS:
         if stage not in ("fit-rtg", "train"):
             _peda(base, base, _stage_argv(stage))
@@ -190,7 +219,7 @@ OUT_IS_INPUT = {"collect": "in/behavior/MO-Swimmer-v2/ensemble.json", "fit-rtg":
                 "train": C.DATASET, "evaluate": "in/model/policy.json",
                 "evaluate-behavior": "in/behavior/MO-Swimmer-v2/ensemble.json",
                 "variant": C.DATASET, "export-d4morl": C.DATASET, "import-d4morl": C.PICKLE,
-                "dvc-yaml": "in/config.yaml"}
+                "dvc-yaml": "in/config.yaml", "budget-study": "in/study.yaml"}
 
 
 class _System:
@@ -212,13 +241,16 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     argv = [*_stage_argv(stage), *st.again]
     path, env, preexec = out, {}, None
     if key in DATASET_FAULTS:
-        _dataset_fault(key, ws / C.DATASET)
-        path = C.DATASET
+        path = C.DATASET_OF.get(stage, C.DATASET)
+        _dataset_fault(key, ws / path)
     elif key in SETS:
         argv += ["--set", SETS[key]]
+    elif key == "gamma-nan":
+        argv += ["--gamma", "nan"]
+    elif key == "study-ladder-nan":
+        (ws / "in" / "study.yaml").write_text(yaml.safe_dump({**STUDY, "ladder": [float("nan")]}))
+        path = "in/study.yaml"
     elif key in ("config-lr-nan", "config-episodes-0"):
-        import yaml
-
         cfg = yaml.safe_load((ws / "in" / "config.yaml").read_text())
         if key == "config-lr-nan":
             cfg["method_params"]["bc_p"]["lr"] = float("nan")
@@ -243,7 +275,7 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
         def preexec():  # a stage that tries instead of refusing meets a MemoryError
             resource.setrlimit(resource.RLIMIT_AS, (HUGE_AS, HUGE_AS))
     elif key in ("result-nan", "result-negative"):
-        rel = "in/eval/bc_p/MO-Swimmer-v2_100_expert_uniform/seed0.json"
+        rel = C.RESULT_OF[stage]
         result = json.loads((ws / rel).read_text())
         result["metrics"]["hypervolume"] = float("nan") if key == "result-nan" else -1.0
         (ws / rel).write_text(json.dumps(result))
@@ -390,7 +422,9 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     assert rc in fault.status, f"exit {rc}, expected {fault.status}:\n{err[-3000:]}"
     assert "Traceback" not in err, err[-3000:]
     # A progress bar drawn before the fault is not an error line.
-    lines = [ln for ln in err.strip().splitlines() if ln.strip() and not _PROGRESS.match(ln)]
+    log = re.compile(C.STAGES[stage].log) if C.STAGES[stage].log else None
+    lines = [ln for ln in err.strip().splitlines() if ln.strip() and not _PROGRESS.match(ln)
+             and not (log and log.search(ln))]
     if fault.signal:
         line = lines[-1] if lines else ""
         assert line.startswith(prefix), err
@@ -401,6 +435,7 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     pattern = fault.see.replace("{path}", re.escape(str(path or ""))).replace(
         "{out}", re.escape(str(out or "")))
     assert re.search(pattern, line), f"{line!r} does not match {pattern!r}"
+    assert not re.search(r"\.tmp\b", line), f"{line!r} names a temporary file, not the output"
     after = _files(ws)
     assert not [p for p in after if ".tmp" in Path(p).name or ".tmp/" in p], after.keys()
     assert [p for p in (ws / "tmp").rglob("*") if p.is_file()
@@ -429,7 +464,8 @@ def test_every_case_can_be_prepared(base: Path, tmp_path: Path):
     and it names a path of the workspace."""
     for fault, stage in C.CASES:
         ws = tmp_path / C.case_id(fault, stage)
-        shutil.copytree(base / "in", ws / "in")  # and, of the outputs, the stage's own
+        for d in ("in", "data"):  # and, of the outputs, the stage's own
+            shutil.copytree(base / d, ws / d)
         out = C.STAGES[stage].out
         if out:
             copy = shutil.copy2 if C.STAGES[stage].file_output else shutil.copytree
