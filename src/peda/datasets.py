@@ -371,10 +371,7 @@ def load(path: str | os.PathLike, validate: bool = True) -> Dataset:
     env_id, meta, arrays = read_fields(path, (*STEP_FIELDS, *TRAJ_FIELDS), check_finite=False)
     if validate:
         validate_arrays(arrays, str(path))
-        hasher = ContentHasher()
-        for name in ALL_FIELDS:
-            hasher.update(name, arrays[name])
-        check_content_hash(path, env_id, meta, hasher)
+        check_content_hash(path, env_id, meta, _hasher_of(arrays))
     return Dataset(env_id=env_id, meta=meta, **arrays)
 
 
@@ -560,10 +557,15 @@ def content_hash(ds: "Dataset | dict[str, np.ndarray]", identity: dict | None = 
         identity = identity if identity is not None else identity_fields(ds.env_id, ds.meta)
     else:
         arrays = ds
+    return _hasher_of(arrays).hexdigest(identity, version)
+
+
+def _hasher_of(arrays: dict[str, np.ndarray]) -> ContentHasher:
+    """A :class:`ContentHasher` fed every field of ``arrays``."""
     h = ContentHasher()
     for name in ALL_FIELDS:
         h.update(name, arrays[name])
-    return h.hexdigest(identity, version)
+    return h
 
 
 def identity(ds: Dataset) -> str:

@@ -139,7 +139,7 @@ def check_writable(path: str | os.PathLike) -> Path:
             with open(probe, "wb") as f:
                 f.write(b"0")
         except OSError as e:
-            raise OSError(e.errno, e.strerror, str(path)) from None
+            raise path_os_error(e, path) from None
     finally:
         if os.path.lexists(probe):
             os.unlink(probe)
@@ -201,7 +201,8 @@ def write_files_atomic(items) -> list[Path]:
     leaves every earlier output as it was (docs/faults.md)."""
     items = [(Path(p), d) for p, d in items]
     staged: list[tuple[Path, str]] = []
-    backups: dict[Path, str | None] = {}
+    backups: list[str] = []
+    renamed: list[tuple[Path, str | None]] = []   # (path, its earlier contents' backup)
     try:
         for path, data in items:
             staged.append((path, _staged(path, data)))
@@ -213,25 +214,25 @@ def write_files_atomic(items) -> list[Path]:
                     os.link(path, backup)
                 except OSError:   # a file system without hard links
                     shutil.copy2(path, backup)
-            backups[path] = backup
+                backups.append(backup)
             try:
                 os.replace(tmp, path)
             except OSError as e:
                 raise path_os_error(e, path) from None
+            renamed.append((path, backup))
     except BaseException:
-        for path, backup in backups.items():
-            if not os.path.exists(next(t for p, t in staged if p == path)):  # renamed
-                if backup is not None:
-                    os.replace(backup, path)
-                elif os.path.lexists(path):
-                    os.unlink(path)
+        for path, backup in renamed:
+            if backup is not None:
+                os.replace(backup, path)
+            elif os.path.lexists(path):
+                os.unlink(path)
         for _, tmp in staged:
             if os.path.lexists(tmp):
                 os.unlink(tmp)
         raise
     finally:
-        for backup in backups.values():
-            if backup is not None and os.path.lexists(backup):
+        for backup in backups:
+            if os.path.lexists(backup):
                 os.unlink(backup)
     return [path for path, _ in items]
 
