@@ -194,11 +194,11 @@ stages:
   ablation_dists_tables:
     wdir: ..
     cmd: peda tables --config config/config.yaml --ablation dists
-    deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/metrics.py,
-      src/peda/preferences.py, src/peda/vocab.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py,
-      src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
+    deps: [src/peda/report/tables.py, src/peda/report/following.py, src/peda/report/cli.py, src/peda/anchors.py,
+      src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/vocab.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
       'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform',
       'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide', 'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_narrow',
       'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_uniform', 'results/eval/bc_p/MO-HalfCheetah-v2_${datasets.n_traj}_amateur_wide',
@@ -217,11 +217,11 @@ stages:
   ablation_rtg_1dim_tables:
     wdir: ..
     cmd: peda tables --config config/config.yaml --ablation rtg_1dim
-    deps: [src/peda/report/tables.py, src/peda/report/cli.py, src/peda/anchors.py, src/peda/results.py, src/peda/metrics.py,
-      src/peda/preferences.py, src/peda/vocab.py, src/peda/envs/__init__.py, src/peda/envs/batched.py, src/peda/envs/mo_env.py,
-      src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py, src/peda/envs/d4morl/__init__.py,
-      src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py, src/peda/envs/d4morl/swimmer.py,
-      src/peda/envs/d4morl/walker2d.py, 'results/eval/modt_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
+    deps: [src/peda/report/tables.py, src/peda/report/following.py, src/peda/report/cli.py, src/peda/anchors.py,
+      src/peda/results.py, src/peda/metrics.py, src/peda/preferences.py, src/peda/vocab.py, src/peda/envs/__init__.py,
+      src/peda/envs/batched.py, src/peda/envs/mo_env.py, src/peda/envs/models.py, src/peda/envs/registry.py, src/peda/envs/tasks.py,
+      src/peda/envs/d4morl/__init__.py, src/peda/envs/d4morl/ant.py, src/peda/envs/d4morl/halfcheetah.py, src/peda/envs/d4morl/hopper.py,
+      src/peda/envs/d4morl/swimmer.py, src/peda/envs/d4morl/walker2d.py, 'results/eval/modt_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
       'results/eval/morvs_p_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
       'results/eval/morvs_1d/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',
       'results/eval/morvs_p/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform', 'results/eval/modt/MO-HalfCheetah-v2_${datasets.n_traj}_expert_uniform',

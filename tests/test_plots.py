@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,8 @@ import pytest
 from peda import cli
 from peda.report import plots as pl
 from peda.report import tables as tb
-from tests.test_tables import ENVS, METHODS, N_TRAJ, SEEDS, _front, hv_value, write_synthetic_results
+from tests.test_tables import (ENVS, HV, METHODS, N_TRAJ, SEEDS, _front, hv_value,
+                               write_synthetic_results)
 
 
 @pytest.fixture
@@ -76,20 +78,49 @@ def test_pareto_figure_three_objectives():
 
 
 def test_return_following_figure_data():
+    """The paper's view: normalised weighted target against normalised weighted return, the
+    oracle line, the data's range shaded, out-of-range targets apart, the gap in the title."""
     prefs = np.array([[1.0, 0.0], [0.5, 0.5], [0.0, 1.0]])
-    targets = np.array([[100.0, 0.0], [50.0, 60.0], [0.0, 80.0]])
+    targets = np.array([[100.0, 0.0], [50.0, 60.0], [0.0, 120.0]])   # the last: out of range
     achieved = np.array([[90.0, 5.0], [40.0, 40.0], [0.0, 100.0]])
+    lo, hi = [0.0, 0.0], [100.0, 100.0]
     s = pl.SeriesData("MORvS(P)", prefs, targets, achieved, 3, 3)
-    fig = pl.return_following_figure("Walker2d", [s], (20.0, 95.0))
+    fig = pl.return_following_figure("Walker2d", [s], (lo, hi))
     ax = _axis(fig, "MORvS(P)")
-    off = _scatter(ax, "lattice points").get_offsets()
-    np.testing.assert_allclose(off, [[100, 90], [55, 40], [80, 100]])
-    lines = {ln.get_label(): ln for ln in ax.lines}
-    assert lines["dataset min"].get_xdata()[0] == 20.0
-    assert lines["dataset max"].get_xdata()[0] == 95.0
-    assert "mean |error| 15" in ax.get_title()  # (10 + 15 + 20) / 3
+    np.testing.assert_allclose(_scatter(ax, "target in range").get_offsets(),
+                               [[1.0, 0.9], [0.55, 0.4]])
+    np.testing.assert_allclose(_scatter(ax, "target out of range").get_offsets(), [[1.2, 1.0]])
+    oracle = next(ln for ln in ax.lines if ln.get_label() == "oracle")
+    np.testing.assert_allclose(oracle.get_xdata(), oracle.get_ydata())   # y = x
+    band = next(p for p in ax.patches if p.get_label() == "data's range")
+    assert (band.get_x(), band.get_x() + band.get_width()) == (0.0, 1.0)
+    assert "gap within 0.125, outside 0.200" in ax.get_title()   # (0.1 + 0.15) / 2; 0.2
     fig = pl.return_following_figure("Walker2d", [s], None)
     assert "dataset range unknown" in fig.get_suptitle()
+    assert not any(p.get_label() == "data's range" for p in fig.axes[0].patches)
+    fig = pl.return_following_figure("Walker2d", [], (lo, hi))
+    assert "no return-conditioned method" in fig.axes[0].texts[0].get_text()
+
+
+def test_return_following_gap_in_the_title_is_the_seeds_mean():
+    """Like the table: the gap of each seed, then their mean (not the gap of the mean)."""
+    from peda.report.following import return_following_gap
+
+    prefs = np.array([[1.0, 0.0], [0.0, 1.0]])
+    g = np.array([[50.0, 0.0], [0.0, 50.0]])
+    runs = [(g, g + 10.0), (g, g - 10.0)]   # each 0.1 off the line; their mean is on it
+    s = pl.SeriesData("MODT(P)", prefs, g, g, 2, 2, runs)
+    fig = pl.return_following_figure("Hopper", [s], ([0.0, 0.0], [100.0, 100.0]))
+    assert return_following_gap(prefs, g, g, [0, 0], [100, 100]) == 0.0
+    assert "gap within 0.100, outside none" in fig.axes[0].get_title()
+
+
+def test_a_missing_method_on_three_objectives_is_a_panel():
+    pts = np.random.default_rng(0).uniform(0, 1, (6, 3))
+    s = pl.SeriesData("MORvS(P)", np.full((6, 3), 1 / 3), pts, pts, 1, 1)
+    gone = pl.SeriesData("CQL(P)", None, None, None, 0, 3)
+    fig = pl.pareto_figure("Hopper-3obj", [s, gone], pts, tolerance=0.0)
+    assert "missing" in _axis(fig, "CQL(P)").get_title()
 
 
 def test_series_are_averaged_over_seeds(results):
@@ -100,7 +131,9 @@ def test_series_are_averaged_over_seeds(results):
     assert s.n_seeds == 3 and s.name == "MODT(P)"
     partial = pl.load_series(_sel(results), "bc_p", "MO-Swimmer-v2", "expert", "uniform")
     assert (partial.n_seeds, partial.expected) == (2, 3)
-    assert pl.dataset_range(_sel(results), "MO-Hopper-v2", "expert", "uniform") == (10.0, 90.0)
+    assert tb.behavior_data_range(_sel(results), "MO-Hopper-v2", "expert", "uniform") == (
+        [0.0, 0.0], [math.sqrt(HV[("MO-Hopper-v2", "expert")]["behavior"])] * 2)
+    assert len(s.runs) == 3
 
 
 def test_write_plots_files_and_reproducibility(results, tmp_path):

@@ -47,6 +47,15 @@ ABSENT = {("bc_p", "MO-Swimmer-v2", "expert", "uniform", 2),
           ("behavior", "MO-Swimmer-v2", "amateur", "narrow", None)}
 
 
+#: The datasets' per-objective trajectory-return minimum; the maximum is B's front's reach
+#: (:func:`data_max`), so the targets (1.1 x each method's front) leave it at some points.
+DATA_MIN = (0.0, 0.0)
+
+
+def data_max(env, quality):
+    return [math.sqrt(HV[(env, quality)]["behavior"])] * 2
+
+
 def _absent(method, env, quality, dist, seed):
     return (method, env, quality, dist, seed) in ABSENT or (method, env, quality, dist, None) in ABSENT
 
@@ -90,7 +99,9 @@ def write_synthetic_results(eval_dir: Path, dists=("uniform",), with_arrays: boo
                                            - 0.1 * SEEDS.index(seed if seed is not None else 0)}}
                         if method == "behavior":
                             rec["dataset_returns"] = {"weighted_return_min": 10.0,
-                                                      "weighted_return_max": 90.0}
+                                                      "weighted_return_max": 90.0,
+                                                      "return_min": list(DATA_MIN),
+                                                      "return_max": data_max(env, quality)}
                         path.write_text(json.dumps(rec))
                         if with_arrays:
                             prefs = np.stack([np.linspace(0, 1, 5), 1 - np.linspace(0, 1, 5)], 1)
@@ -462,6 +473,102 @@ def test_return_following_table_lists_the_return_conditioned_methods(results, tm
     assert "**0.80 ± 0.06**" in hopper and "| Hopper (r) |" in hopper
     assert tb.return_following_table(_selection(results, methods=["bc_p"]), "expert",
                                      "uniform") is None
+
+
+def _loop_gaps(env, quality, method, seed):
+    """The rf_gap of one synthetic run, by the plain loop of test_following."""
+    from tests.test_following import _loop_gap
+
+    hv = hv_value(env, quality, "uniform", method, seed)
+    agg = _front(env, hv)
+    prefs = np.stack([np.linspace(0, 1, 5), 1 - np.linspace(0, 1, 5)], 1)
+    return {w: _loop_gap(prefs, agg, agg * 1.1, DATA_MIN, data_max(env, quality), w)
+            for w in ("within", "outside")}
+
+
+def test_return_following_gap_table_is_the_per_seed_loop(results, tmp_path):
+    """``rf_gap_{q}_{d}``: per environment a row over the targets in the data's range and one
+    over those out of it, for the return-conditioned methods, mean +- s.e. over seeds of the
+    plain loop; beside ``rf_{q}_{d}``."""
+    out = tmp_path / "tables"
+    tb.write_tables(_selection(results), out)
+    names = sorted(p.stem for p in out.glob("*.csv"))
+    assert [n for n in names if n.startswith("rf_")] == [
+        "rf_amateur_uniform", "rf_expert_uniform", "rf_gap_amateur_uniform",
+        "rf_gap_expert_uniform"]
+    md = (out / "rf_gap_expert_uniform.md").read_text()
+    header = next(line for line in md.splitlines() if line.startswith("| Environment"))
+    assert [c.strip() for c in header.strip("|").split("|")] == [
+        "Environment", "MODT(P)", "MORvS(P)"]
+    counted = {"within": 0, "outside": 0}
+    for quality in ("expert", "amateur"):
+        rows = _csv_rows(out / f"rf_gap_{quality}_uniform.csv")
+        for env in ENVS:
+            for m in ("modt_p", "morvs_p"):
+                per = [_loop_gaps(env, quality, m, s) for s in SEEDS]
+                for which, label in tb.GAP_ROW_LABELS.items():
+                    vals = [g[which] for g in per if not math.isnan(g[which])]
+                    row = rows[f"{tb.env_label(env)}, {label}"]
+                    col = tb.display_name(m)
+                    assert row[f"{col} n"] == str(len(vals))
+                    if len(vals) == 3:
+                        counted[which] += 1
+                        assert float(row[f"{col} mean"]) == pytest.approx(np.mean(vals))
+                        assert float(row[f"{col} se"]) == pytest.approx(
+                            np.std(vals, ddof=1) / math.sqrt(3))
+    assert counted["within"] == 8 and counted["outside"] >= 4   # both rows are exercised
+    metrics = json.loads((out / tb.METRICS_JSON).read_text())
+    assert set(metrics["rf_gap_expert_uniform"]) == {
+        f"{tb.env_label(e)}, {label}" for e in ENVS for label in tb.GAP_ROW_LABELS.values()}
+
+
+def test_return_following_gap_of_exact_following_is_zero(results):
+    """A policy that achieves exactly its targets sits on the oracle line: gap 0 in both
+    rows; with no target out of the data's range that row reads "none", not "missing"."""
+    from peda.results import load_result, npz_bytes
+
+    ds = f"MO-Hopper-v2_{N_TRAJ}_expert_uniform"
+    for s in SEEDS:
+        path = results / "modt_p" / ds / f"seed{s}.json"
+        _, arrays = load_result(path)
+        arrays["aggregated"] = arrays["targets"].copy()
+        path.with_suffix(".npz").write_bytes(npz_bytes(arrays))
+    t = tb.return_following_gap_table(_selection(results), "expert", "uniform")
+    rows = {r.label: r.cells for r in t.rows}
+    for label in tb.GAP_ROW_LABELS.values():
+        cell = rows[f"Hopper, {label}"]["MODT(P)"]
+        assert cell.values == [0.0, 0.0, 0.0]
+    b = results / "behavior" / f"{ds}.json"
+    rec = json.loads(b.read_text())
+    rec["dataset_returns"]["return_max"] = [1e9, 1e9]   # every target now in range
+    b.write_text(json.dumps(rec))
+    md = tb.to_markdown(tb.return_following_gap_table(_selection(results), "expert", "uniform"))
+    line = next(x for x in md.splitlines() if x.startswith("| Hopper, targets out of range"))
+    assert line.split("|")[2:4] == [" none ", " none "]
+    assert "missing" not in md
+
+
+def test_return_following_gap_without_the_data_range_is_missing(results):
+    """A behaviour result evaluated without ``--dataset`` has no range to normalise by:
+    the environment's gap cells read "missing" with a footnote naming B's file; the other
+    environment's are computed."""
+    ds = f"MO-Swimmer-v2_{N_TRAJ}_expert_uniform"
+    b = results / "behavior" / f"{ds}.json"
+    rec = json.loads(b.read_text())
+    del rec["dataset_returns"]
+    b.write_text(json.dumps(rec))
+    t = tb.return_following_gap_table(_selection(results), "expert", "uniform")
+    md = tb.to_markdown(t)
+    swim = next(x for x in md.splitlines() if x.startswith("| Swimmer, targets in range"))
+    assert "missing" in swim
+    assert f"no dataset return range ({b}; evaluate-behavior --dataset records it)" in md
+    hop = next(x for x in md.splitlines() if x.startswith("| Hopper, targets in range"))
+    assert "missing" not in hop
+    assert tb.return_following_gap_table(_selection(results, methods=["bc_p"]), "expert",
+                                         "uniform") is None
+    b.unlink()
+    md = tb.to_markdown(tb.return_following_gap_table(_selection(results), "expert", "uniform"))
+    assert f"B, Swimmer High-H-Expert: no behaviour result ({b})" in md
 
 
 def test_a_result_without_the_metric_is_refused_naming_it(results):

@@ -9,11 +9,14 @@
   beats it by at least ``tolerance`` times the set's per-objective range in every
   objective; the tolerance is printed in the figure title. Hypervolume and sparsity use
   strict dominance.
-* ``return_following_{env}_{quality}_{dist}`` (paper Figure 3): per method, the
-  conditioned weighted return ``w . g`` (the RTG regressor's target) against the achieved
-  ``w . G``, the identity line, and the dataset's min and max weighted trajectory return
-  ``w_traj . G_traj`` (stored in the behaviour result by ``peda evaluate-behavior
-  --dataset``) as vertical lines.
+* ``return_following_{env}_{quality}_{dist}`` (paper section 6, "Return distribution"):
+  per return-conditioned method, the normalised weighted target ``w . norm(g)`` (``g`` the
+  RTG regressor's target) against the normalised weighted return achieved ``w . norm(G)``,
+  each lattice point averaged over the seeds, the oracle line ``y = x`` and the data's range
+  shaded; ``norm`` maps each objective by the dataset's min and max trajectory return
+  (stored in the behaviour result by ``peda evaluate-behavior --dataset``) to [0, 1]
+  (:mod:`peda.report.following`). Targets outside the data's range are drawn as crosses;
+  the panel title gives the gap of ``rf_gap_{quality}_{dist}``.
 
 The drawing functions return a ``matplotlib.figure.Figure`` (no pyplot state) whose artists
 carry labels, so tests read the plotted data back.
@@ -24,12 +27,13 @@ from __future__ import annotations
 import io
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from peda.report.tables import (BEHAVIOR, Selection, dataset_label, display_name, env_label)
+from peda.report.tables import (BEHAVIOR, Selection, behavior_data_range, dataset_label,
+                                display_name, env_label, return_conditioned)
 
 #: Dominance tolerance of the colouring, a fraction of each objective's range (paper: 3-8%).
 DEFAULT_TOLERANCE = 0.05
@@ -73,6 +77,8 @@ class SeriesData:
     achieved: np.ndarray | None
     n_seeds: int
     expected: int
+    #: Per seed found, its ``(targets, achieved)``: the gaps are taken per seed, then averaged.
+    runs: list = field(default_factory=list)
 
     @property
     def missing(self) -> bool:
@@ -91,7 +97,7 @@ def load_series(sel: Selection, method: str, env_id: str, quality: str, dist: st
         if p.is_file():
             rec, arr = load_result(p)
             check_result(p, rec, env_id=env_id, method=method, dataset=ds, seed=s,
-                         arrays={"prefs": arr["prefs"], "aggregated": arr["aggregated"]})
+                         arrays={k: arr[k] for k in ("prefs", "targets", "aggregated")})
             if runs and not np.allclose(arr["prefs"], runs[0]["prefs"]):
                 raise ValueError(f"{p} was evaluated on another preference lattice than {paths[0]}")
             runs.append(arr)
@@ -99,22 +105,8 @@ def load_series(sel: Selection, method: str, env_id: str, quality: str, dist: st
     if not runs:
         return SeriesData(name, None, None, None, 0, len(paths))
     return SeriesData(name, runs[0]["prefs"], np.mean([r["targets"] for r in runs], axis=0),
-                      np.mean([r["aggregated"] for r in runs], axis=0), len(runs), len(paths))
-
-
-def dataset_range(sel: Selection, env_id: str, quality: str,
-                  dist: str) -> tuple[float, float] | None:
-    """The dataset's min / max weighted trajectory return, from the behaviour result."""
-    from peda.results import load_result
-
-    p = sel.result_path(BEHAVIOR, sel.dataset(env_id, quality, dist))
-    if not p.is_file():
-        return None
-    rec, _ = load_result(p, arrays=False)
-    d = rec.get("dataset_returns")
-    if not d:
-        return None
-    return float(d["weighted_return_min"]), float(d["weighted_return_max"])
+                      np.mean([r["aggregated"] for r in runs], axis=0), len(runs), len(paths),
+                      [(r["targets"], r["aggregated"]) for r in runs])
 
 
 # --- figures -------------------------------------------------------------------------------
@@ -139,7 +131,8 @@ def _seeds_note(s: SeriesData) -> str:
 
 def _missing_panel(ax, s: SeriesData) -> None:
     ax.set_title(f"{s.name}: missing")
-    ax.text(0.5, 0.5, "missing", transform=ax.transAxes, ha="center", va="center", color="0.4")
+    text = getattr(ax, "text2D", ax.text)   # a 3-D panel places text in 3-D otherwise
+    text(0.5, 0.5, "missing", transform=ax.transAxes, ha="center", va="center", color="0.4")
 
 
 def pareto_figure(title: str, series: list[SeriesData], behavior: np.ndarray | None,
@@ -186,34 +179,61 @@ def pareto_figure(title: str, series: list[SeriesData], behavior: np.ndarray | N
     return fig
 
 
-def return_following_figure(title: str, series: list[SeriesData],
-                            data_range: tuple[float, float] | None):
-    """Per method: target ``w . g`` vs achieved ``w . G``, identity, dataset min/max."""
-    fig, axes = _grid(len(series))
+def _gap_text(s: SeriesData, span) -> str:
+    """The panel's numbers: the seeds' mean gap within and outside the data's range."""
+    from peda.report.following import TARGET_SETS, return_following_gap
+
+    runs = s.runs or [(s.targets, s.achieved)]
+    parts = []
+    for which in TARGET_SETS:
+        gaps = [return_following_gap(s.prefs, a, t, *span, which=which) for t, a in runs]
+        gaps = [g for g in gaps if not math.isnan(g)]
+        parts.append(f"{which} {np.mean(gaps):.3f}" if gaps else f"{which} none")
+    return "gap " + ", ".join(parts)
+
+
+def return_following_figure(title: str, series: list[SeriesData], span=None):
+    """Per method: ``w . norm(g)`` against ``w . norm(G)``, the oracle line ``y = x`` and the
+    data's range (``span = (return_min, return_max)``, per objective) shaded; targets outside
+    it as crosses. Without ``span`` the returns are drawn raw, with no range."""
+    from peda.report.following import weighted_normalised, within_range
+
+    fig, axes = _grid(max(1, len(series)))
+    if not series:
+        axes[0].set_axis_off()
+        axes[0].text(0.5, 0.5, "no return-conditioned method selected", ha="center",
+                     va="center", transform=axes[0].transAxes, color="0.4")
     for ax, s in zip(axes, series):
         if s.missing:
             _missing_panel(ax, s)
             continue
-        x = (s.prefs * s.targets).sum(axis=1)
-        y = (s.prefs * s.achieved).sum(axis=1)
-        ax.scatter(x, y, s=6, c=s.prefs[:, 0], cmap="viridis", vmin=0, vmax=1,
-                   label="lattice points")
-        lo = min(x.min(), y.min())
-        hi = max(x.max(), y.max())
-        if data_range is not None:
-            lo, hi = min(lo, data_range[0]), max(hi, data_range[1])
-            for v, label in zip(data_range, ("dataset min", "dataset max")):
-                ax.axvline(v, ls=":", color="0.3", lw=1, label=label)
-        ax.plot([lo, hi], [lo, hi], "--", color="0.6", lw=1, label="achieved = target")
-        err = float(np.abs(y - x).mean())
-        ax.set_title(f"{s.name}: mean |error| {err:.3g}{_seeds_note(s)}", fontsize=9)
-        ax.set_xlabel("target weighted return w·g")
-        ax.set_ylabel("achieved weighted return w·G")
-    if axes:
-        axes[0].legend(fontsize=7, loc="best")
-    note = ("dotted: the dataset's min / max weighted trajectory return" if data_range is not None
-            else "dataset range unknown (run evaluate-behavior with --dataset)")
-    fig.suptitle(f"{title}\ncolour: first preference component; {note}", fontsize=10)
+        n_obj = s.prefs.shape[1]
+        lo, hi = span if span is not None else (np.zeros(n_obj), np.ones(n_obj))
+        x = weighted_normalised(s.prefs, s.targets, lo, hi)
+        y = weighted_normalised(s.prefs, s.achieved, lo, hi)
+        inside = within_range(s.targets, lo, hi) if span is not None else np.ones(len(x), bool)
+        if span is not None:
+            ax.axvspan(0.0, 1.0, color="0.9", zorder=0, label="data's range")
+        ax.scatter(x[inside], y[inside], s=8, c=s.prefs[inside, 0], cmap="viridis", vmin=0,
+                   vmax=1, label="target in range")
+        if (~inside).any():
+            ax.scatter(x[~inside], y[~inside], s=14, marker="x", c=s.prefs[~inside, 0],
+                       cmap="viridis", vmin=0, vmax=1, label="target out of range")
+        lo_ax, hi_ax = min(x.min(), y.min()), max(x.max(), y.max())
+        if span is not None:
+            lo_ax, hi_ax = min(lo_ax, 0.0), max(hi_ax, 1.0)
+        ax.plot([lo_ax, hi_ax], [lo_ax, hi_ax], "--", color="0.4", lw=1, label="oracle")
+        gap = _gap_text(s, (lo, hi)) if span is not None else "no data range"
+        ax.set_title(f"{s.name}: {gap}{_seeds_note(s)}", fontsize=9)
+        which = "normalised " if span is not None else ""
+        ax.set_xlabel(f"{which}weighted target return")
+        ax.set_ylabel(f"{which}weighted return")
+    drawn = [ax for ax, s in zip(axes, series) if not s.missing]
+    if drawn:
+        drawn[0].legend(fontsize=7, loc="best")
+    note = ("shaded: the data's range; colour: w_1" if span is not None
+            else "dataset range unknown: raw returns")
+    fig.suptitle(f"{title}\n{note}", fontsize=10)
     return fig
 
 
@@ -263,7 +283,9 @@ def write_plots(sel: Selection, out_dir: str | os.PathLike,
         pareto, following = figure_stems(env, q, d)
         fig = pareto_figure(title, [b] + series, b.achieved, tolerance, names)
         written += save_figure(fig, out / pareto)
-        fig = return_following_figure(title, series, dataset_range(sel, env, q, d))
+        conditioned = [s for m, s in zip(sel.methods, series)
+                       if m in return_conditioned(sel.methods)]
+        fig = return_following_figure(title, conditioned, behavior_data_range(sel, env, q, d))
         written += save_figure(fig, out / following)
     config = {"eval_dir": str(sel.eval_dir), "envs": sel.envs, "methods": sel.methods,
               "qualities": sel.qualities, "dists": sel.dists, "n_traj": sel.n_traj,

@@ -15,6 +15,10 @@ Tables (``{q}`` quality, ``{d}`` preference distribution), each as ``.tex`` (boo
 * ``rf_{q}_{d}`` -- return following: per objective the correlation over the lattice of the
   conditioned and the achieved returns, averaged (``return_following_corr``, what paper
   Figure 3 shows), for the methods whose policies condition on the return target;
+* ``rf_gap_{q}_{d}`` -- return following as the paper's figure shows it: the mean distance
+  of the normalised weighted return from the normalised weighted target (the oracle line),
+  one row over the targets within the data's range and one over those outside
+  (:mod:`peda.report.following`, :func:`return_following_gap_table`), same methods;
 * ``hv_dists`` -- the Med-H / Low-H ablation (paper Table "wide_narrow"), when the
   selection includes ``wide`` or ``narrow``: one row per environment, quality and
   distribution.
@@ -190,6 +194,9 @@ class Cell:
     expected: int
     missing: list[str] = field(default_factory=list)  # what is missing, human-readable
     seeds: list[int] = field(default_factory=list)  # the training seeds of ``values``
+    #: What a cell without values reads: "missing", or "none" where there is nothing to
+    #: measure (a return-following gap of a run with no target outside the data's range).
+    empty: str = "missing"
 
     @property
     def n(self) -> int:
@@ -513,6 +520,111 @@ def return_following_table(sel: Selection, quality: str, dist: str) -> Table | N
                  cols, rows, "max", has_b=False, decimals=2)
 
 
+#: The row labels of the return-following gap table, by its target set
+#: (:data:`peda.report.following.TARGET_SETS`).
+GAP_ROW_LABELS = {"within": "targets in range", "outside": "targets out of range"}
+
+
+def _following_arrays(path: Path, env_id: str, method: str, dataset: str, seed: int):
+    """``(prefs, targets, aggregated)`` of a result, checked (:func:`peda.results.check_result`),
+    or None when its record is absent."""
+    from peda.results import check_result, load_result
+
+    if not path.is_file():
+        return None
+    rec, arrays = load_result(path)
+    run = {k: arrays[k] for k in ("prefs", "targets", "aggregated")}
+    check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
+                 arrays=run)
+    return run["prefs"], run["targets"], run["aggregated"]
+
+
+def behavior_data_range(sel: Selection, env_id: str, quality: str, dist: str):
+    """``(return_min, return_max)`` of the dataset, from its behaviour result
+    (:func:`peda.report.following.data_range`), checked; None without the file or range."""
+    from peda.report.following import data_range
+    from peda.results import check_result, load_result
+
+    ds = sel.dataset(env_id, quality, dist)
+    path = sel.result_path(BEHAVIOR, ds)
+    if not path.is_file():
+        return None
+    rec, _ = load_result(path, arrays=False)
+    check_result(path, rec, env_id=env_id, method=BEHAVIOR, dataset=ds)
+    return data_range(rec)
+
+
+def gap_cells(sel: Selection, method: str, env_id: str, quality: str, dist: str,
+              span) -> dict[str, Cell]:
+    """Per target set, per seed :func:`peda.report.following.return_following_gap` of the
+    method against the data's range ``span`` (``(lo, hi)``; None: every cell missing). A
+    seed with no lattice point in the set adds no value; a cell without any reads "none"."""
+    from peda.report.following import TARGET_SETS, return_following_gap
+
+    ds = sel.dataset(env_id, quality, dist)
+    values = {w: [] for w in TARGET_SETS}
+    present = {w: [] for w in TARGET_SETS}
+    absent = []
+    for s in sel.seeds:
+        path = sel.result_path(method, ds, s)
+        run = _following_arrays(path, env_id, method, ds, s)
+        if run is None:
+            absent.append(s)
+            continue
+        if span is None:
+            continue
+        try:
+            prefs, targets, achieved = run
+            gaps = {w: return_following_gap(prefs, achieved, targets, *span, which=w)
+                    for w in TARGET_SETS}
+        except ValueError as e:
+            raise ValueError(f"{path}: {e}") from None
+        for w, g in gaps.items():
+            if not math.isnan(g):
+                values[w].append(g)
+                present[w].append(s)
+    missing = _missing_seeds(sel, method, env_id, quality, dist, absent)
+    if span is None:
+        where = f"{env_label(env_id)} {dataset_label(quality, dist)}"
+        b_path = sel.result_path(BEHAVIOR, ds)
+        missing.append(f"B, {where}: no dataset return range ({b_path}; evaluate-behavior "
+                       f"--dataset records it)" if b_path.is_file() else
+                       f"B, {where}: no behaviour result ({b_path})")
+    empty = "none" if span is not None and len(absent) < len(sel.seeds) else "missing"
+    return {w: Cell(values[w], len(sel.seeds), list(missing), present[w], empty)
+            for w in TARGET_SETS}
+
+
+def return_following_gap_table(sel: Selection, quality: str, dist: str) -> Table | None:
+    """Return following as the paper plots it: per environment and return-conditioned
+    method, the mean distance ``|w . norm(G) - w . norm(g)|`` of the lattice points to the
+    oracle line, returns normalised by the dataset's per-objective range
+    (:mod:`peda.report.following`), one row over the targets within the data's range and one
+    over those outside; mean +- s.e. over seeds. None without a return-conditioned method."""
+    methods = return_conditioned(sel.methods)
+    if not methods:
+        return None
+    cols = [display_name(m) for m in methods]
+    rows = []
+    for env in sel.envs:
+        span = behavior_data_range(sel, env, quality, dist)
+        per = {display_name(m): gap_cells(sel, m, env, quality, dist, span) for m in methods}
+        for which, text in GAP_ROW_LABELS.items():
+            rows.append(Row(f"{env_label(env)}, {text}", 1.0, "normalised", "normalised",
+                            {c: cells[which] for c, cells in per.items()}))
+    label = dataset_label(quality, dist)
+    caption = (f"Return following on the {label} datasets as the paper plots it: the mean "
+               f"over the lattice points of |w . norm(G) - w . norm(g)|, the distance of the "
+               f"normalised weighted return achieved from the one targeted (0: on the oracle "
+               f"line), norm mapping each objective by the dataset's min and max trajectory "
+               f"return to [0, 1]; a target is in the data's range when every objective of it "
+               f"is (none: no such target); lower is better; mean $\\pm$ standard error over "
+               f"{_seeds_shown(sel, rows)}; best method in bold."
+               + lattice_note(sel, [quality], [dist]))
+    return Table(f"rf_gap_{quality}_{dist}", f"Return following, gap to the oracle, {label}",
+                 caption, ENV_ROW_HEADER, cols, rows, "min", has_b=False, decimals=3)
+
+
 def dists_table(sel: Selection) -> Table:
     """The Med-H / Low-H ablation: hypervolume per environment, quality and distribution."""
     cols = _columns(sel)
@@ -583,9 +695,8 @@ def build_tables(sel: Selection) -> list[Table]:
             tables += [metric_table(sel, "hypervolume", q, d), metric_table(sel, "sparsity", q, d),
                        share_table(sel, q, d)]
             tables += [reference_table(sel, m, q, d) for m in REFERENCE_METRICS]
-            rf = return_following_table(sel, q, d)
-            if rf is not None:
-                tables.append(rf)
+            tables += [t for t in (return_following_table(sel, q, d),
+                                   return_following_gap_table(sel, q, d)) if t is not None]
     if set(sel.dists) - {MAIN_DISTRIBUTION}:
         tables.append(dists_table(sel))
     pairs = rtg_dim_pairs(sel.methods)
@@ -650,7 +761,7 @@ def _render_rows(table: Table):
                 notes.append("; ".join(cell.missing))
                 marker = _marker(len(notes) - 1)
             if cell.status == "missing":
-                cells[col] = _Rendered("missing", False, marker)
+                cells[col] = _Rendered(cell.empty, False, marker)
                 continue
             v = cell.mean / row.scale
             k = _table_decimals(table, v)
@@ -788,7 +899,7 @@ def write_tables(sel: Selection, out_dir: str | os.PathLike) -> list[Path]:
     tables = build_tables(sel)
     from peda.results import npz_path
 
-    read = [q for p in found for q in (p, npz_path(p))]   # the IGD and MUL tables read both
+    read = [q for p in found for q in (p, npz_path(p))]   # IGD, MUL and rf_gap read both
     out = Path(out_dir)
     written = []
     for t in tables:
