@@ -13,12 +13,13 @@ Tables (``{q}`` quality, ``{d}`` preference distribution), each as ``.tex`` (boo
   loss of each method's front against B's (lower is better; :func:`reference_table`),
   from the result arrays (``.npz``), which these two tables need;
 * ``rf_{q}_{d}`` -- return following: per objective the correlation over the lattice of the
-  conditioned and the achieved returns, averaged (``return_following_corr``, what paper
-  Figure 3 shows), for the methods whose policies condition on the return target;
-* ``rf_gap_{q}_{d}`` -- return following as the paper's figure shows it: the mean distance
-  of the normalised weighted return from the normalised weighted target (the oracle line),
-  one row over the targets within the data's range and one over those outside
-  (:mod:`peda.report.following`, :func:`return_following_gap_table`), same methods;
+  conditioned and the achieved returns, averaged (``return_following_corr``), for the
+  methods whose policies condition on the return target;
+* ``rf_gap_{q}_{d}`` -- return following as the paper's return-distribution figure (section
+  6) shows it: the mean distance of the normalised weighted return from the normalised
+  weighted target (the oracle line), one row over the targets within the data's range and
+  one over those outside (:mod:`peda.report.following`, :func:`return_following_gap_table`),
+  same methods;
 * ``hv_dists`` -- the Med-H / Low-H ablation (paper Table "wide_narrow"), when the
   selection includes ``wide`` or ``narrow``: one row per environment, quality and
   distribution.
