@@ -156,6 +156,24 @@ def test_write_plots_files_and_reproducibility(results, tmp_path):
         assert data == q.read_bytes(), f"{p.name} is not reproducible"
 
 
+def test_return_following_figure_draws_the_return_conditioned_methods(results, tmp_path,
+                                                                       monkeypatch):
+    """From the tiny result set: the methods a target steers (not BC(P), not a user's
+    unregistered method), with the dataset's per-objective range from B's result."""
+    seen = []
+    draw = pl.return_following_figure
+
+    def spy(title, series, span=None):
+        seen.append(([s.name for s in series], span))
+        return draw(title, series, span)
+
+    monkeypatch.setattr(pl, "return_following_figure", spy)
+    sel = tb.Selection(results, ["MO-Hopper-v2"], METHODS, ["expert"], ["uniform"], N_TRAJ, SEEDS)
+    pl.write_plots(sel, tmp_path / "p", progress=False)
+    assert seen == [(["MODT(P)", "MORvS(P)"],
+                     ([0.0, 0.0], [math.sqrt(HV[("MO-Hopper-v2", "expert")]["behavior"])] * 2))]
+
+
 def test_cli_plots(results, tmp_path, capsys):
     saved = cli.STAGE_MODULES
     cli.STAGE_MODULES = ["peda.report.cli"]

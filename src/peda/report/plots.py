@@ -275,6 +275,7 @@ def write_plots(sel: Selection, out_dir: str | os.PathLike,
         jobs = tqdm(jobs, desc="plots", unit="dataset", leave=False)
     out = Path(out_dir)
     written = []
+    steered = return_conditioned(sel.methods)   # the methods a target steers
     for env, q, d in jobs:
         title = f"{env_label(env)}, {dataset_label(q, d)}"
         series = [load_series(sel, m, env, q, d) for m in sel.methods]
@@ -283,8 +284,7 @@ def write_plots(sel: Selection, out_dir: str | os.PathLike,
         pareto, following = figure_stems(env, q, d)
         fig = pareto_figure(title, [b] + series, b.achieved, tolerance, names)
         written += save_figure(fig, out / pareto)
-        conditioned = [s for m, s in zip(sel.methods, series)
-                       if m in return_conditioned(sel.methods)]
+        conditioned = [s for m, s in zip(sel.methods, series) if m in steered]
         fig = return_following_figure(title, conditioned, behavior_data_range(sel, env, q, d))
         written += save_figure(fig, out / following)
     config = {"eval_dir": str(sel.eval_dir), "envs": sel.envs, "methods": sel.methods,
