@@ -4,9 +4,12 @@ tests/test_fault_harness.py runs each case through the real command line (``pyth
 peda``) in a copy of a small workspace and asserts what the case promises: the exit status,
 one stderr line ``peda STAGE: error: ...`` (or the interrupted line) matching ``see``, no
 traceback, no temporary file, and every file that was there before (inputs and earlier
-outputs) unchanged, bytes and modification time. The section "The fault campaign" of
-docs/faults.md is rendered from this catalogue (``python -m tests.fault_catalogue --write``)
-and a test checks it, so a row there exists only where its cases run.
+outputs) unchanged, bytes and modification time. The faults that other tests check (in
+process, or at points of a run the campaign does not reach) are entries of a second kind,
+:class:`Checked`, each naming the pytest node ids that run it. The whole of docs/faults.md is
+rendered from this catalogue (``python -m tests.fault_catalogue --write``) and tests check
+that the page is what it renders and that every test it names is collected, so a row there
+exists only where its case runs.
 
 A case whose behaviour another branch of issue 44 delivers names it in ``needs``; the harness
 skips it while that name is in :data:`PENDING`.
@@ -291,16 +294,522 @@ def case_id(fault: Fault, stage: str) -> str:
     return f"{fault.key}-{stage}"
 
 
+# --- faults checked by a test of their own ------------------------------------------------
+
+@dataclass(frozen=True)
+class Section:
+    """A section of docs/faults.md: its title, a short introduction, and text after its table."""
+
+    title: str
+    intro: str
+    after: str = ""
+
+
+@dataclass(frozen=True)
+class Checked:
+    """A fault checked by tests of its own (in process, or at a point of the run the campaign
+    does not reach): its row in ``section``, and the pytest node ids that run it."""
+
+    section: Section
+    tried: str
+    seen: str
+    kept: str
+    tests: tuple[str, ...]
+    #: Said after the test's name (``slow``, ``one case per stage``).
+    note: str = ""
+
+
+DATASETS = Section(
+    "Datasets",
+    "What the dataset readers and writers do with a file changed after it was written, one of "
+    "an unknown hash format, one that another program wrote, and what makes the same dataset "
+    "the same bytes. Every stage that reads a dataset reads it through the one verified reader "
+    "(the campaign's dataset cases above); these tests call the readers and writers themselves.",
+    "The hash check costs little: on a 200-trajectory Hopper dataset (76,626 steps, 5.0 MB)\n"
+    "`load` takes tens of milliseconds of CPU, a tenth of it the hash; `dataset-stats` reads the\n"
+    "whole file to check it. `benchmarks/dataset_load.py` measures it\n"
+    "([benchmarks.md](benchmarks.md#loading-a-dataset)).")
+PICKLES = Section(
+    "Original D4MORL pickles",
+    "The authors' pickles are read by a restricted unpickler (only numpy arrays and plain "
+    "Python values) and checked for their layout before anything is written.")
+COMMANDS = Section(
+    "Stages and commands",
+    "Signals at other points than the campaign's, `kill -9`, and the bad arguments, modules "
+    "and files each stage's own tests try.")
+WORKFLOW = Section(
+    "The workflow",
+    "Snakemake around the stages: a killed workflow, a lock left behind, inputs touched.")
+SECTIONS = [DATASETS, PICKLES, COMMANDS, WORKFLOW]
+
+CHECKED: list[Checked] = [
+    # --- Datasets
+    Checked(DATASETS,
+        "one action value of a dataset changed after it was written (h5py edit), read in process",
+        "`load` and `verify_file` (streamed in pieces of 7 rows): `content hash mismatch`, one "
+        "line naming the file",
+        "",
+        ("tests/test_faults.py::test_load_refuses_a_file_changed_after_it_was_written",)),
+    Checked(DATASETS,
+        "`save` of a dataset whose metadata carries a stale `content_hash`",
+        "the file records the hash of the arrays written (`load` and `verify_file` agree)",
+        "",
+        ("tests/test_faults.py::test_save_records_the_hash_of_what_it_writes",)),
+    Checked(DATASETS,
+        "`save` (of a dataset or a variant) next to a `.NAME.PID.tmp` that a killed writer left",
+        "the leftover of a process that no longer runs is deleted, a running writer's file is "
+        "left alone, the dataset is written",
+        "the other files in the folder",
+        ("tests/test_faults.py::test_save_clears_a_killed_writers_temporary_file_and_keeps_a_live_ones",)),
+    Checked(DATASETS,
+        'the `content_hash_version` next to the hash changed to `2`, `0` or `"1"` (a hash made '
+        "by another definition)",
+        "`load`, `verify_file` and `peda fit-rtg`: one line, `NAME.h5: content hash format "
+        "version 2 is not one this peda knows (it reads version 1); re-create the file with "
+        "this peda, or read it with the peda that wrote it`, exit 2, before the hash is "
+        "compared; a file without the entry (written before it was recorded) loads as version "
+        "1, the same definition",
+        "no RTG file",
+        ("tests/test_d4morl_io.py::test_an_unknown_content_hash_version_is_refused_in_one_line",
+         "tests/test_d4morl_io.py::test_both_writers_record_the_content_hash_version")),
+    Checked(DATASETS,
+        "NaN in `returns` (hash matching) read by `peda evaluate-behavior`, which reads only "
+        "returns and preferences",
+        "`peda evaluate-behavior: error: NAME.h5: field 'returns' is not finite (row 2)`, exit "
+        "2, one line",
+        "a result written before is unchanged (bytes and mtime); run to a fresh path, no result "
+        "file",
+        ("tests/test_faults.py::test_evaluate_behavior_refuses_non_finite_returns_and_writes_nothing",)),
+    Checked(DATASETS,
+        "the same NaN read with the partial reader alone (`read_fields(path, ('returns', "
+        "'preferences'))`)",
+        "`DatasetError`: `field 'returns' is not finite`",
+        "",
+        ("tests/test_faults.py::test_partial_readers_refuse_non_finite_fields",)),
+    Checked(DATASETS,
+        "NaN in a dataset handed to the trainer in memory",
+        "`trajectory 0: field 'observations' is not finite`",
+        "no model",
+        ("tests/test_train.py::test_bad_inputs_are_clear_errors",)),
+    Checked(DATASETS,
+        "`evaluate-behavior --dataset` of another environment / quality than `--env` / "
+        "`--quality`",
+        "`peda evaluate-behavior: error: dataset NAME.h5 is for MO-Swimmer-v2, not "
+        "MO-Hopper-v2` / `... is expert data, not amateur`, exit 2 (a file that records no "
+        "quality is not checked for it)",
+        "the previous result unchanged (bytes and mtime)",
+        ("tests/test_faults.py::test_evaluate_behavior_refuses_a_dataset_of_another_env_or_quality",)),
+    Checked(DATASETS,
+        "the same variant built twice, a second apart (`peda variant`, same input); the same "
+        "dataset written twice with `save`",
+        "identical bytes: no time or host inside the file (its provenance has the command, code "
+        "version and input hash)",
+        "the new file",
+        ("tests/test_variants.py::test_the_same_variant_built_twice_a_second_apart_has_the_same_bytes",)),
+    Checked(DATASETS,
+        "the same dataset exported to Minari twice, a second apart",
+        "identical bytes, file for file (`main_data.hdf5`, `metadata.json`)",
+        "",
+        ("tests/test_minari.py::test_the_same_export_a_second_later_has_the_same_bytes",)),
+    Checked(DATASETS,
+        "the `content_hash_version` in a Minari export's `metadata.json` changed to `2`, `0` or "
+        '`"1"`',
+        "`peda.minari_export.to_dataset`: one line, "
+        "`ROOT/d4morl/ENV/NAME-v0/data/metadata.json: content hash format version 2 is not one "
+        "this peda knows (it reads version 1); ...`, before the hash is compared; the export "
+        "records version 1, and one without the entry (made before it was recorded) loads as "
+        "version 1",
+        "",
+        ("tests/test_minari.py::test_an_export_of_an_unknown_content_hash_version_is_refused_in_one_line",)),
+    Checked(DATASETS,
+        "the same dataset collected twice (same config, same code)",
+        "identical bytes: no time or host inside the file (the log has them: `collected in 0.4 "
+        "s on HOST at TIME`), so Snakemake's checksum and DVC's hash see no change and nothing "
+        "downstream reruns",
+        "the new file",
+        ("tests/test_faults.py::test_recollection_gives_identical_bytes",)),
+    # --- Original D4MORL pickles
+    Checked(PICKLES,
+        "a pickle of another global: an arbitrary class (`io.BytesIO`), `builtins.eval`, Python "
+        "2's `__builtin__.getattr`, a numpy random generator",
+        "`refusing to unpickle global ...` (read in process)",
+        "",
+        ("tests/test_d4morl_io.py::test_other_globals_are_refused",)),
+    Checked(PICKLES,
+        "a dict instead of a list, an empty list, a missing key, observations of the wrong "
+        "shape, an object-dtype array, a preference that changes within a trajectory, "
+        "`terminals` True before the last row",
+        "`D4MORLFormatError` naming it (`expected a list`, `no trajectories`, `trajectory 0: "
+        "missing key`, `trajectory 0: 'observations' has shape (4, 7), expected (4, 11)`, `... "
+        "has dtype object`, `not the same on every row`, `True before the last row`)",
+        "no output file",
+        ("tests/test_d4morl_io.py::test_object_arrays_and_bad_layouts_are_format_errors",)),
+    Checked(PICKLES,
+        "a `timeouts` key of the wrong length",
+        "`trajectory 1: 'timeouts' must have shape ...`",
+        "no output file",
+        ("tests/test_d4morl_io.py::test_bad_timeouts_key_is_a_format_error",)),
+    Checked(PICKLES,
+        "a pickle cut in half",
+        "`corrupt pickle ...` (read in process)",
+        "",
+        ("tests/test_d4morl_io.py::test_truncated_pickle_is_a_clear_error",)),
+    Checked(PICKLES,
+        "the same pickle imported twice, a second apart (`peda import-d4morl`)",
+        "identical bytes: no time or host inside the file",
+        "the new file",
+        ("tests/test_d4morl_io.py::test_the_same_pickle_imported_a_second_later_has_the_same_bytes",)),
+    Checked(PICKLES,
+        "a file name that is not `ENV_N_QUALITY_DIST.pkl`; `--env` of an environment the shapes "
+        "do not fit",
+        "`peda import-d4morl`: `cannot parse env/quality/distribution from the file name ... "
+        "pass --env`, exit 2 (with `--env MO-Hopper-v2` it imports); `--env MO-Ant-v2`: `... "
+        "expected (5, 27)`, exit 2",
+        "",
+        ("tests/test_d4morl_io.py::test_file_name_parsing_and_env_override",)),
+    Checked(PICKLES,
+        "an exported pickle opened with numpy 1.23 (the authors' environment)",
+        "it loads: the export names only `numpy.ndarray` and `numpy.dtype`, never `numpy._core` "
+        "(checked by hand with numpy 1.23.5 as well)",
+        "",
+        ("tests/test_d4morl_io.py::test_export_loads_under_numpy_1_and_2",)),
+    Checked(PICKLES,
+        "a trajectory that really terminated on step 500, exported and imported again",
+        "still a termination: the export adds the recorded `timeouts` and the import uses them "
+        '(the length rule only for the authors\' own files, said so in `meta["terminal_rule"]`)',
+        "",
+        ("tests/test_d4morl_io.py::test_a_termination_at_step_500_survives_the_round_trip",)),
+    # --- Stages and commands
+    Checked(COMMANDS,
+        "SIGTERM (how Snakemake, DVC and `scancel` stop a job) or SIGINT (Ctrl-C) while `peda "
+        "collect` writes its temporary dataset file",
+        "exactly one stderr line, `peda collect: interrupted by SIGTERM; stopped before "
+        "finishing, temporary files removed` (`SIGINT` for Ctrl-C), exit 143 (130 for SIGINT)",
+        "the output directory is empty: no dataset file, no temporary file",
+        ("tests/test_faults.py::test_a_signal_ends_collect_in_one_line_and_leaves_no_file",)),
+    Checked(COMMANDS,
+        "SIGTERM once `peda collect` has created its temporary dataset file (on a loaded "
+        "machine the signal can land after the last write; the stage then ends as the next row "
+        "says, and the test tries again, at most three times; the same for the next two rows)",
+        "the same line last on stderr, no traceback, exit 143",
+        "the output directory is empty; the same command again writes the uninterrupted run's "
+        "bytes",
+        ("tests/test_kill.py::test_sigterm_mid_collection",)),
+    Checked(COMMANDS,
+        "SIGTERM during `peda train`, once its first checkpoint is on disk",
+        "the same line (`peda train: ...`) last on stderr, no traceback, exit 143",
+        "no `policy.json`, no `model.safetensors`, no temporary file; the checkpoint loads and "
+        "is mid-run; the same command resumes to the uninterrupted run's weights, log and "
+        "`policy.json` (JSON and CSV less creation and training times)",
+        ("tests/test_kill.py::test_sigterm_mid_training",)),
+    Checked(COMMANDS,
+        "SIGTERM during `peda evaluate`, once its progress bar is up (rollouts running)",
+        "the same line (`peda evaluate: ...`) last on stderr, on a line of its own (the bar is "
+        "closed first; a signal landing inside the bar's own drawing, seen on a loaded machine, "
+        "leaves the line after the bar's text), no traceback, exit 143",
+        "no result file, no temporary file; the same command writes the uninterrupted result",
+        ("tests/test_kill.py::test_sigterm_mid_evaluation",)),
+    Checked(COMMANDS,
+        "a signal whose exception Python swallows (raised inside a weakref callback, as a "
+        "SIGTERM arriving while the stage's objects are freed is; seen on a loaded machine)",
+        "the stage runs to its end; `peda STAGE: interrupted by SIGTERM as it finished; its "
+        'outputs are complete` last on stderr (after Python\'s own "Exception ignored" report), '
+        "exit 143: the signal is never lost",
+        "the stage's outputs, complete",
+        ("tests/test_faults.py::test_a_signal_python_swallows_still_ends_the_stage_with_its_status",)),
+    Checked(COMMANDS,
+        "SIGTERM while a stage's progress bar is open (not closed by the stage on the way out)",
+        "the bar is closed first, so the interrupted line is a line of its own",
+        "",
+        ("tests/test_faults.py::test_an_interrupt_ends_the_progress_bar_line_before_its_message",)),
+    Checked(COMMANDS,
+        "SIGTERM during `peda fit-rtg`, `variant`, `evaluate-behavior`, `dataset-stats`, "
+        "`export-d4morl`, `import-d4morl`, `tables` or `plots`, at one of the renames the "
+        'uninterrupted run makes (picked with `random.Random(f"{stage}-0")`): the temporary '
+        "file is whole on disk, the final file not yet there. At toy size these stages end in "
+        "under a second, so the test runs the real command (`peda.cli.main`) with `os.replace` "
+        "of a `.tmp` file made to wait at that rename for the signal",
+        "the same line (`peda STAGE: ...`) last on stderr, no traceback, exit 143",
+        "no temporary file; the file of the interrupted rename is not there; the files renamed "
+        "before it are whole (equal to the uninterrupted run's); the same command again, "
+        "uninstrumented, gives the uninterrupted run's files (JSON less its creation time; the "
+        "datasets of `variant` and `import-d4morl` byte for byte)",
+        ("tests/test_sigterm.py::test_sigterm_at_a_seeded_rename_leaves_no_partial_output",),
+        note="one case per stage"),
+    Checked(COMMANDS,
+        "SIGTERM during `peda train-behavior` (resuming a run of 128 steps per weight to 256), "
+        "`behavior-report`, `dvc-yaml` (`config/config.yaml`: three files), `budget-study` (a "
+        "stored study, one more seed to train), `export-minari` (another id into a root that "
+        "holds an export of the same namespace) or `ood-report`, each run onto a previous good "
+        "output, at one of the renames the uninterrupted run onto that output makes (picked the "
+        "same way): the same instrumented `os.replace` as above, which also waits for a "
+        "directory built inside a `.tmp` one (the Minari export's); `check-config`, which "
+        "writes nothing, paused once it has validated the config and counts the jobs",
+        "the same line (`peda STAGE: ...`) last on stderr, no traceback, exit 143; "
+        "`check-config` prints nothing on stdout",
+        "each file of the previous output the interrupted run had not yet renamed into place: "
+        "bytes and modification time unchanged; each file it had renamed: the uninterrupted "
+        "run's (JSON less creation and wall-clock times, `budget-study`'s less its training "
+        "CPU-seconds); no other file, no temporary file or directory (nothing new in `TMPDIR` "
+        "either); `check-config`: the directory it ran in unchanged. The same command again "
+        "gives the uninterrupted run's files (`train-behavior`: every weight trained to 256 "
+        "steps and an ensemble that loads; PPO resumed from the interrupted run's checkpoints "
+        "need not retrace the same floats)",
+        ("tests/test_sigterm.py::test_sigterm_onto_a_previous_output_keeps_it",),
+        note="one case per stage"),
+    Checked(COMMANDS,
+        "an exception or KeyboardInterrupt inside a collection",
+        "the error's one line",
+        "no dataset file, no temporary file",
+        ("tests/test_collect.py::test_interrupted_collection_leaves_no_file",)),
+    Checked(COMMANDS,
+        "`kill -9` of `peda collect`, `peda train` (checkpointing every step) or `peda "
+        "evaluate` at seeded random moments after the stage has begun its work (its temporary "
+        "dataset file, first checkpoint, progress bar) up to just after its final rename, then "
+        "the same command again",
+        "no line (the process cannot react)",
+        "the killed run leaves no final file unless it is whole (a dataset, a `policy.json` "
+        "with its weights, a result JSON with its arrays equal to an uninterrupted run's), and "
+        "a checkpoint that loads; it may leave a hidden `.NAME.PID....tmp`: the next run "
+        "writing NAME deletes those of processes that no longer run. The rerun (training "
+        "resumes from `OUT/checkpoint/`) gives the uninterrupted run's bytes (JSON: all but the "
+        "creation and training time) and no temporary file",
+        ("tests/test_kill.py::test_kill_9_then_the_same_command_gives_the_uninterrupted_result",)),
+    Checked(COMMANDS,
+        "`kill -9` the moment a training checkpoint's temporary file appears",
+        "",
+        "the previous whole checkpoint; the rerun ends with the uninterrupted run's files",
+        ("tests/test_kill.py::test_kill_9_while_a_checkpoint_is_written",)),
+    Checked(COMMANDS,
+        "a dead writer's temporary files next to a dataset or a result",
+        "",
+        "deleted by the next `collect` / `evaluate` writing that file; one of a live process is "
+        "left alone",
+        ("tests/test_kill.py::test_a_dead_writers_temporary_file_is_removed_by_the_next_run",)),
+    Checked(COMMANDS,
+        "training stopped cooperatively at step 12 (in process), then resumed",
+        "",
+        "the uninterrupted run's weights and log",
+        ("tests/test_train.py::test_interrupted_and_resumed_training_equals_uninterrupted",)),
+    Checked(COMMANDS,
+        "`collect` with an unknown env (`MO-Foo-v0`), quality (`novice`) or distribution "
+        "(`flat`), `--n-traj 0`, `--batch-size -1`",
+        "one line naming the value (`MO-Foo-v0`, `argument --quality: invalid choice: "
+        "'novice'`, `n_traj must be a positive integer`, `batch_size must be a positive "
+        "integer`), exit 2",
+        "an earlier `x.h5` at `--out` unchanged (bytes and mtime), no temporary file",
+        ("tests/test_collect.py::test_collect_cli_rejects_bad_arguments",)),
+    Checked(COMMANDS,
+        "`collect` with a `--behavior-dir` that holds no ensemble; an `--out` under a plain file",
+        "one line: `behaviour ensemble file missing: .../ensemble.json`; `cannot write output "
+        "...`, exit 2",
+        "no `x.h5`; the plain file unchanged, nothing else in the directory",
+        ("tests/test_collect.py::test_collect_cli_missing_ensemble_and_unwritable_output",)),
+    Checked(COMMANDS,
+        "`train-behavior --weights nan,0.5` (or `0.7,0.2`, `a,b`, `1.5,-0.5`, `inf,-inf`)",
+        "`peda train-behavior: error: bad weight 'nan,0.5': entries must be finite, >= 0 and "
+        "sum to 1`",
+        "no work directory, no output directory",
+        ("tests/test_behavior.py::test_train_behavior_cli_rejects_bad_weights",)),
+    Checked(COMMANDS,
+        "`train-behavior --steps-per-weight -5`, `--n-envs 0`, `--gamma nan`, `--learning-rate "
+        "inf`, `--seed -1`, three weights for a two-objective env, `--run nosuch`",
+        "`--steps-per-weight must be a positive integer, got -5` (one line naming the flag)",
+        "no work directory",
+        ("tests/test_behavior.py::test_train_behavior_cli_checks_flags_before_any_work",)),
+    Checked(COMMANDS,
+        "`peda train` with an unknown method, an unknown `--set` key, a missing dataset or RTG "
+        "file, run into a finished model's `--out`",
+        "`unknown method 'nope'; known methods: ...`, `unknown config key 'batchsize'`, "
+        "`dataset file not found: ...` (one line, exit 2)",
+        "every file of that `--out` unchanged (bytes and mtime)",
+        ("tests/test_train.py::test_cli_train_end_to_end_and_one_line_errors",)),
+    Checked(COMMANDS,
+        "training in process with an unknown method or config key, an RTG regressor of another "
+        "env, a dataset whose shapes do not match its env, non-finite observations",
+        "`ValueError`: `unknown method 'dt'`, `unknown config key 'stepz'`, `RTG regressor is "
+        "for MO-Ant-v2`, `dataset says env MO-HalfCheetah-v2 but has obs_dim 11`, `trajectory "
+        "0: field 'observations' is not finite`, before any step",
+        "",
+        ("tests/test_train.py::test_bad_inputs_are_clear_errors",)),
+    Checked(COMMANDS,
+        "a method module with a syntax error and one importing a missing module, next to the "
+        "shipped methods",
+        "one warning line per broken file, `peda: warning: method module skipped: "
+        ".../zz_syntax.py, line 1: SyntaxError: invalid syntax` (`... zz_import.py, line 1: "
+        "ModuleNotFoundError: No module named ...`); `modt_p`, `morvs_p`, `bc_p`, `cql_p` still "
+        "registered; asking for a method of a broken file: `ValueError` naming both files",
+        "",
+        ("tests/test_faults.py::test_a_broken_method_module_is_one_line_and_the_others_still_work",)),
+    Checked(COMMANDS,
+        "`peda train` with those broken modules present",
+        "`bc_p` trains (`policy.json` written); `--method zz`: one line, `unknown method 'zz'; "
+        "known methods: ...; not importable: .../zz_syntax.py, line 1: SyntaxError: ...`, exit 2",
+        "",
+        ("tests/test_faults.py::test_train_still_runs_with_a_broken_method_module",)),
+    Checked(COMMANDS,
+        "a syntax error appended to `methods/cql.py` of a copy of the package",
+        "one warning line, `peda: warning: method module skipped: .../methods/cql.py, line N: "
+        "SyntaxError: ...`; `bc_p` still resolves",
+        "",
+        ("tests/test_faults.py::test_a_syntax_error_in_a_package_method_file_names_it",)),
+    Checked(COMMANDS,
+        "a syntax error, or an import of a missing module, in `peda/metrics.py` (imported once "
+        "`evaluate-behavior` runs)",
+        "`peda evaluate-behavior: error: cannot import .../peda/metrics.py, line N: "
+        "SyntaxError: ...` / `... cannot import MODULE (via .../peda/metrics.py, line N): "
+        "ModuleNotFoundError: No module named 'MODULE'`, exit 1 (broken code, not bad input)",
+        "the previous result unchanged (bytes and mtime)",
+        ("tests/test_faults.py::test_an_import_error_in_peda_while_a_stage_runs",)),
+    Checked(COMMANDS,
+        "`tables --methods nope` (neither registered nor with results under `results/eval/nope`)",
+        "`peda tables: error: unknown method 'nope': not a registered method and no results "
+        "under results/eval/nope` (the same for `plots`, not tested)",
+        "the tables of an earlier run in `--out-dir` unchanged (bytes and mtime)",
+        ("tests/test_tables.py::test_missing_seeds_are_named_truthfully",)),
+    Checked(COMMANDS,
+        "`peda tables` with a seed or a cell missing",
+        "exit 0 and the tables: each missing cell reads `missing` with a note naming the "
+        "expected file; captions name only the seeds really found (`over seeds 0, 1 (no results "
+        "for seed 2)`); one stderr line `peda tables: warning: 8 of 26 result files missing, "
+        "shown as notes (first: ...)`",
+        "the tables",
+        ("tests/test_tables.py::test_missing_seeds_are_named_truthfully",)),
+    Checked(COMMANDS,
+        "`peda tables` on an empty results directory",
+        "`no evaluation results under ...`, exit 2",
+        "the tables of an earlier run in `--out-dir` unchanged (bytes and mtime)",
+        ("tests/test_tables.py::test_cli_tables",)),
+    Checked(COMMANDS,
+        "the tables built in process from an empty results directory, an unknown or "
+        "unregistered method, `behavior` as a method, an unknown distribution, a result file of "
+        "another env under this dataset's name",
+        "`no evaluation results under ...`, `unknown method 'nope': not a registered method "
+        "...`, `'behavior' is the B column ...`, `unknown preference distribution 'flat'`, `... "
+        "holds a result for MO-Swimmer-v2, expected MO-Hopper-v2`",
+        "",
+        ("tests/test_tables.py::test_bad_selection_and_inconsistent_results",)),
+    Checked(COMMANDS,
+        "`peda evaluate` with an RTG of another env, a missing policy, `--divisions 0`, run "
+        "onto an earlier result",
+        "one line naming the problem (`empty preference lattice` for `--divisions 0`), exit 2",
+        "the earlier result's JSON and npz unchanged (bytes and mtime), no temporary file",
+        ("tests/test_evaluate.py::test_cli_evaluate_with_recorded_rtg",)),
+    Checked(COMMANDS,
+        "a policy evaluated on another env (in process)",
+        "`EvaluationError`: `trained on MO-Hopper-v2, not on the requested MO-Swimmer-v2`",
+        "",
+        ("tests/test_evaluate.py::test_policy_of_another_environment_is_refused",)),
+    Checked(COMMANDS,
+        "an empty preference lattice, targets of the wrong shape (in process)",
+        "`EvaluationError`: `empty preference lattice`, `targets must have the shape ...`",
+        "",
+        ("tests/test_evaluate.py::test_bad_lattice_and_shapes",)),
+    Checked(COMMANDS,
+        "a policy that returns NaN actions",
+        "`EvaluationError`: `non-finite actions at step 0`",
+        "",
+        ("tests/test_evaluate.py::test_non_finite_actions_are_reported",)),
+    Checked(COMMANDS,
+        "a missing or corrupt result file read back",
+        "`FileNotFoundError`: `evaluation result not found: .../seed0.json`; `EvaluationError`: "
+        "`corrupt evaluation result ...`",
+        "",
+        ("tests/test_evaluate.py::test_missing_and_corrupt_results",)),
+    Checked(COMMANDS,
+        "corrupt RTG regressor JSON, a coefficient of the wrong shape (read in process)",
+        "`not valid JSON`, `'coef' has shape ...`",
+        "",
+        ("tests/test_rtg.py::test_json_round_trip_and_validation",)),
+    Checked(COMMANDS,
+        "a bad workflow config (25 cases): an unknown key, `eval.episodes: 0`, an unknown env / "
+        "distribution / device, a method that is not registered, `methods: [behavior]`, a bad "
+        "or misspelt method hyperparameter at each config layer, an entry for all methods "
+        "(`method_params.default`), `method_quality_params` or an entry of a 1-dim RTG twin, "
+        "retraining into the shipped ensembles, ...",
+        "one line naming the key and the config file (`unknown config key seed`, "
+        "`eval.episodes`, `'nosuch' is not a registered method`, "
+        "`method_env_params.bc_p.MO-Swimmer-v2.amateur.steps (bc_p on MO-Swimmer-v2, amateur "
+        "data)`, `method_params.default is not accepted: set the values in each method's entry, "
+        "method_params.METHOD`, ...), before any job is planned",
+        "nothing runs",
+        ("tests/test_workflow.py::test_bad_config_is_one_line_naming_the_key",)),
+    Checked(COMMANDS,
+        "`peda check-config` on a config with a misspelt key, on a missing file",
+        "one line naming `eval.divisons_2obj`, exit 2; `... not found`, exit 2",
+        "",
+        ("tests/test_workflow.py::test_check_config_cli",)),
+    # --- The workflow
+    Checked(WORKFLOW,
+        "Snakemake itself and its job killed (`kill -9` of the process group, as a lost login "
+        "node does) while the smoke workflow trains `bc_p`, the job's old outputs already "
+        "deleted; then its outputs put back as if the job had written them before dying",
+        "after `snakemake --unlock`: without the profiles' `rerun-incomplete`, Snakemake "
+        "refuses to go on (`IncompleteFilesException`); with them it schedules the interrupted "
+        "job and everything after it (`train_bc_p`, `evaluate_bc_p`, `tables`, `plots`), even "
+        "though its files are there",
+        "every finished job; after the rerun nothing is left to do",
+        ("tests/test_workflow.py::test_killed_job_is_not_taken_as_complete",),
+        note="slow"),
+    Checked(WORKFLOW,
+        "Snakemake and its job killed (`kill -9` of the process group) at a seeded point of a "
+        "one-environment, one-method workflow (just after Snakemake announces one of its jobs, "
+        "picked with `random.Random(0)`, plus up to a second)",
+        "the next run stops, exit status not 0, with `Error: Directory cannot be locked ...`: "
+        "check that no other Snakemake runs there, run `snakemake --unlock`, run again",
+        "after `--unlock` the same command finishes; its tables (`.md`, `.csv`, `.tex` under "
+        "`results/tables`) equal an uninterrupted run's byte for byte",
+        ("tests/test_workflow_kill.py::test_kill_9_of_snakemake_then_unlock_and_rerun_gives_the_same_tables",),
+        note="slow"),
+    Checked(WORKFLOW,
+        "`touch` of every input of a finished smoke run (datasets, behaviour files, RTG "
+        "regressors, models, `src/peda/**/*.py`)",
+        "nothing reruns (checksums, not times; a copy or a fresh checkout changes only the "
+        "times too, not tested apart)",
+        "",
+        ("tests/test_workflow.py::test_touch_without_change_reruns_nothing",),
+        note="slow"),
+
+]
+
+
 # --- docs/faults.md -----------------------------------------------------------------------
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "faults.md"
-BEGIN = "<!-- fault campaign: generated from tests/fault_catalogue.py, do not edit -->"
-END = "<!-- end of fault campaign -->"
+GENERATED = ("<!-- generated from tests/fault_catalogue.py (python -m tests.fault_catalogue "
+             "--write); do not edit -->")
+TITLE = "Fault injection: what was tried, what you see, what is kept"
+INTRO = """\
+Every row is a fault someone tried on purpose, with the test that tries it again on every
+`pytest` run. The rules behind all of them: bad input is **one line** on stderr naming the
+problem (`peda STAGE: error: ...`), **exit status 2**; an interrupted stage exits with
+`128 + signal`; **nothing half-written** is left, because every stage writes to a
+temporary file next to its output (`.NAME.PID....tmp`) and renames it into place
+(`peda.provenance`, `peda.datasets.DatasetWriter`); a writer also deletes the temporary
+files of NAME left by processes that no longer run (`kill -9`). This page is generated
+from the catalogue `tests/fault_catalogue.py` (`python -m tests.fault_catalogue --write`;
+`python -m tests.fault_catalogue` exits 1 when it is out of date), so a row exists only
+where its test runs: a new failure mode gets a case there."""
+CAMPAIGN_INTRO = """\
+`tests/test_fault_harness.py` runs every case of the catalogue through the real command
+line, each in a copy of a small workspace (a 4-trajectory Swimmer dataset, its pickle, its
+RTG regressor, a 2-step `bc_p` model, a tiny behaviour ensemble, a results tree, a workflow
+config, a 10-trajectory dataset with its shattered and trimmed variants and their results
+for `ood-report`, a one-run budget study config, a behaviour work directory to pack, and
+each writing stage's own earlier output): one case per fault and stage. Every case asserts
+the exit status, exactly one stderr line `peda STAGE: error: ...` that names what the row
+says (progress bars and a stage's own progress lines aside; an interrupted stage: the
+interrupted line last), no traceback, no temporary file (and none named in the line), and
+every file of the workspace unchanged (bytes and modification time) with nothing added.
+Full-disk, read-only, permission and open-file errors are injected in the test's
+subprocess only; the file-size limit (EFBIG), an output under a plain file (ENOTDIR) and a
+directory as the output (EISDIR) are the real thing. Run it with `pytest
+tests/test_fault_harness.py` (a few minutes on two cores; the cases are marked slow)."""
 
 
 def render() -> str:
     """The campaign's table: one row per fault class, with the stages whose cases run."""
-    rows = [BEGIN, "", "| fault tried | stages | what you see | what is kept | test |",
+    rows = ["| fault tried | stages | what you see | what is kept | test |",
             "|---|---|---|---|---|"]
     for f in FAULTS:
         running = [s for s in f.stages if f.needs_of(s) not in PENDING]
@@ -309,25 +818,40 @@ def render() -> str:
         rows.append(f"| {f.tried} | {', '.join(f'`{s}`' for s in running)} | {f.seen}, exit "
                     f"{' or '.join(map(str, f.status))} | {f.kept} | "
                     f"`tests/test_fault_harness.py::test_fault[{f.key}-*]` |")
-    return "\n".join([*rows, "", END])
+    return "\n".join(rows)
 
 
-def section(text: str) -> str:
-    m = re.search(re.escape(BEGIN) + ".*?" + re.escape(END), text, re.S)
-    if m is None:
-        raise SystemExit(f"{DOC}: no fault campaign section ({BEGIN!r} ... {END!r})")
-    return m.group(0)
+def _row(c: Checked) -> str:
+    test = ", ".join(f"`{t}`" for t in c.tests) + (f" ({c.note})" if c.note else "")
+    return "| " + " | ".join((c.tried, c.seen, c.kept, test)).replace("|  |", "| |") + " |"
+
+
+def render_page() -> str:
+    """docs/faults.md: the campaign's table, then each section's checked faults."""
+    parts = [f"# {TITLE}", GENERATED, INTRO, "## The fault campaign", CAMPAIGN_INTRO, render()]
+    for sec in SECTIONS:
+        rows = [_row(c) for c in CHECKED if c.section is sec]
+        parts += [f"## {sec.title}", sec.intro,
+                  "\n".join(["| fault tried | what you see | what is kept | test |",
+                             "|---|---|---|---|", *rows])]
+        if sec.after:
+            parts.append(sec.after)
+    return "\n\n".join(parts) + "\n"
+
+
+def cited_tests() -> list[str]:
+    """Every pytest node id a row of docs/faults.md names (the campaign's aside)."""
+    return sorted({t for c in CHECKED for t in c.tests})
 
 
 def main(argv: list[str]) -> int:
-    text = DOC.read_text()
-    new = text.replace(section(text), render())
+    new = render_page()
     if "--write" in argv:
         tmp = DOC.with_name(f".{DOC.name}.tmp")
         tmp.write_text(new)
         tmp.replace(DOC)
         return 0
-    return 0 if new == text else 1
+    return 0 if DOC.exists() and DOC.read_text() == new else 1
 
 
 if __name__ == "__main__":

@@ -451,11 +451,24 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
         assert not list(tmp_path.rglob("escape*"))
 
 
-def test_docs_campaign_is_the_catalogue():
-    """docs/faults.md's campaign section lists exactly the fault classes whose cases run."""
-    text = C.DOC.read_text()
-    assert C.section(text) == C.render(), \
+def test_docs_page_is_the_catalogue():
+    """docs/faults.md is exactly what the catalogue renders: the campaign's fault classes
+    whose cases run, and the faults checked by tests of their own."""
+    assert C.DOC.read_text() == C.render_page(), \
         "docs/faults.md is out of date: run python -m tests.fault_catalogue --write"
+
+
+def test_every_cited_test_exists():
+    """Every test a row of docs/faults.md names is one pytest collects."""
+    cited = C.cited_tests()
+    files = sorted({t.split("::")[0] for t in cited})
+    r = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-n", "0",
+                        "-p", "no:cacheprovider", *files], cwd=REPO, capture_output=True,
+                       text=True, timeout=300, env={**os.environ, "PYTHONPATH": str(SRC)})
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    collected = {ln.split("[")[0] for ln in r.stdout.splitlines() if "::" in ln}
+    collected |= {ln for ln in r.stdout.splitlines() if "::" in ln}
+    assert len(cited) > 40 and [t for t in cited if t not in collected] == []
 
 
 @pytest.mark.slow
@@ -476,26 +489,3 @@ def test_every_case_can_be_prepared(base: Path, tmp_path: Path):
         assert fault.signal or path, (fault.key, stage)
         shutil.rmtree(ws)
     assert set(OUT_IS_INPUT) == set(next(f for f in C.FAULTS if f.key == "out-is-input").stages)
-
-
-def test_every_row_names_a_test_that_exists():
-    """The hand-written rows of docs/faults.md each name a test, and it is there."""
-    text = C.DOC.read_text()
-    text = text.replace(C.section(text), "")
-    tests = Path(__file__).resolve().parent
-    defined = {p.name: set(re.findall(r"^def (test_\w+)\(", p.read_text(), re.M))
-               for p in tests.glob("test_*.py")}
-    everywhere = set().union(*defined.values())
-    missing, rows = [], 0
-    for line in text.splitlines():
-        if not line.startswith("| ") or line.startswith("| fault tried"):
-            continue
-        rows += 1
-        cell = line.rstrip().rstrip("|").rsplit("|", 1)[-1]
-        named = re.findall(r"(?:tests/(test_\w+\.py)::)?(test_\w+)", cell)
-        if not named:
-            missing.append(f"no test named: {line[:80]}")
-        for file, name in named:
-            if name not in (defined.get(file, set()) if file else everywhere):
-                missing.append(f"{file or 'tests/'}::{name}")
-    assert rows > 30 and missing == []
