@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import re
 import sys
+import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -136,6 +137,138 @@ RESULT_OF = {"tables": "in/eval/bc_p/MO-Swimmer-v2_100_expert_uniform/seed0.json
              "ood-report": f"in/ood-eval/bc_p/{SWIMMER}_{OOD_N}_expert_uniform_trimmed/seed0.json"}
 
 
+#: The budget-study stage's config: one bc_p run of two steps on four trajectories.
+STUDY = {"out": "out/budget-study", "envs": [SWIMMER], "qualities": ["expert"],
+         "methods": ["bc_p"], "archs": {"cpu": {"hidden": 16}}, "ladder": [2], "seeds": [0],
+         "plateau_fraction": 0.95, "base_config": "config/smoke.yaml",
+         "data": {"n_traj": 4, "dist": "uniform", "seed": 0, "batch_size": 4,
+                  "behavior_dir": "in/behavior"},
+         "eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1,
+                  "aggregate": "median", "seed": 0}}
+
+
+# --- bad values of each key type ------------------------------------------------------------
+
+#: The bad values every key of a type is given (tests/test_fault_values.py, in process), the
+#: values out of the key's own range aside: a method config field's (by its type) and a
+#: schema key's (its ``minimum``, ``exclusiveMinimum`` and ``maximum``). A list is given a
+#: list holding an element of another type than its items'.
+BAD_VALUES: dict[str, tuple] = {
+    "float": (float("nan"), float("inf"), float("-inf")),
+    "int": (1.5, "many"),
+    "bool": ("maybe", 2),
+    "enum": ("nosuch",),
+    "str": (1,),
+}
+#: In a schema path: any key of a mapping (tests put a real one there).
+ANY_KEY = "*"
+
+
+def type_of(hint, choice: bool = False) -> str:
+    """The key type of a method config field's type hint (a ``str`` field is a choice)."""
+    return {float: "float", bool: "bool", int: "int", str: "enum" if choice else "str"}[hint]
+
+
+def set_text(value) -> str:
+    """``value`` as ``--set KEY=TEXT`` gives it."""
+    return str(value)
+
+
+def _resolve(schema: dict, node: dict) -> dict:
+    while "$ref" in node or ("allOf" in node and len(node["allOf"]) == 1):
+        if "$ref" in node:
+            ref = node["$ref"].removeprefix("#/").split("/")
+            target = schema
+            for part in ref:
+                target = target[part]
+            node = {**{k: v for k, v in node.items() if k != "$ref"}, **target}
+        else:
+            node = {**{k: v for k, v in node.items() if k != "allOf"}, **node["allOf"][0]}
+    return node
+
+
+def kind_of(node: dict) -> str | None:
+    """A resolved schema node's key type, or None for a mapping."""
+    if "enum" in node:
+        return "enum"
+    types = node.get("type")
+    types = [t for t in (types if isinstance(types, list) else [types]) if t != "null"]
+    return {"number": "float", "integer": "int", "boolean": "bool", "string": "str",
+            "array": "list"}.get(types[0] if types else None)
+
+
+def schema_leaves(schema: dict, node: dict | None = None, path: tuple = ()):
+    """(path, resolved node) of every key of a leaf type the schema declares: the keys of
+    each object's ``properties``, and (as :data:`ANY_KEY`) the values of a mapping whose
+    values are of a leaf type. The free-form mappings of method hyperparameters are the
+    method config fields' (swept as such)."""
+    node = _resolve(schema, schema if node is None else node)
+    if kind_of(node) is not None:
+        if "items" in node:
+            node = {**node, "items": _resolve(schema, node["items"])}
+        yield path, node
+        return
+    for key, sub in node.get("properties", {}).items():
+        yield from schema_leaves(schema, sub, (*path, key))
+    extra = node.get("additionalProperties")
+    if isinstance(extra, dict) and kind_of(_resolve(schema, extra)) is not None:
+        yield from schema_leaves(schema, extra, (*path, ANY_KEY))
+
+
+def bad_values_of(node: dict) -> list:
+    """The bad values of a resolved schema node: its type's, then those out of its range."""
+    kind = kind_of(node)
+    if kind == "list":
+        item = kind_of(node.get("items", {})) or "str"
+        return [[1] if item in ("str", "enum") else ["many"]]
+    values = list(BAD_VALUES[kind])
+    if kind in ("int", "float"):
+        if "minimum" in node:
+            values.append(node["minimum"] - 1)
+        if "exclusiveMinimum" in node:
+            values.append(node["exclusiveMinimum"])
+        if "maximum" in node:
+            values.append(node["maximum"] + 1)
+    return values
+
+
+#: One key of each type through the real command line (the campaign's ``bad-TYPE`` cases):
+#: ``train --set KEY=VALUE`` (a bc_p config field) and ``check-config`` on the workspace's
+#: config holding the value at that key path.
+VALUE_CASES: dict[str, dict[str, tuple]] = {
+    "float": {"train": ("dropout", float("-inf")),
+              "check-config": (("rtg", "best_fraction"), float("inf"))},
+    "int": {"train": ("n_layer", 1.5), "check-config": (("datasets", "n_traj"), 1.5)},
+    "int-range": {"train": ("batch_size", 0), "check-config": (("eval", "seed"), -1)},
+    "bool": {"train": ("bf16", 2), "check-config": (("train", "resume"), "maybe")},
+    "enum": {"train": ("state_norm", "nosuch"),
+             "check-config": (("eval", "aggregate"), "nosuch")},
+    "list": {"check-config": (("seeds",), ["many"])},
+}
+
+
+def _value_fault(kind: str) -> "Fault":
+    cases = VALUE_CASES[kind]
+    said = []
+    if "train" in cases:
+        key, value = cases["train"]
+        said.append(f"`train --set {key}={set_text(value)}`")
+    if "check-config" in cases:
+        path, value = cases["check-config"]
+        said.append(f"`{'.'.join(path)}: {_yaml_text(value)}` in the workflow config")
+    what = {"float": "a non-finite float", "int": "a fraction for an integer",
+            "int-range": "an integer out of its range", "bool": "a word that is no boolean",
+            "enum": "an unknown choice", "list": "a list of the wrong element type"}[kind]
+    return Fault(f"bad-{kind}", f"{what}: {'; '.join(said)}", tuple(cases), r"{path}",
+                 "one line naming the key", KEPT)
+
+
+def _yaml_text(value) -> str:
+    import yaml
+
+    return yaml.safe_dump(value, default_flow_style=True).strip().removesuffix("\n...")
+
+
 @dataclass(frozen=True)
 class Fault:
     """A fault class: what is done to the workspace or the command, on which stages.
@@ -216,6 +349,7 @@ FAULTS: list[Fault] = [
     Fault("config-episodes-0", "`eval.episodes: 0` in the workflow config",
           ("check-config", "dvc-yaml"), r"eval\.episodes", "one line naming `eval.episodes`",
           KEPT),
+    *(_value_fault(kind) for kind in VALUE_CASES),
     Fault("study-ladder-nan", "`ladder: [.nan]` in a budget study's config", ("budget-study",),
           r"{path}.*ladder", "one line naming the config and `ladder[0]`", KEPT),
     Fault("gamma-nan", "`train-behavior --gamma nan`", ("train-behavior",),
@@ -340,9 +474,55 @@ COMMANDS = Section(
 WORKFLOW = Section(
     "The workflow",
     "Snakemake around the stages: a killed workflow, a lock left behind, inputs touched.")
-SECTIONS = [DATASETS, PICKLES, COMMANDS, WORKFLOW]
+VALUES = Section(
+    "Bad values of every key",
+    "Every key a user can set is given the bad values of its type and the values out of its "
+    "range, in process (`peda.cli.main`); the campaign's `bad-*` cases above give one key "
+    "of each type through the real command line.")
+SECTIONS = [VALUES, DATASETS, PICKLES, COMMANDS, WORKFLOW]
+
+
+def _values_text(kinds, text=None) -> str:
+    """The bad values of ``kinds`` as a user writes them (``text``: YAML's spelling)."""
+    text = text or _yaml_text
+    return "; ".join(f"{k}: " + ", ".join(f"`{text(v)}`" for v in BAD_VALUES[k])
+                     for k in kinds)
 
 CHECKED: list[Checked] = [
+    # --- Bad values of every key
+    Checked(VALUES,
+        "every field of every method config class (one registered method per class) as `peda "
+        "train --set KEY=VALUE`: " + _values_text(("float", "int", "bool", "enum"), set_text)
+        + "; and "
+        "`-1` for every float (a logarithm aside), `0` and `-1` for every integer (`0` only "
+        "where it does not mean off)",
+        "`peda train: error: config KEY must be ...` or `... config key 'KEY': cannot read "
+        "'VALUE' as int`, one line naming the key, exit 2, before any step",
+        "no output directory",
+        ("tests/test_fault_values.py::test_a_bad_method_config_value_is_one_line_naming_the_key",
+         "tests/test_fault_values.py::test_every_config_class_and_type_is_swept"),
+        note="one case per field and value"),
+    Checked(VALUES,
+        "every key `workflow/schemas/config.schema.yaml` declares (a mapping's value at a "
+        "real key), as `peda check-config` on `config/smoke.yaml` holding the value: "
+        + _values_text(("float", "int", "bool", "enum", "str")) + "; a list holding an "
+        "element of another type; and the values just outside the key's `minimum`, "
+        "`exclusiveMinimum` and `maximum`",
+        "`peda check-config: error: CONFIG: config key KEY: ...`, one line naming the config "
+        "and the key, exit 2",
+        "nothing runs",
+        ("tests/test_fault_values.py::test_a_bad_workflow_config_value_is_one_line_naming_the_key",
+         "tests/test_fault_values.py::test_every_schema_key_type_is_swept"),
+        note="one case per key and value"),
+    Checked(VALUES,
+        "the same for every key of `workflow/schemas/budget.schema.yaml`, as `peda "
+        "budget-study` on a one-run study holding the value",
+        "`peda budget-study: error: STUDY: config key KEY: ...`, one line naming the study "
+        "config and the key, exit 2 (a NaN `plateau_fraction`, which a schema's range "
+        "accepts, too)",
+        "no output directory",
+        ("tests/test_fault_values.py::test_a_bad_budget_study_value_is_one_line_naming_the_key",),
+        note="one case per key and value"),
     # --- Datasets
     Checked(DATASETS,
         "one action value of a dataset changed after it was written (h5py edit), read in process",
@@ -831,7 +1011,8 @@ def render_page() -> str:
     parts = [f"# {TITLE}", GENERATED, INTRO, "## The fault campaign", CAMPAIGN_INTRO, render()]
     for sec in SECTIONS:
         rows = [_row(c) for c in CHECKED if c.section is sec]
-        parts += [f"## {sec.title}", sec.intro,
+        parts += [f"## {sec.title}", textwrap.fill(sec.intro, 92, break_on_hyphens=False,
+                                                   break_long_words=False),
                   "\n".join(["| fault tried | what you see | what is kept | test |",
                              "|---|---|---|---|", *rows])]
         if sec.after:

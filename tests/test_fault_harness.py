@@ -63,14 +63,8 @@ def _peda(ws: Path, base: Path, argv, **env):
 
 # --- the workspace ------------------------------------------------------------------------
 
-#: The budget-study stage's config: one bc_p run of two steps on four trajectories.
-STUDY = {"out": C.STAGES["budget-study"].out, "envs": [C.SWIMMER], "qualities": ["expert"],
-         "methods": ["bc_p"], "archs": {"cpu": {"hidden": 16}}, "ladder": [2], "seeds": [0],
-         "plateau_fraction": 0.95, "base_config": "config/smoke.yaml",
-         "data": {"n_traj": 4, "dist": "uniform", "seed": 0, "batch_size": 4,
-                  "behavior_dir": "in/behavior"},
-         "eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1,
-                  "aggregate": "median", "seed": 0}}
+STUDY = C.STUDY
+
 
 def _build(base: Path) -> None:
     from peda import datasets as D
@@ -243,6 +237,19 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     if key in DATASET_FAULTS:
         path = C.DATASET_OF.get(stage, C.DATASET)
         _dataset_fault(key, ws / path)
+    elif key.removeprefix("bad-") in C.VALUE_CASES:
+        name, value = C.VALUE_CASES[key.removeprefix("bad-")][stage]
+        if stage == "train":
+            argv += ["--set", f"{name}={C.set_text(value)}"]
+            path = name
+        else:
+            cfg = yaml.safe_load((ws / "in" / "config.yaml").read_text())
+            d = cfg
+            for p in name[:-1]:
+                d = d.setdefault(p, {})
+            d[name[-1]] = value
+            (ws / "in" / "config.yaml").write_text(yaml.safe_dump(cfg))
+            path = ".".join(name)
     elif key in SETS:
         argv += ["--set", SETS[key]]
     elif key == "gamma-nan":

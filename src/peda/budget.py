@@ -48,7 +48,7 @@ def load_study(path: str | os.PathLike) -> dict:
     """The study config, validated against its schema (one-line errors naming the key)."""
     import yaml
 
-    from peda.workflow.config import ConfigError, _error_line, repo_root
+    from peda.workflow.config import ConfigError, _check_finite, _error_line, repo_root
 
     path = Path(path)
     if not path.is_file():
@@ -59,6 +59,10 @@ def load_study(path: str | os.PathLike) -> dict:
         raise ValueError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
     import jsonschema
 
+    try:
+        _check_finite(cfg, [])   # a schema's number ranges accept NaN
+    except ConfigError as e:
+        raise ConfigError(f"{path}: {e}") from None
     schema = yaml.safe_load((repo_root() / SCHEMA).read_text())
     validator = jsonschema.Draft7Validator(schema)
     errors = sorted(validator.iter_errors(cfg if cfg is not None else {}), key=lambda e: e.path)

@@ -72,6 +72,9 @@ class DTConfig(BaseConfig):
             raise ConfigKeyError("eval_context",
                                  f"config eval_context must be in [1, context={self.context}], "
                                  f"got {self.eval_context}")
+        for name in ("n_head", "n_inner"):
+            if getattr(self, name) < 1:
+                raise ConfigKeyError(name, f"config {name} must be >= 1, got {getattr(self, name)}")
         if self.hidden % self.n_head:
             raise ConfigKeyError("hidden",
                                  f"config hidden {self.hidden} is not divisible by n_head "
