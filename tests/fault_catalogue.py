@@ -277,7 +277,8 @@ class Fault:
     workspace and gives the command's arguments; ``see`` is a regular expression the
     one line must match (``{path}``: the path the fault is about, ``{out}``: the stage's
     output); ``status`` the exit statuses accepted; ``signal`` a signal sent once the stage
-    reaches its first rename; ``needs`` maps stages to the branch that delivers them (``*``:
+    reaches its first rename (``random``: a seeded one, at a seeded rename); ``needs`` maps
+    stages to the branch that delivers them (``*``:
     all of them).
     """
 
@@ -415,6 +416,14 @@ FAULTS: list[Fault] = [
     Fault("SIGHUP", "SIGHUP (a dropped ssh connection) at the same point", tuple(WRITERS),
           r"interrupted by SIGHUP", "`peda STAGE: interrupted by SIGHUP; ...` last", KEPT,
           status=(129,), signal="SIGHUP", needs={"*": OS}),
+    Fault("signal-random", "SIGTERM or SIGHUP at a seeded random rename of the run onto the "
+          "earlier output (`random.Random(f\"{stage}-1\")` picks one of the renames the "
+          "uninterrupted run makes, and the signal)", tuple(WRITERS),
+          r"interrupted by SIG(TERM|HUP)",
+          "`peda STAGE: interrupted by SIGTERM; ...` (or `SIGHUP`) last", "each file the "
+          "interrupted run renamed into place: the uninterrupted run's (JSON less its times); "
+          "every other file: bytes and modification time; no temporary file",
+          status=(143, 129), signal="random"),
     Fault("SIGTERM-twice", "SIGTERM at the same point, and a second SIGTERM while the stage "
           "removes its temporary file", tuple(WRITERS), r"interrupted by SIGTERM",
           "`peda STAGE: interrupted by SIGTERM; ...` last", KEPT, status=(143,),

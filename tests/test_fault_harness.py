@@ -18,6 +18,7 @@ from __future__ import annotations
 import json
 import os
 import pickle
+import random
 import re
 import resource
 import shutil
@@ -329,12 +330,14 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     return argv, path, out, env, preexec
 
 
-#: Run the stage as ``python -m peda`` would, pausing at its first rename of a temporary
-#: file until a signal arrives (tests/test_sigterm.py's instrument), and with
+#: Run the stage as ``python -m peda`` would, pausing at its ``$PEDA_TEST_PAUSE_AT``-th
+#: rename of a temporary file (default the first; 0: none) until a signal arrives
+#: (tests/test_sigterm.py's instrument), logging each renamed path, and with
 #: ``$PEDA_TEST_CLEANUP`` also pausing at the removal of a temporary file, for a second one.
 INSTRUMENTED = r"""
 import os, sys, time
 log, state = os.environ["PEDA_TEST_LOG"], {"renames": 0}
+pause_at = int(os.environ.get("PEDA_TEST_PAUSE_AT", "1"))
 def wait(mark):
     open(log + mark, "w").close()
     for _ in range(3000):
@@ -343,7 +346,9 @@ _replace, _unlink = os.replace, os.unlink
 def replace(src, dst, *a, **k):
     if any(part.endswith(".tmp") for part in str(src).split(os.sep)):
         state["renames"] += 1
-        if state["renames"] == 1:
+        with open(log + ".renamed", "a") as f:
+            f.write(f"{os.path.relpath(dst)}\n")
+        if state["renames"] == pause_at:
             wait(".paused")
     return _replace(src, dst, *a, **k)
 def _pause_cleanup(path, original, *a, **k):
@@ -366,13 +371,41 @@ sys.exit(main())
 """
 
 
-def _signalled(ws: Path, base: Path, argv, how: str):
+def _renames(ws: Path, base: Path, argv) -> tuple[list[str], dict]:
+    """The renames the uninterrupted run of ``argv`` in ``ws`` makes (its final paths,
+    relative to ``ws``) and the files it leaves (path -> content less what differs between
+    two runs, tests/test_sigterm.py's ``_content``)."""
+    import importlib.util
+
+    from tests.test_sigterm import _content
+
+    log = ws / "tmp" / "reference"
+    env = _env(ws, base, PEDA_TEST_LOG=str(log), PEDA_TEST_PAUSE_AT="0",
+               PEDA_TEST_ARGV0=importlib.util.find_spec("peda.__main__").origin)
+    r = subprocess.run([sys.executable, "-c", INSTRUMENTED, *argv], cwd=ws, env=env,
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    renamed = Path(f"{log}.renamed")
+    done = renamed.read_text().splitlines() if renamed.exists() else []
+    renamed.unlink(missing_ok=True)
+    return done, {p: _content(p, b) for p, (b, _) in _files(ws).items()}
+
+
+def random_point(stage: str, n_renames: int) -> tuple[int, str]:
+    """The rename (1-based) a random-point case stops at, and the signal it sends: seeded
+    by the stage, so a failure is the same case again."""
+    rng = random.Random(f"{stage}-1")
+    return rng.randrange(n_renames) + 1, rng.choice(["SIGTERM", "SIGHUP"])
+
+
+def _signalled(ws: Path, base: Path, argv, how: str, pause_at: int = 1):
     import importlib.util
 
     log = ws / "tmp" / "renames"
     twice = how == "SIGTERM-twice"
     sig = signal.SIGTERM if twice else getattr(signal, how)
     env = _env(ws, base, PEDA_TEST_LOG=str(log), PEDA_TEST_CLEANUP="1" if twice else "",
+               PEDA_TEST_PAUSE_AT=str(pause_at),
                PEDA_TEST_ARGV0=importlib.util.find_spec("peda.__main__").origin)
     proc = subprocess.Popen([sys.executable, "-c", INSTRUMENTED, *argv], cwd=ws, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -392,7 +425,7 @@ def _signalled(ws: Path, base: Path, argv, how: str):
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    for mark in (".paused", ".cleanup"):
+    for mark in (".paused", ".cleanup", ".renamed"):
         Path(f"{log}{mark}").unlink(missing_ok=True)
     assert sent, f"the stage never reached a rename: {err[-2000:]}"
     if twice:
@@ -409,13 +442,33 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     if needs in C.PENDING:
         pytest.skip(f"needs {needs}: its behaviour is not on this branch yet")
     ws = tmp_path / "ws"
-    shutil.copytree(base, ws, copy_function=shutil.copy2, ignore=shutil.ignore_patterns("mpl"))
-    for d in ("home", "tmp"):
-        (ws / d).mkdir()
+
+    def workspace():
+        shutil.rmtree(ws, ignore_errors=True)
+        shutil.copytree(base, ws, copy_function=shutil.copy2,
+                        ignore=shutil.ignore_patterns("mpl"))
+        for d in ("home", "tmp"):
+            (ws / d).mkdir()
+
+    workspace()
     argv, path, out, env, preexec = prepare(fault, stage, ws)
+    done, ref = [], {}
+    if fault.signal == "random":
+        # The uninterrupted run onto the earlier output, in the same place, then the
+        # workspace again as it was.
+        renamed, ref = _renames(ws, base, argv)
+        assert renamed, f"{stage} renamed nothing into place"
+        workspace()
+        pause_at, how = random_point(stage, len(renamed))
+        done = renamed[:pause_at - 1]
     before, dirs = _files(ws), _dirs(ws)
     prefix = f"peda {stage}: "
-    if fault.signal:
+    if fault.signal == "random":
+        rc, err = _signalled(ws, base, argv, how, pause_at)
+        status = {"SIGTERM": 143, "SIGHUP": 129}[how]
+        assert rc == status, f"exit {rc}, expected {status} ({how} at rename {pause_at}):\n" \
+            f"{err[-3000:]}"
+    elif fault.signal:
         rc, err = _signalled(ws, base, argv, fault.signal)
     else:
         try:
@@ -448,6 +501,23 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     assert [p for p in (ws / "tmp").rglob("*") if p.is_file()
             and not p.name.startswith("renames")
             and "torchinductor_" not in str(p)] == []
+    if fault.signal == "random":
+        # A file the interrupted run renamed into place is the uninterrupted run's, whole;
+        # every other file is as it was, bytes and modification time.
+        from tests.test_sigterm import _content
+
+        for p in sorted(set(before) | set(after)):
+            if p not in ref and "checkpoint" in Path(p).parts and p in after:
+                # A training checkpoint, which the uninterrupted run removes once it has
+                # written its model: the next run resumes from it, so it must load.
+                import torch
+
+                assert torch.load(ws / p, weights_only=True), p
+            elif any(Path(p) == Path(d) or Path(d) in Path(p).parents for d in done):
+                assert p in after and _content(p, after[p][0]) == ref.get(p), p
+            else:
+                assert after.get(p) == before.get(p), f"{p} changed though not renamed"
+        return
     assert sorted(after) == sorted(before), "files added or removed"
     changed = [p for p in before if after[p] != before[p]]
     assert changed == [], f"changed: {changed}"
