@@ -394,6 +394,11 @@ FAULTS: list[Fault] = [
     Fault("EFBIG", "the file size limit (`RLIMIT_FSIZE` 0, SIGXFSZ ignored): every write, "
           "Python's and HDF5's, fails with EFBIG", tuple(WRITERS), r"{out}",
           "one line naming the output, no native crash", KEPT, status=(1, 2), needs={"*": OS}),
+    Fault("hdf5-close", "the disk fills between the writer's room check and HDF5's flush or "
+          "close of the file (injected: the first flush or close of an HDF5 file being "
+          "written meets the file size limit at the file's size, inside HDF5)",
+          ("collect", "variant", "import-d4morl", "export-minari"), r"{out}",
+          "one line naming the output, no native crash", KEPT),
     Fault("ENOTDIR", "the output path under a plain file", tuple(WRITERS), r"out/plain\b",
           "one line naming the output or the plain file in its way", KEPT,
           needs={"*": OS, **ALREADY}),

@@ -42,7 +42,8 @@ def _env(ws: Path, base: Path, **extra) -> dict:
     env = {**os.environ, "PYTHONPATH": str(SRC), "OMP_NUM_THREADS": "1",
            "MPLCONFIGDIR": str(base / "mpl"), "HOME": str(ws / "home"),
            "TMPDIR": str(ws / "tmp")}
-    for k in ("PEDA_FAULT_ERRNO", "PEDA_FAULT_DIR", "MINARI_DATASETS_PATH"):
+    for k in ("PEDA_FAULT_ERRNO", "PEDA_FAULT_DIR", "PEDA_FAULT_HDF5_CLOSE",
+              "MINARI_DATASETS_PATH"):
         env.pop(k, None)
     env.update(extra)
     return env
@@ -305,6 +306,8 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
         env = {"PYTHONPATH": f"{INJECT}{os.pathsep}{SRC}", "PEDA_FAULT_ERRNO": key,
                "PEDA_FAULT_DIR": str(ws / out)}
 
+    elif key == "hdf5-close":
+        env = {"PYTHONPATH": f"{INJECT}{os.pathsep}{SRC}", "PEDA_FAULT_HDF5_CLOSE": "1"}
     elif key == "EFBIG":
         def preexec():
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)

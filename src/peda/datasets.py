@@ -237,11 +237,14 @@ def save(ds: Dataset, path: str | os.PathLike, compression: str | None = "gzip")
         f.flush()   # a failed write surfaces here, not inside close() (DatasetWriter.close)
         f.close()
         os.replace(tmp, path)
-    except OSError as e:
+    except (OSError, RuntimeError) as e:
         from peda.provenance import path_os_error
 
+        error = _hdf5_write_error(e)
+        if error is None:
+            raise
         _discard_writes(f)
-        raise path_os_error(e, path) from None
+        raise path_os_error(error, path) from None
     finally:
         if f is not None:
             _close_discarding(f)
@@ -301,10 +304,28 @@ def _discard_writes(f) -> None:
 
 
 def _close_discarding(f) -> None:
-    """Close an HDF5 file that is being discarded, without writing to it again."""
+    """Close an HDF5 file that is being discarded, without writing to it again. An error
+    of the close itself (HDF5's state after a failed flush) is not reported: the file is
+    deleted, and the error that made the writer discard it is the one to report."""
     if f is not None and f.id.valid:
         _discard_writes(f)
-        f.close()
+        try:
+            f.close()
+        except Exception:  # noqa: BLE001 - see the docstring
+            pass
+
+
+def _hdf5_write_error(e: Exception) -> OSError | None:
+    """The operating system's error inside a failed HDF5 write: h5py raises it as an
+    ``OSError`` or, from a flush or close, as a ``RuntimeError`` whose text carries the
+    errno (``... errno = 27, error message = 'File too large' ...``); None for any other
+    error."""
+    if isinstance(e, OSError):
+        return e
+    import re
+
+    m = re.search(r"errno = (\d+)", str(e)) if isinstance(e, RuntimeError) else None
+    return OSError(int(m.group(1)), os.strerror(int(m.group(1)))) if m else None
 
 
 def _write_attrs(f, env_id: str, meta: dict) -> None:
@@ -655,11 +676,14 @@ class DatasetWriter:
                 d.resize(n0 + a.shape[0], axis=0)
                 d[n0:] = a
                 self._hasher.update(name, a)
-        except OSError as e:
+        except (OSError, RuntimeError) as e:
             from peda.provenance import path_os_error
 
+            error = _hdf5_write_error(e)
+            if error is None:
+                raise
             _discard_writes(self._f)   # before the failed chunks' objects are freed
-            raise path_os_error(e, self.path) from None
+            raise path_os_error(error, self.path) from None
         self.n_steps += int(lengths.sum())
         self.n_traj += int(lengths.shape[0])
 
@@ -675,12 +699,15 @@ class DatasetWriter:
             self._f.flush()
             self._f.close()
             os.replace(self.tmp, self.path)
-        except OSError as e:
+        except (OSError, RuntimeError) as e:
             from peda.provenance import path_os_error
 
+            error = _hdf5_write_error(e)
             _discard_writes(self._f)
             self.abort()
-            raise path_os_error(e, self.path) from None
+            if error is None:
+                raise
+            raise path_os_error(error, self.path) from None
         except BaseException:
             self.abort()
             raise
@@ -688,9 +715,11 @@ class DatasetWriter:
 
     def abort(self) -> None:
         """Discard the temporary file (nothing appears at the final path); the HDF5 file is
-        closed without another write (:func:`_close_discarding`)."""
+        closed without another write (:func:`_close_discarding`), once: a file whose close
+        failed is not touched again (HDF5 can crash on it)."""
+        f, self._f = self._f, None
         try:
-            _close_discarding(self._f)
+            _close_discarding(f)
         finally:
             if self.tmp.exists():
                 self.tmp.unlink()

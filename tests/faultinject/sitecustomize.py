@@ -7,7 +7,9 @@ system or a directory it may not write: ``open`` for writing (the builtin, ``io.
 ``os.open``), ``os.replace`` / ``os.rename`` onto it and ``os.mkdir`` of a directory that does
 not exist yet raise ``OSError(errno.X)``. Root ignores file modes, so this stands in for the
 real conditions there; writes that HDF5 or safetensors make in native code meet the fault
-at the rename that moves their temporary file into place.
+at the rename that moves their temporary file into place. With ``PEDA_FAULT_HDF5_CLOSE`` set,
+the first flush or close of an HDF5 file open for writing fails inside HDF5 instead, as on
+a disk that filled after the writer checked its room (below).
 """
 
 import os
@@ -60,3 +62,34 @@ if os.environ.get("PEDA_FAULT_ERRNO") and os.environ.get("PEDA_FAULT_DIR"):
 
     builtins.open = io.open = open
     os.open, os.replace, os.rename, os.mkdir = os_open, replace, rename, mkdir
+
+if os.environ.get("PEDA_FAULT_HDF5_CLOSE"):
+    # The disk fills between a writer's room check and HDF5's flush or close of the file:
+    # the first flush or close of an HDF5 file open for writing meets the file size limit
+    # at the file's current size (SIGXFSZ ignored), so whatever HDF5 still holds unwritten
+    # fails with EFBIG inside its native code; then the limit is lifted again, as a disk
+    # with room freed would be.
+    import resource
+    import signal
+
+    import h5py
+
+    _limit = resource.getrlimit(resource.RLIMIT_FSIZE)
+    _state = {"done": False}
+
+    def _filling(original):
+        def call(self, *args, **kwargs):
+            if _state["done"] or not self.id.valid or self.mode != "r+":
+                return original(self, *args, **kwargs)
+            _state["done"] = True
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            size = os.path.getsize(self.filename)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (size, _limit[1]))
+            try:
+                return original(self, *args, **kwargs)
+            finally:
+                resource.setrlimit(resource.RLIMIT_FSIZE, _limit)
+        return call
+
+    h5py.File.flush = _filling(h5py.File.flush)
+    h5py.File.close = _filling(h5py.File.close)
