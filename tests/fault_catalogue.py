@@ -996,9 +996,13 @@ says (progress bars and a stage's own progress lines aside; an interrupted stage
 interrupted line last), no traceback, no temporary file (and none named in the line), and
 every file of the workspace unchanged (bytes and modification time) with nothing added.
 Full-disk, read-only, permission and open-file errors are injected in the test's
-subprocess only; the file-size limit (EFBIG), an output under a plain file (ENOTDIR) and a
-directory as the output (EISDIR) are the real thing. Run it with `pytest
-tests/test_fault_harness.py` (a few minutes on two cores; the cases are marked slow)."""
+subprocess only (`tests/faultinject`); the file-size limit (EFBIG), an output under a plain
+file (ENOTDIR) and a directory as the output (EISDIR) are the real thing, and a disk that
+fills after a writer checked its room is the file-size limit set at HDF5's first flush or
+close. A signal at a random point stops the stage at one of the renames its uninterrupted
+run makes, picked by a seed of the stage's name, and compares each file renamed before it
+with that run's. Run it with `pytest tests/test_fault_harness.py` (a few minutes on two
+cores; the cases are marked slow)."""
 
 
 def render() -> str:

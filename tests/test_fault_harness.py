@@ -9,8 +9,12 @@ workspace, does its damage, runs ``python -m peda STAGE ...`` in it and asserts:
 status, exactly one stderr line ``peda STAGE: error: ...`` matching the case and naming no
 temporary file (a signalled stage: the interrupted line last), no traceback, no temporary
 file, and every file of the workspace as it was, bytes and modification time, with nothing
-added. OS errors other than EFBIG, ENOTDIR and EISDIR are injected by
-tests/faultinject/sitecustomize.py in the subprocess only.
+added. OS errors other than EFBIG, ENOTDIR and EISDIR, and a flush or close that fails
+inside HDF5, are injected by tests/faultinject/sitecustomize.py in the subprocess only. A
+signal at a random point (``signal-random``) first runs the stage uninterrupted in the same
+workspace to learn its renames and files, then stops a fresh copy at a seeded one of those
+renames: a file renamed before it must be the uninterrupted run's, every other file as it
+was.
 """
 
 from __future__ import annotations
