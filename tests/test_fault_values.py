@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
+import re
 import typing
 from pathlib import Path
 
@@ -98,8 +99,6 @@ def test_a_bad_method_config_value_is_one_line_naming_the_key(method, key, text,
                str(inputs / "rtg.json"), "--out", str(out), "--device", "cpu",
                "--no-progress", "--set", f"{key}={text}"])
     line = _one_line(capsys, rc, key, "train")
-    import re
-
     assert re.search(rf"\b{key}\b", line), line
     assert not out.exists(), "the refused run wrote its output directory"
 
@@ -149,7 +148,6 @@ def _ids(cases):
 
 SMOKE = yaml.safe_load((REPO / "config" / "smoke.yaml").read_text())
 CONFIG_CASES = _key_cases(_schema("config.schema.yaml"), SMOKE["envs"][0])
-# The behaviour ensembles a study reads, laid out like the harness's workspace.
 STUDY = {**C.STUDY, "out": "study-out"}
 STUDY_CASES = _key_cases(_schema("budget.schema.yaml"), C.SWIMMER)
 
