@@ -9,8 +9,12 @@ workspace, does its damage, runs ``python -m peda STAGE ...`` in it and asserts:
 status, exactly one stderr line ``peda STAGE: error: ...`` matching the case and naming no
 temporary file (a signalled stage: the interrupted line last), no traceback, no temporary
 file, and every file of the workspace as it was, bytes and modification time, with nothing
-added. OS errors other than EFBIG, ENOTDIR and EISDIR are injected by
-tests/faultinject/sitecustomize.py in the subprocess only.
+added. OS errors other than EFBIG, ENOTDIR and EISDIR, and a flush or close that fails
+inside HDF5, are injected by tests/faultinject/sitecustomize.py in the subprocess only. A
+signal at a random point (``signal-random``) first runs the stage uninterrupted in the same
+workspace to learn its renames and files, then stops a fresh copy at a seeded one of those
+renames: a file renamed before it must be the uninterrupted run's, every other file as it
+was.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from __future__ import annotations
 import json
 import os
 import pickle
+import random
 import re
 import resource
 import shutil
@@ -41,7 +46,8 @@ def _env(ws: Path, base: Path, **extra) -> dict:
     env = {**os.environ, "PYTHONPATH": str(SRC), "OMP_NUM_THREADS": "1",
            "MPLCONFIGDIR": str(base / "mpl"), "HOME": str(ws / "home"),
            "TMPDIR": str(ws / "tmp")}
-    for k in ("PEDA_FAULT_ERRNO", "PEDA_FAULT_DIR", "MINARI_DATASETS_PATH"):
+    for k in ("PEDA_FAULT_ERRNO", "PEDA_FAULT_DIR", "PEDA_FAULT_HDF5_CLOSE",
+              "MINARI_DATASETS_PATH"):
         env.pop(k, None)
     env.update(extra)
     return env
@@ -63,14 +69,8 @@ def _peda(ws: Path, base: Path, argv, **env):
 
 # --- the workspace ------------------------------------------------------------------------
 
-#: The budget-study stage's config: one bc_p run of two steps on four trajectories.
-STUDY = {"out": C.STAGES["budget-study"].out, "envs": [C.SWIMMER], "qualities": ["expert"],
-         "methods": ["bc_p"], "archs": {"cpu": {"hidden": 16}}, "ladder": [2], "seeds": [0],
-         "plateau_fraction": 0.95, "base_config": "config/smoke.yaml",
-         "data": {"n_traj": 4, "dist": "uniform", "seed": 0, "batch_size": 4,
-                  "behavior_dir": "in/behavior"},
-         "eval": {"divisions_2obj": 2, "divisions_3obj": 2, "episodes": 1,
-                  "aggregate": "median", "seed": 0}}
+STUDY = C.STUDY
+
 
 def _build(base: Path) -> None:
     from peda import datasets as D
@@ -243,6 +243,19 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     if key in DATASET_FAULTS:
         path = C.DATASET_OF.get(stage, C.DATASET)
         _dataset_fault(key, ws / path)
+    elif key.removeprefix("bad-") in C.VALUE_CASES:
+        name, value = C.VALUE_CASES[key.removeprefix("bad-")][stage]
+        if stage == "train":
+            argv += ["--set", f"{name}={C.set_text(value)}"]
+            path = name
+        else:
+            cfg = yaml.safe_load((ws / "in" / "config.yaml").read_text())
+            d = cfg
+            for p in name[:-1]:
+                d = d.setdefault(p, {})
+            d[name[-1]] = value
+            (ws / "in" / "config.yaml").write_text(yaml.safe_dump(cfg))
+            path = ".".join(name)
     elif key in SETS:
         argv += ["--set", SETS[key]]
     elif key == "gamma-nan":
@@ -297,6 +310,8 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
         env = {"PYTHONPATH": f"{INJECT}{os.pathsep}{SRC}", "PEDA_FAULT_ERRNO": key,
                "PEDA_FAULT_DIR": str(ws / out)}
 
+    elif key == "hdf5-close":
+        env = {"PYTHONPATH": f"{INJECT}{os.pathsep}{SRC}", "PEDA_FAULT_HDF5_CLOSE": "1"}
     elif key == "EFBIG":
         def preexec():
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
@@ -322,12 +337,14 @@ def prepare(fault: C.Fault, stage: str, ws: Path):
     return argv, path, out, env, preexec
 
 
-#: Run the stage as ``python -m peda`` would, pausing at its first rename of a temporary
-#: file until a signal arrives (tests/test_sigterm.py's instrument), and with
+#: Run the stage as ``python -m peda`` would, pausing at its ``$PEDA_TEST_PAUSE_AT``-th
+#: rename of a temporary file (default the first; 0: none) until a signal arrives
+#: (tests/test_sigterm.py's instrument), logging each renamed path, and with
 #: ``$PEDA_TEST_CLEANUP`` also pausing at the removal of a temporary file, for a second one.
 INSTRUMENTED = r"""
 import os, sys, time
 log, state = os.environ["PEDA_TEST_LOG"], {"renames": 0}
+pause_at = int(os.environ.get("PEDA_TEST_PAUSE_AT", "1"))
 def wait(mark):
     open(log + mark, "w").close()
     for _ in range(3000):
@@ -336,7 +353,9 @@ _replace, _unlink = os.replace, os.unlink
 def replace(src, dst, *a, **k):
     if any(part.endswith(".tmp") for part in str(src).split(os.sep)):
         state["renames"] += 1
-        if state["renames"] == 1:
+        with open(log + ".renamed", "a") as f:
+            f.write(f"{os.path.relpath(dst)}\n")
+        if state["renames"] == pause_at:
             wait(".paused")
     return _replace(src, dst, *a, **k)
 def _pause_cleanup(path, original, *a, **k):
@@ -359,13 +378,41 @@ sys.exit(main())
 """
 
 
-def _signalled(ws: Path, base: Path, argv, how: str):
+def _renames(ws: Path, base: Path, argv) -> tuple[list[str], dict]:
+    """The renames the uninterrupted run of ``argv`` in ``ws`` makes (its final paths,
+    relative to ``ws``) and the files it leaves (path -> content less what differs between
+    two runs, tests/test_sigterm.py's ``_content``)."""
+    import importlib.util
+
+    from tests.test_sigterm import _content
+
+    log = ws / "tmp" / "reference"
+    env = _env(ws, base, PEDA_TEST_LOG=str(log), PEDA_TEST_PAUSE_AT="0",
+               PEDA_TEST_ARGV0=importlib.util.find_spec("peda.__main__").origin)
+    r = subprocess.run([sys.executable, "-c", INSTRUMENTED, *argv], cwd=ws, env=env,
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    renamed = Path(f"{log}.renamed")
+    done = renamed.read_text().splitlines() if renamed.exists() else []
+    renamed.unlink(missing_ok=True)
+    return done, {p: _content(p, b) for p, (b, _) in _files(ws).items()}
+
+
+def random_point(stage: str, n_renames: int) -> tuple[int, str]:
+    """The rename (1-based) a random-point case stops at, and the signal it sends: seeded
+    by the stage, so a failure is the same case again."""
+    rng = random.Random(f"{stage}-1")
+    return rng.randrange(n_renames) + 1, rng.choice(["SIGTERM", "SIGHUP"])
+
+
+def _signalled(ws: Path, base: Path, argv, how: str, pause_at: int = 1):
     import importlib.util
 
     log = ws / "tmp" / "renames"
     twice = how == "SIGTERM-twice"
     sig = signal.SIGTERM if twice else getattr(signal, how)
     env = _env(ws, base, PEDA_TEST_LOG=str(log), PEDA_TEST_CLEANUP="1" if twice else "",
+               PEDA_TEST_PAUSE_AT=str(pause_at),
                PEDA_TEST_ARGV0=importlib.util.find_spec("peda.__main__").origin)
     proc = subprocess.Popen([sys.executable, "-c", INSTRUMENTED, *argv], cwd=ws, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -385,7 +432,7 @@ def _signalled(ws: Path, base: Path, argv, how: str):
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    for mark in (".paused", ".cleanup"):
+    for mark in (".paused", ".cleanup", ".renamed"):
         Path(f"{log}{mark}").unlink(missing_ok=True)
     assert sent, f"the stage never reached a rename: {err[-2000:]}"
     if twice:
@@ -402,13 +449,33 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     if needs in C.PENDING:
         pytest.skip(f"needs {needs}: its behaviour is not on this branch yet")
     ws = tmp_path / "ws"
-    shutil.copytree(base, ws, copy_function=shutil.copy2, ignore=shutil.ignore_patterns("mpl"))
-    for d in ("home", "tmp"):
-        (ws / d).mkdir()
+
+    def workspace():
+        shutil.rmtree(ws, ignore_errors=True)
+        shutil.copytree(base, ws, copy_function=shutil.copy2,
+                        ignore=shutil.ignore_patterns("mpl"))
+        for d in ("home", "tmp"):
+            (ws / d).mkdir()
+
+    workspace()
     argv, path, out, env, preexec = prepare(fault, stage, ws)
+    done, ref = [], {}
+    if fault.signal == "random":
+        # The uninterrupted run onto the earlier output, in the same place, then the
+        # workspace again as it was.
+        renamed, ref = _renames(ws, base, argv)
+        assert renamed, f"{stage} renamed nothing into place"
+        workspace()
+        pause_at, how = random_point(stage, len(renamed))
+        done = renamed[:pause_at - 1]
     before, dirs = _files(ws), _dirs(ws)
     prefix = f"peda {stage}: "
-    if fault.signal:
+    if fault.signal == "random":
+        rc, err = _signalled(ws, base, argv, how, pause_at)
+        status = {"SIGTERM": 143, "SIGHUP": 129}[how]
+        assert rc == status, f"exit {rc}, expected {status} ({how} at rename {pause_at}):\n" \
+            f"{err[-3000:]}"
+    elif fault.signal:
         rc, err = _signalled(ws, base, argv, fault.signal)
     else:
         try:
@@ -441,6 +508,23 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
     assert [p for p in (ws / "tmp").rglob("*") if p.is_file()
             and not p.name.startswith("renames")
             and "torchinductor_" not in str(p)] == []
+    if fault.signal == "random":
+        # A file the interrupted run renamed into place is the uninterrupted run's, whole;
+        # every other file is as it was, bytes and modification time.
+        from tests.test_sigterm import _content
+
+        for p in sorted(set(before) | set(after)):
+            if p not in ref and "checkpoint" in Path(p).parts and p in after:
+                # A training checkpoint, which the uninterrupted run removes once it has
+                # written its model: the next run resumes from it, so it must load.
+                import torch
+
+                assert torch.load(ws / p, weights_only=True), p
+            elif any(Path(p) == Path(d) or Path(d) in Path(p).parents for d in done):
+                assert p in after and _content(p, after[p][0]) == ref.get(p), p
+            else:
+                assert after.get(p) == before.get(p), f"{p} changed though not renamed"
+        return
     assert sorted(after) == sorted(before), "files added or removed"
     changed = [p for p in before if after[p] != before[p]]
     assert changed == [], f"changed: {changed}"
@@ -451,11 +535,24 @@ def test_fault(fault: C.Fault, stage: str, base: Path, tmp_path: Path):
         assert not list(tmp_path.rglob("escape*"))
 
 
-def test_docs_campaign_is_the_catalogue():
-    """docs/faults.md's campaign section lists exactly the fault classes whose cases run."""
-    text = C.DOC.read_text()
-    assert C.section(text) == C.render(), \
+def test_docs_page_is_the_catalogue():
+    """docs/faults.md is exactly what the catalogue renders: the campaign's fault classes
+    whose cases run, and the faults checked by tests of their own."""
+    assert C.DOC.read_text() == C.render_page(), \
         "docs/faults.md is out of date: run python -m tests.fault_catalogue --write"
+
+
+def test_every_cited_test_exists():
+    """Every test a row of docs/faults.md names is one pytest collects."""
+    cited = C.cited_tests()
+    files = sorted({t.split("::")[0] for t in cited})
+    r = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-n", "0",
+                        "-p", "no:cacheprovider", *files], cwd=REPO, capture_output=True,
+                       text=True, timeout=300, env={**os.environ, "PYTHONPATH": str(SRC)})
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    collected = {ln.split("[")[0] for ln in r.stdout.splitlines() if "::" in ln}
+    collected |= {ln for ln in r.stdout.splitlines() if "::" in ln}
+    assert len(cited) > 40 and [t for t in cited if t not in collected] == []
 
 
 @pytest.mark.slow
@@ -476,26 +573,3 @@ def test_every_case_can_be_prepared(base: Path, tmp_path: Path):
         assert fault.signal or path, (fault.key, stage)
         shutil.rmtree(ws)
     assert set(OUT_IS_INPUT) == set(next(f for f in C.FAULTS if f.key == "out-is-input").stages)
-
-
-def test_every_row_names_a_test_that_exists():
-    """The hand-written rows of docs/faults.md each name a test, and it is there."""
-    text = C.DOC.read_text()
-    text = text.replace(C.section(text), "")
-    tests = Path(__file__).resolve().parent
-    defined = {p.name: set(re.findall(r"^def (test_\w+)\(", p.read_text(), re.M))
-               for p in tests.glob("test_*.py")}
-    everywhere = set().union(*defined.values())
-    missing, rows = [], 0
-    for line in text.splitlines():
-        if not line.startswith("| ") or line.startswith("| fault tried"):
-            continue
-        rows += 1
-        cell = line.rstrip().rstrip("|").rsplit("|", 1)[-1]
-        named = re.findall(r"(?:tests/(test_\w+\.py)::)?(test_\w+)", cell)
-        if not named:
-            missing.append(f"no test named: {line[:80]}")
-        for file, name in named:
-            if name not in (defined.get(file, set()) if file else everywhere):
-                missing.append(f"{file or 'tests/'}::{name}")
-    assert rows > 30 and missing == []
