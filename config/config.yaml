@@ -120,13 +120,16 @@ ablations:
     dists: [uniform]
     methods: [modt_p_1d, morvs_p_1d, modt_1d, morvs_1d]
 
-# Out-of-distribution preferences: `snakemake --cores 2 ood` -> results/ood/ (not part of
-# `all`): methods trained on the shattered / trimmed variants, evaluated on the full lattice.
+# Out-of-distribution preferences at MODULI's breadth: `snakemake --cores 2 ood` ->
+# results/ood/ (not part of `all`): the methods trained on the shattered / trimmed variants
+# (trimmed is MODULI's Narrow), evaluated on the full lattice; HV, sparsity and RD against
+# the front approximator of each complete dataset (docs/evaluation.md).
 ood:
-  envs: [MO-Swimmer-v2, MO-HalfCheetah-v2]
-  qualities: [expert]
-  methods: [morvs_p, bc_p]
+  envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Hopper-v2, MO-Hopper-v3, MO-Swimmer-v2, MO-Walker2d-v2]
+  qualities: [expert, amateur]
+  methods: [modt_p, morvs_p, bc_p, cql_p]
   variants: [shattered, trimmed]
+  front: {steps: 3000}          # MODULI 100,000; the fit-error study: docs/evaluation.md
 
 seeds: [0, 1, 2]
 

@@ -31,6 +31,7 @@ STAGE_MODULES = [
     "peda.budget",
     "peda.minari_export",
     "peda.ood",
+    "peda.front",
     "peda.reference.cli",
 ]
 

@@ -1,24 +1,26 @@
-"""Out-of-distribution evaluation on the shattered and trimmed variants (``docs/evaluation.md``
-"Out-of-distribution preferences"; the workflow target ``ood``, ``docs/workflow.md``).
+"""Out-of-distribution evaluation on the shattered and trimmed variants as MODULI defines it
+(``docs/evaluation.md`` "Out-of-distribution preferences"; the workflow target ``ood``,
+``docs/workflow.md``).
 
 A method trained on a variant is evaluated on the full lattice like any other; this module
-says which lattice points lie in a preference band the variant removed from the data and
-scores them:
+says which lattice points are OOD preferences and scores them:
 
-* :func:`removed_bands` -- the first-preference bands ``[lo, hi]`` a variant deleted,
-  derived from the construction itself (:func:`peda.variants.variant_indices` on the
-  complete dataset's preferences): the preferences nearer (in ``w_1``) to a removed
-  trajectory's than to a kept one's, so a band runs between the midpoints to the kept
-  neighbours and extends to 0 or 1 where it reaches an end of the sorted order.
-  :func:`bands_for_variant` checks them against a variant file's recorded
-  ``removed_sorted_positions``.
-* :func:`return_deviation` -- RD: the mean, over the in-band lattice points, of the
-  Euclidean distance between the achieved return vector and the behaviour policy's at the
-  same preference, each objective divided by the behaviour returns' range on the lattice.
-* :func:`write_report` -- tables ``ood_{hv,sp,rd}_{quality}`` (md/tex/csv, the layout of
+* :func:`ood_region` / :func:`ood_mask` -- MODULI's rule: a preference is OOD when its
+  ``w_1`` lies closer than half the typical spacing of the variant's removed ("dropped")
+  preferences to one of them; the dropped preferences come from the construction itself
+  (:func:`dropped_w1`, :func:`peda.variants.variant_indices` on the complete dataset's
+  preferences), checked against a variant file's recorded ``removed_sorted_positions``
+  (:func:`variant_region`).
+* :func:`return_deviation` -- RD (MODULI): per episode, the mean over the OOD preferences
+  of ``|| f(w) - G(w) ||_2`` in raw returns, ``f`` the front approximator of the complete
+  dataset (:mod:`peda.front`).
+* :func:`behavior_deviation` -- the distance to the behaviour policy's return at the same
+  preference, each objective divided by the behaviour returns' range.
+* :func:`write_report` -- tables ``ood_{hv,sp,rd,bd}_{quality}`` (md/tex/csv, the layout of
   :mod:`peda.report.tables`: rows environment x method, columns complete / shattered /
-  trimmed), ``bands.json`` (every variant's bands) and figures ``ood_{env}_{quality}``
-  (per method the weighted return ``w . G`` over ``w_1``, bands shaded).
+  trimmed), ``bands.json`` (every variant's OOD region), ``rd_episodes.json`` (RD per
+  episode) and figures ``ood_{env}_{quality}`` (per method the weighted return ``w . G``
+  over ``w_1``, the OOD bands shaded).
 """
 
 from __future__ import annotations
@@ -40,65 +42,109 @@ class OODError(ValueError):
     """Bad OOD input: a variant without recorded bands, mismatched lattices."""
 
 
-# --- bands -----------------------------------------------------------------------------
-def _bands(sorted_pref0: np.ndarray, ranges) -> list[tuple[float, float]]:
-    """Each removed range ``[a, b)`` of sorted positions as the first-preference interval
-    nearer to a removed trajectory than to a kept one: from the midpoint between the last
-    kept and the first removed preference to the midpoint between the last removed and the
-    next kept one (0 or 1 where the range reaches an end of the order)."""
-    s, n = np.asarray(sorted_pref0, dtype=np.float64), len(sorted_pref0)
-    out = []
-    for a, b in ranges:
-        lo = 0.0 if a == 0 else float((s[a - 1] + s[a]) / 2)
-        hi = 1.0 if b == n else float((s[b - 1] + s[b]) / 2)
-        out.append((lo, hi))
-    return out
-
-
-def removed_bands(kind: str, preferences) -> list[tuple[float, float]]:
-    """The first-preference bands ``[lo, hi]`` the ``kind`` variant removes from a dataset
-    with these trajectory ``preferences`` (``peda.variants``' own selection, :func:`_bands`)."""
+# --- OOD preferences (MODULI's rule) ---------------------------------------------------
+def dropped_w1(kind: str, preferences) -> np.ndarray:
+    """The sorted first preference weights of the trajectories the ``kind`` variant removes
+    from a dataset with these trajectory ``preferences`` (``peda.variants``' own selection)."""
     from peda.variants import variant_indices
 
     prefs = np.asarray(preferences, dtype=np.float64)
     _, ranges = variant_indices(kind, prefs)
-    return _bands(np.sort(prefs[:, 0]), ranges)
+    s = np.sort(prefs[:, 0])
+    return np.concatenate([s[a:b] for a, b in ranges]) if ranges else np.zeros(0)
 
 
-def bands_for_variant(variant_meta: dict, complete_preferences, source: str = "variant"):
-    """The bands of a variant file, from its complete dataset's preferences; the variant's
-    recorded ``removed_sorted_positions`` must be what :mod:`peda.variants` selects there."""
+def half_spacing(dropped) -> float:
+    """Half the typical spacing of the dropped preferences: half the median gap between
+    consecutive distinct dropped ``w_1`` values. With fewer than two distinct values there is
+    no spacing: 0 (then no preference is OOD by distance; an exact match still counts)."""
+    u = np.unique(np.asarray(dropped, dtype=np.float64))
+    return float(np.median(np.diff(u)) / 2) if u.size >= 2 else 0.0
+
+
+def ood_region(dropped) -> dict:
+    """``{"dropped_w1", "half_spacing", "bands"}`` of a variant: ``bands`` are the merged
+    intervals ``(d - h, d + h)`` around each dropped ``w_1`` ``d`` (clipped to [0, 1]), the
+    set :func:`ood_mask` selects, for figures and ``bands.json``."""
+    d = np.unique(np.asarray(dropped, dtype=np.float64))
+    h = half_spacing(d)
+    bands: list[list[float]] = []
+    for x in d:
+        lo, hi = max(0.0, x - h), min(1.0, x + h)
+        if bands and lo <= bands[-1][1]:
+            bands[-1][1] = max(bands[-1][1], hi)
+        else:
+            bands.append([lo, hi])
+    return {"dropped_w1": d.tolist(), "half_spacing": h, "bands": bands}
+
+
+def ood_mask(prefs, region: dict) -> np.ndarray:
+    """The evaluation preferences that are OOD (MODULI): those whose ``w_1`` lies closer
+    than :func:`half_spacing` to a dropped preference's ``w_1`` (only ``w_1`` is compared,
+    for 3 objectives too), or on one (within :data:`EDGE_TOL`)."""
+    w1 = np.asarray(prefs, dtype=np.float64)[:, 0]
+    d = np.asarray(region["dropped_w1"], dtype=np.float64)
+    if d.size == 0:
+        return np.zeros(w1.shape, bool)
+    dist = np.abs(w1[:, None] - d[None, :]).min(axis=1)
+    return (dist < float(region["half_spacing"])) | (dist <= EDGE_TOL)
+
+
+def variant_region(variant_meta: dict, complete_preferences, source: str = "variant") -> dict:
+    """The OOD region of a variant file, from its complete dataset's preferences; the
+    variant's recorded ``removed_sorted_positions`` must be what :mod:`peda.variants`
+    selects there."""
     from peda.variants import variant_indices
 
     kind = variant_meta.get("variant")
     recorded = variant_meta.get("removed_sorted_positions")
     if kind is None or recorded is None:
-        raise OODError(f"{source}: no removed bands recorded (not a dataset written by "
-                       f"peda variant)")
+        raise OODError(f"{source}: no removed trajectories recorded (not a dataset written "
+                       f"by peda variant)")
     prefs = np.asarray(complete_preferences, dtype=np.float64)
     _, ranges = variant_indices(kind, prefs)
     if [list(r) for r in ranges] != [list(r) for r in recorded]:
         raise OODError(f"{source}: its removed positions {recorded} are not what the {kind} "
                        f"construction removes from the complete dataset ({ranges}); "
                        f"regenerate the variant")
-    return _bands(np.sort(prefs[:, 0]), ranges)
+    return ood_region(dropped_w1(kind, prefs))
 
 
-def in_band(prefs, bands) -> np.ndarray:
-    """Boolean mask of the preferences whose first component lies in one of ``bands``."""
-    w0 = np.asarray(prefs, dtype=np.float64)[:, 0]
-    mask = np.zeros(w0.shape, bool)
-    for lo, hi in bands:
-        mask |= (w0 >= lo - EDGE_TOL) & (w0 <= hi + EDGE_TOL)
-    return mask
+# --- the two deviations ------------------------------------------------------------------
+#: RD's reporting scale (MODULI's tables): divided by 1e3, Swimmer's by 1e2.
+RD_SCALE = {"MO-Swimmer-v2": 1e2}
+RD_SCALE_DEFAULT = 1e3
 
 
-# --- return deviation ------------------------------------------------------------------
-def return_deviation(prefs, achieved, ref_prefs, ref_achieved, bands) -> float:
-    """RD: mean over the in-band lattice points of ``|| (G(w) - G_B(w)) / r ||_2``, with
-    ``G_B`` the reference (behaviour) return at the same preference and ``r`` the reference
-    returns' per-objective range (max - min) over the lattice (1 where it is 0). NaN when no
-    lattice point lies in a band."""
+def rd_scale(env_id: str) -> float:
+    return RD_SCALE.get(env_id, RD_SCALE_DEFAULT)
+
+
+def return_deviation(returns, front_returns, mask) -> np.ndarray:
+    """RD per episode (MODULI): for each episode ``e``, the mean over the OOD preferences
+    (``mask``) of ``|| f(w) - G_e(w) ||_2`` in raw returns, ``f`` the front approximator's
+    prediction (``front_returns (P, n_obj)``) and ``G_e`` the episode's return vector
+    (``returns (P, E, n_obj)``, the evaluation's ``returns``). Empty when no preference is
+    OOD."""
+    returns = np.asarray(returns, dtype=np.float64)
+    front = np.asarray(front_returns, dtype=np.float64)
+    mask = np.asarray(mask, bool)
+    if returns.ndim != 3 or front.shape != (returns.shape[0], returns.shape[2]):
+        raise OODError(f"episode returns {returns.shape} and front returns {front.shape} do "
+                       f"not match: expected (P, E, n_obj) and (P, n_obj)")
+    if mask.shape != (returns.shape[0],):
+        raise OODError(f"OOD mask {mask.shape} does not match {returns.shape[0]} preferences")
+    if not mask.any():
+        return np.zeros(0)
+    d = np.linalg.norm(returns[mask] - front[mask][:, None, :], axis=2)   # (P_ood, E)
+    return d.mean(axis=0)
+
+
+def behavior_deviation(prefs, achieved, ref_prefs, ref_achieved, mask) -> float:
+    """Behaviour deviation: mean over the OOD preferences (``mask``) of
+    ``|| (G(w) - G_B(w)) / r ||_2``, with ``G`` the per-point (aggregated) return, ``G_B``
+    the behaviour policy's at the same preference and ``r`` the behaviour returns'
+    per-objective range over the lattice (1 where it is 0). NaN when no point is OOD."""
     prefs, achieved = np.asarray(prefs, float), np.asarray(achieved, float)
     ref_prefs, ref_achieved = np.asarray(ref_prefs, float), np.asarray(ref_achieved, float)
     if prefs.shape != ref_prefs.shape or not np.allclose(prefs, ref_prefs, atol=1e-9):
@@ -106,7 +152,7 @@ def return_deviation(prefs, achieved, ref_prefs, ref_achieved, bands) -> float:
     if achieved.shape != ref_achieved.shape:
         raise OODError(f"achieved returns {achieved.shape} and reference {ref_achieved.shape} "
                        f"differ in shape")
-    mask = in_band(prefs, bands)
+    mask = np.asarray(mask, bool)
     if not mask.any():
         return math.nan
     r = ref_achieved.max(axis=0) - ref_achieved.min(axis=0)
@@ -122,9 +168,9 @@ def variant_dataset(env: str, n_traj: int, quality: str, variant: str | None):
     return DatasetId(env, n_traj, quality, MAIN_DISTRIBUTION, variant)
 
 
-def read_bands(envs, qualities, n_traj: int, variants) -> dict[str, list]:
-    """``{variant dataset name: bands}`` from the complete datasets' preferences and the
-    variant files' records (``data/d4morl``, :func:`bands_for_variant`)."""
+def read_regions(envs, qualities, n_traj: int, variants) -> dict[str, dict]:
+    """``{variant dataset name: OOD region}`` from the complete datasets' preferences and the
+    variant files' records (``data/d4morl``, :func:`variant_region`)."""
     from peda.datasets import read_verified
 
     out = {}
@@ -135,9 +181,26 @@ def read_bands(envs, qualities, n_traj: int, variants) -> dict[str, list]:
             for v in variants:
                 ds = variant_dataset(env, n_traj, q, v)
                 _, meta, _ = read_verified(ds.path)
-                out[ds.name] = [list(b) for b in bands_for_variant(meta, arrays["preferences"],
-                                                                   ds.path)]
+                out[ds.name] = variant_region(meta, arrays["preferences"], ds.path)
     return out
+
+
+def front_path(front_dir, dataset: str) -> Path:
+    """The front approximator of a complete dataset (``results/front/{dataset}.safetensors``)."""
+    return Path(front_dir) / f"{dataset}.safetensors"
+
+
+def load_front(front_dir, env_id: str, dataset: str):
+    """The front approximator fitted on ``dataset``, checked to be that dataset's."""
+    from peda.front import FrontApproximator
+
+    path = front_path(front_dir, dataset)
+    front = FrontApproximator.load(path)
+    for key, want in (("env_id", env_id), ("dataset", dataset)):
+        if front.info.get(key) != want:
+            raise OODError(f"{path}: fitted on {key} {front.info.get(key)!r}, not {want!r}; "
+                           f"refit it (peda fit-front)")
+    return front
 
 
 def _load(path: Path, env_id: str, method: str, dataset: str, seed: int | None = None):
@@ -149,7 +212,8 @@ def _load(path: Path, env_id: str, method: str, dataset: str, seed: int | None =
         return None
     rec, arrays = load_result(path)
     check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
-                 arrays={"prefs": arrays["prefs"], "aggregated": arrays["aggregated"]})
+                 arrays={"prefs": arrays["prefs"], "aggregated": arrays["aggregated"],
+                         "returns": arrays["returns"]})
     return rec, arrays
 
 
@@ -157,45 +221,67 @@ def _columns(variants) -> list[str]:
     return [COMPLETE, *variants]
 
 
-def build_tables(sel, variants, bands: dict) -> list:
-    """``ood_hv_{q}``, ``ood_sp_{q}``, ``ood_rd_{q}``: rows environment x method, columns
-    complete and each variant. RD of the complete column: over the union of every variant's
-    bands (the same preferences, present in its data)."""
+#: The tables: key -> (metric, title, lower is better).
+METRICS = {"hv": ("hypervolume", "Hypervolume", False),
+           "sp": ("sparsity", "Sparsity (lower is better)", True),
+           "rd": ("rd", "Return deviation RD at the OOD preferences (lower is better)", True),
+           "bd": ("bd", "Behaviour deviation at the OOD preferences (lower is better)", True)}
+
+
+def _column_mask(prefs, col: str, variant_regions: dict) -> np.ndarray:
+    """The OOD preferences of a column: its variant's, or for the complete column every
+    variant's (the same preferences, present in its data)."""
+    regions = list(variant_regions.values()) if col == COMPLETE else [variant_regions[col]]
+    mask = np.zeros(np.asarray(prefs).shape[0], bool)
+    for r in regions:
+        mask |= ood_mask(prefs, r)
+    return mask
+
+
+def build_tables(sel, variants, regions: dict, front_dir) -> tuple[list, dict]:
+    """``ood_{hv,sp,rd,bd}_{q}`` (rows environment x method, columns complete and each
+    variant) and the per-episode RD values ``{dataset: {method: {seed: [...]}}}``."""
     from peda.report.tables import (BEHAVIOR, Cell, Row, Table, _scale_labels, display_name,
                                     env_label, row_scale)
 
     from peda.results import check_result
 
     cols = _columns(variants)
-    tables = []
+    tables, per_episode = [], {}
     for q in sel.qualities:
-        for key, metric in (("hv", "hypervolume"), ("sp", "sparsity"), ("rd", "rd")):
+        for key, (metric, what, lower) in METRICS.items():
             rows = []
             for env in sel.envs:
                 full = variant_dataset(env, sel.n_traj, q, None).name
                 ref = _load(sel.result_path(BEHAVIOR, full), env, BEHAVIOR, full)
+                front = load_front(front_dir, env, full) if key == "rd" else None
+                vregions = {v: regions[variant_dataset(env, sel.n_traj, q, v).name]
+                            for v in variants}
                 for m in sel.methods:
                     cells = {}
                     for col in cols:
                         ds = full if col == COMPLETE else variant_dataset(env, sel.n_traj, q,
                                                                           col).name
-                        col_bands = ([b for v in variants for b in
-                                      bands[variant_dataset(env, sel.n_traj, q, v).name]]
-                                     if col == COMPLETE else bands[ds])
                         values, seeds, absent = [], [], []
                         for s in sel.seeds:
                             got = _load(sel.result_path(m, ds, s), env, m, ds, s)
-                            if got is None:
+                            if got is None or (key == "bd" and ref is None):
                                 absent.append(s)
                                 continue
                             rec, arr = got
-                            if metric == "rd":
-                                if ref is None:
-                                    absent.append(s)
-                                    continue
-                                v = return_deviation(arr["prefs"], arr["aggregated"],
-                                                     ref[1]["prefs"], ref[1]["aggregated"],
-                                                     col_bands)
+                            if key in ("rd", "bd"):
+                                mask = _column_mask(arr["prefs"], col, vregions)
+                                if key == "rd":
+                                    eps = return_deviation(arr["returns"],
+                                                           front.predict(arr["prefs"]), mask)
+                                    v = float(eps.mean()) if eps.size else math.nan
+                                    if eps.size:
+                                        per_episode.setdefault(ds, {}).setdefault(m, {})[
+                                            str(s)] = eps.tolist()
+                                else:
+                                    v = behavior_deviation(arr["prefs"], arr["aggregated"],
+                                                           ref[1]["prefs"], ref[1]["aggregated"],
+                                                           mask)
                                 if math.isnan(v):
                                     absent.append(s)
                                     continue
@@ -208,42 +294,57 @@ def build_tables(sel, variants, bands: dict) -> list:
                         missing = []
                         if absent:
                             path = sel.result_path(m, ds, "{S}")
-                            if metric == "rd" and ref is None:
+                            if key == "bd" and ref is None:
                                 why = f"no behaviour result ({sel.result_path(BEHAVIOR, full)})"
-                            elif metric == "rd" and all(sel.result_path(m, ds, s).is_file()
-                                                        for s in absent):
-                                why = "no lattice point in a removed band"
+                            elif key in ("rd", "bd") and all(sel.result_path(m, ds, s).is_file()
+                                                             for s in absent):
+                                why = "no OOD preference on the lattice"
                             else:
                                 why = f"no result ({path})"
                             plural = "s" if len(absent) > 1 else ""
                             missing.append(f"{display_name(m)}, {env_label(env)} {col}: seed"
                                            f"{plural} {', '.join(map(str, absent))}: {why}")
                         cells[col] = Cell(values, len(sel.seeds), missing, seeds)
-                    scale = 1.0 if metric == "rd" else row_scale(metric, env)
+                    scale = (rd_scale(env) if key == "rd" else 1.0 if key == "bd"
+                             else row_scale(metric, env))
                     rows.append(Row(f"{env_label(env)} {display_name(m)}", scale,
                                     *_scale_labels(scale), cells))
-            what = {"hv": "Hypervolume", "sp": "Sparsity (lower is better)",
-                    "rd": "Return deviation RD in the removed bands (lower is better)"}[key]
             caption = (f"{what}, {q} data: each method trained on the complete dataset and on "
-                       f"its {' and '.join(variants)} variants, evaluated on the full lattice; "
-                       f"mean $\\pm$ standard error over seeds {', '.join(map(str, sel.seeds))}"
-                       f", each row divided by its scale; best column in bold."
-                       + (" RD: mean normalised distance to the behaviour return at the same "
-                          "preference over the lattice points in the variant's removed bands "
-                          "(complete: all variants' bands)." if key == "rd" else ""))
+                       f"its {' and '.join(variants)} variants"
+                       + (" (trimmed is MODULI's Narrow)" if "trimmed" in variants else "")
+                       + f", evaluated on the full lattice; mean $\\pm$ standard error over "
+                       f"seeds {', '.join(map(str, sel.seeds))}, each row divided by its "
+                       f"scale; best column in bold." + _CAPTION_MORE[key])
             tables.append(Table(f"ood_{key}_{q}", f"{what}, {q}: complete vs "
                                 + " vs ".join(variants), caption, "Environment / method",
-                                cols, rows, "min" if key in ("sp", "rd") else "max",
-                                has_b=False))
-    return tables
+                                cols, rows, "min" if lower else "max", has_b=False))
+    return tables, per_episode
+
+
+_OOD_WORDS = (" OOD preferences: the lattice points whose $w_1$ lies within half the "
+              "typical spacing of the variant's removed preferences (complete: every "
+              "variant's).")
+_CAPTION_MORE = {
+    "hv": "", "sp": "",
+    "rd": (" RD (MODULI): per episode the mean over the OOD preferences of the Euclidean "
+           "distance, in raw returns, between the achieved return vector and the front "
+           "approximator's (fitted on the complete dataset's non-dominated trajectories), "
+           "averaged over the episodes of a seed; scale $10^3$, Swimmer $10^2$, as MODULI "
+           "reports it." + _OOD_WORDS),
+    "bd": (" Behaviour deviation: the mean distance to the behaviour policy's return at the "
+           "same preference, each objective divided by the behaviour returns' range on the "
+           "lattice." + _OOD_WORDS),
+}
 
 
 # --- figures ---------------------------------------------------------------------------
-def ood_figure(title: str, panels: list[dict], behavior, bands: dict[str, list]):
+def ood_figure(title: str, panels: list[dict], behavior, bands: dict[str, list],
+               masks: dict[str, np.ndarray] | None = None):
     """Per method a column. Top: ``w . G`` over ``w_1`` for the complete dataset and each
-    variant (mean over seeds), the behaviour policy's (grey line), each variant's removed
-    bands shaded. Bottom: the fronts in return space (objectives 1 and 2) over B's, a
-    variant's lattice points in its removed bands drawn as crosses."""
+    variant (mean over seeds), the behaviour policy's (grey line), each variant's OOD bands
+    (:func:`ood_region`) shaded. Bottom: the fronts in return space (objectives 1 and 2)
+    over B's, a variant's OOD lattice points (``masks``, else those in its bands) drawn as
+    crosses."""
     from matplotlib.figure import Figure
 
     colours = {COMPLETE: "tab:blue", "shattered": "tab:orange", "trimmed": "tab:green"}
@@ -268,11 +369,19 @@ def ood_figure(title: str, panels: list[dict], behavior, bands: dict[str, list])
             o = np.argsort(p[:, 0])
             c = colours.get(col)
             top.plot(p[o, 0], (p * g).sum(1)[o], ".-", color=c, ms=3, lw=0.8, label=col)
-            mask = in_band(p, bands.get(col, [])) if col != COMPLETE else np.zeros(len(p), bool)
+            if col == COMPLETE:
+                mask = np.zeros(len(p), bool)
+            elif masks is not None and col in masks:
+                mask = masks[col]
+            else:
+                w0 = p[:, 0]
+                mask = np.zeros(len(p), bool)
+                for lo, hi in bands.get(col, []):
+                    mask |= (w0 > lo - EDGE_TOL) & (w0 < hi + EDGE_TOL)
             bottom.scatter(g[~mask, 0], g[~mask, 1], s=8, color=c, label=col)
             if mask.any():
                 bottom.scatter(g[mask, 0], g[mask, 1], s=30, marker="x", color=c,
-                               label=f"{col}: in a removed band")
+                               label=f"{col}: OOD preference")
         top.set_title(panel["name"], fontsize=9)
         top.set_xlabel("w_1 (first preference component)")
         top.set_ylabel("w . G (achieved)")
@@ -284,7 +393,7 @@ def ood_figure(title: str, panels: list[dict], behavior, bands: dict[str, list])
     return fig
 
 
-def write_plots(sel, variants, bands: dict, out_dir) -> list[Path]:
+def write_plots(sel, variants, regions: dict, out_dir) -> list[Path]:
     from peda.report.plots import save_figure
     from peda.report.tables import BEHAVIOR, display_name, env_label
 
@@ -293,7 +402,9 @@ def write_plots(sel, variants, bands: dict, out_dir) -> list[Path]:
         for q in sel.qualities:
             full = variant_dataset(env, sel.n_traj, q, None).name
             ref = _load(sel.result_path(BEHAVIOR, full), env, BEHAVIOR, full)
-            panels = []
+            vregions = {v: regions[variant_dataset(env, sel.n_traj, q, v).name]
+                        for v in variants}
+            panels, masks = [], {}
             for m in sel.methods:
                 series = {}
                 for col in _columns(variants):
@@ -304,26 +415,29 @@ def write_plots(sel, variants, bands: dict, out_dir) -> list[Path]:
                     series[col] = ((got[0][1]["prefs"], np.mean([a["aggregated"]
                                                                  for _, a in got], axis=0))
                                    if got else None)
+                    if got and col != COMPLETE:
+                        masks[col] = ood_mask(got[0][1]["prefs"], vregions[col])
                 panels.append({"name": display_name(m), "series": series})
-            vb = {v: bands[variant_dataset(env, sel.n_traj, q, v).name] for v in variants}
+            vb = {v: r["bands"] for v, r in vregions.items()}
             fig = ood_figure(f"{env_label(env)}, {q}: complete vs {' vs '.join(variants)}",
                              panels, (ref[1]["prefs"], ref[1]["aggregated"]) if ref else None,
-                             vb)
+                             vb, masks)
             written += save_figure(fig, Path(out_dir) / f"ood_{env}_{q}")
     return written
 
 
-def write_report(sel, variants, out_dir, bands: dict | None = None) -> list[Path]:
-    """Tables, ``bands.json`` and figures of the OOD evaluation under ``out_dir``."""
+def write_report(sel, variants, out_dir, front_dir, regions: dict | None = None) -> list[Path]:
+    """Tables, ``bands.json`` (every variant's OOD region), ``rd_episodes.json`` (RD per
+    dataset, method, seed and episode) and figures of the OOD evaluation under ``out_dir``."""
     from peda.provenance import provenance, write_json_atomic, write_text_atomic
     from peda.report.tables import standalone_latex, to_csv, to_latex, to_markdown
 
     bad = [v for v in variants if v not in VARIANTS]
     if bad:
         raise OODError(f"unknown variant {bad[0]!r}; expected one of {', '.join(VARIANTS)}")
-    if bands is None:
-        bands = read_bands(sel.envs, sel.qualities, sel.n_traj, variants)
-    tables = build_tables(sel, variants, bands)
+    if regions is None:
+        regions = read_regions(sel.envs, sel.qualities, sel.n_traj, variants)
+    tables, per_episode = build_tables(sel, variants, regions, front_dir)
     out = Path(out_dir)
     written = []
     for t in tables:
@@ -332,12 +446,13 @@ def write_report(sel, variants, out_dir, bands: dict | None = None) -> list[Path
     written.append(write_text_atomic(out / "tables.tex", standalone_latex(tables)))
     written.append(write_text_atomic(out / "tables.md", "# Out-of-distribution preferences\n\n"
                                      + "\n".join(to_markdown(t) for t in tables)))
-    written.append(write_json_atomic(out / "bands.json", bands))
-    written += write_plots(sel, variants, bands, out)
+    written.append(write_json_atomic(out / "bands.json", regions))
+    written.append(write_json_atomic(out / "rd_episodes.json", per_episode))
+    written += write_plots(sel, variants, regions, out)
     written.append(write_json_atomic(out / "provenance.json", provenance(config={
-        "eval_dir": str(sel.eval_dir), "envs": sel.envs, "methods": sel.methods,
-        "qualities": sel.qualities, "n_traj": sel.n_traj, "seeds": sel.seeds,
-        "variants": list(variants)})))
+        "eval_dir": str(sel.eval_dir), "front_dir": str(front_dir), "envs": sel.envs,
+        "methods": sel.methods, "qualities": sel.qualities, "n_traj": sel.n_traj,
+        "seeds": sel.seeds, "variants": list(variants)})))
     return written
 
 
@@ -348,6 +463,8 @@ def add_cli(sub) -> None:
                                    "datasets and on their shattered / trimmed variants, "
                                    "evaluated on the full lattice (docs/evaluation.md).")
     p.add_argument("--eval-dir", default="results/eval")
+    p.add_argument("--front-dir", default="results/front",
+                   help="the front approximators of the complete datasets (peda fit-front)")
     p.add_argument("--out-dir", default="results/ood")
     p.add_argument("--envs", nargs="+", required=True)
     p.add_argument("--methods", nargs="+", required=True)
@@ -363,7 +480,6 @@ def _cmd(args) -> int:
 
     sel = Selection(args.eval_dir, args.envs, args.methods, args.qualities, [MAIN_DISTRIBUTION],
                     args.n_traj, args.seeds)
-    for path in write_report(sel, args.variants, args.out_dir):
+    for path in write_report(sel, args.variants, args.out_dir, args.front_dir):
         print(path)
     return 0
-

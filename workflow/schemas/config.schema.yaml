@@ -179,6 +179,14 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {$ref: "#/$defs/variant"}
+      front:
+        description: >-
+          the front approximator RD compares with (`peda fit-front`, one per complete
+          dataset, docs/evaluation.md); an absent key takes MODULI's value
+        type: object
+        additionalProperties: false
+        properties:
+          steps: {description: optimiser steps (MODULI 100000), $ref: "#/$defs/count"}
 
   method_params:
     description: >-
@@ -287,6 +295,7 @@ properties:
       plots: {$ref: "#/$defs/count", default: 1}
       curves: {$ref: "#/$defs/count", default: 1}
       export_minari: {$ref: "#/$defs/count", default: 1}
+      fit_front: {$ref: "#/$defs/count", default: 1}
       ood_report: {$ref: "#/$defs/count", default: 1}
 
   resources:
@@ -310,6 +319,7 @@ properties:
       plots: {$ref: "#/$defs/stage_resources"}
       curves: {$ref: "#/$defs/stage_resources"}
       export_minari: {$ref: "#/$defs/stage_resources"}
+      fit_front: {$ref: "#/$defs/stage_resources"}
       ood_report: {$ref: "#/$defs/stage_resources"}
 
   slurm:

@@ -20,7 +20,8 @@ import peda.vocab as vocab
 from peda.workflow import layout
 from peda.workflow.commands import short_command
 from peda.workflow.config import EXTENDS, ConfigError
-from peda.workflow.layout import CURVES, DATASET_STATS, OOD, PLOTS, TABLES, ablation_dir
+from peda.workflow.layout import (CURVES, DATASET_STATS, FRONT, OOD, PLOTS, TABLES,
+                                 ablation_dir)
 from peda.workflow.plan import Plan
 from peda.workflow.stages import STAGES
 
@@ -196,7 +197,7 @@ def dvc_stages(plan: Plan) -> dict:
 #: :func:`_generic_stage` in the main file.
 OWN_BUILDERS = frozenset({"train_behavior", "collect", "variant", "export_minari",
                           "dataset_stats", "fit_rtg", "train", "evaluate", "evaluate_behavior",
-                          "tables", "plots", "curves", "ood_report"})
+                          "tables", "plots", "curves", "fit_front", "ood_report"})
 
 
 def _generic_stage(plan: Plan, st, stage, record, train_axes) -> dict:
@@ -398,12 +399,21 @@ def dvc_ood_stages(plan: Plan) -> dict:
                 short_command("evaluate", cfg_path, method="${item.method}", dataset=name),
                 plan.sources("evaluate", methods[0]) + [models], matrix=matrix,
                 params_=record("evaluate"), outs=["results/eval/${item.method}/" + name])
+    # The front approximators of the complete datasets (RD's target), one matrix over them.
+    for st, matrix in matrices("fit_front", [item(ds)[:3] for ds in plan.ood_front_datasets()],
+                               keys[:3]).items():
+        stages[st] = stage(short_command("fit-front", cfg_path, dataset=NAME),
+                           plan.sources("fit_front") + [DATASET], matrix=matrix,
+                           params_=record("fit_front"),
+                           outs=[FRONT.format(dataset=NAME)])
+    fronts = [literal_name(ds, FRONT.format(dataset=ds.name)) for ds in plan.ood_front_datasets()]
     evals = [f"results/eval/{m}/{literal_name(ds)}" for m, ds in plan.ood_runs()]
     behavior = [f"results/eval/behavior/{literal_name(ds)}{x}" for ds in plan.ood_datasets()
                 if not ds.variant for x in (".json", ".npz")]
     variants = [literal_name(ds, ds.path) for ds in plan.ood_datasets() if ds.variant]
     stages["ood_report"] = stage(short_command("ood-report", cfg_path),
-                                 plan.sources("ood_report") + evals + behavior + variants,
+                                 plan.sources("ood_report") + fronts + evals + behavior
+                                 + variants,
                                  params_=record("ood_report"), outs=[OOD])
     return stages
 

@@ -12,6 +12,9 @@ DATASET = "data/d4morl/{env}/{dataset}.h5"
 #: The Minari root of ``peda export-minari`` (``MINARI_DATASETS_PATH=data/minari``).
 MINARI_ROOT = "data/minari"
 RTG = "results/rtg/{dataset}.json"
+#: The front approximator of a complete dataset (the ood target's RD, ``peda fit-front``).
+FRONT = "results/front/{dataset}.safetensors"
+FRONT_DIR = "results/front"
 MODEL_DIR = "results/models/{method}/{dataset}/seed{seed}"
 MODEL_FILES = ("policy.json", "model.safetensors", "train_log.csv")
 EVAL = "results/eval/{method}/{dataset}/seed{seed}"        # + .json / .npz
@@ -74,6 +77,10 @@ def behavior_eval_stem(ds) -> str:
 
 def rtg_path(ds) -> str:
     return RTG.format(dataset=_name(ds))
+
+
+def front_path(ds) -> str:
+    return FRONT.format(dataset=_name(ds))
 
 
 def minari_dir(ds: DatasetId) -> str:

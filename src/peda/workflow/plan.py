@@ -138,7 +138,8 @@ class Plan:
                                    + self.ood_datasets()),
                  "collect": lambda: (self.collect_datasets() + self.extra_collect_datasets()
                                      + self.ood_collect_datasets()),
-                 "variant": lambda: self.variant_datasets() + self.ood_variant_datasets()}
+                 "variant": lambda: self.variant_datasets() + self.ood_variant_datasets(),
+                 "front": self.ood_front_datasets}
         if not any(ds in pools[k]() for k in kinds):
             raise ConfigError(f"dataset {name} is not made by {self.config_path} "
                               f"(as a {' or '.join(kinds)} dataset)")
@@ -229,7 +230,8 @@ class Plan:
         if not o:
             return None
         return {"envs": list(o["envs"]), "qualities": list(o["qualities"]),
-                "methods": list(o["methods"]), "variants": list(o.get("variants", VARIANTS))}
+                "methods": list(o["methods"]), "variants": list(o.get("variants", VARIANTS)),
+                "front": dict(o.get("front", {}))}
 
     def ood_datasets(self) -> list[DatasetId]:
         """Per env and quality the complete (High-H) dataset, then each variant of it."""
@@ -240,6 +242,10 @@ class Plan:
             return []
         return [DatasetId(env, n, q, MAIN_DISTRIBUTION, v) for env in o["envs"]
                 for q in o["qualities"] for v in [None, *o["variants"]]]
+
+    def ood_front_datasets(self) -> list[DatasetId]:
+        """The complete datasets whose front approximators RD compares with (``fit_front``)."""
+        return [ds for ds in self.ood_datasets() if not ds.variant]
 
     def ood_variant_datasets(self) -> list[DatasetId]:
         """The variants ``ood`` trains on, and those their RTG regressors are fitted on."""
@@ -286,6 +292,7 @@ class Plan:
             "train": len(self.ood_train_jobs()),
             "evaluate": len(self.ood_train_jobs()),
             "evaluate_behavior": len([d for d in new_ds if not d.variant]),
+            "fit_front": len(self.ood_front_datasets()),
             "ood_report": 1 if self.ood else 0,
         }
 

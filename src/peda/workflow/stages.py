@@ -376,11 +376,23 @@ def curves_args(plan) -> dict:
     return {"models_dir": "results/models", "out_dir": layout.CURVES, **_selection(plan)}
 
 
+def fit_front_args(plan, ds: layout.DatasetId) -> dict:
+    o = plan.ood
+    if o is None:
+        raise ConfigError(f"{plan.config_path} has no ood: block")
+    from peda.front import FrontConfig
+
+    return {"dataset": ds.path, "out": layout.front_path(ds),
+            "steps": o["front"].get("steps", FrontConfig.steps),
+            "threads": plan.threads("fit_front")}
+
+
 def ood_report_args(plan) -> dict:
     o, d = plan.ood, plan.config["datasets"]
     if o is None:
         raise ConfigError(f"{plan.config_path} has no ood: block")
-    return {"eval_dir": "results/eval", "out_dir": layout.OOD, "envs": list(o["envs"]),
+    return {"eval_dir": "results/eval", "front_dir": layout.FRONT_DIR, "out_dir": layout.OOD,
+            "envs": list(o["envs"]),
             "methods": list(o["methods"]), "qualities": list(o["qualities"]),
             "variants": list(o["variants"]), "n_traj": d["n_traj"], "seeds": plan.seeds}
 
@@ -529,14 +541,22 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"logs": p.train_logs()},
                       directory=True, local=True,
                       report=_report("curves", "Training", "{name}.png")),)),
+    Stage("fit_front", ("dataset",), _dataset(("front",)), fit_front_args,
+          ("front.py", "datasets.py", "metrics.py", "vocab.py"),
+          params=("ood.front",), outputs=(layout.FRONT,),
+          rules=(Rule("fit_front", "The front approximator f(w) of a complete dataset: an MLP "
+                      "fitted on its non-dominated trajectories (the ood target's RD).",
+                      log="fit_front/{dataset}",
+                      inputs=lambda p, m: {"dataset": lambda wc: _parse(wc).path}),)),
     Stage("ood_report", (), _none, ood_report_args,
-          ("ood.py", "variants.py", "report/plots.py", "report/tables.py", "results.py",
-           "datasets.py", "vocab.py"),
+          ("ood.py", "front.py", "variants.py", "report/plots.py", "report/tables.py",
+           "results.py", "datasets.py", "vocab.py"),
           params=("seeds", "datasets.n_traj", "ood"), outputs=(layout.OOD,),
           rules=(Rule("ood_report", "peda ood-report: the tables (md/tex/csv), bands.json "
                       "and one figure per env and quality.", log="ood_report/ood",
                       inputs=lambda p, m: {
                           "results": p.ood_eval_results(),
+                          "fronts": [layout.front_path(ds) for ds in p.ood_front_datasets()],
                           "datasets": [ds.path for ds in p.ood_datasets() if ds.variant]},
                       directory=True,
                       report=_report("ood", "OOD", "{name}.csv", "{name}.png")),)),
