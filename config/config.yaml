@@ -129,7 +129,7 @@ ood:
   qualities: [expert, amateur]
   methods: [modt_p, morvs_p, bc_p, cql_p]
   variants: [shattered, trimmed]
-  front: {steps: 3000}          # MODULI 100,000; the fit-error study: docs/evaluation.md
+  front: {steps: 5000}          # MODULI 100,000; the fit-error measurement: docs/evaluation.md
 
 seeds: [0, 1, 2]
 

@@ -116,7 +116,8 @@ STAGES: dict[str, Stage] = {
     "train-behavior": Stage(("train-behavior", "--env", SWIMMER, "--work-dir", "{out}/work",
                              "--out", "{out}/behavior", "--no-progress", *TINY_PPO),
                             "out/train-behavior", False),
-    "ood-report": Stage(("ood-report", "--eval-dir", "in/ood-eval", "--out-dir", "{out}",
+    "ood-report": Stage(("ood-report", "--eval-dir", "in/ood-eval", "--front-dir", "in/ood-front",
+                         "--out-dir", "{out}",
                          "--envs", SWIMMER, "--methods", "bc_p", "--n-traj", str(OOD_N)),
                         "out/ood-report", False),
 }

@@ -94,7 +94,7 @@ def _build(base: Path) -> None:
     shutil.copytree(base / C.STAGES["train"].out, base / "in" / "model")
     shutil.copytree(base / "in" / "model", base / "in" / "models" / "bc_p" / C.NAME / "seed0")
     shutil.copytree(base / "in" / "behavior", base / C.STAGES["behavior-report"].out)
-    from tests.test_ood import N as OOD_N, _results as ood_results
+    from tests.test_ood import N as OOD_N, _front as ood_front, _results as ood_results
 
     assert OOD_N == C.OOD_N, "the ood-report stage's --n-traj is not its results' size"
 
@@ -105,6 +105,7 @@ def _build(base: Path) -> None:
         _peda(base, base, ["variant", "--kind", kind, "--dataset", C.OOD_DATASET, "--out",
                            C.OOD_DATASET.replace(".h5", f"_{kind}.h5")])
     ood_results(base / "in" / "ood-eval")
+    ood_front(base / "in" / "ood-front")
     work = base / C.STAGES["behavior-pack"].out.removesuffix(".tar.gz") / C.SWIMMER
     work.mkdir(parents=True)
     (work / "state.json").write_text('{"done": false}\n')

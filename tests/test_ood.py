@@ -20,50 +20,98 @@ from peda.workflow.plan import Plan
 from peda.workflow.stages import flags, ood_report_args
 from tests.test_workflow import REPO, make_workspace, scheduled, write_config
 
-TOY_OOD = {"envs": ["MO-Swimmer-v2"], "qualities": ["expert"], "methods": ["bc_p"]}
+TOY_OOD = {"envs": ["MO-Swimmer-v2"], "qualities": ["expert"], "methods": ["bc_p"],
+           "front": {"steps": 20}}
 
 
-# --- RD -----------------------------------------------------------------------------------
-def test_return_deviation_hand_computed():
+# --- MODULI's OOD rule and RD, against plain loops ------------------------------------------
+def _plain_ood(w1_values, dropped):
+    """The rule as written: OOD when the distance to the nearest dropped w1 is below half
+    the median gap between consecutive distinct dropped w1 values."""
+    u = sorted(set(float(x) for x in dropped))
+    gaps = sorted(b - a for a, b in zip(u, u[1:]))
+    m = len(gaps)
+    med = (gaps[m // 2] if m % 2 else (gaps[m // 2 - 1] + gaps[m // 2]) / 2) if m else 0.0
+    out = []
+    for w in w1_values:
+        nearest = min(abs(w - d) for d in u)
+        out.append(nearest < med / 2 or nearest <= ood.EDGE_TOL)
+    return out
+
+
+@pytest.mark.parametrize("kind", ["shattered", "trimmed"])
+@pytest.mark.parametrize("n_obj", [2, 3])
+def test_ood_preferences_follow_moduli_rule(kind, n_obj):
+    from peda.preferences import simplex_grid
+    from peda.variants import variant_indices
+
+    rng = np.random.default_rng(3)
+    prefs = rng.dirichlet(np.ones(n_obj), size=60)
+    kept, _ = variant_indices(kind, prefs)
+    removed = np.setdiff1d(np.arange(60), kept)
+    dropped = ood.dropped_w1(kind, prefs)
+    assert sorted(dropped.tolist()) == sorted(prefs[removed, 0].tolist())
+    region = ood.ood_region(dropped)
+    lattice = simplex_grid(n_obj, 20 if n_obj == 2 else 8)
+    mask = ood.ood_mask(lattice, region)
+    assert mask.tolist() == _plain_ood(lattice[:, 0], dropped)
+    assert 0 < mask.sum() < len(lattice)
+    # every dropped preference is OOD, and only w1 decides (the other weights permuted)
+    assert ood.ood_mask(prefs[removed], region).all()
+    swapped = lattice.copy()
+    swapped[:, 1:] = swapped[:, 1:][:, ::-1]
+    assert (ood.ood_mask(swapped, region) == mask).all()
+    # the bands are the same set: a point is OOD iff it lies strictly inside one (a band
+    # clipped at 0 or 1 holds that end)
+    w1 = lattice[:, 0]
+    inside = np.zeros(len(w1), bool)
+    for lo, hi in region["bands"]:
+        inside |= ((w1 > lo) | (lo == 0.0)) & ((w1 < hi) | (hi == 1.0))
+    assert ((inside | (np.abs(w1[:, None] - dropped).min(1) <= ood.EDGE_TOL)) == mask).all()
+
+
+def test_half_spacing_of_a_hand_made_set():
+    assert ood.half_spacing([0.1, 0.2, 0.3, 0.7]) == pytest.approx(0.05)   # gaps .1 .1 .4
+    assert ood.half_spacing([0.4]) == 0.0
+    region = ood.ood_region([0.1, 0.2, 0.3, 0.7])
+    assert region["bands"] == [[pytest.approx(0.05), pytest.approx(0.35)],
+                               [pytest.approx(0.65), pytest.approx(0.75)]]
+    mask = ood.ood_mask(np.array([[0.34, 0.66], [0.36, 0.64], [0.7, 0.3], [0.0, 1.0]]), region)
+    assert mask.tolist() == [True, False, True, False]
+
+
+def test_return_deviation_against_a_plain_loop():
+    rng = np.random.default_rng(0)
+    P, E, n_obj = 7, 3, 2
+    returns = rng.uniform(0, 100, (P, E, n_obj))
+    front = rng.uniform(0, 100, (P, n_obj))
+    mask = np.array([True, False, True, True, False, False, True])
+    got = ood.return_deviation(returns, front, mask)
+    want = []
+    for e in range(E):
+        d = [math.sqrt(sum((front[p, k] - returns[p, e, k]) ** 2 for k in range(n_obj)))
+             for p in range(P) if mask[p]]
+        want.append(sum(d) / len(d))
+    assert got.tolist() == pytest.approx(want)
+    assert ood.return_deviation(returns, front, np.zeros(P, bool)).size == 0
+    with pytest.raises(ood.OODError, match="do not match"):
+        ood.return_deviation(returns, front[:3], mask)
+
+
+def test_behavior_deviation_hand_computed():
     prefs = np.array([[0.0, 1.0], [0.25, 0.75], [0.5, 0.5], [0.75, 0.25], [1.0, 0.0]])
     ref = np.array([[0.0, 10.0], [2.0, 8.0], [4.0, 6.0], [6.0, 4.0], [8.0, 2.0]])
     got = ref.copy()
-    got[1] = [2.0 + 4.0, 8.0 - 3.0]     # in band: dx / 8 = 0.5, dy / 8 = -0.375 -> 0.625
-    got[4] = [0.0, 0.0]                 # outside every band: ignored
-    # B's ranges: 8 and 8; band [0.2, 0.5] holds points 1 (0.625) and 2 (0)
-    rd = ood.return_deviation(prefs, got, prefs, ref, [(0.2, 0.5)])
-    assert rd == pytest.approx((0.625 + 0.0) / 2)
-    assert math.isnan(ood.return_deviation(prefs, got, prefs, ref, [(0.3, 0.4)]))
+    got[1] = [2.0 + 4.0, 8.0 - 3.0]     # OOD: dx / 8 = 0.5, dy / 8 = -0.375 -> 0.625
+    got[4] = [0.0, 0.0]                 # not OOD: ignored
+    mask = np.array([False, True, True, False, False])
+    assert ood.behavior_deviation(prefs, got, prefs, ref, mask) == pytest.approx(0.625 / 2)
+    assert math.isnan(ood.behavior_deviation(prefs, got, prefs, ref, np.zeros(5, bool)))
     with pytest.raises(ood.OODError, match="different lattices"):
-        ood.return_deviation(prefs, got, prefs[::-1], ref, [(0.2, 0.5)])
+        ood.behavior_deviation(prefs, got, prefs[::-1], ref, mask)
 
 
-# --- bands --------------------------------------------------------------------------------
-def test_removed_bands_from_a_variant_of_a_tiny_dataset():
-    from peda.variants import removed_ranges, variant_indices
-
-    n = 20
-    w0 = (np.arange(n) / (n - 1))[np.random.default_rng(0).permutation(n)]   # 0, 1/19, ...
-    prefs = np.stack([w0, 1 - w0], 1)
-    s = np.sort(w0)
-    # the variant's own cuts (not retyped here): trimmed 3 at each end, shattered 3 x 2
-    nr, sr = removed_ranges("trimmed", n), removed_ranges("shattered", n)
-    assert nr == [(0, 3), (17, 20)] and len(sr) == 3
-    trimmed = ood.removed_bands("trimmed", prefs)
-    # by hand: up to the midpoint of sorted positions 2 and 3, from that of 16 and 17
-    assert trimmed == [(0.0, pytest.approx(2.5 / 19)), (pytest.approx(16.5 / 19), 1.0)]
-    shattered = ood.removed_bands("shattered", prefs)
-    assert shattered == [(pytest.approx((a - 0.5) / 19), pytest.approx((b - 0.5) / 19))
-                         for a, b in sr]
-    # every removed trajectory's preference lies in a band, no kept one does
-    for kind, bands in (("trimmed", trimmed), ("shattered", shattered)):
-        kept, _ = variant_indices(kind, prefs)
-        mask = ood.in_band(prefs, bands)
-        assert not mask[kept].any()
-        assert mask.sum() == n - len(kept)
-
-
-def test_bands_of_a_variant_file_come_from_its_construction(tmp_path):
+def test_region_of_a_variant_file_comes_from_its_construction(tmp_path):
     from peda.datasets import save
     from peda.variants import make_variant
     from tests.test_variants import synthetic
@@ -72,17 +120,17 @@ def test_bands_of_a_variant_file_come_from_its_construction(tmp_path):
     save(ds, tmp_path / "full.h5")
     for kind in ("shattered", "trimmed"):
         v = make_variant(ds, kind, source=str(tmp_path / "full.h5"))
-        bands = ood.bands_for_variant(v.meta, ds.preferences)
-        assert bands == ood.removed_bands(kind, ds.preferences)
-        # each band holds the recorded removed interval of first preferences
-        for (lo, hi), (rlo, rhi) in zip(bands, v.meta["removed_pref0_intervals"]):
-            assert lo <= rlo <= rhi <= hi
-    with pytest.raises(ood.OODError, match="no removed bands"):
-        ood.bands_for_variant({"name": "x"}, ds.preferences, "some.h5")
+        region = ood.variant_region(v.meta, ds.preferences)
+        assert region == ood.ood_region(ood.dropped_w1(kind, ds.preferences))
+        # each recorded removed interval of first preferences lies in the OOD set
+        for rlo, rhi in v.meta["removed_pref0_intervals"]:
+            assert ood.ood_mask(np.array([[rlo, 1 - rlo], [rhi, 1 - rhi]]), region).all()
+    with pytest.raises(ood.OODError, match="no removed trajectories"):
+        ood.variant_region({"name": "x"}, ds.preferences, "some.h5")
     # a variant made from other data than the complete dataset given: one-line refusal
     other = make_variant(synthetic(30, seed=2), "trimmed")
     with pytest.raises(ood.OODError, match="regenerate the variant") as e:
-        ood.bands_for_variant(other.meta, ds.preferences, "v.h5")
+        ood.variant_region(other.meta, ds.preferences, "v.h5")
     assert "\n" not in str(e.value)
 
 
@@ -91,8 +139,10 @@ ENV, N = "MO-Swimmer-v2", 10
 PREFS = np.stack([np.linspace(0, 1, 5), 1 - np.linspace(0, 1, 5)], 1)
 B_RET = np.array([[0.0, 10.0], [2.0, 8.0], [4.0, 6.0], [6.0, 4.0], [8.0, 2.0]])
 HV = {None: 50.0, "shattered": 40.0, "trimmed": 30.0}
-BANDS = {f"{ENV}_{N}_expert_uniform_shattered": [[0.2, 0.3]],
-         f"{ENV}_{N}_expert_uniform_trimmed": [[0.0, 0.1], [0.9, 1.0]]}
+FULL = f"{ENV}_{N}_expert_uniform"
+# shattered drops w1 0.2, 0.25, 0.3 (OOD: the point 0.25); trimmed 0-0.1 and 0.9-1 (0 and 1)
+REGIONS = {f"{FULL}_shattered": ood.ood_region([0.2, 0.25, 0.3]),
+           f"{FULL}_trimmed": ood.ood_region([0.0, 0.05, 0.1, 0.9, 0.95, 1.0])}
 
 
 def _write(path: Path, method, hv, agg):
@@ -106,50 +156,91 @@ def _write(path: Path, method, hv, agg):
         "lengths": np.full((5, 1), 500)}))
 
 
+def _achieved(v):
+    agg = B_RET.copy()
+    if v == "shattered":
+        agg[1] += [4.0, 0.0]            # point w0 = 0.25, OOD: behaviour deviation 0.5
+    if v == "trimmed":
+        agg[0] += [0.0, -8.0]           # w0 = 0, OOD: 1.0; w0 = 1 exact: 0
+    return agg
+
+
 def _results(root: Path):
-    _write(root / "behavior" / f"{ENV}_{N}_expert_uniform.json", "behavior", 60.0, B_RET)
+    _write(root / "behavior" / f"{FULL}.json", "behavior", 60.0, B_RET)
     for v, hv in HV.items():
-        agg = B_RET.copy()
-        if v == "shattered":
-            agg[1] += [4.0, 0.0]            # point w0 = 0.25 in its band: RD 0.5
-        if v == "trimmed":
-            agg[0] += [0.0, -8.0]           # w0 = 0 in its band: 1.0; w0 = 1 exact: 0
-        name = f"{ENV}_{N}_expert_uniform" + (f"_{v}" if v else "")
-        _write(root / "bc_p" / name / "seed0.json", "bc_p", hv, agg)
+        name = FULL + (f"_{v}" if v else "")
+        _write(root / "bc_p" / name / "seed0.json", "bc_p", hv, _achieved(v))
+
+
+def _front(front_dir: Path):
+    """A front approximator of the complete toy dataset, fitted on B's returns."""
+    from peda.front import FrontApproximator, FrontConfig
+
+    front = FrontApproximator.fit(PREFS, B_RET, FrontConfig(steps=20), env_id=ENV, dataset=FULL)
+    front.save(ood.front_path(front_dir, FULL))
+    return front
 
 
 def test_ood_table_from_hand_made_results(tmp_path):
+    import csv
+
     from peda.report.tables import Selection
 
     _results(tmp_path / "eval")
+    front = _front(tmp_path / "front")
     sel = Selection(tmp_path / "eval", [ENV], ["bc_p"], ["expert"], ["uniform"], N, [0])
-    written = ood.write_report(sel, ["shattered", "trimmed"], tmp_path / "out", bands=BANDS)
+    written = ood.write_report(sel, ["shattered", "trimmed"], tmp_path / "out",
+                               tmp_path / "front", regions=REGIONS)
     names = {p.name for p in written}
-    assert {"ood_hv_expert.csv", "ood_rd_expert.md", "ood_sp_expert.tex", "bands.json",
-            f"ood_{ENV}_expert.png"} <= names
-    import csv
+    assert {"ood_hv_expert.csv", "ood_rd_expert.md", "ood_sp_expert.tex", "ood_bd_expert.csv",
+            "bands.json", "rd_episodes.json", f"ood_{ENV}_expert.png"} <= names
+    f = front.predict(PREFS)
 
-    rows = list(csv.DictReader((tmp_path / "out" / "ood_rd_expert.csv").open()))
-    assert len(rows) == 1 and rows[0]["environment / method"].endswith("BC(P)")
-    assert float(rows[0]["shattered mean"]) == pytest.approx(0.5)
-    assert float(rows[0]["trimmed mean"]) == pytest.approx((1.0 + 0.0) / 2)
-    assert float(rows[0]["complete mean"]) == pytest.approx(0.0)   # the complete run is B
+    def rd(agg, points):   # a plain loop, one episode
+        return sum(math.dist(f[i], agg[i]) for i in points) / len(points)
+
+    want = {"complete": rd(_achieved(None), [0, 1, 4]), "shattered": rd(_achieved("shattered"), [1]),
+            "trimmed": rd(_achieved("trimmed"), [0, 4])}
+    row = list(csv.DictReader((tmp_path / "out" / "ood_rd_expert.csv").open()))[0]
+    assert row["environment / method"].endswith("BC(P)")
+    for col, v in want.items():   # raw in the csv; md and tex divide Swimmer's by 1e2
+        assert float(row[f"{col} mean"]) == pytest.approx(v, rel=1e-6)
+    rd_md = (tmp_path / "out" / "ood_rd_expert.md").read_text()
+    assert "×10^2" in rd_md and f"{want['trimmed'] / 1e2:.2f}" in rd_md, rd_md
+    episodes = json.loads((tmp_path / "out" / "rd_episodes.json").read_text())
+    assert episodes[f"{FULL}_trimmed"]["bc_p"]["0"] == [pytest.approx(want["trimmed"])]
+    assert "$10^2$" in (tmp_path / "out" / "ood_rd_expert.tex").read_text()
+    bd = list(csv.DictReader((tmp_path / "out" / "ood_bd_expert.csv").open()))[0]
+    assert float(bd["shattered mean"]) == pytest.approx(0.5)
+    assert float(bd["trimmed mean"]) == pytest.approx((1.0 + 0.0) / 2)
+    assert float(bd["complete mean"]) == pytest.approx(0.0)   # the complete run is B
     hv = list(csv.DictReader((tmp_path / "out" / "ood_hv_expert.csv").open()))[0]
     assert [float(hv[f"{c} mean"]) for c in ("complete", "shattered", "trimmed")] == [50, 40, 30]
     md = (tmp_path / "out" / "ood_hv_expert.md").read_text()
-    assert "| complete | shattered | trimmed |" in md
-    assert json.loads((tmp_path / "out" / "bands.json").read_text()) == BANDS
+    assert "| complete | shattered | trimmed |" in md and "Narrow" in md
+    assert json.loads((tmp_path / "out" / "bands.json").read_text()) == json.loads(
+        json.dumps(REGIONS))
 
 
-def test_ood_table_notes_a_missing_run(tmp_path):
+def test_ood_table_notes_a_missing_run_and_refuses_another_datasets_front(tmp_path):
+    from peda.front import FrontApproximator, FrontConfig
     from peda.report.tables import Selection
 
     _results(tmp_path / "eval")
-    (tmp_path / "eval/bc_p" / f"{ENV}_{N}_expert_uniform_trimmed/seed0.json").unlink()
+    _front(tmp_path / "front")
+    (tmp_path / "eval/bc_p" / f"{FULL}_trimmed/seed0.json").unlink()
     sel = Selection(tmp_path / "eval", [ENV], ["bc_p"], ["expert"], ["uniform"], N, [0])
-    ood.write_report(sel, ["shattered", "trimmed"], tmp_path / "out", bands=BANDS)
+    ood.write_report(sel, ["shattered", "trimmed"], tmp_path / "out", tmp_path / "front",
+                     regions=REGIONS)
     md = (tmp_path / "out" / "ood_hv_expert.md").read_text()
     assert "missing" in md and "trimmed: seed 0: no result" in md
+    other = FrontApproximator.fit(PREFS, B_RET, FrontConfig(steps=2), env_id=ENV,
+                                  dataset=FULL + "_trimmed")
+    other.save(ood.front_path(tmp_path / "front", FULL))
+    with pytest.raises(ood.OODError, match="refit it") as e:
+        ood.write_report(sel, ["shattered", "trimmed"], tmp_path / "out", tmp_path / "front",
+                         regions=REGIONS)
+    assert "\n" not in str(e.value)
 
 
 # --- config -----------------------------------------------------------------------------
@@ -202,7 +293,8 @@ def test_ood_target_dry_run_lists_the_expected_jobs(ood_ws):
     # smoke: collect Swimmer + Hopper-3obj expert/amateur is not needed; only Swimmer expert
     # (collected), its two variants, their RTG fits, bc_p on all three, B on the complete one
     assert jobs == {"ood": 1, "ood_report": 1, "collect": 1, "variant": 2, "fit_rtg": 3,
-                    "train_bc_p": 3, "evaluate_bc_p": 3, "evaluate_behavior": 1}, jobs
+                    "train_bc_p": 3, "evaluate_bc_p": 3, "evaluate_behavior": 1,
+                    "fit_front": 1}, jobs
     # `all` does not change with an ood block
     assert scheduled(ood_ws, "--configfile", "config/ood.yaml") == scheduled(ood_ws)
 
@@ -214,8 +306,8 @@ def test_check_config_counts_the_ood_jobs(tmp_path, capsys):
     good.write_text(yaml.safe_dump(_cfg()))
     assert main(["check-config", "--config", str(good)]) == 0
     out = capsys.readouterr().out
-    assert "the ood target adds 8 jobs: collect 0, variant 1, fit_rtg 2, train 2, " \
-           "evaluate 2, evaluate_behavior 0, ood_report 1" in out, out
+    assert "the ood target adds 9 jobs: collect 0, variant 1, fit_rtg 2, train 2, " \
+           "evaluate 2, evaluate_behavior 0, fit_front 1, ood_report 1" in out, out
 
 
 # --- DVC ----------------------------------------------------------------------------------
@@ -248,6 +340,7 @@ def test_dvc_repro_runs_the_ood_stages_only_when_asked(tmp_path):
         *{f"ood/dvc.yaml:ood_{st}@{pre}MO-Swimmer-v2-expert-uniform-{k}"
           for st, pre in (("fit_rtg", ""), ("train_bc", "bc_p-"), ("evaluate_bc", "bc_p-"))
           for k in ("shattered", "trimmed")},
+        "ood/dvc.yaml:ood_fit_front@MO-Swimmer-v2-expert-uniform",
         "ood/dvc.yaml:ood_report"}, sorted(ood_stages)
     # a config without ood: the generated file goes
     write_config(ws, "ood.yaml", lambda c: None)
@@ -266,13 +359,18 @@ def test_toy_ood_end_to_end(tmp_path):
     smk(ws, "ood", "--configfile", path)
     out = ws / "results/ood"
     for name in ("ood_hv_expert.md", "ood_sp_expert.csv", "ood_rd_expert.tex", "bands.json",
-                 "ood_MO-Swimmer-v2_expert.png", "provenance.json"):
+                 "ood_bd_expert.md", "rd_episodes.json", "ood_MO-Swimmer-v2_expert.png",
+                 "provenance.json"):
         assert (out / name).is_file(), name
-    bands = json.loads((out / "bands.json").read_text())
-    assert set(bands) == {"MO-Swimmer-v2_10_expert_uniform_shattered",
-                          "MO-Swimmer-v2_10_expert_uniform_trimmed"}
-    assert bands["MO-Swimmer-v2_10_expert_uniform_trimmed"][0][0] == 0.0
-    assert len(bands["MO-Swimmer-v2_10_expert_uniform_shattered"]) == 3
+    front = ws / "results/front/MO-Swimmer-v2_10_expert_uniform.safetensors"
+    assert front.is_file()
+    assert (ws / "logs/fit_front/MO-Swimmer-v2_10_expert_uniform.log").is_file()
+    assert (ws / "logs/benchmarks/fit_front/MO-Swimmer-v2_10_expert_uniform.tsv").is_file()
+    regions = json.loads((out / "bands.json").read_text())
+    assert set(regions) == {"MO-Swimmer-v2_10_expert_uniform_shattered",
+                            "MO-Swimmer-v2_10_expert_uniform_trimmed"}
+    assert regions["MO-Swimmer-v2_10_expert_uniform_trimmed"]["bands"][0][0] == 0.0
+    assert len(regions["MO-Swimmer-v2_10_expert_uniform_shattered"]["dropped_w1"]) == 3
     for name in ("ood_hv_expert.md", "ood_rd_expert.md"):
         text = (out / name).read_text()
         line = next(x for x in text.splitlines() if "BC(P)" in x and x.startswith("| "))
@@ -282,9 +380,15 @@ def test_toy_ood_end_to_end(tmp_path):
     assert (ws / "logs/benchmarks/ood_report/ood.tsv").is_file()
     assert not (ws / TABLES).exists()
     assert scheduled(ws, "ood", "--configfile", path) == {}
+    # the front is content-hashed: touching its dataset's mtime reruns nothing, and a
+    # changed step count refits it (and redoes the report only)
+    write_config(ws, "ood.yaml", lambda c: c.update(envs=["MO-Swimmer-v2"],
+                                                    ood={**TOY_OOD, "front": {"steps": 21}}))
+    assert scheduled(ws, "ood", "--configfile", path) == {"fit_front": 1, "ood_report": 1,
+                                                         "ood": 1}
 
 
-def test_ood_figure_shades_each_removed_band():
+def test_ood_figure_shades_each_ood_band():
     series = {"complete": (PREFS, B_RET), "shattered": (PREFS, B_RET + 1), "trimmed": None}
     bands = {"shattered": [(0.2, 0.3)], "trimmed": [(0.0, 0.1), (0.9, 1.0)]}
     fig = ood.ood_figure("t", [{"name": "BC(P)", "series": series}], (PREFS, B_RET), bands)
@@ -294,5 +398,5 @@ def test_ood_figure_shades_each_removed_band():
     labels = [line.get_label() for line in top.get_lines()]
     assert labels == ["B", "complete", "shattered"]       # the missing trimmed run: no line
     # the shattered run's point at w_1 = 0.25 lies in its band: drawn as a cross
-    crosses = [c for c in bottom.collections if c.get_label() == "shattered: in a removed band"]
+    crosses = [c for c in bottom.collections if c.get_label() == "shattered: OOD preference"]
     assert len(crosses) == 1 and np.allclose(crosses[0].get_offsets(), [B_RET[1] + 1])
