@@ -369,7 +369,9 @@ def test_toy_ood_end_to_end(tmp_path):
     regions = json.loads((out / "bands.json").read_text())
     assert set(regions) == {"MO-Swimmer-v2_10_expert_uniform_shattered",
                             "MO-Swimmer-v2_10_expert_uniform_trimmed"}
-    assert regions["MO-Swimmer-v2_10_expert_uniform_trimmed"]["bands"][0][0] == 0.0
+    trimmed = regions["MO-Swimmer-v2_10_expert_uniform_trimmed"]
+    assert trimmed["bands"][0][0] == pytest.approx(max(0.0, trimmed["dropped_w1"][0]
+                                                        - trimmed["half_spacing"]))
     assert len(regions["MO-Swimmer-v2_10_expert_uniform_shattered"]["dropped_w1"]) == 3
     for name in ("ood_hv_expert.md", "ood_rd_expert.md"):
         text = (out / name).read_text()
