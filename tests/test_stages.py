@@ -110,6 +110,8 @@ def jobs(plan: Plan, name: str) -> list[dict]:
         return [{"ablation": None}] + [{"ablation": a} for a in plan.ablation_names]
     if name == "ood_report":
         return [{}] if plan.ood else []
+    if name == "fit_front":
+        return [{"ds": d} for d in plan.ood_front_datasets()[:2]]
     return [{}]
 
 
@@ -284,7 +286,7 @@ def test_the_short_form_gives_each_stage_what_its_full_flags_give(plan):
         for typed in jobs(plan, st.name):
             _same_arguments(plan, st, st.resolve(plan, **typed), parsers[st.command])
             checked.add(st.name)
-    assert checked >= set(stages.STAGES) - {"ood_report"}
+    assert checked >= set(stages.STAGES) - {"ood_report", "fit_front"}   # no ood: block
 
 
 def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):

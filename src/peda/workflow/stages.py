@@ -377,13 +377,11 @@ def curves_args(plan) -> dict:
 
 
 def fit_front_args(plan, ds: layout.DatasetId) -> dict:
-    o = plan.ood
-    if o is None:
-        raise ConfigError(f"{plan.config_path} has no ood: block")
     from peda.front import FrontConfig
 
+    front = (plan.config.get("ood") or {}).get("front") or {}
     return {"dataset": ds.path, "out": layout.front_path(ds),
-            "steps": o["front"].get("steps", FrontConfig.steps),
+            "steps": front.get("steps", FrontConfig.steps),
             "threads": plan.threads("fit_front")}
 
 
@@ -543,7 +541,7 @@ _STAGE_LIST = [
                       report=_report("curves", "Training", "{name}.png")),)),
     Stage("fit_front", ("dataset",), _dataset(("front",)), fit_front_args,
           ("front.py", "datasets.py", "metrics.py", "vocab.py"),
-          params=("ood.front",), outputs=(layout.FRONT,),
+          params=("ood.front", "threads.fit_front"), outputs=(layout.FRONT,),
           rules=(Rule("fit_front", "The front approximator f(w) of a complete dataset: an MLP "
                       "fitted on its non-dominated trajectories (the ood target's RD).",
                       log="fit_front/{dataset}",
