@@ -305,7 +305,7 @@ def _export_minari(root: Path) -> Case:
 
 def _ood_report(root: Path) -> Case:
     from peda.variants import write_variant
-    from tests.test_ood import _results
+    from tests.test_ood import _front, _results
 
     name = f"{SWIMMER}_10_expert_uniform"
     full = D.save(synthetic_dataset(SWIMMER, n_traj=10, T=20, seed=1),
@@ -313,7 +313,9 @@ def _ood_report(root: Path) -> Case:
     for kind in ("shattered", "trimmed"):
         write_variant(kind, full, full.with_name(f"{name}_{kind}.h5"))
     _results(root / "eval")
-    return Case(["ood-report", "--eval-dir", root / "eval", "--out-dir", root / "out",
+    _front(root / "front")
+    return Case(["ood-report", "--eval-dir", root / "eval", "--front-dir", root / "front",
+                 "--out-dir", root / "out",
                  "--envs", SWIMMER, "--methods", "bc_p", "--n-traj", "10", "--seeds", "0"],
                 [root / "out"], cwd=root)
 
