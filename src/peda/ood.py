@@ -356,7 +356,7 @@ def ood_figure(title: str, panels: list[dict], behavior, bands: dict[str, list],
         for v, vb in bands.items():
             for j, (lo, hi) in enumerate(vb):
                 top.axvspan(lo, hi, color=colours.get(v, "0.8"), alpha=0.15,
-                            label=f"{v}: removed" if j == 0 else None)
+                            label=f"{v}: OOD band" if j == 0 else None)
         if behavior is not None:
             p, g = behavior
             o = np.argsort(p[:, 0])
