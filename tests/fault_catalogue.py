@@ -73,6 +73,8 @@ STAGES: dict[str, Stage] = {
                       "--batch-size", "4", "--no-progress", "--out", "{out}"),
                      f"out/collect/{NAME}.h5"),
     "fit-rtg": Stage(("fit-rtg", "--dataset", DATASET, "--out", "{out}"), "out/fit-rtg/rtg.json"),
+    "fit-front": Stage(("fit-front", "--dataset", DATASET, "--out", "{out}", "--steps", "2",
+                        "--threads", "1"), "out/fit-front/front.safetensors"),
     "train": Stage(("train", "--method", "bc_p", "--dataset", DATASET, "--rtg", "in/rtg.json",
                     "--out", "{out}", "--device", "cpu", "--threads", "1", "--no-progress",
                     *_sets(TINY_BC)), "out/train/model", False),
@@ -128,8 +130,8 @@ STAGES: dict[str, Stage] = {
 #: The stages that write files, and those that read a dataset.
 WRITERS = [s for s, st in STAGES.items() if st.out is not None]
 FILE_WRITERS = [s for s in WRITERS if STAGES[s].file_output]
-READERS = ["fit-rtg", "train", "variant", "export-d4morl", "dataset-stats", "evaluate-behavior",
-           "export-minari", "ood-report"]
+READERS = ["fit-rtg", "fit-front", "train", "variant", "export-d4morl", "dataset-stats",
+           "evaluate-behavior", "export-minari", "ood-report"]
 #: The dataset a reader's dataset faults damage, where it is not DATASET (ood-report's
 #: bands come from the variant file's record).
 DATASET_OF = {"ood-report": OOD_VARIANT}

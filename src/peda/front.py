@@ -281,10 +281,11 @@ def add_cli(sub) -> None:
 def _cli_fit(args) -> int:
     import torch
 
-    from peda.provenance import provenance
+    from peda.provenance import check_writable, provenance
 
     if args.threads < 1:
         raise FrontError(f"--threads must be >= 1, got {args.threads}")
+    check_writable(args.out)          # before the fit, not after it
     torch.set_num_threads(args.threads)
     config = FrontConfig(steps=args.steps, batch_size=args.batch_size, lr=args.lr,
                          seed=args.seed)
