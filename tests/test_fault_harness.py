@@ -574,3 +574,11 @@ def test_every_case_can_be_prepared(base: Path, tmp_path: Path):
         assert fault.signal or path, (fault.key, stage)
         shutil.rmtree(ws)
     assert set(OUT_IS_INPUT) == set(next(f for f in C.FAULTS if f.key == "out-is-input").stages)
+
+
+def test_the_catalogue_has_every_command_of_the_cli():
+    """A new ``peda`` subcommand is a stage the campaign must run: it cannot be forgotten."""
+    from peda.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.dest == "command")
+    assert set(sub.choices) == set(C.STAGES)
