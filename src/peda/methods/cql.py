@@ -49,6 +49,12 @@ class CQLConfig(BaseConfig):
     #: actions (plus the entropy term) instead of Q, as the CQL authors' code warm-starts
     #: its policy ("policy_eval_start"); critics learn from the start.
     bc_steps: int = 0
+    #: Whether the warm start's loss keeps the entropy term ``alpha log pi`` beside the
+    #: likelihood, as the CQL authors' warm start does. ``alpha`` starts at
+    #: ``exp(init_log_alpha)`` and its rate moves it slowly, so in a run of a few thousand
+    #: steps the term stays near its starting weight and the actor clones the data actions
+    #: only loosely (docs/decisions.md).
+    bc_entropy: bool = True
     #: Whether the Bellman target subtracts ``alpha * log pi`` of the next action (SAC's
     #: soft backup). The CQL authors' default backs up without it ("backup_entropy" off):
     #: with ``alpha`` near 1 and a weighted reward <= 1 per step the term can outweigh
@@ -198,7 +204,8 @@ class CQLLearner(Learner):
         with self.autocast():
             a_pi, logp_pi = actor.sample(b["s"])
             if self.step < c.bc_steps:
-                actor_loss = (alpha * logp_pi - actor.log_prob(b["s"], b["a"]).float()).mean()
+                nll = -actor.log_prob(b["s"], b["a"]).float()
+                actor_loss = (alpha * logp_pi + nll).mean() if c.bc_entropy else nll.mean()
             else:
                 q_pi = torch.minimum(q1(b["s"], a_pi), q2(b["s"], a_pi)).float()
                 actor_loss = (alpha * logp_pi - q_pi).mean()
