@@ -13,6 +13,7 @@ config/config.yaml holds the CPU sizes, config/paper.yaml the paper's steps per 
 from __future__ import annotations
 
 import dataclasses
+import math
 import typing
 from dataclasses import dataclass, fields
 from typing import ClassVar
@@ -23,6 +24,9 @@ from torch import nn
 
 from peda.errors import ConfigKeyError
 from peda.methods.data import REWARD_NORMS, STATE_NORMS
+
+#: ``BaseConfig.lr_schedule``: the learning rate after the warm-up.
+LR_SCHEDULES = ("constant", "cosine")
 
 #: Config fields that only steer the trainer's bookkeeping; changing them does not
 #: change the weights, so a checkpoint made with other values may still be resumed.
@@ -42,6 +46,9 @@ class BaseConfig:
     weight_decay: float = 1e-3
     #: Linear warm-up ``min((step+1)/warmup, 1)``; 0 = constant learning rate.
     warmup_steps: int = 0
+    #: After the warm-up: ``constant`` (Appendix E) or ``cosine``, a half cosine from
+    #: ``lr`` down to 0 at ``steps`` (:func:`lr_factor`).
+    lr_schedule: str = "constant"
     #: Global gradient-norm clip; 0 = off.
     grad_clip: float = 0.0
     #: Decay of an exponential moving average of the actor's weights; the policy artifact
@@ -104,6 +111,7 @@ class BaseConfig:
         if self.log_every < 1:
             raise ConfigKeyError("log_every",
                                  f"config log_every must be >= 1, got {self.log_every}")
+        check_choice("lr_schedule", self.lr_schedule, LR_SCHEDULES)
         check_choice("state_norm", self.state_norm, STATE_NORMS)
         check_choice("reward_norm", self.reward_norm, REWARD_NORMS)
 
@@ -222,6 +230,16 @@ def warmup_factor(step: int, warmup: int) -> float:
     return 1.0 if warmup <= 0 else min((step + 1) / warmup, 1.0)
 
 
+def lr_factor(step: int, cfg: "BaseConfig") -> float:
+    """The learning rate at ``step`` as a fraction of ``cfg.lr``: the warm-up
+    (:func:`warmup_factor`), then ``cfg.lr_schedule``."""
+    f = warmup_factor(step, cfg.warmup_steps)
+    if cfg.lr_schedule == "cosine" and step >= cfg.warmup_steps:
+        span = max(cfg.steps - cfg.warmup_steps, 1)
+        f *= 0.5 * (1.0 + math.cos(math.pi * min((step - cfg.warmup_steps) / span, 1.0)))
+    return f
+
+
 def ema_decay(step: int, decay: float) -> float:
     """The averaging weight of update ``step`` (0-based): ``decay``, lowered early in a run
     so the average is not dominated by the initial weights."""
@@ -313,7 +331,7 @@ class Learner:
     def update(self, batch: dict) -> dict:
         """One supervised step; returns detached scalars to log."""
         opt = self.opts["main"]
-        opt.lr = lr = self.cfg.lr * warmup_factor(self.step, self.cfg.warmup_steps)
+        opt.lr = lr = self.cfg.lr * lr_factor(self.step, self.cfg)
         with self.autocast():
             loss = self.loss(batch)
         opt.zero_grad(set_to_none=True)

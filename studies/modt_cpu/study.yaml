@@ -1,0 +1,21 @@
+# MODT(P) where a fall ends the episode (expert Hopper-3obj and Walker2d): what a run of
+# 3,000 steps learns with a cosine learning-rate decay, a larger rate, and a shorter context,
+# measured against its training CPU-seconds.
+#   peda budget-study --config studies/modt_cpu/study.yaml
+out: studies/modt_cpu
+envs: [MO-Hopper-v3, MO-Walker2d-v2]
+qualities: [expert]
+methods: [modt_p]
+archs:
+  fall: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999}
+  cosine: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr_schedule: cosine}
+  cosine_lr_3e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                   lr_schedule: cosine, lr: 0.003}
+  cosine_context_5: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
+                     lr_schedule: cosine, context: 5, eval_context: 5}
+ladder: [3000]
+seeds: [0, 1]
+plateau_fraction: 0.95
+data: {n_traj: 200, dist: uniform, seed: 0, batch_size: 64, behavior_dir: data/behavior}
+eval: {divisions_2obj: 40, divisions_3obj: 8, episodes: 2, aggregate: median, seed: 0,
+       divisions_by_env: {MO-Walker2d-v2: 100}}
