@@ -658,3 +658,58 @@ def test_cql_backup_entropy_switch_removes_the_entropy_term_from_the_target(ds, 
     # alpha = e^2 and log pi of a fresh tanh-Gaussian are large: the targets differ a lot.
     assert abs(losses[True] - losses[False]) > 1.0
     assert get_method("cql_p").make_config().backup_entropy is True
+
+
+def test_cql_warm_start_without_its_entropy_term_clones_whatever_the_temperature(ds, rtg):
+    """``bc_entropy=false``: the warm start minimises the data actions' negative
+    log-likelihood alone, so the actor it trains does not depend on the temperature; with
+    the term (the default, as the CQL authors' warm start) it does."""
+    from peda.methods.cql import CQLConfig, CQLLearner
+    from peda.methods.data import Normaliser, TrainData, env_action_bounds
+
+    low, high = env_action_bounds(ds.env_id)
+    data = TrainData(ds, Normaliser.from_dataset(ds, low, high))
+
+    def actor_after_warm_start(bc_entropy, init_log_alpha):
+        torch.manual_seed(0)
+        cfg = CQLConfig(hidden=32, n_layer=2, batch_size=32, n_action_samples=2, bc_steps=5,
+                        backup_entropy=False, bc_entropy=bc_entropy,
+                        init_log_alpha=init_log_alpha)
+        learner = CQLLearner(cfg, data, torch.device("cpu"))
+        learner.build_optimizers()
+        gen = torch.Generator().manual_seed(1)
+        for _ in range(5):
+            learner.update(learner.sample(gen))
+        return torch.cat([p.detach().flatten() for p in learner.nets["actor"].parameters()])
+
+    assert torch.equal(actor_after_warm_start(False, 0.0), actor_after_warm_start(False, -5.0))
+    assert not torch.allclose(actor_after_warm_start(True, 0.0), actor_after_warm_start(True, -5.0))
+    assert get_method("cql_p").make_config().bc_entropy is True
+
+
+def test_cosine_schedule_decays_from_the_end_of_the_warm_up_to_zero():
+    from peda.errors import ConfigKeyError
+    from peda.methods.base import lr_factor
+
+    cos = get_method("modt_p").make_config({"steps": 110, "warmup_steps": 10,
+                                             "lr_schedule": "cosine"})
+    const = get_method("modt_p").make_config({"steps": 110, "warmup_steps": 10})
+    assert const.lr_schedule == "constant"
+    f = [lr_factor(t, cos) for t in range(110)]
+    assert f[:10] == [lr_factor(t, const) for t in range(10)]        # the same warm-up
+    assert f[10] == 1.0 and abs(f[60] - 0.5) < 1e-12 and f[109] < 1e-3
+    assert all(a >= b for a, b in zip(f[10:], f[11:]))
+    assert [lr_factor(t, const) for t in range(10, 110)] == [1.0] * 100
+    with pytest.raises(ConfigKeyError, match="lr_schedule"):
+        get_method("bc_p").make_config({"lr_schedule": "linear"})
+
+
+def test_the_optimiser_follows_the_cosine_schedule(ds, rtg, tmp_path):
+    """The trainer's log records each window's mean learning rate: the schedule's."""
+    from peda.methods.base import lr_factor
+
+    t = _train("bc_p", ds, rtg, tmp_path / "m", 20, lr_schedule="cosine", warmup_steps=4)
+    logged = [float(r["lr"]) for r in _log(tmp_path / "m")]
+    expected = [np.mean([t.cfg.lr * lr_factor(s, t.cfg) for s in range(a, a + 10)])
+                for a in (0, 10)]
+    np.testing.assert_allclose(logged, expected, rtol=1e-5)
