@@ -207,6 +207,8 @@ def test_divisions_by_env_redoes_only_that_envs_runs(toy):
     ({"methods": ["nope"]}, "nope"),
     ({"base_config": "config/nope.yaml"}, "base_config"),
     ({"base_config": "config/smoke.yaml", "archs": {"cpu": {"hidden": 0}}}, "hidden"),
+    ({"archs": {"cpu": {"by_env": {"MO-Ant-v2": {"hidden": 8}}}}}, "MO-Ant-v2"),
+    ({"archs": {"cpu": {"by_env": {ENV: {"hidden": -1}}}}}, "hidden"),
 ])
 def test_bad_study_config_is_one_line(tmp_path, change, named):
     workspace(tmp_path)
@@ -315,6 +317,12 @@ def test_a_studys_runs_start_from_its_base_configs_method_params(tmp_path, monke
                                          base_config="config/smoke.yaml"))
     assert budget.run_config(smoke, "morvs_p", "cpu").log_every == 5   # smoke.yaml's entry
     assert budget.run_config(cfg, "morvs_p", "cpu").log_every == 50     # the dataclass's
+    # An arch's by_env entry wins for its environment only, its quality entry on that data.
+    per_env = budget.load_study(toy_config(tmp_path, tmp_path / "behavior", archs={
+        "w": {"hidden": 16, "by_env": {ENV: {"hidden": 24, "amateur": {"hidden": 32}}}}}))
+    assert budget.run_config(per_env, "morvs_p", "w", ENV, "expert").hidden == 24
+    assert budget.run_config(per_env, "morvs_p", "w", ENV, "amateur").hidden == 32
+    assert budget.run_config(per_env, "morvs_p", "w", "MO-Ant-v2", "amateur").hidden == 16
     # The committed PRMORL study starts from the PRMORL overlay's values.
     monkeypatch.chdir(REPO)
     prmorl = budget.load_study("studies/prmorl/study.yaml")

@@ -28,10 +28,14 @@ from pathlib import Path
 
 import numpy as np
 
+import peda.vocab as vocab
+
 SCHEMA = "workflow/schemas/budget.schema.yaml"
 #: The workflow config whose ``method_params`` give a study's runs their base values
 #: (the study key ``base_config``).
 DEFAULT_BASE_CONFIG = "config/config.yaml"
+#: An arch's key for values that differ by environment: ``by_env: {ENV: {key: value}}``.
+BY_ENV = "by_env"
 #: Where the studies live, one folder each: ``study.yaml`` and its outputs (``out``).
 STUDIES = "studies"
 #: A study's tables in its ``out``: one JSON object a line, each with its ``identity``.
@@ -81,31 +85,48 @@ def load_study(path: str | os.PathLike) -> dict:
         cfg["base_params"] = read_config_file(base).get("method_params", {})
     except (OSError, ValueError) as e:
         raise ConfigError(f"{path}: base_config: {e}") from None
+    for arch, sets in cfg["archs"].items():
+        for env in sets.get(BY_ENV) or {}:
+            if env not in cfg["envs"]:
+                raise ConfigError(f"{path}: archs.{arch}.{BY_ENV}: {env} is not one of the "
+                                  f"study's envs ({', '.join(cfg['envs'])})")
     for m in cfg["methods"]:
         get_method(m)
         for arch in cfg["archs"]:
-            try:
-                run_config(cfg, m, arch)
-            except ValueError as e:
-                raise ConfigError(f"{path}: archs.{arch} for {m}: {e}") from None
+            for env in [None, *(cfg["archs"][arch].get(BY_ENV) or {})]:
+                for q in [None] if env is None else cfg["qualities"]:
+                    try:
+                        run_config(cfg, m, arch, env, q)
+                    except ValueError as e:
+                        where = f"{BY_ENV}.{env} " if env else ""
+                        raise ConfigError(f"{path}: archs.{arch} {where}for {m}: {e}") \
+                            from None
     return cfg
 
 
-def run_overrides(cfg: dict, method: str, arch: str) -> dict:
-    """What a study's run of ``method`` with ``arch`` sets over the method's config
-    dataclass: the base config's ``method_params`` entry of the method (as a workflow job
-    without per-environment entries), ``archs.ARCH`` on top, trained to the top of the
-    ladder."""
+def run_overrides(cfg: dict, method: str, arch: str, env: str | None = None,
+                  quality: str | None = None) -> dict:
+    """What a study's run of ``method`` with ``arch`` on ``env``'s ``quality`` data sets
+    over the method's config dataclass: the base config's ``method_params`` entry of the
+    method (as a workflow job without per-environment entries), ``archs.ARCH`` on top, then
+    the arch's ``by_env.ENV`` entry, whose ``expert:`` / ``amateur:`` entry wins on that
+    quality's data (the layering of ``method_env_params``: values that differ by
+    environment, such as the PRMORL authors' conservative weights), trained to the top of
+    the ladder."""
     top = max(cfg["ladder"])
-    return {**cfg["base_params"].get(method, {}), **cfg["archs"][arch], "steps": top,
-            "checkpoint_every": top}
+    sets = dict(cfg["archs"][arch])
+    per_env = (sets.pop(BY_ENV, None) or {}).get(env, {})
+    env_sets = {k: v for k, v in per_env.items() if k not in vocab.QUALITIES}
+    return {**cfg["base_params"].get(method, {}), **sets, **env_sets,
+            **per_env.get(quality, {}), "steps": top, "checkpoint_every": top}
 
 
-def run_config(cfg: dict, method: str, arch: str):
+def run_config(cfg: dict, method: str, arch: str, env: str | None = None,
+               quality: str | None = None):
     """The checked config a study's run trains with (:func:`run_overrides`)."""
     from peda.methods import get_method
 
-    return get_method(method).make_config(run_overrides(cfg, method, arch))
+    return get_method(method).make_config(run_overrides(cfg, method, arch, env, quality))
 
 
 def runs(cfg: dict) -> list[tuple]:
@@ -270,7 +291,8 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
 
     with tempfile.TemporaryDirectory(prefix="peda-budget-") as tmp:
         trainer = Trainer(method, data, reg, seed, tmp,
-                          overrides=run_overrides(cfg, method, arch), device="cpu",
+                          overrides=run_overrides(cfg, method, arch, env, quality),
+                          device="cpu",
                           threads=1, progress=progress, resume=False)
         trainer.run(on_step=on_step)
     return {"identity": identity, "hv_b": hv_b, "rows": rows,

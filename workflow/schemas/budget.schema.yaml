@@ -25,7 +25,7 @@ properties:
   archs:
     type: object
     minProperties: 1
-    description: "name -> method config overrides (--set values) over the base config's method_params entry of the method"
+    description: "name -> method config overrides (--set values) over the base config's method_params entry of the method; an optional by_env: {ENV: {key: value}} entry sets values for one of the study's envs on top"
     additionalProperties: {type: object}
   ladder:
     type: array
