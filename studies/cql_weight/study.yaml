@@ -3,7 +3,6 @@
 # on the amateur data; Hopper 5, this repository's weight everywhere), against 5.
 #   peda budget-study --config studies/cql_weight/study.yaml
 out: studies/cql_weight
-reuse: [studies/cql_walker, studies/cql_budget, studies/cql_amateur]
 envs: [MO-Ant-v2, MO-HalfCheetah-v2, MO-Swimmer-v2, MO-Walker2d-v2]
 qualities: [expert, amateur]
 methods: [cql_p]

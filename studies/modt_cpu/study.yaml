@@ -1,5 +1,5 @@
 # MODT(P) where a fall ends the episode (expert Hopper-3obj and Walker2d): what a run of
-# 3,000 steps learns with a cosine learning-rate decay, a larger rate, and a shorter context,
+# 3,000 steps learns with a cosine learning-rate decay, and with it a shorter context,
 # measured against its training CPU-seconds.
 #   peda budget-study --config studies/modt_cpu/study.yaml
 out: studies/modt_cpu
@@ -9,8 +9,6 @@ methods: [modt_p]
 archs:
   fall: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999}
   cosine: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr_schedule: cosine}
-  cosine_lr_3e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
-                   lr_schedule: cosine, lr: 0.003}
   cosine_context_5: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
                      lr_schedule: cosine, context: 5, eval_context: 5}
 ladder: [3000]
