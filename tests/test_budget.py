@@ -88,10 +88,10 @@ def test_study_writes_every_run_and_the_report(toy):
                                     for a in ("cpu", "small") for s in (0, 1))
     assert {r["identity"]["env"] for r in table(out)} == {ENV}
     assert all(len(r["rows"]) == 2 for r in table(out))
-    assert sorted(b["identity"]["quality"] for b in table(out, "behavior.jsonl")) == \
+    # B's table is shared by the studies beside this one
+    assert sorted(b["identity"]["quality"] for b in table(tmp, "behavior.jsonl")) == \
         ["amateur", "expert"]
-    assert sorted(p.name for p in out.iterdir()) == ["behavior.jsonl", "budget.md", "budget.png",
-                                                    "runs.jsonl"]
+    assert sorted(p.name for p in out.iterdir()) == ["budget.md", "budget.png", "runs.jsonl"]
     rows = [(rec["hv_b"], row) for rec in table(out) for row in rec["rows"]]
     assert len(rows) == 8 * 2                     # 8 runs x 2 rungs
     assert sorted({row["steps"] for _, row in rows}) == [3, 6]
@@ -129,7 +129,8 @@ def test_a_study_reuses_another_studys_runs_without_copying_them(toy):
     p = study(tmp, config)
     assert "1 runs stored, 1 to run" in p.stderr
     assert run_names(tmp / "study2") == ["expert_morvs_p_tiny_seed0"]
-    assert not (tmp / "study2" / "behavior.jsonl").exists()     # B is study's
+    assert not (tmp / "study2" / "behavior.jsonl").exists()     # B is shared, stored once
+    assert len(table(tmp, "behavior.jsonl")) == 2
     md = (tmp / "study2" / "budget.md").read_text()
     assert "| MO-Swimmer-v2 | expert | MORvS(P) | cpu | 1 |" in md
     assert "| MO-Swimmer-v2 | expert | MORvS(P) | tiny | 1 |" in md
@@ -209,6 +210,7 @@ def test_divisions_by_env_redoes_only_that_envs_runs(toy):
     ({"base_config": "config/smoke.yaml", "archs": {"cpu": {"hidden": 0}}}, "hidden"),
     ({"archs": {"cpu": {"by_env": {"MO-Ant-v2": {"hidden": 8}}}}}, "MO-Ant-v2"),
     ({"archs": {"cpu": {"by_env": {ENV: {"hidden": -1}}}}}, "hidden"),
+    ({"archs": {"cpu": {"lr_schedule": "cosine"}}}, "lr_schedule"),    # two rungs
 ])
 def test_bad_study_config_is_one_line(tmp_path, change, named):
     workspace(tmp_path)
@@ -289,8 +291,7 @@ def test_the_committed_reports_are_what_their_tables_give(tmp_path, monkeypatch)
     for path in studies:
         folder = path.parent
         files = {p.name for p in folder.iterdir()}
-        assert files - {"behavior.jsonl"} == {"study.yaml", "budget.md", "budget.png",
-                                              "runs.jsonl"}, folder
+        assert files == {"study.yaml", "budget.md", "budget.png", "runs.jsonl"}, folder
         cfg = load_study(path)
         before = (REPO / folder / "budget.md").read_bytes()
         (folder / "budget.md").unlink()

@@ -5,12 +5,14 @@ For each (environment, quality, method, architecture, seed) of a study config
 goes to the top of the step ladder; at every rung the weights are evaluated on the study's
 lattice as they are (the run is not interrupted, and the snapshot evaluation leaves the
 training RNG untouched, so rung ``k`` is exactly a ``k``-step run: nothing in the trainer
-depends on the total step count). The datasets, regressors and B are the default run's:
+depends on the total step count, except a decaying ``lr_schedule``, which a study therefore
+trains with a one-rung ladder). The datasets, regressors and B are the default run's:
 the same collection command and seed, the RTG fitted on the expert data (paper Appendix D).
 
 Each finished run is one line of ``OUT/runs.jsonl`` (its identity, B's hypervolume, one row
 per rung and its provenance) and B's hypervolume on the study's lattice one line of
-``OUT/behavior.jsonl``, so an interrupted study resumes where it stopped and a study with
+``behavior.jsonl`` beside the study folders (shared by them), so an interrupted study
+resumes where it stopped and a study with
 more seeds or rungs reuses what it has. ``peda budget-study`` runs what is missing and writes
 ``OUT/budget.md`` (mean +- s.e. over seeds, the plateau and the smallest rung within
 ``plateau_fraction`` of it) and ``OUT/budget.png`` (curves against steps and CPU-seconds).
@@ -44,7 +46,7 @@ BEHAVIOR = "behavior.jsonl"
 #: Per table, what a record is and the identity fields that name one: a new record with the
 #: same values replaces the stored one (made with another identity).
 TABLES = {RUNS: ("budget study run", ("env", "quality", "method", "arch", "seed")),
-          BEHAVIOR: ("budget study behaviour result", ("env", "quality"))}
+          BEHAVIOR: ("budget study behaviour result", ("env", "quality", "eval", "behavior_dir"))}
 
 
 # --- config ----------------------------------------------------------------------------
@@ -96,11 +98,16 @@ def load_study(path: str | os.PathLike) -> dict:
             for env in [None, *(cfg["archs"][arch].get(BY_ENV) or {})]:
                 for q in [None] if env is None else cfg["qualities"]:
                     try:
-                        run_config(cfg, m, arch, env, q)
+                        conf = run_config(cfg, m, arch, env, q)
                     except ValueError as e:
                         where = f"{BY_ENV}.{env} " if env else ""
                         raise ConfigError(f"{path}: archs.{arch} {where}for {m}: {e}") \
                             from None
+                    if len(cfg["ladder"]) > 1 and conf.lr_schedule != "constant":
+                        raise ConfigError(
+                            f"{path}: archs.{arch}: lr_schedule depends on the run's length, so "
+                            f"its rungs are not runs of their own length; give it a ladder of "
+                            f"one rung")
     return cfg
 
 
@@ -218,21 +225,22 @@ def eval_identity(cfg: dict, env: str) -> dict:
 
 
 def behavior_hv(cfg: dict, out: Path, env: str, quality: str, progress: bool) -> float:
-    """B's hypervolume on the study's lattice (stored in ``OUT/behavior.jsonl``)."""
+    """B's hypervolume on the study's lattice (stored beside the study: :func:`behavior_roots`)."""
     from peda.behavior.ensemble import load_ensemble
     from peda.evaluate import evaluate_behavior
 
     e = cfg["eval"]
     identity = {"env": env, "quality": quality, "eval": eval_identity(cfg, env),
                 "behavior_dir": cfg["data"]["behavior_dir"]}
-    stored = _find_stored(stored_records(cfg, out, BEHAVIOR), identity)
+    stored = _find_stored([rec for root in behavior_roots(cfg, out)
+                           for rec in read_table(root, BEHAVIOR)], identity)
     if stored is not None:
         return float(stored["hv"])
     ens = load_ensemble(env, root=cfg["data"]["behavior_dir"])
     res = evaluate_behavior(ens, quality, lattice_for(cfg, env), e["episodes"], e["seed"],
                             e["aggregate"], progress=progress)
     hv = float(res.metrics()["hypervolume"])
-    store(out, BEHAVIOR, {"identity": identity, "hv": hv})
+    store(behavior_roots(cfg, out)[0], BEHAVIOR, {"identity": identity, "hv": hv})
     return hv
 
 
@@ -309,6 +317,14 @@ def _stored_roots(cfg: dict, out: Path) -> list[Path]:
     """Where stored results are looked up: ``out``, then the config's ``reuse`` directories
     (other studies' ``out``, read, not copied)."""
     return [out, *map(Path, cfg.get("reuse", []))]
+
+
+def behavior_roots(cfg: dict, out: Path) -> list[Path]:
+    """Where B's results are looked up, the first also where a new one is stored: the folder
+    that holds the study's ``out`` (B on a lattice is the same for every study of its
+    environment, quality and protocol, so the studies beside each other share one
+    ``behavior.jsonl``), then ``out`` and the ``reuse`` directories."""
+    return [Path(out).parent, *_stored_roots(cfg, out)]
 
 
 def stored_records(cfg: dict, out: Path, table: str) -> list[dict]:

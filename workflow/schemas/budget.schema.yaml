@@ -6,7 +6,7 @@ type: object
 additionalProperties: false
 required: [out, envs, qualities, methods, archs, ladder, seeds, plateau_fraction, data, eval]
 properties:
-  out: {type: string, description: "output directory (runs.jsonl, behavior.jsonl, budget.md/png)"}
+  out: {type: string, description: "output directory (runs.jsonl, budget.md/png); B's behavior.jsonl is shared in the folder above it"}
   base_config:
     type: string
     description: "the workflow config (a path from the repository root) whose method_params give each method's base values, under archs; default config/config.yaml"
