@@ -1,6 +1,6 @@
 # MODT(P) where a fall ends the episode (expert Hopper-3obj and Walker2d): what a run of
-# 3,000 steps learns with a cosine learning-rate decay, and with it a shorter context,
-# measured against its training CPU-seconds.
+# 3,000 steps learns with a cosine learning-rate decay (and with it a shorter context), twice
+# the width, or twice the learning rate, measured against its training CPU-seconds.
 #   peda budget-study --config studies/modt_cpu/study.yaml
 out: studies/modt_cpu
 envs: [MO-Hopper-v3, MO-Walker2d-v2]
@@ -11,6 +11,9 @@ archs:
   cosine: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr_schedule: cosine}
   cosine_context_5: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
                      lr_schedule: cosine, context: 5, eval_context: 5}
+  width_128: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, hidden: 128,
+              n_inner: 512}
+  lr_2e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.002}
 ladder: [3000]
 seeds: [0, 1]
 plateau_fraction: 0.95
