@@ -6,7 +6,7 @@ type: object
 additionalProperties: false
 required: [out, envs, qualities, methods, archs, ladder, seeds, plateau_fraction, data, eval]
 properties:
-  out: {type: string, description: "output directory (runs.jsonl, behavior.jsonl, budget.md/png)"}
+  out: {type: string, description: "output directory (runs.jsonl, budget.md/png); B's behavior.jsonl is shared in the folder above it"}
   base_config:
     type: string
     description: "the workflow config (a path from the repository root) whose method_params give each method's base values, under archs; default config/config.yaml"
@@ -25,7 +25,7 @@ properties:
   archs:
     type: object
     minProperties: 1
-    description: "name -> method config overrides (--set values) over the base config's method_params entry of the method"
+    description: "name -> method config overrides (--set values) over the base config's method_params entry of the method; an optional by_env: {ENV: {key: value}} entry sets values for one of the study's envs on top"
     additionalProperties: {type: object}
   ladder:
     type: array
