@@ -130,6 +130,9 @@ ood:
   methods: [modt_p, morvs_p, bc_p, cql_p]
   variants: [shattered, trimmed]
   front: {steps: 5000}          # MODULI 100,000; the fit-error measurement: docs/evaluation.md
+  # Its own lattice (results/ood_eval/, every run of the target): 1/40 and 1/8 leave no
+  # lattice point OOD on Hopper-3obj and one on Hopper; the counts and cost: docs/evaluation.md.
+  eval: {divisions_2obj: 200, divisions_3obj: 24}   # MODULI 1/500 and 1/24; episodes: eval's
 
 seeds: [0, 1, 2]
 

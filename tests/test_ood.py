@@ -21,7 +21,7 @@ from peda.workflow.stages import flags, ood_report_args
 from tests.test_workflow import REPO, make_workspace, scheduled, write_config
 
 TOY_OOD = {"envs": ["MO-Swimmer-v2"], "qualities": ["expert"], "methods": ["bc_p"],
-           "front": {"steps": 20}}
+           "front": {"steps": 20}, "eval": {"divisions_2obj": 10, "divisions_3obj": 3}}
 
 
 # --- MODULI's OOD rule and RD, against plain loops ------------------------------------------
@@ -280,6 +280,64 @@ def test_ood_jobs_reuse_the_main_grid():
     assert plan.dataset(f"{full.name}_trimmed", ("train",)).variant == "trimmed"
 
 
+def test_ood_protocol_is_the_main_one_with_its_own_lattice():
+    from peda.workflow.stages import evaluate_args, ood_evaluate_args, ood_evaluate_behavior_args
+
+    def plan_of(ood_eval, by_env=None):
+        def edit(c):
+            c["ood"] = {**TOY_OOD, "envs": ["MO-Swimmer-v2", "MO-Hopper-v3"]}
+            if ood_eval is None:
+                c["ood"].pop("eval")
+            else:
+                c["ood"]["eval"] = ood_eval
+            c["eval"]["divisions_by_env"] = by_env or {}
+        return Plan(validate_config(_cfg(edit), load_schema(REPO)), REPO)
+
+    plan = plan_of({"divisions_2obj": 10, "divisions_3obj": 3, "episodes": 3},
+                   by_env={"MO-Swimmer-v2": 6})
+    sw = DatasetId("MO-Swimmer-v2", 10, "expert", "uniform", "shattered")
+    hop = DatasetId("MO-Hopper-v3", 10, "expert", "uniform")
+    args = ood_evaluate_args(plan, "bc_p", sw)
+    # the main grid's per-env lattice is not the ood target's; its other keys are
+    assert (args["divisions"], args["episodes"]) == (10, 3)
+    assert (args["aggregate"], args["seed"]) == (plan.config["eval"]["aggregate"],
+                                                  plan.config["eval"]["seed"])
+    assert args["out"] == ["results/ood_eval/bc_p/MO-Swimmer-v2_10_expert_uniform_shattered/"
+                           "seed{seed}.json"]
+    assert args["policy"] == evaluate_args(plan, "bc_p", sw)["policy"]
+    assert evaluate_args(plan, "bc_p", sw)["divisions"] == 6
+    beh = ood_evaluate_behavior_args(plan, hop)
+    assert (beh["divisions"], beh["out"]) == (
+        3, "results/ood_eval/behavior/MO-Hopper-v3_10_expert_uniform.json")
+    # absent keys: the schema's lattice (MODULI's 1/24 for 3 objectives), eval's episodes
+    plan = plan_of(None)
+    assert plan.ood_protocol["divisions_3obj"] == 24
+    assert ood_evaluate_args(plan, "bc_p", sw)["episodes"] == plan.config["eval"]["episodes"]
+    # only the target's runs and methods
+    with pytest.raises(ConfigError, match="method bc is not in the ood: methods"):
+        stages_select(plan, "bc", sw)
+    with pytest.raises(ConfigError, match="MO-Ant-v2_10_expert_uniform is not made by"):
+        stages_select(plan, "bc_p", DatasetId("MO-Ant-v2", 10, "expert", "uniform"))
+
+
+def stages_select(plan, method, ds):
+    from peda.workflow.stages import STAGES
+
+    return STAGES["ood_evaluate"].select(plan, {"method": method, "dataset": ds.name})
+
+
+def test_default_ood_lattice_is_finer_than_the_main_one():
+    """The default config's ood lattice (docs/evaluation.md): 1/200 and 1/24, the main
+    grid's Walker2d step not inherited, so Hopper-3obj's w_1 steps hit its removed
+    intervals (1/8 cannot: its steps are 0.125 apart, wider than each removed interval)."""
+    from peda.workflow.stages import divisions
+
+    plan = Plan.from_file(REPO / "config/config.yaml", REPO)
+    got = {env: divisions(plan, env, plan.ood_protocol) for env in plan.ood["envs"]}
+    assert got["MO-Hopper-v3"] == 24 and got["MO-Walker2d-v2"] == 200
+    assert all(got[e] > divisions(plan, e) for e in got)
+
+
 # --- Snakemake --------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def ood_ws(tmp_path_factory):
@@ -291,9 +349,10 @@ def ood_ws(tmp_path_factory):
 def test_ood_target_dry_run_lists_the_expected_jobs(ood_ws):
     jobs = scheduled(ood_ws, "ood", "--configfile", "config/ood.yaml")
     # smoke: collect Swimmer + Hopper-3obj expert/amateur is not needed; only Swimmer expert
-    # (collected), its two variants, their RTG fits, bc_p on all three, B on the complete one
+    # (collected), its two variants, their RTG fits, bc_p on all three, B on the complete one,
+    # every evaluation on the ood lattice (none of the main grid's)
     assert jobs == {"ood": 1, "ood_report": 1, "collect": 1, "variant": 2, "fit_rtg": 3,
-                    "train_bc_p": 3, "evaluate_bc_p": 3, "evaluate_behavior": 1,
+                    "train_bc_p": 3, "ood_evaluate_bc_p": 3, "ood_evaluate_behavior": 1,
                     "fit_front": 1}, jobs
     # `all` does not change with an ood block
     assert scheduled(ood_ws, "--configfile", "config/ood.yaml") == scheduled(ood_ws)
@@ -306,8 +365,9 @@ def test_check_config_counts_the_ood_jobs(tmp_path, capsys):
     good.write_text(yaml.safe_dump(_cfg()))
     assert main(["check-config", "--config", str(good)]) == 0
     out = capsys.readouterr().out
-    assert "the ood target adds 9 jobs: collect 0, variant 1, fit_rtg 2, train 2, " \
-           "evaluate 2, evaluate_behavior 0, fit_front 1, ood_report 1" in out, out
+    # the complete dataset's run is the main grid's model, evaluated again on the ood lattice
+    assert "the ood target adds 11 jobs: collect 0, variant 1, fit_rtg 2, train 2, " \
+           "ood_evaluate 3, ood_evaluate_behavior 1, fit_front 1, ood_report 1" in out, out
 
 
 # --- DVC ----------------------------------------------------------------------------------
@@ -334,12 +394,15 @@ def test_dvc_repro_runs_the_ood_stages_only_when_asked(tmp_path):
     ran = ran_stages(dvc(ws, "repro", "--dry", "--force-downstream", "ood/dvc.yaml").stdout)
     ood_stages = {s for s in ran if s.startswith("ood/dvc.yaml:")}
     # smoke makes only the shattered variant: trimmed comes from ood/dvc.yaml, and the RTG
-    # fits, bc_p training and evaluation on both variants, and the report
+    # fits, bc_p training and evaluation on both variants, the evaluations of the complete
+    # dataset's run and of B on the ood lattice, and the report
     assert ood_stages == {
         "ood/dvc.yaml:ood_variant@MO-Swimmer-v2-expert-uniform-trimmed",
         *{f"ood/dvc.yaml:ood_{st}@{pre}MO-Swimmer-v2-expert-uniform-{k}"
           for st, pre in (("fit_rtg", ""), ("train_bc", "bc_p-"), ("evaluate_bc", "bc_p-"))
           for k in ("shattered", "trimmed")},
+        "ood/dvc.yaml:ood_evaluate_bc_complete@bc_p-MO-Swimmer-v2-expert-uniform",
+        "ood/dvc.yaml:ood_evaluate_behavior@MO-Swimmer-v2-expert-uniform",
         "ood/dvc.yaml:ood_fit_front@MO-Swimmer-v2-expert-uniform",
         "ood/dvc.yaml:ood_report"}, sorted(ood_stages)
     # a config without ood: the generated file goes
@@ -378,6 +441,14 @@ def test_toy_ood_end_to_end(tmp_path):
         line = next(x for x in text.splitlines() if "BC(P)" in x and x.startswith("| "))
         assert line.count("|") == 5, line
         assert "missing" not in line or name == "ood_rd_expert.md", line
+    # every run of the target evaluated on the ood lattice (11 points, the main one has 5),
+    # into results/ood_eval/: none of the main grid's evaluations is written or read
+    for run in ("bc_p/MO-Swimmer-v2_10_expert_uniform/seed0",
+                "bc_p/MO-Swimmer-v2_10_expert_uniform_trimmed/seed0",
+                "behavior/MO-Swimmer-v2_10_expert_uniform"):
+        with np.load(ws / "results/ood_eval" / f"{run}.npz") as z:
+            assert z["prefs"].shape == (11, 2), run
+    assert not (ws / "results/eval").exists()
     assert (ws / "logs/ood_report/ood.log").is_file()
     assert (ws / "logs/benchmarks/ood_report/ood.tsv").is_file()
     assert not (ws / TABLES).exists()
@@ -388,6 +459,11 @@ def test_toy_ood_end_to_end(tmp_path):
                                                     ood={**TOY_OOD, "front": {"steps": 21}}))
     assert scheduled(ws, "ood", "--configfile", path) == {"fit_front": 1, "ood_report": 1,
                                                          "ood": 1}
+    # a changed ood lattice re-evaluates the target's runs and B (and redoes the report)
+    write_config(ws, "ood.yaml", lambda c: c.update(
+        envs=["MO-Swimmer-v2"], ood={**TOY_OOD, "eval": {"divisions_2obj": 12}}))
+    assert scheduled(ws, "ood", "--configfile", path) == {
+        "ood_evaluate_bc_p": 3, "ood_evaluate_behavior": 1, "ood_report": 1, "ood": 1}
 
 
 def test_ood_figure_shades_each_ood_band():

@@ -110,8 +110,11 @@ def jobs(plan: Plan, name: str) -> list[dict]:
         return [{"ablation": None}] + [{"ablation": a} for a in plan.ablation_names]
     if name == "ood_report":
         return [{}] if plan.ood else []
-    if name == "fit_front":
+    if name in ("fit_front", "ood_evaluate_behavior"):
         return [{"ds": d} for d in plan.ood_front_datasets()[:2]]
+    if name == "ood_evaluate":
+        runs = {m: d for m, d in reversed(plan.ood_runs())}    # each method once
+        return [{"method": m, "ds": d} for m, d in runs.items()]
     return [{}]
 
 
@@ -284,9 +287,11 @@ def test_the_short_form_gives_each_stage_what_its_full_flags_give(plan):
     checked = set()
     for st in stages.STAGES.values():
         for typed in jobs(plan, st.name):
-            _same_arguments(plan, st, st.resolve(plan, **typed), parsers[st.command])
+            _same_arguments(plan, st, st.resolve(plan, **typed), parsers[st.cli_command])
             checked.add(st.name)
-    assert checked >= set(stages.STAGES) - {"ood_report", "fit_front"}   # no ood: block
+    # smoke.yaml has no ood: block
+    assert checked >= set(stages.STAGES) - {"ood_report", "fit_front", "ood_evaluate",
+                                            "ood_evaluate_behavior"}
 
 
 def test_the_short_form_calls_the_stage_with_the_resolved_values(monkeypatch):

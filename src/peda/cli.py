@@ -277,11 +277,15 @@ def main(argv: list[str] | None = None) -> int:
         # The workflow form `peda STAGE --config C ...`: the stage's typed arguments.
         call = short_call(argv)
         if call is not None:
-            if call[0] not in parser.stage_parsers:
+            from peda.workflow.stages import by_command
+
+            # A stage may run another stage's command (its `cli`), e.g. ood-evaluate.
+            command = by_command(call[0]).cli_command
+            if command not in parser.stage_parsers:
                 raise CLIError(f"stage {call[0]} has no command (a module of "
                                f"peda.cli.STAGE_MODULES adds it)")
-            args = stage_namespace(parser.stage_parsers[call[0]], call[1])
-            args.command = call[0]
+            args = stage_namespace(parser.stage_parsers[command], call[1])
+            args.command = command
     except (CLIError, FileNotFoundError, ValueError) as e:
         print(f"peda {argv[0]}: error: {e}", file=sys.stderr)
         return 2

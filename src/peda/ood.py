@@ -462,7 +462,8 @@ def add_cli(sub) -> None:
                        description="Tables and figures of the methods trained on the complete "
                                    "datasets and on their shattered / trimmed variants, "
                                    "evaluated on the full lattice (docs/evaluation.md).")
-    p.add_argument("--eval-dir", default="results/eval")
+    p.add_argument("--eval-dir", default="results/ood_eval",
+                   help="the evaluations on the ood lattice (peda evaluate, ood.eval)")
     p.add_argument("--front-dir", default="results/front",
                    help="the front approximators of the complete datasets (peda fit-front)")
     p.add_argument("--out-dir", default="results/ood")

@@ -187,6 +187,27 @@ properties:
         additionalProperties: false
         properties:
           steps: {description: optimiser steps (MODULI 100000), $ref: "#/$defs/count"}
+      eval:
+        description: >-
+          the ood target's own evaluation protocol (`peda evaluate` and `peda
+          evaluate-behavior` into results/ood_eval/, every run of the target, the complete
+          datasets' included): the lattice and episodes given here, the rest of `eval`
+          (aggregate, seed, bf16_inference) as the main grid's. Finer than the main grid's
+          so that MODULI's OOD rule finds lattice points inside the removed intervals
+          (docs/evaluation.md "Out-of-distribution preferences")
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          divisions_2obj: {description: "lattice step 1/N, N+1 points (MODULI 500)", $ref: "#/$defs/count", default: 200}
+          divisions_3obj: {description: "lattice step 1/N, (N+1)(N+2)/2 points (MODULI 24: 325)", $ref: "#/$defs/count", default: 24}
+          divisions_by_env:
+            description: per-environment lattice step 1/N, winning over divisions_2obj / divisions_3obj
+            type: object
+            propertyNames: {$ref: "#/$defs/env_id"}
+            additionalProperties: {$ref: "#/$defs/count"}
+            default: {}
+          episodes: {description: "episodes per preference (MODULI 3); absent: eval.episodes", $ref: "#/$defs/count"}
 
   method_params:
     description: >-
@@ -296,6 +317,8 @@ properties:
       curves: {$ref: "#/$defs/count", default: 1}
       export_minari: {$ref: "#/$defs/count", default: 1}
       fit_front: {$ref: "#/$defs/count", default: 1}
+      ood_evaluate: {$ref: "#/$defs/count", default: 1}
+      ood_evaluate_behavior: {$ref: "#/$defs/count", default: 1}
       ood_report: {$ref: "#/$defs/count", default: 1}
 
   resources:
@@ -320,6 +343,8 @@ properties:
       curves: {$ref: "#/$defs/stage_resources"}
       export_minari: {$ref: "#/$defs/stage_resources"}
       fit_front: {$ref: "#/$defs/stage_resources"}
+      ood_evaluate: {$ref: "#/$defs/stage_resources"}
+      ood_evaluate_behavior: {$ref: "#/$defs/stage_resources"}
       ood_report: {$ref: "#/$defs/stage_resources"}
 
   slurm:

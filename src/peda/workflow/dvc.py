@@ -197,7 +197,8 @@ def dvc_stages(plan: Plan) -> dict:
 #: :func:`_generic_stage` in the main file.
 OWN_BUILDERS = frozenset({"train_behavior", "collect", "variant", "export_minari",
                           "dataset_stats", "fit_rtg", "train", "evaluate", "evaluate_behavior",
-                          "tables", "plots", "curves", "fit_front", "ood_report"})
+                          "tables", "plots", "curves", "fit_front", "ood_evaluate",
+                          "ood_evaluate_behavior", "ood_report"})
 
 
 def _generic_stage(plan: Plan, st, stage, record, train_axes) -> dict:
@@ -336,8 +337,10 @@ def _ablation_stages(plan: Plan, stage, record) -> dict:
 
 def dvc_ood_stages(plan: Plan) -> dict:
     """The stages of :data:`OOD_DVC`: what the ``ood`` target adds to the main grid and the
-    ablations (:meth:`Plan.ood_train_jobs`), as matrix stages over literal axes with the
-    variant as an axis, and the ``ood_report`` stage (empty without an ``ood:`` block)."""
+    ablations (:meth:`Plan.ood_train_jobs`; every run's and the complete datasets' behaviour
+    evaluations on the target's lattice, :meth:`Plan.ood_protocol`), as matrix stages over
+    literal axes with the variant as an axis, and the ``ood_report`` stage (empty without an
+    ``ood:`` block)."""
     from peda.methods import get_method
 
     if plan.ood is None:
@@ -375,19 +378,25 @@ def dvc_ood_stages(plan: Plan) -> dict:
                            plan.sources("fit_rtg") + [rtg_src], matrix=matrix,
                            params_=record("fit_rtg"), outs=["results/rtg/" + vname + ".json"])
     # One stage per method family and block, with a method axis; the complete datasets'
-    # runs (an ood: method the main grid lacks) in stages of their own, without the kind axis.
-    families: dict = {}
-    for m, ds in plan.ood_train_jobs():
-        family = get_method(m).module.rsplit(".", 1)[1] + ("" if ds.variant else "_complete")
-        families.setdefault(family, []).append((m, *item(ds)) if ds.variant else
-                                               (m, ds.env, ds.quality, ds.dist))
-    for family, items in families.items():
+    # runs in stages of their own, without the kind axis. Training: the runs the main grid
+    # and the ablations lack; evaluation on the target's lattice: every run.
+    def by_family(jobs):
+        families: dict = {}
+        for m, ds in jobs:
+            family = get_method(m).module.rsplit(".", 1)[1] + ("" if ds.variant else "_complete")
+            families.setdefault(family, []).append((m, *item(ds)) if ds.variant else
+                                                   (m, ds.env, ds.quality, ds.dist))
+        return families
+
+    def family_axes(family):
         complete = family.endswith("_complete")
         name, path = (NAME, DATASET) if complete else (vname, vpath)
-        mkeys = ("method", *keys[:3]) if complete else ("method", *keys)
+        return name, path, ("method", *keys[:3]) if complete else ("method", *keys)
+
+    for family, items in by_family(plan.ood_train_jobs()).items():
+        name, path, mkeys = family_axes(family)
         models = "results/models/${item.method}/" + name
-        for (train, matrix), evaluate in zip(matrices(f"train_{family}", items, mkeys).items(),
-                                             matrices(f"evaluate_{family}", items, mkeys)):
+        for train, matrix in matrices(f"train_{family}", items, mkeys).items():
             methods = matrix["method"]
             stages[train] = stage(
                 short_command("train", cfg_path, method="${item.method}", dataset=name),
@@ -395,10 +404,23 @@ def dvc_ood_stages(plan: Plan) -> dict:
                 matrix=matrix,
                 params_=record("train", *methods),
                 outs=[{models: {"persist": True}}])
+    for family, items in by_family(plan.ood_runs()).items():
+        name, path, mkeys = family_axes(family)
+        models = "results/models/${item.method}/" + name
+        for evaluate, matrix in matrices(f"evaluate_{family}", items, mkeys).items():
             stages[evaluate] = stage(
-                short_command("evaluate", cfg_path, method="${item.method}", dataset=name),
-                plan.sources("evaluate", methods[0]) + [models], matrix=matrix,
-                params_=record("evaluate"), outs=["results/eval/${item.method}/" + name])
+                short_command("ood-evaluate", cfg_path, method="${item.method}", dataset=name),
+                plan.sources("ood_evaluate", matrix["method"][0]) + [models], matrix=matrix,
+                params_=record("ood_evaluate"),
+                outs=[layout.OOD_EVAL_DIR + "/${item.method}/" + name])
+    behavior_eval = layout.OOD_BEHAVIOR_EVAL.format(dataset=NAME)
+    for st, matrix in matrices("evaluate_behavior",
+                               [item(ds)[:3] for ds in plan.ood_front_datasets()],
+                               keys[:3]).items():
+        stages[st] = stage(short_command("ood-evaluate-behavior", cfg_path, dataset=NAME),
+                           plan.sources("ood_evaluate_behavior") + BEHAVIOR + [DATASET],
+                           matrix=matrix, params_=record("ood_evaluate_behavior"),
+                           outs=[behavior_eval + ".npz", behavior_eval + ".json"])
     # The front approximators of the complete datasets (RD's target), one matrix over them.
     for st, matrix in matrices("fit_front", [item(ds)[:3] for ds in plan.ood_front_datasets()],
                                keys[:3]).items():
@@ -407,9 +429,9 @@ def dvc_ood_stages(plan: Plan) -> dict:
                            params_=record("fit_front"),
                            outs=[FRONT.format(dataset=NAME)])
     fronts = [literal_name(ds, FRONT.format(dataset=ds.name)) for ds in plan.ood_front_datasets()]
-    evals = [f"results/eval/{m}/{literal_name(ds)}" for m, ds in plan.ood_runs()]
-    behavior = [f"results/eval/behavior/{literal_name(ds)}{x}" for ds in plan.ood_datasets()
-                if not ds.variant for x in (".json", ".npz")]
+    evals = [f"{layout.OOD_EVAL_DIR}/{m}/{literal_name(ds)}" for m, ds in plan.ood_runs()]
+    behavior = [literal_name(ds, layout.ood_behavior_eval_stem(ds)) + x
+                for ds in plan.ood_front_datasets() for x in (".json", ".npz")]
     variants = [literal_name(ds, ds.path) for ds in plan.ood_datasets() if ds.variant]
     stages["ood_report"] = stage(short_command("ood-report", cfg_path),
                                  plan.sources("ood_report") + fronts + evals + behavior

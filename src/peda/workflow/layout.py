@@ -22,6 +22,12 @@ BEHAVIOR_EVAL = "results/eval/behavior/{dataset}"          # + .json / .npz
 TABLES = "results/tables"
 ABLATIONS = "results/ablations"                            # + /{ablation}: its tables
 OOD = "results/ood"                                        # the ood target's report
+#: The ood target's evaluations, on its own lattice (``ood.eval``, docs/evaluation.md
+#: "Out-of-distribution preferences"): the same layout as :data:`EVAL` under its own root,
+#: so that none of the main grid's is overwritten.
+OOD_EVAL_DIR = "results/ood_eval"
+OOD_EVAL = OOD_EVAL_DIR + "/{method}/{dataset}/seed{seed}"  # + .json / .npz
+OOD_BEHAVIOR_EVAL = OOD_EVAL_DIR + "/behavior/{dataset}"    # + .json / .npz
 PLOTS = "results/plots"
 CURVES = "results/curves"                                  # training curves of every run
 DATASET_STATS = "results/dataset_stats"
@@ -73,6 +79,14 @@ def eval_stem(method: str, ds, seed) -> str:
 
 def behavior_eval_stem(ds) -> str:
     return BEHAVIOR_EVAL.format(dataset=_name(ds))
+
+
+def ood_eval_stem(method: str, ds, seed) -> str:
+    return OOD_EVAL.format(method=method, dataset=_name(ds), seed=seed)
+
+
+def ood_behavior_eval_stem(ds) -> str:
+    return OOD_BEHAVIOR_EVAL.format(dataset=_name(ds))
 
 
 def rtg_path(ds) -> str:

@@ -139,7 +139,7 @@ class Plan:
                  "collect": lambda: (self.collect_datasets() + self.extra_collect_datasets()
                                      + self.ood_collect_datasets()),
                  "variant": lambda: self.variant_datasets() + self.ood_variant_datasets(),
-                 "front": self.ood_front_datasets}
+                 "front": self.ood_front_datasets, "ood": self.ood_datasets}
         if not any(ds in pools[k]() for k in kinds):
             raise ConfigError(f"dataset {name} is not made by {self.config_path} "
                               f"(as a {' or '.join(kinds)} dataset)")
@@ -223,7 +223,7 @@ class Plan:
     # -- out-of-distribution preferences (docs/workflow.md "OOD") ---------------------------
     @property
     def ood(self) -> dict | None:
-        """The ``ood:`` block (envs, qualities, methods, variants), or None."""
+        """The ``ood:`` block (envs, qualities, methods, variants, front, eval), or None."""
         from peda.vocab import VARIANTS
 
         o = self.config.get("ood")
@@ -231,7 +231,17 @@ class Plan:
             return None
         return {"envs": list(o["envs"]), "qualities": list(o["qualities"]),
                 "methods": list(o["methods"]), "variants": list(o.get("variants", VARIANTS)),
-                "front": dict(o.get("front", {}))}
+                "front": dict(o.get("front", {})), "eval": dict(o.get("eval", {}))}
+
+    @property
+    def ood_protocol(self) -> dict:
+        """The ``eval`` block the ``ood`` target's evaluations run with: the main grid's,
+        with the lattice (``divisions_*``, ``divisions_by_env`` never the main grid's) and
+        the episodes of ``ood.eval`` (docs/evaluation.md "Out-of-distribution
+        preferences")."""
+        if self.ood is None:
+            raise ConfigError(f"{self.config_path} has no ood: block")
+        return {**self.config["eval"], "divisions_by_env": {}, **self.ood["eval"]}
 
     def ood_datasets(self) -> list[DatasetId]:
         """Per env and quality the complete (High-H) dataset, then each variant of it."""
@@ -266,16 +276,22 @@ class Plan:
         return [(m, ds) for m in o["methods"] for ds in self.ood_datasets()] if o else []
 
     def ood_train_jobs(self) -> list[tuple[str, DatasetId]]:
-        """The training (and evaluation) jobs ``ood`` adds to the main grid and the
-        ablations (a complete dataset's run is reused where either has it)."""
+        """The training jobs ``ood`` adds to the main grid and the ablations (a complete
+        dataset's model is reused where either has it; every run of :meth:`ood_runs` is
+        evaluated again on the target's lattice, ``ood_evaluate``)."""
         have = set(self.train_jobs()) | set(self.extra_train_jobs())
         return [job for job in self.ood_runs() if job not in have]
 
+    def ood_eval_files(self, method, ds, suffixes=(".json", ".npz")) -> list[str]:
+        """A run's evaluations on the ``ood`` target's lattice (:data:`layout.OOD_EVAL`)."""
+        return [layout.ood_eval_stem(method, ds, s) + x for s in self.seeds for x in suffixes]
+
     def ood_eval_results(self, suffixes=(".json", ".npz")) -> list[str]:
-        """What the ``ood`` report reads: every run's results and the behaviour rows of the
-        complete datasets (the RD reference)."""
-        out = [f for m, ds in self.ood_runs() for f in self.eval_files(m, ds, suffixes)]
-        out += [self.behavior_eval_stem(ds) + x for ds in self.ood_datasets() if not ds.variant
+        """What the ``ood`` report reads, all on the target's lattice: every run's results
+        and the behaviour rows of the complete datasets (the behaviour deviation's
+        reference)."""
+        out = [f for m, ds in self.ood_runs() for f in self.ood_eval_files(m, ds, suffixes)]
+        out += [layout.ood_behavior_eval_stem(ds) + x for ds in self.ood_front_datasets()
                 for x in suffixes]
         return out
 
@@ -290,8 +306,8 @@ class Plan:
                             if d not in set(self.variant_datasets())]),
             "fit_rtg": len(new_ds),
             "train": len(self.ood_train_jobs()),
-            "evaluate": len(self.ood_train_jobs()),
-            "evaluate_behavior": len([d for d in new_ds if not d.variant]),
+            "ood_evaluate": len(self.ood_runs()),
+            "ood_evaluate_behavior": len(self.ood_front_datasets()),
             "fit_front": len(self.ood_front_datasets()),
             "ood_report": 1 if self.ood else 0,
         }

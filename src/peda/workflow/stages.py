@@ -107,10 +107,19 @@ class Stage:
     #: Its Snakemake rules; empty: one rule named after the stage, its log
     #: ``NAME/{wildcard}_...`` (:meth:`snakemake_rules`).
     rules: tuple[Rule, ...] = ()
+    #: The ``peda`` subcommand its short form calls, where that is another stage's (the
+    #: ``ood`` target's evaluations run ``peda evaluate`` under a protocol of their own);
+    #: empty: :attr:`command`.
+    cli: str = ""
 
     @property
     def command(self) -> str:
         return self.name.replace("_", "-")
+
+    @property
+    def cli_command(self) -> str:
+        """The ``peda`` subcommand whose parser and function run the stage's jobs."""
+        return self.cli or self.command
 
     def snakemake_rules(self) -> tuple[Rule, ...]:
         """:attr:`rules`, each with its log name (a rule that gives none logs as
@@ -313,16 +322,17 @@ def train_args(plan, method: str, ds: layout.DatasetId, seeds=None) -> dict:
             "tensorboard": t["tensorboard"]}
 
 
-def divisions(plan, env: str) -> int:
-    """The lattice step 1/N of ``env``'s evaluations (``peda.evaluate.config_divisions``)."""
+def divisions(plan, env: str, eval_cfg: dict | None = None) -> int:
+    """The lattice step 1/N of ``env``'s evaluations under ``eval_cfg`` (default the main
+    grid's ``eval``; ``peda.evaluate.config_divisions``)."""
     from peda.evaluate import config_divisions
 
-    return config_divisions(plan.config["eval"], env)
+    return config_divisions(plan.config["eval"] if eval_cfg is None else eval_cfg, env)
 
 
-def _protocol(plan, env: str) -> dict:
-    e = plan.config["eval"]
-    return {"divisions": divisions(plan, env), "episodes": e["episodes"],
+def _protocol(plan, env: str, eval_cfg: dict | None = None) -> dict:
+    e = plan.config["eval"] if eval_cfg is None else eval_cfg
+    return {"divisions": divisions(plan, env, e), "episodes": e["episodes"],
             "aggregate": e["aggregate"], "seed": e["seed"], "no_progress": True}
 
 
@@ -350,6 +360,36 @@ def evaluate_behavior_args(plan, ds: layout.DatasetId) -> dict:
     return {"env": ds.env, "quality": ds.quality, "dataset": ds.path,
             "behavior_dir": str(plan.config["behavior"]["dir"]),
             "out": plan.behavior_eval_stem(ds) + ".json", **_protocol(plan, ds.env)}
+
+
+def _ood_method_dataset(plan, sel):
+    o = plan.ood
+    if o is None:
+        raise ConfigError(f"{plan.config_path} has no ood: block")
+    if sel["method"] not in o["methods"]:
+        raise ConfigError(f"method {sel['method']} is not in the ood: methods of "
+                          f"{plan.config_path}")
+    return {"method": sel["method"], "ds": plan.dataset(sel["dataset"], ("ood",)),
+            "seeds": sel.get("seeds")}
+
+
+def ood_evaluate_args(plan, method: str, ds: layout.DatasetId, seeds=None) -> dict:
+    """``peda evaluate`` of one ``ood`` run on the target's lattice (:meth:`Plan.ood_protocol`)
+    into :data:`layout.OOD_EVAL`; the model is the one ``train`` wrote."""
+    seeds = list(seeds) if seeds is not None else plan.seeds
+    return {"policy": [plan.model_dir(method, ds, "{seed}")], "seeds": seeds,
+            "out": [layout.ood_eval_stem(method, ds, "{seed}") + ".json"],
+            **_protocol(plan, ds.env, plan.ood_protocol),
+            "precision": evaluate_precision(plan, method)}
+
+
+def ood_evaluate_behavior_args(plan, ds: layout.DatasetId) -> dict:
+    """``peda evaluate-behavior`` of a complete dataset on the ``ood`` target's lattice (the
+    behaviour deviation's reference) into :data:`layout.OOD_BEHAVIOR_EVAL`."""
+    return {"env": ds.env, "quality": ds.quality, "dataset": ds.path,
+            "behavior_dir": str(plan.config["behavior"]["dir"]),
+            "out": layout.ood_behavior_eval_stem(ds) + ".json",
+            **_protocol(plan, ds.env, plan.ood_protocol)}
 
 
 def _selection(plan, ablation: str | None = None) -> dict:
@@ -389,7 +429,7 @@ def ood_report_args(plan) -> dict:
     o, d = plan.ood, plan.config["datasets"]
     if o is None:
         raise ConfigError(f"{plan.config_path} has no ood: block")
-    return {"eval_dir": "results/eval", "front_dir": layout.FRONT_DIR, "out_dir": layout.OOD,
+    return {"eval_dir": layout.OOD_EVAL_DIR, "front_dir": layout.FRONT_DIR, "out_dir": layout.OOD,
             "envs": list(o["envs"]),
             "methods": list(o["methods"]), "qualities": list(o["qualities"]),
             "variants": list(o["variants"]), "n_traj": d["n_traj"], "seeds": plan.seeds}
@@ -397,6 +437,12 @@ def ood_report_args(plan) -> dict:
 
 #: The environments' code: the package and one module per environment (peda.envs.registry).
 _ENV_SOURCES = ("envs/*.py", "envs/d4morl/*.py")
+
+_EVALUATE_SOURCES = ("evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py",
+                     *_ENV_SOURCES, "vocab.py", "methods/__init__.py", "methods/artifact.py")
+_EVALUATE_BEHAVIOR_SOURCES = ("evaluate.py", "results.py", "behavior/policy.py", "metrics.py",
+                              "preferences.py", "datasets.py", "behavior/ensemble.py",
+                              *_ENV_SOURCES, "vocab.py")
 
 _STAGE_LIST = [
     Stage("train_behavior", ("env",), _env, train_behavior_args,
@@ -477,9 +523,7 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"dataset": lambda wc: _parse(wc).path,
                                            "rtg": layout.RTG}),)),
     Stage("evaluate", ("method", "dataset", "seeds"), _method_dataset,
-          evaluate_args,
-          ("evaluate.py", "results.py", "metrics.py", "preferences.py", "rtg.py", *_ENV_SOURCES,
-           "vocab.py", "methods/__init__.py", "methods/artifact.py"),
+          evaluate_args, _EVALUATE_SOURCES,
           params=("seeds", "eval"), method=True,
           rules=(Rule("evaluate_{method}", "", log="evaluate/{method}/{dataset}",
                       outputs=lambda p, m: p.eval_files(m, "{dataset}"),
@@ -487,9 +531,7 @@ _STAGE_LIST = [
                           f for f in p.model_files(m, "{dataset}")
                           if not f.endswith("train_log.csv")]}),)),
     Stage("evaluate_behavior", ("dataset",), _dataset(("train",)),
-          evaluate_behavior_args,
-          ("evaluate.py", "results.py", "behavior/policy.py", "metrics.py", "preferences.py",
-           "datasets.py", "behavior/ensemble.py", *_ENV_SOURCES, "vocab.py"),
+          evaluate_behavior_args, _EVALUATE_BEHAVIOR_SOURCES,
           params=("behavior.dir", "eval"),
           outputs=(layout.BEHAVIOR_EVAL + ".json", layout.BEHAVIOR_EVAL + ".npz"),
           rules=(Rule("evaluate_behavior", "The behaviour ensemble with the dataset's action "
@@ -539,6 +581,25 @@ _STAGE_LIST = [
                       inputs=lambda p, m: {"logs": p.train_logs()},
                       directory=True, local=True,
                       report=_report("curves", "Training", "{name}.png")),)),
+    Stage("ood_evaluate", ("method", "dataset", "seeds"), _ood_method_dataset,
+          ood_evaluate_args, _EVALUATE_SOURCES,
+          params=("seeds", "eval", "ood.eval"), shape=("ood",), method=True, cli="evaluate",
+          rules=(Rule("ood_evaluate_{method}", "A run of the ood target on its own lattice "
+                      "(ood.eval) into results/ood_eval/.",
+                      log="ood_evaluate/{method}/{dataset}",
+                      outputs=lambda p, m: p.ood_eval_files(m, "{dataset}"),
+                      inputs=lambda p, m: {"policy": [
+                          f for f in p.model_files(m, "{dataset}")
+                          if not f.endswith("train_log.csv")]}),)),
+    Stage("ood_evaluate_behavior", ("dataset",), _dataset(("front",)),
+          ood_evaluate_behavior_args, _EVALUATE_BEHAVIOR_SOURCES,
+          params=("behavior.dir", "eval", "ood.eval"), shape=("ood",), cli="evaluate-behavior",
+          outputs=(layout.OOD_BEHAVIOR_EVAL + ".json", layout.OOD_BEHAVIOR_EVAL + ".npz"),
+          rules=(Rule("ood_evaluate_behavior", "The behaviour ensemble of a complete dataset "
+                      "on the ood target's lattice.", log="ood_evaluate_behavior/{dataset}",
+                      inputs=lambda p, m: {
+                          "ensemble": lambda wc: p.behavior_files(_parse(wc).env),
+                          "dataset": lambda wc: _parse(wc).path}),)),
     Stage("fit_front", ("dataset",), _dataset(("front",)), fit_front_args,
           ("front.py", "datasets.py", "metrics.py", "vocab.py"),
           params=("ood.front", "threads.fit_front"), outputs=(layout.FRONT,),
