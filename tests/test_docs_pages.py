@@ -106,9 +106,10 @@ def _plan(name: str):
 
 def _value(config: str, expr: str):
     """What ``expr`` is in ``config``: a dotted key, ``len:KEY``, ``points:ENV`` (its
-    lattice size), ``jobs`` (all jobs of the default target), ``jobs:tables`` (those
-    ``results/tables`` needs), ``jobs:ablations`` / ``jobs:ood`` (what those targets add;
-    ``jobs:ablations:STAGE`` one stage's) or ``jobs:STAGE``."""
+    lattice size), ``oodpoints:ENV`` (its size on the ``ood`` target's lattice), ``jobs``
+    (all jobs of the default target), ``jobs:tables`` (those ``results/tables`` needs),
+    ``jobs:ablations`` / ``jobs:ood`` (what those targets add; ``jobs:ablations:STAGE`` one
+    stage's) or ``jobs:STAGE``."""
     if config == "code":
         import importlib
 
@@ -120,12 +121,13 @@ def _value(config: str, expr: str):
     kind, _, arg = expr.partition(":")
     if kind == "len":
         return len(_dig(cfg, arg))
-    if kind == "points":
+    if kind in ("points", "oodpoints"):
         from peda.envs import get_task
         from peda.evaluate import config_divisions
         from peda.preferences import simplex_grid
 
-        return len(simplex_grid(get_task(arg).n_obj, config_divisions(cfg["eval"], arg)))
+        protocol = cfg["eval"] if kind == "points" else _plan(config).ood_protocol
+        return len(simplex_grid(get_task(arg).n_obj, config_divisions(protocol, arg)))
     if kind == "jobs":
         plan = _plan(config)
         counts = plan.summary()

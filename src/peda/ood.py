@@ -2,8 +2,9 @@
 (``docs/evaluation.md`` "Out-of-distribution preferences"; the workflow target ``ood``,
 ``docs/workflow.md``).
 
-A method trained on a variant is evaluated on the full lattice like any other; this module
-says which lattice points are OOD preferences and scores them:
+Every run the target reads, a variant's, a complete dataset's and B's, is evaluated on the
+target's own lattice (``ood.eval``, ``results/ood_eval/``: ``docs/evaluation.md``); this
+module says which lattice points are OOD preferences and scores them:
 
 * :func:`ood_region` / :func:`ood_mask` -- MODULI's rule: a preference is OOD when its
   ``w_1`` lies closer than half the typical spacing of the variant's removed ("dropped")

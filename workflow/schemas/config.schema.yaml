@@ -164,8 +164,9 @@ properties:
     description: >-
       out-of-distribution preferences: the explicit target `snakemake ood` trains the methods
       on the complete (High-H) datasets of these envs and qualities and on their Shattered /
-      Narrow variants, evaluates all on the full lattice and writes results/ood/
-      (docs/workflow.md "OOD"); never part of `all`. Runs the main grid has are reused.
+      Narrow variants, evaluates all on the target's own lattice (`eval` below) and writes
+      results/ood/ (docs/workflow.md "OOD"); never part of `all`. Models the main grid has
+      are reused.
     type: object
     additionalProperties: false
     required: [envs, qualities, methods]
