@@ -2,8 +2,9 @@
 (``docs/evaluation.md`` "Out-of-distribution preferences"; the workflow target ``ood``,
 ``docs/workflow.md``).
 
-A method trained on a variant is evaluated on the full lattice like any other; this module
-says which lattice points are OOD preferences and scores them:
+Every run the target reads, a variant's, a complete dataset's and B's, is evaluated on the
+target's own lattice (``ood.eval``, ``results/ood_eval/``: ``docs/evaluation.md``); this
+module says which lattice points are OOD preferences and scores them:
 
 * :func:`ood_region` / :func:`ood_mask` -- MODULI's rule: a preference is OOD when its
   ``w_1`` lies closer than half the typical spacing of the variant's removed ("dropped")
@@ -462,7 +463,8 @@ def add_cli(sub) -> None:
                        description="Tables and figures of the methods trained on the complete "
                                    "datasets and on their shattered / trimmed variants, "
                                    "evaluated on the full lattice (docs/evaluation.md).")
-    p.add_argument("--eval-dir", default="results/eval")
+    p.add_argument("--eval-dir", default="results/ood_eval",
+                   help="the evaluations on the ood lattice (peda evaluate, ood.eval)")
     p.add_argument("--front-dir", default="results/front",
                    help="the front approximators of the complete datasets (peda fit-front)")
     p.add_argument("--out-dir", default="results/ood")
