@@ -15,7 +15,7 @@ archs:
   clone_2500_alpha_0.01_cql_20: {bc_entropy: false, bc_steps: 2500, init_log_alpha: -4.60517,
                                  cql_alpha: 20.0}
 ladder: [1500, 3000]
-seeds: [0, 1]
+seeds: [0, 1, 2]
 plateau_fraction: 0.95
 data: {n_traj: 200, dist: uniform, seed: 0, batch_size: 64, behavior_dir: data/behavior}
 eval: {divisions_2obj: 40, divisions_3obj: 8, episodes: 2, aggregate: median, seed: 0,

@@ -1,6 +1,7 @@
 # MODT(P) where a fall ends the episode (expert Hopper-3obj and Walker2d): what a run of
 # 3,000 steps learns with a cosine learning-rate decay (and with it a shorter context), twice
-# the width, or twice the learning rate, measured against its training CPU-seconds.
+# the width, two to five times the learning rate (and the paper's dropout with it), measured
+# against its training CPU-seconds.
 #   peda budget-study --config studies/modt_cpu/study.yaml
 out: studies/modt_cpu
 envs: [MO-Hopper-v3, MO-Walker2d-v2]
@@ -14,6 +15,12 @@ archs:
   width_128: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, hidden: 128,
               n_inner: 512}
   lr_2e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.002}
+  lr_3e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.003}
+  lr_5e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.005}
+  lr_3e-3_dropout_0.1: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.003,
+                        dropout: 0.1}
+  width_128_lr_2e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, hidden: 128,
+                      n_inner: 512, lr: 0.002}
 ladder: [3000]
 seeds: [0, 1]
 plateau_fraction: 0.95
