@@ -444,6 +444,11 @@ _EVALUATE_BEHAVIOR_SOURCES = ("evaluate.py", "results.py", "behavior/policy.py",
                               "preferences.py", "datasets.py", "behavior/ensemble.py",
                               *_ENV_SOURCES, "vocab.py")
 
+
+def _policy_files(p, m) -> list[str]:
+    """The trained policy's files an evaluation reads (its training log is not one)."""
+    return [f for f in p.model_files(m, "{dataset}") if not f.endswith("train_log.csv")]
+
 _STAGE_LIST = [
     Stage("train_behavior", ("env",), _env, train_behavior_args,
           ("behavior/train.py", "behavior/settings.py", "behavior/vecenv.py",
@@ -527,9 +532,7 @@ _STAGE_LIST = [
           params=("seeds", "eval"), method=True,
           rules=(Rule("evaluate_{method}", "", log="evaluate/{method}/{dataset}",
                       outputs=lambda p, m: p.eval_files(m, "{dataset}"),
-                      inputs=lambda p, m: {"policy": [
-                          f for f in p.model_files(m, "{dataset}")
-                          if not f.endswith("train_log.csv")]}),)),
+                      inputs=lambda p, m: {"policy": _policy_files(p, m)}),)),
     Stage("evaluate_behavior", ("dataset",), _dataset(("train",)),
           evaluate_behavior_args, _EVALUATE_BEHAVIOR_SOURCES,
           params=("behavior.dir", "eval"),
@@ -588,9 +591,7 @@ _STAGE_LIST = [
                       "(ood.eval) into results/ood_eval/.",
                       log="ood_evaluate/{method}/{dataset}",
                       outputs=lambda p, m: p.ood_eval_files(m, "{dataset}"),
-                      inputs=lambda p, m: {"policy": [
-                          f for f in p.model_files(m, "{dataset}")
-                          if not f.endswith("train_log.csv")]}),)),
+                      inputs=lambda p, m: {"policy": _policy_files(p, m)}),)),
     Stage("ood_evaluate_behavior", ("dataset",), _dataset(("front",)),
           ood_evaluate_behavior_args, _EVALUATE_BEHAVIOR_SOURCES,
           params=("behavior.dir", "eval", "ood.eval"), shape=("ood",), cli="evaluate-behavior",
