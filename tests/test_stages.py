@@ -350,3 +350,16 @@ def test_every_stage_has_its_threads_and_resources_keys():
     props = load_schema(ROOT)["properties"]
     assert set(props["threads"]["properties"]) == set(stages.STAGES)
     assert set(props["resources"]["properties"]) == {"every_stage", *stages.STAGES}
+
+
+def test_a_workflow_only_command_without_a_config_says_how_to_call_it(capsys):
+    """``peda ood-evaluate`` runs ``peda evaluate`` under the ood target's protocol and has
+    no parser of its own: without ``--config`` it is one line naming both forms."""
+    from peda.cli import main
+
+    assert main(["ood-evaluate", "--help"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "peda ood-evaluate --config CONFIG --method METHOD" in err[0]
+    assert "call `peda evaluate`" in err[0]
+    assert main(["nope-stage"]) == 2            # an unknown command: argparse's own error
+    assert "invalid choice" in capsys.readouterr().err

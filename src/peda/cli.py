@@ -263,6 +263,15 @@ def stage_namespace(parser: argparse.ArgumentParser, values: dict) -> argparse.N
     return ns
 
 
+def _workflow_only_stage(command: str):
+    """The stage ``peda COMMAND`` names when it exists only in the workflow form (it runs
+    another stage's command under its own protocol, e.g. ``ood-evaluate``); else None."""
+    from peda.workflow.stages import STAGES
+
+    stage = STAGES.get(command.replace("-", "_"))
+    return stage if stage is not None and stage.cli else None
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
@@ -290,6 +299,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"peda {argv[0]}: error: {e}", file=sys.stderr)
         return 2
     if call is None:
+        workflow_only = _workflow_only_stage(argv[0] if argv else "")
+        if workflow_only is not None:
+            flags = " ".join(f"--{w} {w.upper()}" for w in workflow_only.wildcards)
+            print(f"peda {argv[0]}: error: a workflow form of `peda {workflow_only.cli}`, run "
+                  f"as `peda {argv[0]} --config CONFIG {flags}` (docs/workflow.md); without a "
+                  f"config, call `peda {workflow_only.cli}`", file=sys.stderr)
+            return 2
         try:
             args = parser.parse_args(argv)
         except SystemExit as e:  # --help, --version, or a usage error already printed
