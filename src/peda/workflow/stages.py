@@ -445,6 +445,13 @@ _EVALUATE_BEHAVIOR_SOURCES = ("evaluate.py", "results.py", "behavior/policy.py",
                               *_ENV_SOURCES, "vocab.py")
 
 
+def _behavior_inputs(p) -> dict:
+    """What an evaluation of the behaviour ensemble on a dataset reads: the environment's
+    ensemble and the dataset (its action rule)."""
+    return {"ensemble": lambda wc: p.behavior_files(_parse(wc).env),
+            "dataset": lambda wc: _parse(wc).path}
+
+
 def _policy_files(p, m) -> list[str]:
     """The trained policy's files an evaluation reads (its training log is not one)."""
     return [f for f in p.model_files(m, "{dataset}") if not f.endswith("train_log.csv")]
@@ -539,9 +546,7 @@ _STAGE_LIST = [
           outputs=(layout.BEHAVIOR_EVAL + ".json", layout.BEHAVIOR_EVAL + ".npz"),
           rules=(Rule("evaluate_behavior", "The behaviour ensemble with the dataset's action "
                       "rule, on the same lattice.", log="evaluate_behavior/{dataset}",
-                      inputs=lambda p, m: {
-                          "ensemble": lambda wc: p.behavior_files(_parse(wc).env),
-                          "dataset": lambda wc: _parse(wc).path}),)),
+                      inputs=lambda p, m: _behavior_inputs(p)),)),
     Stage("tables", ("ablation",), _ablation,
           tables_args,
           ("report/tables.py", "report/following.py", "report/cli.py", "anchors.py",
@@ -598,9 +603,7 @@ _STAGE_LIST = [
           outputs=(layout.OOD_BEHAVIOR_EVAL + ".json", layout.OOD_BEHAVIOR_EVAL + ".npz"),
           rules=(Rule("ood_evaluate_behavior", "The behaviour ensemble of a complete dataset "
                       "on the ood target's lattice.", log="ood_evaluate_behavior/{dataset}",
-                      inputs=lambda p, m: {
-                          "ensemble": lambda wc: p.behavior_files(_parse(wc).env),
-                          "dataset": lambda wc: _parse(wc).path}),)),
+                      inputs=lambda p, m: _behavior_inputs(p)),)),
     Stage("fit_front", ("dataset",), _dataset(("front",)), fit_front_args,
           ("front.py", "datasets.py", "metrics.py", "vocab.py"),
           params=("ood.front", "threads.fit_front"), outputs=(layout.FRONT,),
