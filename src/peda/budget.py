@@ -30,8 +30,6 @@ from pathlib import Path
 
 import numpy as np
 
-import peda.vocab as vocab
-
 SCHEMA = "workflow/schemas/budget.schema.yaml"
 #: The workflow config whose ``method_params`` give a study's runs their base values
 #: (the study key ``base_config``).
@@ -125,11 +123,13 @@ def run_overrides(cfg: dict, method: str, arch: str, env: str | None = None,
     environment, such as the PRMORL authors' conservative weights), trained to the top of
     the ladder."""
     top = max(cfg["ladder"])
+    from peda.workflow.config import split_env_entry
+
     sets = dict(cfg["archs"][arch])
-    per_env = (sets.pop(BY_ENV, None) or {}).get(env, {})
-    env_sets = {k: v for k, v in per_env.items() if k not in vocab.QUALITIES}
-    return {**cfg["base_params"].get(method, {}), **sets, **env_sets,
-            **per_env.get(quality, {}), "steps": top, "checkpoint_every": top}
+    env_sets, quality_sets = split_env_entry((sets.pop(BY_ENV, None) or {}).get(env, {}),
+                                             quality)
+    return {**cfg["base_params"].get(method, {}), **sets, **env_sets, **quality_sets,
+            "steps": top, "checkpoint_every": top}
 
 
 def run_config(cfg: dict, method: str, arch: str, env: str | None = None,

@@ -254,16 +254,24 @@ def hyperparameter_layers(cfg: dict, method: str, env: str,
     rest of it, a part of the same layer) wins for a dataset of that quality (none when
     ``quality`` is None). ``M`` is the method, or for a 1-dim RTG twin its vector-RTG
     method, so the ablation compares the two at the same budget."""
-    from peda.vocab import QUALITIES
-
     m = vector_rtg_base(method) or method
     entry = cfg.get("method_env_params", {}).get(m, {}).get(env, {})
+    env_values, quality_values = split_env_entry(entry, quality)
     layers = [(f"method_params.{m}", cfg.get("method_params", {}).get(m, {})),
-              (f"method_env_params.{m}.{env}",
-               {k: v for k, v in entry.items() if k not in QUALITIES})]
+              (f"method_env_params.{m}.{env}", env_values)]
     if quality is not None:
-        layers.append((f"method_env_params.{m}.{env}.{quality}", entry.get(quality, {})))
+        layers.append((f"method_env_params.{m}.{env}.{quality}", quality_values))
     return layers
+
+
+def split_env_entry(entry: dict, quality: str | None) -> tuple[dict, dict]:
+    """An environment's entry of hyperparameters as its two parts: the values for every
+    quality, and its ``expert:`` / ``amateur:`` entry for ``quality`` (empty for None),
+    which wins over them on that quality's data."""
+    from peda.vocab import QUALITIES
+
+    return ({k: v for k, v in entry.items() if k not in QUALITIES},
+            entry.get(quality, {}) if quality is not None else {})
 
 
 def job_hyperparameters(cfg: dict, method: str, env: str, quality: str | None = None):
