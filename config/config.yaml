@@ -73,17 +73,18 @@ method_env_params:
     MO-Hopper-v3: {steps: 3000, ema: 0.999, amateur: {steps: 10000}}
     MO-Walker2d-v2: {steps: 10000, ema: 0.999}
   # On the falling walkers: GPT-2's initialisation, the RTG / horizon and a weight average
-  # (the MODT recipe study); on the expert data the MODT(P) step study's budgets, and the
-  # paper's dropout on the expert Hopper-3obj data (the MODT dropout study).
+  # (the MODT recipe study); on the expert Hopper data the MODT(P) step study's budget; on
+  # the expert Hopper-3obj and Walker2d data the learning rate per CPU-second of the
+  # modt_cpu and modt_cpu_long studies.
   modt_p:
     MO-Ant-v2: {steps: 1000}
     MO-HalfCheetah-v2: {steps: 500}
     MO-Hopper-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
                    expert: {steps: 3500}}
     MO-Hopper-v3: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
-                   expert: {steps: 3500, dropout: 0.1}}
+                   expert: {steps: 6000, lr: 0.005}}
     MO-Walker2d-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
-                     expert: {steps: 2000}}
+                     expert: {steps: 3000, lr: 0.003}}
   # MODT(P)'s recipe, 2,000 steps on the expert data (the MODT recipe study's 95 % rule).
   modt:
     MO-Ant-v2: {steps: 1000}
@@ -95,12 +96,16 @@ method_env_params:
     MO-Walker2d-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
                      expert: {steps: 2000}}
   # The CQL budget studies (expert and amateur); on the amateur HalfCheetah, Hopper and
-  # Walker2d data without the backup's entropy term (the CQL amateur recipe study).
+  # Walker2d data without the backup's entropy term (the CQL amateur recipe study); on the
+  # expert Walker2d data a likelihood-only warm start, then Q-learning from a temperature of
+  # 0.01 (log 0.01) at twice the conservative weight (the cql_warmstart study).
   cql_p:
     MO-Ant-v2: {steps: 3000}
     MO-HalfCheetah-v2: {expert: {steps: 3000}, amateur: {steps: 3000, backup_entropy: false}}
     MO-Hopper-v2: {amateur: {steps: 3000, backup_entropy: false}}
-    MO-Walker2d-v2: {amateur: {steps: 3000, backup_entropy: false}}
+    MO-Walker2d-v2: {amateur: {steps: 3000, backup_entropy: false},
+                     expert: {steps: 3000, bc_entropy: false, bc_steps: 2500,
+                              init_log_alpha: -4.60517, cql_alpha: 20.0}}
   cql:
     MO-Ant-v2: {steps: 3000}
     MO-HalfCheetah-v2: {expert: {steps: 3000}, amateur: {steps: 1500}}
