@@ -218,6 +218,7 @@ def test_ood_table_from_hand_made_results(tmp_path):
     assert [float(hv[f"{c} mean"]) for c in ("complete", "shattered", "trimmed")] == [50, 40, 30]
     md = (tmp_path / "out" / "ood_hv_expert.md").read_text()
     assert "| complete | shattered | trimmed |" in md and "Narrow" in md
+    assert f"the lattice of step 1/{len(PREFS) - 1} (2 objectives)" in md, md
     assert json.loads((tmp_path / "out" / "bands.json").read_text()) == json.loads(
         json.dumps(REGIONS))
 
@@ -478,3 +479,10 @@ def test_ood_figure_shades_each_ood_band():
     # the shattered run's point at w_1 = 0.25 lies in its band: drawn as a cross
     crosses = [c for c in bottom.collections if c.get_label() == "shattered: OOD preference"]
     assert len(crosses) == 1 and np.allclose(crosses[0].get_offsets(), [B_RET[1] + 1])
+
+
+@pytest.mark.parametrize("n_obj, divisions", [(2, 200), (2, 1), (3, 24), (3, 8), (3, 1)])
+def test_lattice_step_is_read_back_from_its_points(n_obj, divisions):
+    from peda.evaluate import lattice
+
+    assert ood._lattice_divisions(lattice(n_obj, divisions)) == divisions

@@ -218,6 +218,22 @@ def _load(path: Path, env_id: str, method: str, dataset: str, seed: int | None =
     return rec, arrays
 
 
+def _lattice_divisions(prefs) -> int:
+    """The step ``1/d`` of a simplex lattice, from its points: ``d + 1`` points for two
+    objectives, ``(d + 1)(d + 2) / 2`` for three."""
+    n, k = len(prefs), prefs.shape[1]
+    return n - 1 if k == 2 else int(round((math.sqrt(8 * n + 1) - 3) / 2))
+
+
+def _lattice_words(steps: dict) -> str:
+    """``steps`` maps a number of objectives to the lattice divisions seen in a table."""
+    if not steps:
+        return "the lattice"
+    parts = [f"{'/'.join(f'1/{d}' for d in sorted(ds))} ({k} objectives)"
+             for k, ds in sorted(steps.items())]
+    return "the lattice of step " + " and ".join(parts)
+
+
 def _columns(variants) -> list[str]:
     return [COMPLETE, *variants]
 
@@ -251,7 +267,7 @@ def build_tables(sel, variants, regions: dict, front_dir) -> tuple[list, dict]:
     tables, per_episode = [], {}
     for q in sel.qualities:
         for key, (metric, what, lower) in METRICS.items():
-            rows = []
+            rows, steps = [], {}
             for env in sel.envs:
                 full = variant_dataset(env, sel.n_traj, q, None).name
                 ref = _load(sel.result_path(BEHAVIOR, full), env, BEHAVIOR, full)
@@ -270,6 +286,8 @@ def build_tables(sel, variants, regions: dict, front_dir) -> tuple[list, dict]:
                                 absent.append(s)
                                 continue
                             rec, arr = got
+                            steps.setdefault(arr["prefs"].shape[1], set()).add(
+                                _lattice_divisions(arr["prefs"]))
                             if key in ("rd", "bd"):
                                 mask = _column_mask(arr["prefs"], col, vregions)
                                 if key == "rd":
@@ -313,7 +331,7 @@ def build_tables(sel, variants, regions: dict, front_dir) -> tuple[list, dict]:
             caption = (f"{what}, {q} data: each method trained on the complete dataset and on "
                        f"its {' and '.join(variants)} variants"
                        + (" (trimmed is MODULI's Narrow)" if "trimmed" in variants else "")
-                       + f", evaluated on the full lattice; mean $\\pm$ standard error over "
+                       + f", evaluated on {_lattice_words(steps)}; mean $\\pm$ standard error over "
                        f"seeds {', '.join(map(str, sel.seeds))}, each row divided by its "
                        f"scale; best column in bold." + _CAPTION_MORE[key])
             tables.append(Table(f"ood_{key}_{q}", f"{what}, {q}: complete vs "
@@ -462,7 +480,7 @@ def add_cli(sub) -> None:
     p = sub.add_parser("ood-report", help="complete vs shattered vs trimmed: HV, sparsity, RD",
                        description="Tables and figures of the methods trained on the complete "
                                    "datasets and on their shattered / trimmed variants, "
-                                   "evaluated on the full lattice (docs/evaluation.md).")
+                                   "evaluated on the ood target's lattice (ood.eval, docs/evaluation.md).")
     p.add_argument("--eval-dir", default="results/ood_eval",
                    help="the evaluations on the ood lattice (peda evaluate, ood.eval)")
     p.add_argument("--front-dir", default="results/front",
