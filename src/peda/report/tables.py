@@ -323,6 +323,10 @@ REFERENCE_METRICS = {
 }
 
 
+#: The arrays of a result a front metric reads: the lattice and the aggregated returns.
+_FRONT = ("prefs", "aggregated")
+
+
 def _reference_fn(metric: str):
     from peda.metrics import igd, maximum_utility_loss
 
@@ -331,19 +335,34 @@ def _reference_fn(metric: str):
     return maximum_utility_loss
 
 
-def _front_arrays(path: Path, env_id: str, method: str, dataset: str,
-                  seed: int | None = None):
-    """``(prefs, aggregated)`` of a result, checked (:func:`peda.results.check_result`: the
-    run it claims, finite arrays), or None when its record is absent."""
+def _checked_arrays(path: Path, keys: tuple[str, ...], env_id: str, method: str,
+                    dataset: str, seed: int | None = None):
+    """The arrays ``keys`` of a result, checked (:func:`peda.results.check_result`: the run
+    it claims, finite arrays), or None when its record is absent."""
     from peda.results import check_result, load_result
 
     if not path.is_file():
         return None
     rec, arrays = load_result(path)
-    front = {"prefs": arrays["prefs"], "aggregated": arrays["aggregated"]}
+    run = {k: arrays[k] for k in keys}
     check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
-                 arrays=front)
-    return front["prefs"], front["aggregated"]
+                 arrays=run)
+    return tuple(run[k] for k in keys)
+
+
+def _seed_runs(sel: Selection, method: str, env_id: str, dataset: str,
+               keys: tuple[str, ...]) -> tuple[list, list[int]]:
+    """``([(seed, path, arrays), ...], absent seeds)``: the method's checked result arrays
+    ``keys`` per seed of the selection (:func:`_checked_arrays`)."""
+    runs, absent = [], []
+    for s in sel.seeds:
+        path = sel.result_path(method, dataset, s)
+        got = _checked_arrays(path, keys, env_id, method, dataset, s)
+        if got is None:
+            absent.append(s)
+        else:
+            runs.append((s, path, got))
+    return runs, absent
 
 
 def reference_cell(sel: Selection, method: str, env_id: str, quality: str, dist: str,
@@ -352,19 +371,11 @@ def reference_cell(sel: Selection, method: str, env_id: str, quality: str, dist:
     against B's on the same lattice, the lattice as the weights; missing when B is."""
     ds = sel.dataset(env_id, quality, dist)
     b_path = sel.result_path(BEHAVIOR, ds)
-    b = _front_arrays(b_path, env_id, BEHAVIOR, ds)
+    b = _checked_arrays(b_path, _FRONT, env_id, BEHAVIOR, ds)
     fn = _reference_fn(metric)
-    values, absent, present = [], [], []
-    for s in sel.seeds:
-        path = sel.result_path(method, ds, s)
-        run = _front_arrays(path, env_id, method, ds, s)
-        if run is None:
-            absent.append(s)
-            continue
-        present.append(s)
-        if b is None:
-            continue
-        prefs, points = run
+    runs, absent = _seed_runs(sel, method, env_id, ds, _FRONT)
+    values, present = [], [s for s, _, _ in runs]
+    for _, path, (prefs, points) in runs if b is not None else ():
         if prefs.shape != b[0].shape or not np.allclose(prefs, b[0]):
             raise ValueError(f"{path} was evaluated on another preference lattice than {b_path}")
         values.append(fn(points, b[1], prefs))
@@ -526,20 +537,6 @@ def return_following_table(sel: Selection, quality: str, dist: str) -> Table | N
 GAP_ROW_LABELS = {"within": "targets in range", "outside": "targets out of range"}
 
 
-def _following_arrays(path: Path, env_id: str, method: str, dataset: str, seed: int):
-    """``(prefs, targets, aggregated)`` of a result, checked (:func:`peda.results.check_result`),
-    or None when its record is absent."""
-    from peda.results import check_result, load_result
-
-    if not path.is_file():
-        return None
-    rec, arrays = load_result(path)
-    run = {k: arrays[k] for k in ("prefs", "targets", "aggregated")}
-    check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
-                 arrays=run)
-    return run["prefs"], run["targets"], run["aggregated"]
-
-
 def behavior_data_range(sel: Selection, env_id: str, quality: str, dist: str):
     """``(return_min, return_max)`` of the dataset, from its behaviour result
     (:func:`peda.report.following.data_range`), checked; None without the file or range."""
@@ -565,17 +562,9 @@ def gap_cells(sel: Selection, method: str, env_id: str, quality: str, dist: str,
     ds = sel.dataset(env_id, quality, dist)
     values = {w: [] for w in TARGET_SETS}
     present = {w: [] for w in TARGET_SETS}
-    absent = []
-    for s in sel.seeds:
-        path = sel.result_path(method, ds, s)
-        run = _following_arrays(path, env_id, method, ds, s)
-        if run is None:
-            absent.append(s)
-            continue
-        if span is None:
-            continue
+    runs, absent = _seed_runs(sel, method, env_id, ds, ("prefs", "targets", "aggregated"))
+    for s, path, (prefs, targets, achieved) in runs if span is not None else ():
         try:
-            prefs, targets, achieved = run
             gaps = {w: return_following_gap(prefs, achieved, targets, *span, which=w)
                     for w in TARGET_SETS}
         except ValueError as e:
