@@ -480,7 +480,8 @@ def add_cli(sub) -> None:
     p = sub.add_parser("ood-report", help="complete vs shattered vs trimmed: HV, sparsity, RD",
                        description="Tables and figures of the methods trained on the complete "
                                    "datasets and on their shattered / trimmed variants, "
-                                   "evaluated on the ood target's lattice (ood.eval, docs/evaluation.md).")
+                                   "evaluated on the ood target's lattice (ood.eval, "
+                                   "docs/evaluation.md).")
     p.add_argument("--eval-dir", default="results/ood_eval",
                    help="the evaluations on the ood lattice (peda evaluate, ood.eval)")
     p.add_argument("--front-dir", default="results/front",
