@@ -205,17 +205,12 @@ def load_front(front_dir, env_id: str, dataset: str):
 
 
 def _load(path: Path, env_id: str, method: str, dataset: str, seed: int | None = None):
-    """``(record, arrays)`` of a result, checked (:func:`peda.results.check_result`: the run
-    it claims, finite arrays), or None when there is no file."""
-    from peda.results import check_result, load_result
+    """``(record, arrays)`` of a result, checked, or None when there is no file
+    (:func:`peda.results.load_checked`)."""
+    from peda.results import load_checked
 
-    if not path.is_file():
-        return None
-    rec, arrays = load_result(path)
-    check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
-                 arrays={"prefs": arrays["prefs"], "aggregated": arrays["aggregated"],
-                         "returns": arrays["returns"]})
-    return rec, arrays
+    return load_checked(path, ("prefs", "aggregated", "returns"), env_id=env_id,
+                        method=method, dataset=dataset, seed=seed)
 
 
 def _lattice_divisions(prefs) -> int:

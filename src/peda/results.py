@@ -98,6 +98,21 @@ def load_result(path: str | os.PathLike, arrays: bool = True) -> tuple[dict, dic
     return record, data
 
 
+
+def load_checked(path: str | os.PathLike, keys: tuple[str, ...], *, env_id: str, method: str,
+                 dataset: str | None = None, seed: int | None = None):
+    """``(record, {key: array})`` of the result at ``path``, the arrays ``keys`` only, checked
+    by :func:`check_result` (the run it claims, finite arrays); None when there is no file.
+    What the report's tables and the ood report read."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    record, arrays = load_result(path)
+    picked = {k: arrays[k] for k in keys}
+    check_result(path, record, env_id=env_id, method=method, dataset=dataset, seed=seed,
+                 arrays=picked)
+    return record, picked
+
 #: The least value of each metric a table reads (docs/evaluation.md, "Metrics"): a
 #: hypervolume, a sparsity and a distance are never negative. A metric not named here is
 #: only required to be finite.

@@ -337,17 +337,12 @@ def _reference_fn(metric: str):
 
 def _checked_arrays(path: Path, keys: tuple[str, ...], env_id: str, method: str,
                     dataset: str, seed: int | None = None):
-    """The arrays ``keys`` of a result, checked (:func:`peda.results.check_result`: the run
-    it claims, finite arrays), or None when its record is absent."""
-    from peda.results import check_result, load_result
+    """The arrays ``keys`` of a result, checked (:func:`peda.results.load_checked`), or None
+    when its record is absent."""
+    from peda.results import load_checked
 
-    if not path.is_file():
-        return None
-    rec, arrays = load_result(path)
-    run = {k: arrays[k] for k in keys}
-    check_result(path, rec, env_id=env_id, method=method, dataset=dataset, seed=seed,
-                 arrays=run)
-    return tuple(run[k] for k in keys)
+    got = load_checked(path, keys, env_id=env_id, method=method, dataset=dataset, seed=seed)
+    return None if got is None else tuple(got[1][k] for k in keys)
 
 
 def _seed_runs(sel: Selection, method: str, env_id: str, dataset: str,
