@@ -98,7 +98,6 @@ def load_result(path: str | os.PathLike, arrays: bool = True) -> tuple[dict, dic
     return record, data
 
 
-
 def load_checked(path: str | os.PathLike, keys: tuple[str, ...], *, env_id: str, method: str,
                  dataset: str | None = None, seed: int | None = None):
     """``(record, {key: array})`` of the result at ``path``, the arrays ``keys`` only, checked
@@ -112,6 +111,7 @@ def load_checked(path: str | os.PathLike, keys: tuple[str, ...], *, env_id: str,
     check_result(path, record, env_id=env_id, method=method, dataset=dataset, seed=seed,
                  arrays=picked)
     return record, picked
+
 
 #: The least value of each metric a table reads (docs/evaluation.md, "Metrics"): a
 #: hypervolume, a sparsity and a distance are never negative. A metric not named here is
