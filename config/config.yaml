@@ -75,14 +75,14 @@ method_env_params:
   # On the falling walkers: GPT-2's initialisation, the RTG / horizon and a weight average
   # (the MODT recipe study); on the expert Hopper data the MODT(P) step study's budget; on
   # the expert Hopper-3obj and Walker2d data the learning rate per CPU-second of the
-  # modt_cpu and modt_cpu_long studies (Hopper-3obj's steps: modt_lr_hopper3).
+  # modt_cpu and modt_cpu_long studies (Hopper-3obj's steps: modt_steps_hopper3).
   modt_p:
     MO-Ant-v2: {steps: 1000}
     MO-HalfCheetah-v2: {steps: 500}
     MO-Hopper-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
                    expert: {steps: 3500}}
     MO-Hopper-v3: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
-                   expert: {steps: 6000, lr: 0.005}}
+                   expert: {steps: 7000, lr: 0.005}}
     MO-Walker2d-v2: {steps: 1000, init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999,
                      expert: {steps: 3000, lr: 0.003}}
   # MODT(P)'s recipe, 2,000 steps on the expert data (the MODT recipe study's 95 % rule).
@@ -153,7 +153,7 @@ eval:
   episodes: 2                   # roll-outs per point (paper 5); 3 moves the shares by ~1 point
   aggregate: median             # per-point aggregate of the episodes (median or mean)
   seed: 0                       # evaluation reset seed
-  bf16_inference: auto          # transformers act under bf16 where the CPU has it natively
+  bf16_inference: false         # float32 on every host, so the tables do not depend on the CPU
 
 threads:                        # torch threads per job
   collect: 1
