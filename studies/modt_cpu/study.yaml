@@ -1,7 +1,8 @@
 # MODT(P) where a fall ends the episode (expert Hopper-3obj and Walker2d): what a run of
 # 3,000 steps learns with a cosine learning-rate decay (and with it a shorter context), twice
-# the width, two to five times the learning rate (and the paper's dropout with it), measured
-# against its training CPU-seconds.
+# the width, two to five times the learning rate (and the paper's dropout with it), and at
+# three times the learning rate a looser gradient clip, a longer warm-up or two layers
+# instead of three, measured against its training CPU-seconds.
 #   peda budget-study --config studies/modt_cpu/study.yaml
 out: studies/modt_cpu
 envs: [MO-Hopper-v3, MO-Walker2d-v2]
@@ -21,6 +22,12 @@ archs:
                         dropout: 0.1}
   width_128_lr_2e-3: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, hidden: 128,
                       n_inner: 512, lr: 0.002}
+  lr_3e-3_clip_1: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.003,
+                   grad_clip: 1.0}
+  lr_3e-3_warmup_300: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.003,
+                       warmup_steps: 300}
+  lr_3e-3_layers_2: {init: gpt2, timestep_std: 0.02, rtg_scale: 500, ema: 0.999, lr: 0.003,
+                     n_layer: 2}
 ladder: [3000]
 seeds: [0, 1]
 plateau_fraction: 0.95
