@@ -153,7 +153,7 @@ eval:
   episodes: 2                   # roll-outs per point (paper 5); 3 moves the shares by ~1 point
   aggregate: median             # per-point aggregate of the episodes (median or mean)
   seed: 0                       # evaluation reset seed
-  bf16_inference: false         # float32 on every host, so the tables do not depend on the CPU
+  bf16_inference: false         # float32 on every host, whether or not its CPU has bf16
 
 threads:                        # torch threads per job
   collect: 1
