@@ -18,8 +18,8 @@ Prints a markdown table (for docs/benchmarks.md) and, with ``--json``, writes th
 ``--seeds``: training each seed in its own process (``peda train --seed S``, one job per
 seed) against all seeds in one (``peda train --seeds ...``), and evaluating each seed in
 its own process against all seeds in one roll-out (``peda evaluate --policy D0 D1 ...``,
-with the ``--precision`` the default workflow's config gives each method: ``auto`` for the
-transformers, bf16 where the CPU multiplies it natively),
+with the ``--precision`` the default workflow's config gives each method, from its
+``eval.bf16_inference``),
 at the default budget (``--set`` as the workflow's ``method_params``). Figures are
 per seed: CPU-seconds of the child processes (robust on a shared machine) and wall
 seconds, process start, imports, data loading and artifact writing included.

@@ -173,6 +173,29 @@ def test_a_rung_is_a_run_of_that_many_steps(toy):
     assert np.isfinite(rec["hv_b"]) and rec["hv_b"] > 0
 
 
+def test_an_arch_with_its_own_ladder_trains_and_reports_its_rungs(toy):
+    """An arch's ``ladder`` replaces the study's for its runs only: its run trains to its own
+    top and is evaluated at its own rungs; the report has a column per rung of either ladder,
+    blank where an arch has no such rung; the other arch's stored run stays valid."""
+    from peda import budget
+
+    tmp, _ = toy
+    config = toy_config(tmp, tmp / "behavior", out=str(tmp / "study4"), reuse=[str(tmp / "study")],
+                        qualities=["expert"], seeds=[0],
+                        archs={"cpu": {}, "own": {"hidden": 16, "ladder": [4, 2]}})
+    assert "1 runs stored, 1 to run" in study(tmp, config).stderr
+    cfg = budget.load_study(config)
+    assert budget.arch_ladder(cfg, "own") == [2, 4] and budget.arch_ladder(cfg, "cpu") == [3, 6]
+    assert budget.run_config(cfg, "morvs_p", "own").steps == 4
+    [own] = table(tmp / "study4")
+    assert own["identity"]["ladder"] == [2, 4]
+    assert [r["steps"] for r in own["rows"]] == [2, 4]
+    md = hv_table((tmp / "study4" / "budget.md").read_text())
+    assert "| env | quality | method | arch | seeds | 2 | 3 | 4 | 6 | plateau |" in md
+    own_row = next(line for line in md.splitlines() if "| own |" in line).split("|")
+    assert [c.strip() == "" for c in own_row[6:10]] == [False, True, False, True]
+
+
 def test_divisions_by_env_redoes_only_that_envs_runs(toy):
     """A per-environment lattice (as the default config's ``eval.divisions_by_env``): the
     runs of the environment it names are redone on it, the others' stored runs stay valid."""
@@ -211,6 +234,10 @@ def test_divisions_by_env_redoes_only_that_envs_runs(toy):
     ({"archs": {"cpu": {"by_env": {"MO-Ant-v2": {"hidden": 8}}}}}, "MO-Ant-v2"),
     ({"archs": {"cpu": {"by_env": {ENV: {"hidden": -1}}}}}, "hidden"),
     ({"archs": {"cpu": {"lr_schedule": "cosine"}}}, "lr_schedule"),    # two rungs
+    ({"archs": {"cpu": {"ladder": [0]}}}, "ladder"),
+    ({"archs": {"cpu": {"ladder": []}}}, "ladder"),
+    ({"ladder": [4], "archs": {"cpu": {"lr_schedule": "cosine", "ladder": [2, 4]}}},
+     "lr_schedule"),                                                    # its own two rungs
 ])
 def test_bad_study_config_is_one_line(tmp_path, change, named):
     workspace(tmp_path)

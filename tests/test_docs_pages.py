@@ -401,7 +401,10 @@ def test_every_step_count_on_the_decisions_page_is_a_budget_or_a_rung():
         known |= set(_ints(cfg.get("method_params", {})))
         known |= set(_ints(cfg.get("method_env_params", {})))
     for study in (REPO / "studies").glob("*/study.yaml"):
-        known |= set(yaml.safe_load(study.read_text()).get("ladder", []))
+        spec = yaml.safe_load(study.read_text())
+        known |= set(spec.get("ladder", []))
+        for sets in spec.get("archs", {}).values():
+            known |= set(sets.get("ladder", []))
     text = _prose((REPO / "docs/decisions.md").read_text())
     stated = [int(n.replace(",", "")) for n in re.findall(
         r"\b([0-9][0-9,]*) (?:[A-Za-z()]+ ){0,2}steps\b(?! of context)", text)]

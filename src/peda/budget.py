@@ -2,7 +2,8 @@
 
 For each (environment, quality, method, architecture, seed) of a study config
 (``studies/NAME/study.yaml``; schema ``workflow/schemas/budget.schema.yaml``) one training run
-goes to the top of the step ladder; at every rung the weights are evaluated on the study's
+goes to the top of the step ladder (the study's, or an arch's own ``ladder``, for archs whose
+steps cost more or less); at every rung the weights are evaluated on the study's
 lattice as they are (the run is not interrupted, and the snapshot evaluation leaves the
 training RNG untouched, so rung ``k`` is exactly a ``k``-step run: nothing in the trainer
 depends on the total step count, except a decaying ``lr_schedule``, which a study therefore
@@ -36,6 +37,9 @@ SCHEMA = "workflow/schemas/budget.schema.yaml"
 DEFAULT_BASE_CONFIG = "config/config.yaml"
 #: An arch's key for values that differ by environment: ``by_env: {ENV: {key: value}}``.
 BY_ENV = "by_env"
+#: An arch's key for a step ladder of its own, in place of the study's ``ladder``: where a
+#: step costs more or less (a batch size), equal CPU-seconds are other step counts.
+LADDER = "ladder"
 #: Where the studies live, one folder each: ``study.yaml`` and its outputs (``out``).
 STUDIES = "studies"
 #: A study's tables in its ``out``: one JSON object a line, each with its ``identity``.
@@ -83,6 +87,9 @@ def load_study(path: str | os.PathLike) -> dict:
     from peda.workflow.config import read_config_file
 
     cfg["ladder"] = sorted(set(int(k) for k in cfg["ladder"]))
+    for sets in cfg["archs"].values():
+        if LADDER in sets:
+            sets[LADDER] = sorted(set(int(k) for k in sets[LADDER]))
     base = Path(cfg.get("base_config", DEFAULT_BASE_CONFIG))
     base = base if base.is_absolute() else repo_root() / base
     try:
@@ -105,12 +112,22 @@ def load_study(path: str | os.PathLike) -> dict:
                         where = f"{BY_ENV}.{env} " if env else ""
                         raise ConfigError(f"{path}: archs.{arch} {where}for {m}: {e}") \
                             from None
-                    if len(cfg["ladder"]) > 1 and conf.lr_schedule != "constant":
+                    if len(arch_ladder(cfg, arch)) > 1 and conf.lr_schedule != "constant":
                         raise ConfigError(
                             f"{path}: archs.{arch}: lr_schedule depends on the run's length, so "
                             f"its rungs are not runs of their own length; give it a ladder of "
                             f"one rung")
     return cfg
+
+
+def arch_ladder(cfg: dict, arch: str) -> list[int]:
+    """The rungs of ``arch``'s runs: its own ``ladder`` entry, else the study's."""
+    return cfg["archs"][arch].get(LADDER, cfg["ladder"])
+
+
+def ladders(cfg: dict) -> list[int]:
+    """Every rung of the study, over all its archs (the report's columns)."""
+    return sorted(set().union(*(arch_ladder(cfg, a) for a in cfg["archs"])))
 
 
 def run_overrides(cfg: dict, method: str, arch: str, env: str | None = None,
@@ -121,11 +138,12 @@ def run_overrides(cfg: dict, method: str, arch: str, env: str | None = None,
     the arch's ``by_env.ENV`` entry, whose ``expert:`` / ``amateur:`` entry wins on that
     quality's data (the layering of ``method_env_params``: values that differ by
     environment, such as the PRMORL authors' conservative weights), trained to the top of
-    the ladder."""
-    top = max(cfg["ladder"])
+    the arch's ladder (:func:`arch_ladder`)."""
+    top = max(arch_ladder(cfg, arch))
     from peda.workflow.config import split_env_entry
 
     sets = dict(cfg["archs"][arch])
+    sets.pop(LADDER, None)
     env_sets, quality_sets = split_env_entry((sets.pop(BY_ENV, None) or {}).get(env, {}),
                                              quality)
     return {**cfg["base_params"].get(method, {}), **sets, **env_sets, **quality_sets,
@@ -150,7 +168,7 @@ def runs(cfg: dict) -> list[tuple]:
 def run_identity(cfg: dict, env: str, quality: str, method: str, arch: str, seed: int) -> dict:
     """What a run's result depends on; a stored run with another identity is redone."""
     return {"env": env, "quality": quality, "method": method, "arch": arch, "seed": seed,
-            "sets": cfg["archs"][arch], "ladder": cfg["ladder"], "data": cfg["data"],
+            "sets": cfg["archs"][arch], "ladder": arch_ladder(cfg, arch), "data": cfg["data"],
             "eval": eval_identity(cfg, env)}
 
 
@@ -276,7 +294,7 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
     prefs = lattice_for(cfg, env)
     targets = reg.predict(prefs)
     e = cfg["eval"]
-    rungs = set(cfg["ladder"])
+    rungs = set(arch_ladder(cfg, arch))
     rows: list[dict] = []
     clock = {"cpu": 0.0, "since": time.process_time()}
 
@@ -395,7 +413,7 @@ def summarise(rows: list[dict], plateau_fraction: float) -> list[dict]:
 def _table(cfg: dict, summary: list[dict]) -> str:
     from peda.methods import get_method
 
-    ladder = cfg["ladder"]
+    ladder = ladders(cfg)
     e = cfg["eval"]
     head = ["env", "quality", "method", "arch", "seeds"] + [f"{k:,}" for k in ladder] + \
         ["plateau", f"budget ({cfg['plateau_fraction']:.0%})"]

@@ -25,8 +25,14 @@ properties:
   archs:
     type: object
     minProperties: 1
-    description: "name -> method config overrides (--set values) over the base config's method_params entry of the method; an optional by_env: {ENV: {key: value}} entry sets values for one of the study's envs on top"
-    additionalProperties: {type: object}
+    description: "name -> method config overrides (--set values) over the base config's method_params entry of the method; an optional by_env: {ENV: {key: value}} entry sets values for one of the study's envs on top, an optional ladder: [steps, ...] gives the arch's runs their own rungs in place of the study's"
+    additionalProperties:
+      type: object
+      properties:
+        ladder:
+          type: array
+          minItems: 1
+          items: {type: integer, minimum: 1}
   ladder:
     type: array
     minItems: 1
