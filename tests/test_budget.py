@@ -188,12 +188,69 @@ def test_an_arch_with_its_own_ladder_trains_and_reports_its_rungs(toy):
     assert budget.arch_ladder(cfg, "own") == [2, 4] and budget.arch_ladder(cfg, "cpu") == [3, 6]
     assert budget.run_config(cfg, "morvs_p", "own").steps == 4
     [own] = table(tmp / "study4")
-    assert own["identity"]["ladder"] == [2, 4]
+    assert own["identity"]["ladder"] == [2, 4] and own["identity"]["sets"] == {"hidden": 16}
     assert [r["steps"] for r in own["rows"]] == [2, 4]
     md = hv_table((tmp / "study4" / "budget.md").read_text())
     assert "| env | quality | method | arch | seeds | 2 | 3 | 4 | 6 | plateau |" in md
     own_row = next(line for line in md.splitlines() if "| own |" in line).split("|")
     assert [c.strip() == "" for c in own_row[6:10]] == [False, True, False, True]
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        return [int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
+
+
+def _running(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="reads /proc")
+def test_a_stopped_study_stops_its_workers(tmp_path):
+    """SIGTERM to a ``--jobs 2`` study mid-run (how Snakemake, DVC and SLURM stop a job): it
+    ends in the one line, its two workers stop with it instead of finishing their runs,
+    and no run's temporary directory is left."""
+    import os
+    import signal
+    import time
+
+    from tests.conftest import make_tiny_ensemble
+
+    make_tiny_ensemble(ENV, 3, 0, episodes=1).save(tmp_path / "behavior" / ENV)
+    workspace(tmp_path)
+    config = toy_config(tmp_path, tmp_path / "behavior", qualities=["expert"], archs={"cpu": {}},
+                        ladder=[200_000])       # minutes of training: stopped long before
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    p = subprocess.Popen([sys.executable, "-m", "peda", "budget-study", "--config", str(config),
+                          "--jobs", "2"], cwd=tmp_path, stderr=subprocess.PIPE, text=True,
+                         env={**os.environ, "TMPDIR": str(tmp)})
+    try:
+        deadline = time.monotonic() + 120
+        while len(list(tmp.glob("peda-budget-*"))) < 2:      # both runs are training
+            assert p.poll() is None and time.monotonic() < deadline, p.stderr.read()
+            time.sleep(0.2)
+        workers = _children(p.pid)
+        assert len(workers) >= 2
+        p.send_signal(signal.SIGTERM)
+        err = p.communicate(timeout=60)[1]
+    finally:
+        p.kill()
+    assert p.returncode == 128 + signal.SIGTERM, err
+    assert err.strip().splitlines()[-1] == ("peda budget-study: interrupted by SIGTERM; stopped "
+                                            "before finishing, temporary files removed"), err
+    assert "Traceback" not in err, err
+    deadline = time.monotonic() + 10
+    while any(map(_running, workers)) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(map(_running, workers)), "a worker kept computing after the study stopped"
+    assert not list(tmp.glob("peda-budget-*"))
+    assert not (tmp_path / "study" / "runs.jsonl").exists()
 
 
 def test_divisions_by_env_redoes_only_that_envs_runs(toy):

@@ -166,9 +166,12 @@ def runs(cfg: dict) -> list[tuple]:
 
 
 def run_identity(cfg: dict, env: str, quality: str, method: str, arch: str, seed: int) -> dict:
-    """What a run's result depends on; a stored run with another identity is redone."""
+    """What a run's result depends on; a stored run with another identity is redone. The
+    arch's own ladder counts as ``ladder``, not among its ``sets``: a run is the same run
+    whether the study or the arch gives its rungs."""
+    sets = {k: v for k, v in cfg["archs"][arch].items() if k != LADDER}
     return {"env": env, "quality": quality, "method": method, "arch": arch, "seed": seed,
-            "sets": cfg["archs"][arch], "ladder": arch_ladder(cfg, arch), "data": cfg["data"],
+            "sets": sets, "ladder": arch_ladder(cfg, arch), "data": cfg["data"],
             "eval": eval_identity(cfg, env)}
 
 
@@ -329,10 +332,61 @@ def study_run(cfg: dict, out: Path, env: str, quality: str, method: str, arch: s
             "provenance": provenance(inputs={"dataset": data}, config=identity)}
 
 
+class _Stopped(BaseException):
+    """A ``--jobs`` worker's SIGTERM, while it trains a run (:func:`_on_worker_stop`)."""
+
+
+#: Whether this worker process is inside a run (what a SIGTERM has to unwind).
+_in_run = [False]
+
+
 def _run_job(job) -> dict:
-    """One run of the study (a picklable unit for ``--jobs``)."""
+    """One run of the study (a picklable unit for ``--jobs``). Stopped by SIGTERM, the run
+    unwinds (its temporary directory is removed) and the worker exits at once: the pool
+    would otherwise report the stop as the run's error and start the next run."""
     cfg, out, key, progress = job
-    return study_run(cfg, out, *key, progress=progress)
+    _in_run[0] = True
+    try:
+        return study_run(cfg, out, *key, progress=progress)
+    except _Stopped as stop:
+        os._exit(128 + stop.args[0])
+    finally:
+        _in_run[0] = False
+
+
+def _on_worker_stop(signum, frame):
+    import signal
+
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)    # a second one waits for the unwinding
+    if not _in_run[0]:
+        os._exit(128 + signum)
+    raise _Stopped(signum)
+
+
+def _init_worker() -> None:
+    """A ``--jobs`` worker stops when the study does, and only then: a terminal's SIGINT and
+    SIGHUP reach the whole process group, and the study, which handles them, stops its
+    workers with SIGTERM (:func:`_stop_workers`)."""
+    import signal
+
+    for name in ("SIGINT", "SIGHUP"):
+        if hasattr(signal, name):
+            signal.signal(getattr(signal, name), signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _on_worker_stop)
+
+
+def _stop_workers(pool) -> None:
+    """Stop a process pool's workers now: leaving its block would let them finish the runs
+    they have started and start the queued ones."""
+    stop = getattr(pool, "terminate_workers", None)    # Python 3.14
+    if stop is not None:
+        stop()
+        return
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    for proc in procs:
+        proc.terminate()
+    for proc in procs:
+        proc.join()
 
 
 def _stored_roots(cfg: dict, out: Path) -> list[Path]:
@@ -575,13 +629,23 @@ def _cli_study(args) -> int:
         from contextlib import nullcontext
 
         t0 = time.perf_counter()
-        with ProcessPoolExecutor(args.jobs) if args.jobs > 1 else nullcontext() as pool:
-            done = pool.map(_run_job, work) if pool is not None else map(_run_job, work)
-            for i, (key, rec) in enumerate(zip(todo, done), 1):
-                path = store(out, RUNS, rec)
-                print(f"[{i}/{len(todo)}] {' '.join(map(str, key))} -> {path} "
-                      f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
-                report(cfg, out)   # the table so far, so a stopped study still has one
+        with ProcessPoolExecutor(args.jobs, initializer=_init_worker) if args.jobs > 1 \
+                else nullcontext() as pool:
+            try:
+                # Futures, not pool.map: map's iterator cancels the queued runs when a signal
+                # lands inside it, and Python 3.11's pool then fails on them as it stops.
+                futures = [pool.submit(_run_job, w) for w in work] if pool is not None else None
+                done = (f.result() for f in futures) if futures is not None \
+                    else map(_run_job, work)
+                for i, (key, rec) in enumerate(zip(todo, done), 1):
+                    path = store(out, RUNS, rec)
+                    print(f"[{i}/{len(todo)}] {' '.join(map(str, key))} -> {path} "
+                          f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr)
+                    report(cfg, out)   # the table so far, so a stopped study still has one
+            except BaseException:
+                if pool is not None:
+                    _stop_workers(pool)
+                raise
     for p in report(cfg, out):
         print(p)
     return 0
