@@ -638,6 +638,41 @@ def test_modt_rtg_scale_reaches_acting(ds, rtg, tmp_path):
     assert np.abs(pol.act(obs, zero) - a_scaled).max() > 1e-4
 
 
+def test_modt_rtg_average_divides_the_condition_by_the_steps_left(ds, rtg, tmp_path):
+    """``rtg_average``: training feeds ``w * g_t / (T_max - t)`` for every token of a window,
+    and acting feeds the decremented target over the steps left at each step, so the token
+    of step 0 is ``w * g / 500`` and that of step 1 ``w * g' / 499``."""
+    from peda.methods import load_policy
+    from peda.methods.data import Normaliser, TrainData, env_action_bounds
+    from peda.methods.dt import DTConfig, DTLearner
+
+    low, high = env_action_bounds(ds.env_id)
+    data = TrainData(ds, Normaliser.from_dataset(ds, low, high))
+    horizon = data.norm.horizon
+    cfg = DTConfig(hidden=16, n_inner=32, n_layer=1, context=5, eval_context=5,
+                   rtg_average=True)
+    avg = DTLearner(cfg, data, torch.device("cpu")).sample(torch.Generator().manual_seed(3))
+    cfg.rtg_average = False
+    total = DTLearner(cfg, data, torch.device("cpu")).sample(torch.Generator().manual_seed(3))
+    left = (horizon - avg["t"]).to(torch.float32)[..., None]
+    torch.testing.assert_close(avg["g"][..., :2] * left, total["g"][..., :2])
+    torch.testing.assert_close(avg["s"], total["s"])
+    assert (avg["t"] > 0).any()          # windows past the first step: the divisor varies
+
+    _train("modt_p", ds, rtg, tmp_path / "a", 20, rtg_average=True)
+    pol = load_policy(tmp_path / "a")
+    assert pol.cfg.rtg_average is True
+    w, G = np.array([[0.3, 0.7]]), np.array([[400.0, 300.0]])
+    pol.reset(w, G)
+    g0 = pol.g.clone()
+    pol.act(ds.observations[:1], np.zeros((1, 2)))
+    pol.act(ds.observations[1:2], ds.raw_rewards[:1])
+    wt = torch.as_tensor(w, dtype=torch.float32)
+    torch.testing.assert_close(pol.G[:, -2, :2], wt * g0 / horizon)
+    torch.testing.assert_close(pol.G[:, -1, :2], wt * pol.g / (horizon - 1))
+    assert not torch.allclose(pol.g, g0)
+
+
 def test_cql_backup_entropy_switch_removes_the_entropy_term_from_the_target(ds, rtg):
     """``backup_entropy=false`` backs up ``min Q_target(s', a')`` alone (the CQL authors'
     default); on: minus ``alpha log pi(a'|s')``. Checked on the Bellman error of one update."""

@@ -63,6 +63,10 @@ class DTConfig(BaseConfig):
     #: where the authors' raw returns / 1000 are of order 1; the horizon, 500, brings it
     #: back to [0, 1] (docs/methods.md "Where we differ from the authors' code").
     rtg_scale: float = 1.0
+    #: Feed the average RTG over the steps left, ``w * g_t / (T_max - t)`` (MORvS's
+    #: condition, :func:`peda.methods.rvs.rvs_input`), instead of the sum ``w * g_t``;
+    #: ``rtg_scale`` divides it on top.
+    rtg_average: bool = False
 
     def check(self) -> None:
         super().check()
@@ -161,9 +165,13 @@ class DecisionTransformer(nn.Module):
         return self.head(self.ln_f(x[:, 0]))
 
 
-def tokens(s, a, g, w, use_pref: bool, scalar_rtg: bool = False, rtg_scale: float = 1.0):
+def tokens(s, a, g, w, use_pref: bool, scalar_rtg: bool = False, rtg_scale: float = 1.0,
+           steps_left: torch.Tensor | None = None):
     """Token inputs: ``g = w * rtg / rtg_scale`` (``w . rtg / rtg_scale`` with
-    ``scalar_rtg``); with ``use_pref`` w is appended to all three."""
+    ``scalar_rtg``), the RTG first divided by ``steps_left`` where given (``rtg_average``);
+    with ``use_pref`` w is appended to all three."""
+    if steps_left is not None:
+        g = g / steps_left.to(g.dtype)[..., None]
     g = weighted_rtg(g, w, scalar_rtg)
     if rtg_scale != 1.0:
         g = g / rtg_scale
@@ -191,8 +199,9 @@ class DTLearner(Learner):
         mask = idx < end
         idx = torch.minimum(idx, end - 1)
         w = d.pref[first][:, None].expand(-1, idx.shape[1], -1)
+        left = d.norm.horizon - d.t[idx] if self.cfg.rtg_average else None
         g, s, a = tokens(d.obs[idx], d.act[idx], d.rtg[idx], w, self.cfg.use_pref,
-                         self.cfg.scalar_rtg, self.cfg.rtg_scale)
+                         self.cfg.scalar_rtg, self.cfg.rtg_scale, left)
         t = d.t[idx].clamp(max=self.cfg.max_timestep - 1)
         return {"g": g, "s": s, "a_in": a, "t": t, "a": d.act[idx], "mask": mask}
 
@@ -221,8 +230,12 @@ class DTPolicy(Policy):
         B = obs.shape[0]
         # The current step's action token is a placeholder: the state token that predicts
         # it cannot attend to it (causal mask).
+        left = None
+        if self.cfg.rtg_average:
+            horizon = self.norm.horizon
+            left = torch.full((B,), horizon - min(self.t, horizon - 1), device=self.device)
         g, s, a = tokens(obs, torch.zeros(B, self.act_dim, device=self.device), self.g, self.w,
-                         self.cfg.use_pref, self.cfg.scalar_rtg, self.cfg.rtg_scale)
+                         self.cfg.use_pref, self.cfg.scalar_rtg, self.cfg.rtg_scale, left)
         roll = lambda buf, x: torch.cat([buf[:, 1:], x[:, None]], dim=1)  # noqa: E731
         self.S, self.A, self.G = roll(self.S, s), roll(self.A, a), roll(self.G, g)
         t = torch.full((B,), min(self.t, self.cfg.max_timestep - 1), dtype=torch.int64,
