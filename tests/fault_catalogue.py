@@ -755,6 +755,12 @@ CHECKED: list[Checked] = [
         ("tests/test_sigterm.py::test_sigterm_onto_a_previous_output_keeps_it",),
         note="one case per stage"),
     Checked(COMMANDS,
+        "SIGTERM to `peda budget-study --jobs 2` while both its workers train a run",
+        "the same line (`peda budget-study: ...`) last on stderr, no traceback, exit 143",
+        "the workers stop with it (they do not finish their runs or start the queued ones); "
+        "no run's temporary directory, no new record in `runs.jsonl`",
+        ("tests/test_budget.py::test_a_stopped_study_stops_its_workers",)),
+    Checked(COMMANDS,
         "an exception or KeyboardInterrupt inside a collection",
         "the error's one line",
         "no dataset file, no temporary file",
